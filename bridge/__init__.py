@@ -1,0 +1,1 @@
+"""The wire: key expressions, validated message schemas, Zenoh session helpers, robot bridges."""

@@ -1,0 +1,186 @@
+"""Zenoh session helpers: the only module of `bridge` that opens sessions.
+
+A `Peer` is one langmap component on the wire: it owns a session opened from
+`configs/zenoh.json5`, a liveliness token at `langmap/<robot>/alive/<component>`, an error
+publisher, and subscriptions whose callbacks only enqueue (never block or call Zenoh
+inside a callback: DESIGN.md) for a worker thread to handle.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import queue
+import socket
+import threading
+import time
+from pathlib import Path
+from typing import Callable, Iterable, Optional
+
+import zenoh
+
+from . import keys
+from .messages import ErrorReport, Status
+from .schema import Message, WireError
+
+log = logging.getLogger(__name__)
+
+CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs"
+DEFAULT_ZENOH_CONFIG = CONFIG_DIR / "zenoh.json5"
+HUB_ENDPOINT = "tcp/127.0.0.1:7447"
+QUEUE_DEPTH = 10_000
+
+
+def free_tcp_endpoint(host: str = "127.0.0.1") -> str:
+    """A loopback endpoint on a port that was free a moment ago (zenoh cannot report port 0's)."""
+    with socket.socket() as s:
+        s.bind((host, 0))
+        return f"tcp/{host}:{s.getsockname()[1]}"
+
+
+def make_config(path: Optional[str | Path] = None, listen: Optional[Iterable[str]] = None,
+                connect: Optional[Iterable[str]] = None) -> zenoh.Config:
+    """Config from the json5 file, with listen/connect endpoints overridden when given."""
+    path = Path(path) if path else DEFAULT_ZENOH_CONFIG
+    if not path.exists():
+        raise FileNotFoundError(f"zenoh config {path} does not exist")
+    conf = zenoh.Config.from_file(str(path))
+    if listen is not None:
+        conf.insert_json5("listen/endpoints", json.dumps(list(listen)))
+    if connect is not None:
+        conf.insert_json5("connect/endpoints", json.dumps(list(connect)))
+    return conf
+
+
+def open_session(config_path=None, listen=None, connect=None) -> zenoh.Session:
+    return zenoh.open(make_config(config_path, listen, connect))
+
+
+def wait_for_peer(session: zenoh.Session, timeout: float = 5.0) -> bool:
+    """Block until the session has at least one peer or router, or the timeout passes."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        info = session.info
+        if list(info.peers_zid()) or list(info.routers_zid()):
+            return True
+        time.sleep(0.05)
+    return False
+
+
+class Peer:
+    """One component on the wire. Use as a context manager so the session always closes."""
+
+    def __init__(self, component: str, robot: str = keys.DEFAULT_ROBOT, *, config=None,
+                 listen=None, connect=None, session: Optional[zenoh.Session] = None):
+        self.component = keys.check_robot(component)
+        self.robot = keys.check_robot(robot)
+        self._owns_session = session is None
+        self.session = session or open_session(config, listen, connect)
+        self._token = self.session.liveliness().declare_token(keys.alive(self.robot, self.component))
+        self._subscribers = []
+        self._queryables = []
+        self._threads: list[threading.Thread] = []
+        self._stop = threading.Event()
+        self.dropped = 0
+
+    # -- output
+    def put(self, key: str, message: Message | str | bytes) -> None:
+        payload = message.to_json() if isinstance(message, Message) else message
+        self.session.put(key, payload, encoding=zenoh.Encoding.APPLICATION_JSON)
+
+    def status(self, event: str, **detail) -> None:
+        self.put(keys.status(self.robot),
+                 Status(component=self.component, event=event, stamp=time.time(), detail=detail))
+
+    def report_error(self, key: str, error: Exception, payload: bytes | str = b"") -> ErrorReport:
+        """Publish a rejected input on `errors`: which message, which field, why."""
+        excerpt = payload[:200].decode("utf-8", "replace") if isinstance(payload, bytes) else str(payload)[:200]
+        field = error.field if isinstance(error, WireError) else ""
+        reason = error.reason if isinstance(error, WireError) else str(error)
+        report = ErrorReport(component=self.component, key=key, field=field, reason=reason,
+                             stamp=time.time(), excerpt=excerpt)
+        log.warning("rejected %s: %s%s", key, f"{field}: " if field else "", reason)
+        self.put(keys.errors(self.robot), report)
+        return report
+
+    # -- input
+    def subscribe(self, key: str, handle: Callable[[str, bytes], None], depth: int = QUEUE_DEPTH) -> "queue.Queue":
+        """Run `handle(key, payload)` on a worker thread for each sample on `key`.
+
+        The Zenoh callback only enqueues. A handler that raises has its error reported
+        on `errors` and the worker keeps serving.
+        """
+        inbox: queue.Queue = queue.Queue(maxsize=depth)
+
+        def on_sample(sample):
+            try:
+                inbox.put_nowait((str(sample.key_expr), sample.payload.to_bytes()))
+            except queue.Full:
+                self.dropped += 1
+
+        def work():
+            while not self._stop.is_set():
+                try:
+                    k, payload = inbox.get(timeout=0.1)
+                except queue.Empty:
+                    continue
+                try:
+                    handle(k, payload)
+                except Exception as exc:  # a bad message must never stop the peer
+                    self.report_error(k, exc, payload)
+
+        self._subscribers.append(self.session.declare_subscriber(key, on_sample))
+        self._spawn(work, f"{self.component}:{key}")
+        return inbox
+
+    def queryable(self, key: str, answer: Callable[[str, dict], Message | str]) -> None:
+        """Answer queries on `key` with `answer(selector_key, parameters)` on a worker thread."""
+        inbox: queue.Queue = queue.Queue(maxsize=256)
+
+        def on_query(query):
+            try:
+                inbox.put_nowait(query)
+            except queue.Full:
+                query.reply_err("langmap: query queue full, retry")
+
+        def work():
+            while not self._stop.is_set():
+                try:
+                    query = inbox.get(timeout=0.1)
+                except queue.Empty:
+                    continue
+                params = {k: v for k, v in dict(query.parameters).items()}
+                try:
+                    reply = answer(str(query.key_expr), params)
+                    payload = reply.to_json() if isinstance(reply, Message) else reply
+                    query.reply(query.key_expr, payload, encoding=zenoh.Encoding.APPLICATION_JSON)
+                except Exception as exc:
+                    report = self.report_error(str(query.selector), exc)
+                    query.reply_err(report.to_json())
+                finally:
+                    query.drop()
+
+        self._queryables.append(self.session.declare_queryable(key, on_query))
+        self._spawn(work, f"{self.component}:query:{key}")
+
+    def _spawn(self, target, name):
+        t = threading.Thread(target=target, name=name, daemon=True)
+        t.start()
+        self._threads.append(t)
+
+    # -- lifecycle
+    def close(self) -> None:
+        self._stop.set()
+        for t in self._threads:
+            t.join(timeout=2)
+        for entity in self._subscribers + self._queryables:
+            entity.undeclare()
+        self._token.undeclare()
+        if self._owns_session:
+            self.session.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()

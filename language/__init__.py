@@ -1,0 +1,1 @@
+"""Directions → extended spatial description clauses, annotations and behaviors."""

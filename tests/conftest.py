@@ -1,0 +1,48 @@
+"""Shared fixtures: real in-process Zenoh sessions on a private loopback endpoint."""
+
+import time
+
+import pytest
+
+from bridge.session import Peer, free_tcp_endpoint, open_session, wait_for_peer
+
+
+@pytest.fixture
+def endpoint():
+    """A fresh loopback endpoint, so tests never meet each other's (or a user's) peers."""
+    return free_tcp_endpoint()
+
+
+@pytest.fixture
+def hub(endpoint):
+    """A session listening on `endpoint`: what other sessions in a test connect to."""
+    session = open_session(listen=[endpoint], connect=[])
+    yield session
+    session.close()
+
+
+@pytest.fixture
+def make_peer(hub, endpoint):
+    """Factory for Peers connected to the hub; all are closed after the test."""
+    peers = []
+
+    def make(component: str, robot: str = "robot0") -> Peer:
+        peer = Peer(component, robot, listen=["tcp/127.0.0.1:0"], connect=[endpoint])
+        assert wait_for_peer(peer.session, 5.0), "peer did not connect to the test hub"
+        peers.append(peer)
+        return peer
+
+    yield make
+    for peer in reversed(peers):
+        peer.close()
+
+
+def wait_until(predicate, timeout: float = 5.0, interval: float = 0.02):
+    """Poll `predicate` until truthy (returns its value) or fail after `timeout` seconds."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(interval)
+    raise AssertionError(f"condition not met within {timeout} s")
