@@ -17,6 +17,8 @@ from . import keys
 # benchmark name → (module, one-line help)
 BENCHES: dict[str, tuple[str, str]] = {
     "language": ("language.bench", "parser accuracy per field on the annotated fixtures and a held-out part"),
+    "mapper": ("mapper.bench", "observation-update latency vs bare GTSAM ISAM2, 10-200 particles"),
+    "corpus": ("policy.bench_corpus", "thesis Table 4.1/4.2: direction following on office-floor corpora"),
     "table7.4": ("policy.experiments", "thesis Table 7.4: hydrant/cone worlds, ours vs known map vs thesis"),
     "table7.5": ("policy.experiments", "thesis Table 7.5: kitchen down the hallway, with and without language"),
     "soak": ("mapper.bench", "20,000 observations into a 100-particle mapper: latency and memory"),
