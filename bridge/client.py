@@ -124,7 +124,7 @@ def status(args) -> int:
         alive = sorted(str(r.ok.key_expr).rsplit("/", 1)[-1]
                        for r in session.liveliness().get(keys.alive(args.robot), timeout=args.timeout) if r.ok)
         summary = None
-        for reply in session.get(keys.map_query(args.robot), parameters="summary", timeout=args.timeout):
+        for reply in session.get(keys.map_query(args.robot) + "?summary", timeout=args.timeout):
             if reply.ok:
                 summary = json.loads(reply.ok.payload.to_bytes())
     if args.json:

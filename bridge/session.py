@@ -170,6 +170,9 @@ class Peer:
 
     # -- lifecycle
     def close(self) -> None:
+        """Undeclare everything and close the session; closing twice is harmless."""
+        if self._stop.is_set():
+            return
         self._stop.set()
         for t in self._threads:
             t.join(timeout=2)

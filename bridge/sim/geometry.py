@@ -1,0 +1,192 @@
+"""Plane geometry for the simulated sensor: line of sight, polygons, frames.
+
+The simulated robot must obey line of sight and sensing range computed from the
+metric map (thesis §4.5.1, §6.3). Walls are segments `(x1, y1, x2, y2)`; batches of
+segments are numpy arrays of shape (N, 4) so that one sight line is tested against
+every wall at once.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Sequence
+
+import numpy as np
+
+Point = tuple[float, float]
+Pose = tuple[float, float, float]  # x, y, theta (yaw, counter-clockwise)
+EPS = 1e-9
+
+
+def wrap_angle(a: float) -> float:
+    """An angle in (-π, π]."""
+    return math.atan2(math.sin(a), math.cos(a))
+
+
+def to_frame(pose: Pose, x: float, y: float) -> Point:
+    """Express the point (x, y) in the frame of `pose` (REP-103: x forward, y left)."""
+    px, py, th = pose
+    dx, dy = x - px, y - py
+    c, s = math.cos(th), math.sin(th)
+    return (c * dx + s * dy, -s * dx + c * dy)
+
+
+def from_frame(pose: Pose, x: float, y: float) -> Point:
+    """The inverse of `to_frame`: a point given in the frame of `pose`, in the parent frame."""
+    px, py, th = pose
+    c, s = math.cos(th), math.sin(th)
+    return (px + c * x - s * y, py + s * x + c * y)
+
+
+def compose(pose: Pose, dx: float, dy: float, dtheta: float) -> Pose:
+    """`pose ⊕ (dx, dy, dtheta)` with the increment in the robot frame of `pose`."""
+    x, y = from_frame(pose, dx, dy)
+    return (x, y, wrap_angle(pose[2] + dtheta))
+
+
+def relative(a: Pose, b: Pose) -> Pose:
+    """The increment that takes pose `a` to pose `b`, in the frame of `a` (`a ⊕ rel = b`)."""
+    dx, dy = to_frame(a, b[0], b[1])
+    return (dx, dy, wrap_angle(b[2] - a[2]))
+
+
+def as_segments(walls: Sequence[Sequence[float]] | np.ndarray) -> np.ndarray:
+    arr = np.asarray(walls, dtype=float)
+    return arr.reshape(-1, 4)
+
+
+def _cross(ax, ay, bx, by):
+    return ax * by - ay * bx
+
+
+def segments_cross(p: Point, q: Point, walls: np.ndarray) -> np.ndarray:
+    """Boolean per wall: does the closed segment p–q touch or cross it?"""
+    if len(walls) == 0:
+        return np.zeros(0, dtype=bool)
+    x1, y1, x2, y2 = walls.T
+    rx, ry = q[0] - p[0], q[1] - p[1]
+    sx, sy = x2 - x1, y2 - y1
+    denom = _cross(rx, ry, sx, sy)
+    qpx, qpy = x1 - p[0], y1 - p[1]
+    t_num = _cross(qpx, qpy, sx, sy)
+    u_num = _cross(qpx, qpy, rx, ry)
+    parallel = np.abs(denom) < EPS
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(parallel, -1.0, t_num / np.where(parallel, 1.0, denom))
+        u = np.where(parallel, -1.0, u_num / np.where(parallel, 1.0, denom))
+    hit = (~parallel) & (t >= -EPS) & (t <= 1 + EPS) & (u >= -EPS) & (u <= 1 + EPS)
+    # collinear overlap: parallel and on the same line, with overlapping projections
+    collinear = parallel & (np.abs(t_num) < EPS)
+    if collinear.any():
+        rr = rx * rx + ry * ry
+        if rr < EPS:
+            return hit | (collinear & (point_segment_distance(p, walls) < 1e-7))
+        t0 = (qpx * rx + qpy * ry) / rr
+        t1 = t0 + (sx * rx + sy * ry) / rr
+        lo, hi = np.minimum(t0, t1), np.maximum(t0, t1)
+        hit |= collinear & (hi >= -EPS) & (lo <= 1 + EPS)
+    return hit
+
+
+def line_of_sight(p: Point, q: Point, walls: np.ndarray, end_margin: float = 1e-6) -> bool:
+    """True when no wall blocks the sight line from p to q.
+
+    The last `end_margin` metres before q are not tested, so that a point lying on a
+    wall (a seen wall portion) or at a wall's end is visible from the free side.
+    """
+    d = math.hypot(q[0] - p[0], q[1] - p[1])
+    if d <= end_margin:
+        return True
+    k = 1.0 - end_margin / d
+    q_short = (p[0] + k * (q[0] - p[0]), p[1] + k * (q[1] - p[1]))
+    return not bool(segments_cross(p, q_short, walls).any())
+
+
+def point_segment_distance(p: Point, walls: np.ndarray) -> np.ndarray:
+    """Distance from p to each segment."""
+    if len(walls) == 0:
+        return np.full(0, np.inf)
+    x1, y1, x2, y2 = walls.T
+    sx, sy = x2 - x1, y2 - y1
+    ll = sx * sx + sy * sy
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(ll > EPS, ((p[0] - x1) * sx + (p[1] - y1) * sy) / np.where(ll > EPS, ll, 1.0), 0.0)
+    t = np.clip(t, 0.0, 1.0)
+    return np.hypot(x1 + t * sx - p[0], y1 + t * sy - p[1])
+
+
+def segment_clearance(p: Point, q: Point, walls: np.ndarray) -> float:
+    """Smallest distance between segment p–q and any wall (0 when they touch)."""
+    if len(walls) == 0:
+        return math.inf
+    if segments_cross(p, q, walls).any():
+        return 0.0
+    ends = np.minimum(point_segment_distance(p, walls), point_segment_distance(q, walls))
+    own = as_segments([p[0], p[1], q[0], q[1]])
+    wall_ends = np.array([[w[0], w[1]] for w in walls] + [[w[2], w[3]] for w in walls])
+    back = min(float(point_segment_distance((x, y), own)[0]) for x, y in wall_ends)
+    return float(min(ends.min(), back))
+
+
+def polygon_area(poly: Sequence[Point]) -> float:
+    """Signed area (shoelace): positive when counter-clockwise."""
+    a = 0.0
+    n = len(poly)
+    for i in range(n):
+        x1, y1 = poly[i]
+        x2, y2 = poly[(i + 1) % n]
+        a += x1 * y2 - x2 * y1
+    return a / 2.0
+
+
+def polygon_centroid(poly: Sequence[Point]) -> Point:
+    a = polygon_area(poly)
+    if abs(a) < EPS:
+        xs, ys = zip(*poly)
+        return (sum(xs) / len(xs), sum(ys) / len(ys))
+    cx = cy = 0.0
+    n = len(poly)
+    for i in range(n):
+        x1, y1 = poly[i]
+        x2, y2 = poly[(i + 1) % n]
+        f = x1 * y2 - x2 * y1
+        cx += (x1 + x2) * f
+        cy += (y1 + y2) * f
+    return (cx / (6 * a), cy / (6 * a))
+
+
+def polygon_edges(poly: Sequence[Point]) -> np.ndarray:
+    """The closed polygon's edges as segments."""
+    n = len(poly)
+    return as_segments([[*poly[i], *poly[(i + 1) % n]] for i in range(n)])
+
+
+def point_in_polygon(x: float, y: float, poly: Sequence[Point]) -> bool:
+    """Even-odd rule; points on the boundary count as inside."""
+    edges = polygon_edges(poly)
+    if (point_segment_distance((x, y), edges) < 1e-9).any():
+        return True
+    inside = False
+    n = len(poly)
+    for i in range(n):
+        x1, y1 = poly[i]
+        x2, y2 = poly[(i + 1) % n]
+        if (y1 > y) != (y2 > y):
+            xi = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
+            if xi > x:
+                inside = not inside
+    return inside
+
+
+def self_crossing(poly: Sequence[Point]) -> tuple[int, int] | None:
+    """The first pair of non-adjacent edges that touch, or None for a simple polygon."""
+    edges = polygon_edges(poly)
+    n = len(edges)
+    for i in range(n):
+        for j in range(i + 2, n):
+            if i == 0 and j == n - 1:
+                continue  # adjacent through the closing vertex
+            e = edges[i]
+            if segments_cross((e[0], e[1]), (e[2], e[3]), edges[j:j + 1])[0]:
+                return (i, j)
+    return None

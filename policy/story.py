@@ -1,0 +1,211 @@
+"""The record of one direction-following run, and its story for people (thesis §7.3).
+
+A `Run` is what an observer of the wire sees of one command: the parse, each decision
+with the map distribution the policy had when it chose it, and how it ended. `outcome`
+scores it the way thesis §7.3/§7.4 score runs (stopped within 1.5 m of the intended
+goal); `tell` narrates it: what it hypothesized, where it looked, where it stopped.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Optional
+
+from bridge.client import most_probable_hypotheses
+from bridge.messages import Action, MapDistribution, Parse
+
+# Thesis §7.3/§7.4: "a run is successful if the robot's final destination is within
+# 1.5 m of the intended goal". A definition of the metric, not a tunable parameter.
+SUCCESS_RADIUS_M = 1.5
+
+# how a run can end: the policy's own verdicts, then the follower's safety bounds
+END_EVENTS = ("arrived", "gave_up", "max_steps", "timeout")
+
+Pose = tuple[float, float, float]
+
+
+@dataclass
+class Step:
+    """One decision: the action and the distribution the policy chose it on."""
+
+    action: Action
+    distribution: Optional[MapDistribution] = None
+    pose: Optional[Pose] = None  # the robot's pose once the action was done
+
+
+@dataclass
+class Run:
+    text: str
+    command_id: str
+    parse: Optional[Parse] = None
+    start_pose: Optional[Pose] = None
+    steps: list[Step] = field(default_factory=list)
+    final_distribution: Optional[MapDistribution] = None
+    end_event: str = "timeout"
+    end_pose: Optional[Pose] = None
+    distance: Optional[float] = None  # metres traveled
+    goal: Optional[tuple[float, float]] = None
+    wall_time: float = 0.0
+    pose_source: str = "simulator"  # or "mapper estimate" when only the wire was seen
+
+    @property
+    def decisions(self) -> int:
+        return len(self.steps)
+
+    @property
+    def sdcs_total(self) -> Optional[int]:
+        return len(self.parse.sdcs) if self.parse else None
+
+    @property
+    def sdcs_completed(self) -> int:
+        """SDCs the policy declared done: a stop on SDC i ends it (contracts.md, step 4)."""
+        return len({s.action.sdc_index for s in self.steps if s.action.kind == "stop"})
+
+
+def goal_error(run: Run) -> Optional[float]:
+    if run.goal is None or run.end_pose is None:
+        return None
+    return math.hypot(run.end_pose[0] - run.goal[0], run.end_pose[1] - run.goal[1])
+
+
+def reached(run: Run) -> Optional[bool]:
+    """Thesis §7.3: the robot stopped (arrived) within 1.5 m of the goal; None without a goal."""
+    error = goal_error(run)
+    if error is None:
+        return None
+    return run.end_event == "arrived" and error <= SUCCESS_RADIUS_M
+
+
+def outcome(run: Run) -> dict:
+    """The run's numbers, for `--json` and the bench tables."""
+    error = goal_error(run)
+    return {
+        "text": run.text,
+        "command_id": run.command_id,
+        "end": run.end_event,
+        "reached": reached(run),
+        "goal": list(run.goal) if run.goal else None,
+        "goal_error_m": _round(error),
+        "end_pose": [_round(v) for v in run.end_pose] if run.end_pose else None,
+        "pose_source": run.pose_source,
+        "distance_m": _round(run.distance),
+        "decisions": run.decisions,
+        "sdcs_completed": run.sdcs_completed,
+        "sdcs_total": run.sdcs_total,
+        "wall_time_s": _round(run.wall_time),
+        "actions": [{"sdc_index": s.action.sdc_index, "kind": s.action.kind, "target": s.action.target,
+                     "landmark": s.action.landmark, "cost": _round(s.action.cost)} for s in run.steps],
+    }
+
+
+def _round(value, digits: int = 3):
+    return None if value is None else round(float(value), digits)
+
+
+def summary(run: Run) -> str:
+    """The outcome in a few lines: reached or not, end pose, distance, decisions, SDCs, time."""
+    verdict = {True: "REACHED the goal", False: "did NOT reach the goal", None: "no goal to score against"}[reached(run)]
+    lines = [f"{verdict} ({_ending(run)})"]
+    error = goal_error(run)
+    if error is not None:
+        lines.append(f"  goal ({run.goal[0]:.2f}, {run.goal[1]:.2f}), stopped {error:.2f} m from it "
+                     f"(success within {SUCCESS_RADIUS_M} m)")
+    if run.end_pose is not None:
+        x, y, theta = run.end_pose
+        lines.append(f"  end pose    x={x:.2f} m  y={y:.2f} m  yaw={math.degrees(theta):.0f} deg ({run.pose_source})")
+    if run.distance is not None:
+        lines.append(f"  distance    {run.distance:.2f} m")
+    total = run.sdcs_total if run.sdcs_total is not None else "?"
+    lines.append(f"  decisions   {run.decisions}")
+    lines.append(f"  SDCs done   {run.sdcs_completed} of {total}")
+    lines.append(f"  wall time   {run.wall_time:.1f} s")
+    return "\n".join(lines)
+
+
+def _ending(run: Run) -> str:
+    return {"arrived": "the policy declared it had arrived",
+            "gave_up": "the policy gave up",
+            "max_steps": "stopped by the --max-steps bound",
+            "timeout": "stopped by the timeout"}.get(run.end_event, run.end_event)
+
+
+# ---------------------------------------------------------------- the story
+
+def tell(run: Run) -> list[str]:
+    """What it read, hypothesized, looked at and where it stopped, one line per event."""
+    lines = [f'Direction: "{run.text}"']
+    if run.parse is not None:
+        clauses = "; ".join(f"{i + 1}) {_clause(sdc)}" for i, sdc in enumerate(run.parse.sdcs)) or "nothing to follow"
+        lines.append(f"Read it as {len(run.parse.sdcs)} clause(s): {clauses}")
+    if run.start_pose is not None:
+        lines.append(f"Started at ({run.start_pose[0]:.1f}, {run.start_pose[1]:.1f}).")
+    seen: list[tuple[str, float, float]] = []
+    for i, step in enumerate(run.steps, start=1):
+        dist = step.distribution
+        if dist is not None:
+            new = _newly_observed(dist, seen)
+            if new:
+                lines.append("  saw " + ", ".join(f"a {label} at ({x:.1f}, {y:.1f})" for label, x, y in new))
+            hyps = most_probable_hypotheses(dist, top=2)
+            if hyps:
+                lines.append("  believed " + ", ".join(
+                    f"a {label} exists with p={p:.2f}, around ({x:.1f}, {y:.1f})" for label, p, (x, y) in hyps))
+        lines.append(f"Step {i}: {_decision(step)}")
+    if run.final_distribution is not None:
+        new = _newly_observed(run.final_distribution, seen)
+        if new:
+            lines.append("  saw " + ", ".join(f"a {label} at ({x:.1f}, {y:.1f})" for label, x, y in new))
+    lines.append(_where_it_stopped(run))
+    return lines
+
+
+def _clause(sdc) -> str:
+    words = [sdc.verb or "go", sdc.relation, sdc.landmark, sdc.nav_relation, sdc.nav_landmark]
+    return " ".join(w for w in words if w)
+
+
+def _decision(step: Step) -> str:
+    action = step.action
+    where = f" at ({step.pose[0]:.1f}, {step.pose[1]:.1f})" if step.pose else ""
+    if action.kind == "stop":
+        return f"declared clause {action.sdc_index + 1} done and stopped{where}"
+    place = _place_position(step.distribution, action.target)
+    target = f"place {action.target}" + (f" ({place[0]:.1f}, {place[1]:.1f})" if place else "")
+    toward = f", looking for the {action.landmark}" if action.landmark else ""
+    verb = "backtracked to" if action.kind == "backtrack" else "explored toward"
+    return f"{verb} {target}{toward} (clause {action.sdc_index + 1}, cost {action.cost:.2f}); now{where}"
+
+
+def _place_position(dist: Optional[MapDistribution], place_id) -> Optional[tuple[float, float]]:
+    if dist is None or dist.places is None:
+        return None
+    for node in dist.places.nodes:
+        if node.id == place_id:
+            return node.x, node.y
+    return None
+
+
+def _newly_observed(dist: MapDistribution, seen: list, radius: float = SUCCESS_RADIUS_M) -> list:
+    """Observed objects/regions of the most probable map not yet told (within `radius` of one told)."""
+    if not dist.particles:
+        return []
+    best = max(dist.particles, key=lambda p: p.weight)
+    new = []
+    for node in best.nodes:
+        if node.status != "observed":
+            continue
+        x, y = node.mean
+        if any(label == node.label and math.hypot(x - sx, y - sy) < radius for label, sx, sy in seen):
+            continue
+        seen.append((node.label, x, y))
+        new.append((node.label, x, y))
+    return new
+
+
+def _where_it_stopped(run: Run) -> str:
+    where = f" at ({run.end_pose[0]:.1f}, {run.end_pose[1]:.1f})" if run.end_pose else ""
+    error = goal_error(run)
+    verdict = {True: "the goal was reached", False: "the goal was NOT reached", None: "no goal to compare"}[reached(run)]
+    off = f", {error:.1f} m from the goal" if error is not None else ""
+    return f"Ended{where} ({_ending(run)}){off}: {verdict}."

@@ -1,0 +1,95 @@
+"""Hypothesis strategies that build valid instances of every wire message."""
+
+from hypothesis import strategies as st
+
+from bridge import messages as m
+
+finite = st.floats(allow_nan=False, allow_infinity=False, min_value=-1e6, max_value=1e6)
+positive = st.floats(min_value=1e-6, max_value=1e3, allow_nan=False)
+label = st.text(min_size=1, max_size=20).filter(lambda s: s.strip())
+ident = st.text(alphabet="abcdefghijklmnopqrstuvwxyz0123456789_", min_size=1, max_size=8)
+maybe_label = st.none() | label
+
+
+@st.composite
+def covariance(draw, n=2):
+    diag = [draw(positive) for _ in range(n)]
+    off = draw(st.floats(min_value=-0.5, max_value=0.5))
+    rows = [[diag[i] if i == j else off * min(diag) for j in range(n)] for i in range(n)]
+    return tuple(tuple(r) for r in rows) if n == 2 else rows
+
+
+@st.composite
+def places(draw):
+    ids = draw(st.lists(ident, min_size=0, max_size=6, unique=True))
+    nodes = [m.PlaceNode(id=i, x=draw(finite), y=draw(finite), frontier=draw(st.booleans())) for i in ids]
+    edges = [(draw(st.sampled_from(ids)), draw(st.sampled_from(ids))) for _ in range(draw(st.integers(0, 5)))] if ids else []
+    visited = draw(st.sampled_from(ids)) if ids and draw(st.booleans()) else None
+    return m.Places(visited=visited, nodes=nodes, edges=edges)
+
+
+detections = st.builds(m.Detection, label=label, x=finite, y=finite, sigma=st.lists(positive, min_size=2, max_size=2))
+odometry = st.builds(m.Odometry, dx=finite, dy=finite, dtheta=finite, sigma=st.lists(positive, min_size=3, max_size=3))
+point = st.tuples(finite, finite)
+region = st.builds(m.RegionObservation, label=label, transition=st.booleans(),
+                   extent=st.none() | st.lists(point, min_size=3, max_size=6))
+sensor = st.builds(m.Sensor, range=positive, fov=st.floats(min_value=0.01, max_value=6.28))
+
+observation = st.builds(
+    m.Observation, seq=st.integers(0, 2**40), stamp=finite, odometry=odometry,
+    detections=st.lists(detections, max_size=4), region=st.none() | region, sensor=st.none() | sensor,
+    occluders=st.none() | st.lists(st.tuples(finite, finite, finite, finite), max_size=3),
+    places=st.none() | places())
+
+
+@st.composite
+def annotations(draw):
+    refs = draw(st.lists(ident, max_size=4, unique=True))
+    entities = [m.Entity(ref=r, label=draw(label), kind=draw(st.sampled_from(["object", "region"]))) for r in refs]
+    relations = [m.Relation(relation=draw(label), figure=draw(st.sampled_from(refs)),
+                            ground=draw(st.none() | st.sampled_from(refs)))
+                 for _ in range(draw(st.integers(0, 3)))] if refs else []
+    return m.Annotations(command_id=draw(ident), entities=entities, relations=relations)
+
+
+sdc = st.builds(m.SDC, verb=maybe_label, relation=maybe_label, landmark=maybe_label,
+                nav_relation=maybe_label, nav_landmark=maybe_label)
+behavior = st.builds(m.Behavior, sdc_index=st.integers(0, 10), action=label,
+                     constraints=st.lists(st.builds(m.Constraint, kind=st.sampled_from(["path", "goal", "heading"]),
+                                                    relation=maybe_label, landmark=maybe_label), max_size=2))
+parse = st.builds(m.Parse, command_id=ident, text=label, sdcs=st.lists(sdc, max_size=4),
+                  annotations=annotations(), behaviors=st.lists(behavior, max_size=3),
+                  warnings=st.lists(label, max_size=2))
+
+map_node = st.builds(m.MapNode, id=ident, kind=st.sampled_from(["object", "region"]), label=label,
+                     status=st.sampled_from(["observed", "hypothesized"]), mean=point, cov=covariance(),
+                     extent=st.none() | st.lists(point, min_size=3, max_size=5))
+
+
+@st.composite
+def map_distribution(draw):
+    raw = draw(st.lists(st.floats(min_value=0.01, max_value=1.0), min_size=0, max_size=4))
+    total = sum(raw)
+    particles = [m.Particle(weight=w / total, nodes=draw(st.lists(map_node, max_size=3)),
+                            edges=draw(st.lists(st.tuples(ident, ident, label), max_size=2))) for w in raw]
+    if particles:  # make the weights sum to exactly 1 after float rounding
+        particles[-1].weight = max(0.0, 1.0 - sum(p.weight for p in particles[:-1]))
+    robot = m.RobotEstimate(x=draw(finite), y=draw(finite), theta=draw(finite), cov=draw(covariance(3)))
+    return m.MapDistribution(seq=draw(st.integers(0, 2**40)), observation_seq=draw(st.integers(0, 2**40)),
+                             stamp=draw(finite), ess=draw(st.floats(min_value=0, max_value=1e3)), robot=robot,
+                             places=draw(places()), particles=particles, command_id=draw(st.none() | ident))
+
+
+action = st.builds(m.Action, command_id=st.none() | ident, sdc_index=st.integers(0, 10),
+                   kind=st.sampled_from(["explore", "backtrack"]), target=ident,
+                   path=st.lists(ident, max_size=5), landmark=maybe_label, cost=finite) | \
+    st.builds(m.Action, command_id=st.none() | ident, sdc_index=st.integers(0, 10), kind=st.just("stop"),
+              target=st.none(), cost=finite)
+command = st.builds(m.Command, text=label, id=st.none() | ident)
+status = st.builds(m.Status, component=ident, event=label, stamp=finite,
+                   detail=st.dictionaries(ident, st.integers() | label | st.booleans(), max_size=3))
+error_report = st.builds(m.ErrorReport, component=ident, key=label, field=label, reason=label, stamp=finite,
+                         excerpt=st.text(max_size=30))
+
+ALL = {m.Command: command, m.Observation: observation, m.Annotations: annotations(), m.Parse: parse,
+       m.MapDistribution: map_distribution(), m.Action: action, m.Status: status, m.ErrorReport: error_report}

@@ -1,0 +1,102 @@
+"""The `langmap` console script: help, dispatch, and say/watch across OS processes."""
+
+import queue
+import subprocess
+import sys
+import time
+
+import pytest
+
+from bridge import cli, keys
+from bridge.messages import Command, MapDistribution, MapNode, Particle, RobotEstimate
+from bridge.session import open_session
+
+
+def langmap(*args, timeout=60):
+    return subprocess.run([sys.executable, "-m", "bridge.cli", *args], capture_output=True, text=True, timeout=timeout)
+
+
+def test_help_lists_every_design_subcommand():
+    out = langmap("--help").stdout
+    for name in ["mapper", "language", "policy", "robot-sim", "say", "watch", "status", "parse", "follow",
+                 "train", "eval", "bench", "worlds", "render", "demo"]:
+        assert f"    {name}" in out, name
+
+
+def test_unknown_command_fails_with_usage():
+    result = langmap("fly")
+    assert result.returncode == 2 and "invalid choice" in result.stderr
+
+
+def test_bench_without_a_name_lists_the_benchmarks():
+    result = langmap("bench")
+    assert result.returncode == 2 and "table7.4" in result.stderr
+
+
+def test_a_command_whose_package_has_not_landed_says_so(monkeypatch, capsys):
+    monkeypatch.setitem(cli.SUBCOMMANDS, "demo", ("policy.not_a_module_yet", "test"))
+    assert cli.main(["demo"]) == 2
+    assert "not implemented yet" in capsys.readouterr().err
+
+
+def test_say_in_another_process_reaches_a_subscriber(hub, endpoint):
+    got = queue.Queue()
+    hub.declare_subscriber(keys.command("r7"), lambda s: got.put(s.payload.to_bytes()))
+    result = langmap("say", "go to the hydrant behind the cone", "--id", "c42", "--robot", "r7",
+                     "--connect", endpoint, "--listen", "tcp/127.0.0.1:0")
+    assert result.returncode == 0, result.stderr
+    command = Command.from_payload(got.get(timeout=10))
+    assert command == Command(text="go to the hydrant behind the cone", id="c42")
+
+
+def test_say_without_any_peer_fails_clearly(endpoint):
+    result = langmap("say", "go", "--connect", endpoint, "--wait", "0.5")
+    assert result.returncode == 1 and "no langmap peer" in result.stderr
+
+
+def test_say_refuses_an_empty_direction(endpoint):
+    result = langmap("say", "   ", "--connect", endpoint)
+    assert result.returncode == 2 and "text: must not be empty" in result.stderr
+
+
+def distribution(seq):
+    hydrant = MapNode(id="h0", kind="object", label="hydrant", status="hypothesized", mean=(4.0, 1.0),
+                      cov=((0.5, 0.0), (0.0, 0.5)))
+    cone = MapNode(id="c0", kind="object", label="cone", status="observed", mean=(3.0, 0.0),
+                   cov=((0.1, 0.0), (0.0, 0.1)))
+    return MapDistribution(seq=seq, observation_seq=seq, stamp=0.0, ess=1.6, robot=RobotEstimate(x=0, y=0, theta=0),
+                           particles=[Particle(weight=0.75, nodes=[hydrant, cone]), Particle(weight=0.25, nodes=[cone])])
+
+
+def test_watch_in_another_process_prints_one_line_per_update(hub, endpoint):
+    watcher = subprocess.Popen([sys.executable, "-m", "bridge.cli", "watch", "--count", "2", "--timeout", "30",
+                                "--connect", endpoint, "--listen", "tcp/127.0.0.1:0"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        seq, deadline = 0, time.monotonic() + 30
+        while watcher.poll() is None and time.monotonic() < deadline:
+            seq += 1
+            hub.put(keys.map_distribution(), distribution(seq).to_json())
+            time.sleep(0.1)
+        out, err = watcher.communicate(timeout=10)
+    finally:
+        watcher.kill()
+    assert watcher.returncode == 0, err
+    lines = out.strip().splitlines()
+    assert len(lines) == 2
+    assert "particles=2" in lines[0] and "ess=1.6" in lines[0]
+    assert "hydrant p=0.75 @(4.0,1.0)" in lines[0]
+
+
+def test_status_lists_live_peers_and_mapper_summary(hub, endpoint):
+    token = hub.liveliness().declare_token(keys.alive("robot0", "mapper"))
+    queryable = hub.declare_queryable(
+        keys.map_query(), lambda q: q.reply(q.key_expr, '{"particles": 50, "ess": 41.2, "seq": 9}'))
+    try:
+        result = langmap("status", "--connect", endpoint, "--listen", "tcp/127.0.0.1:0", "--timeout", "3")
+    finally:
+        queryable.undeclare()
+        token.undeclare()
+    assert result.returncode == 0, result.stderr
+    assert "1 peer(s) alive: mapper" in result.stdout
+    assert "particles=50" in result.stdout and "ess=41.2" in result.stdout
