@@ -16,7 +16,7 @@ from collections import defaultdict
 import zenoh
 
 from . import keys
-from .messages import Command, MapDistribution
+from .messages import Command, MapDistribution, Parse
 from .schema import WireError
 from .session import open_session, wait_for_peer
 
@@ -59,6 +59,28 @@ def say(args) -> int:
         session.put(keys.command(args.robot), command.to_json(), encoding=zenoh.Encoding.APPLICATION_JSON)
     print(f"sent command {command.id} to {keys.command(args.robot)}: {command.text}")
     return 0
+
+
+def request_parse(session: zenoh.Session, robot: str, text: str, timeout: float = 10.0) -> Parse:
+    """The wire half of `langmap parse --remote`: put a command, await the language peer's parse of it."""
+    command = Command.from_dict({"schema": Command.SCHEMA, "text": text, "id": uuid.uuid4().hex[:12]})
+    replies: queue.Queue = queue.Queue()
+    subscriber = session.declare_subscriber(keys.language_parse(robot), lambda s: replies.put(s.payload.to_bytes()))
+    try:
+        if not wait_for_peer(session, timeout):
+            raise TimeoutError(f"no langmap peer reachable within {timeout:g} s")
+        session.put(keys.command(robot), command.to_json(), encoding=zenoh.Encoding.APPLICATION_JSON)
+        deadline = time.monotonic() + timeout
+        while (left := deadline - time.monotonic()) > 0:
+            try:
+                parse = Parse.from_json(replies.get(timeout=left))
+            except queue.Empty:
+                break
+            if parse.command_id == command.id:
+                return parse
+        raise TimeoutError(f"the language peer did not answer on {keys.language_parse(robot)} within {timeout:g} s")
+    finally:
+        subscriber.undeclare()
 
 
 def most_probable_hypotheses(dist: MapDistribution, top: int = 3) -> list[tuple[str, float, tuple[float, float]]]:

@@ -100,3 +100,26 @@ def test_status_lists_live_peers_and_mapper_summary(hub, endpoint):
     assert result.returncode == 0, result.stderr
     assert "1 peer(s) alive: mapper" in result.stdout
     assert "particles=50" in result.stdout and "ess=41.2" in result.stdout
+
+
+def test_request_parse_waits_for_the_parse_of_its_own_command(make_peer, endpoint):
+    from bridge.client import request_parse
+    from bridge.messages import SDC, Annotations, Parse
+
+    language = make_peer("language")
+
+    def answer(key, payload):
+        command = Command.from_payload(payload)
+        other = Parse(command_id="someone-else", text="x", sdcs=[], annotations=Annotations(command_id="someone-else"))
+        mine = Parse(command_id=command.id, text=command.text, sdcs=[SDC(verb="go", relation="to", landmark="hydrant")],
+                     annotations=Annotations(command_id=command.id))
+        for parse in (other, mine):
+            language.put(keys.language_parse(), parse)
+
+    language.subscribe(keys.command(), answer)
+    client = open_session(listen=["tcp/127.0.0.1:0"], connect=[endpoint])
+    try:
+        parse = request_parse(client, "robot0", "go to the hydrant", timeout=10)
+    finally:
+        client.close()
+    assert parse.text == "go to the hydrant" and parse.sdcs[0].landmark == "hydrant"

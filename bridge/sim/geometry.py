@@ -55,6 +55,11 @@ def as_segments(walls: Sequence[Sequence[float]] | np.ndarray) -> np.ndarray:
     return arr.reshape(-1, 4)
 
 
+def polyline_segments(polylines) -> np.ndarray:
+    """Every consecutive pair of points of every polyline, as segments."""
+    return as_segments([[*w[k], *w[k + 1]] for w in polylines for k in range(len(w) - 1)])
+
+
 def _cross(ax, ay, bx, by):
     return ax * by - ay * bx
 

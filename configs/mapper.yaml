@@ -1,0 +1,65 @@
+# Mapper parameters (thesis §5.3, §6.3). Units: metres, radians, probabilities.
+# Every value here can be overridden by a flag (--particles) or a dict passed to Mapper(config=...).
+
+particles: 50                 # map particles (Eq. 5.9)
+alpha: 1.0                    # Dirichlet/CRP concentration for an entity annotation (§5.3)
+ground_alpha: 0.1             # CRP concentration for a relation's ground: a landmark the speaker
+                              # expects the listener to find, hypothesized only "if necessary" (§5.3)
+resample_ess_fraction: 0.5    # systematic resampling when ESS < fraction * particles
+
+noise:
+  prior_pose_sigma: [0.001, 0.001, 0.001]   # X(0) anchors the map frame at the start pose
+  region_centroid_sigma: [1.0, 1.0]         # a region's centroid as measured from its extent (robot frame)
+  hypothesis_sigma: 0.5                     # sd of the one sampled constraint that hangs a hypothesized node
+  isam_relinearize_threshold: 0.01
+
+association:
+  gate_chi2: 9.21               # Mahalanobis gate, 2 dof, 99 %
+  new_object_density: 0.01      # per m^2: likelihood of a detection that is a new, unmapped object
+  min_range: 0.05               # a detection closer than this has no bearing: rejected
+
+negative_information:
+  miss_likelihood: 0.08         # p(no detection | hypothesized object in range, fov, line of sight)
+  region_miss_likelihood: 0.2   # a hypothesized region of another label where the robot stands
+  prune_floor: 0.01             # a hypothesized node whose existence drops below this is pruned
+
+placement:
+  max_tries: 40                 # samples per new node before the proposal gives up
+  reject_likelihood: 0.01       # weight factor when every sample landed in observed space
+  # a new entity with no ground: relative to the robot at utterance time, robot frame
+  unanchored:
+    object: {mean: [5.0, 0.0], cov: [[6.0, 0.0], [0.0, 9.0]]}
+    region: {mean: [8.0, 0.0], cov: [[12.0, 0.0], [0.0, 16.0]]}
+
+limits:                         # sane sizes for one message (bad input is rejected, not clipped)
+  detections: 500
+  entities: 64
+  relations: 64
+  occluders: 5000
+  extent_vertices: 2000
+  places: 20000
+  coordinate: 100000.0          # |x|, |y| of anything, metres
+  step: 100.0                   # odometry translation per observation, metres
+
+# Relation spatial models (thesis §6.3): the figure's offset from its ground as a Gaussian in
+# the ground's frame. frame "view": x along the ray from the robot (at utterance) to the ground,
+# y to the robot's left; frame "axis": x along the ground region's principal axis pointing away
+# from the robot (falls back to "view" when the ground has no extent).
+# nearest: the figure must be the closest node of its label to the ground.
+relations:
+  behind:       {frame: view, mean: [1.5, 0.0], cov: [[0.25, 0.0], [0.0, 0.16]]}
+  in front of:  {frame: view, mean: [-1.5, 0.0], cov: [[0.25, 0.0], [0.0, 0.16]]}
+  near:         {frame: view, mean: [0.0, 0.0], cov: [[1.0, 0.0], [0.0, 1.0]]}
+  nearest:      {frame: view, mean: [0.0, 0.0], cov: [[1.0, 0.0], [0.0, 1.0]], nearest: true}
+  next to:      {frame: view, mean: [0.0, 0.0], cov: [[0.36, 0.0], [0.0, 1.0]]}
+  left of:      {frame: view, mean: [0.0, 1.5], cov: [[0.25, 0.0], [0.0, 0.25]]}
+  right of:     {frame: view, mean: [0.0, -1.5], cov: [[0.25, 0.0], [0.0, 0.25]]}
+  down:         {frame: axis, mean: [6.0, 0.0], cov: [[9.0, 0.0], [0.0, 0.5]]}
+  after:        {frame: view, mean: [3.0, 0.0], cov: [[2.25, 0.0], [0.0, 1.0]]}
+  across from:  {frame: view, mean: [2.5, 0.0], cov: [[0.64, 0.0], [0.0, 2.25]]}
+  at the end of: {frame: axis, mean: [8.0, 0.0], cov: [[4.0, 0.0], [0.0, 0.5]]}
+  past:         {frame: view, mean: [3.0, 0.0], cov: [[2.25, 0.0], [0.0, 1.0]]}
+  through:      {frame: view, mean: [2.5, 0.0], cov: [[1.0, 0.0], [0.0, 1.0]]}
+  to:           {frame: view, mean: [0.0, 0.0], cov: [[4.0, 0.0], [0.0, 4.0]]}
+  towards:      {frame: view, mean: [0.0, 0.0], cov: [[4.0, 0.0], [0.0, 4.0]]}
+default_relation: near          # a relation word with no model of its own

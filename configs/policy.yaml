@@ -1,0 +1,20 @@
+# Belief-space policy and imitation learning (thesis Ch. 3, 4, 6). Loaded by policy/settings.py.
+features:
+  length_scale: 10.0      # m; distances enter the features divided by this (§3.4)
+  near_radius: 1.5        # m; "ends near the landmark" and the exp(-d / near_radius) closeness
+  pass_radius: 3.0        # m; lateral distance within which a path "passes" a landmark
+  through_radius: 1.0     # m; lateral distance within which a path "goes through" a landmark
+  moments: 2              # K of Eq. 6.3-6.5 (mean and variance)
+learning:
+  iterations: 15          # N DAgger iterations (§6.3 used 15)
+  gamma: 0.7              # learning rate alpha_t = t^-gamma (Eq. 4.9; §6.3 used 0.7)
+  regularization: 1.0e-4  # lambda of Eq. 6.13
+  passes: 2               # subgradient sweeps over the aggregated data per DAgger iteration
+  max_actions_per_example: 48   # expert, stop, and the hardest/random rest kept per state
+  seed: 0
+episode:
+  max_steps: 40           # decisions before a run gives up
+  training_max_steps: 12  # decisions per SDC during DAgger data collection
+peer:
+  map_timeout: 5.0        # s without a matching distribution before a "waiting" status
+  top_alternatives: 3     # alternatives (with costs) in each decision status

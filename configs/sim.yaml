@@ -1,0 +1,57 @@
+# Simulated robot (bridge.sim): defaults a world file may override, and generator
+# parameters. Distances in metres, angles in degrees unless named *_rad.
+
+sensor:                # used for any field a world's `sensor` leaves out
+  range: 5.0           # object detection range (thesis §7.4 varies it 2-20 m)
+  fov_deg: 120.0       # camera field of view (wheelchair: three cameras, 120°, thesis §7.3)
+  place_range: null    # range for free-space places (LIDAR, all around); null: same as range
+
+noise:                 # sigma = base + per_m * metres (+ per_rad * radians turned, for dtheta)
+  odometry:
+    base: [0.005, 0.005, 0.002]
+    per_m: [0.03, 0.03, 0.01]
+    per_rad: 0.03
+  detection:
+    base: [0.05, 0.05]
+    per_m: [0.02, 0.02]
+
+motion:                # the simulated clock that stamps observations
+  speed: 0.5           # m/s
+  turn_rate: 0.8       # rad/s
+
+places:
+  clearance: 0.3       # lattice points closer than this to a wall or footprint are not free
+  edge_clearance: 0.2  # an edge this close to a wall is not passable
+  neighbors: 8         # lattice connectivity: 4 or 8
+
+occluders:
+  sample: 0.25         # wall portions are reported at this resolution
+
+peer:
+  republish_s: 1.0     # idle republish period of the latest observation (docs/contracts.md)
+
+generators:
+  hydrant-cone:        # thesis Tables 7.2/7.4: an open room with hydrants and cones
+    room: [12.0, 12.0]           # length (x, away from the start) and width (y)
+    spacing: 1.0                 # place lattice
+    start_margin: 0.5            # start this far from the near wall, facing into the room
+    wall_margin: 0.8             # objects keep this far from walls
+    min_separation: 1.5          # between any two objects
+    min_start_distance: 3.0      # objects this far from the start at least
+    behind:                      # "behind the cone" as seen from the start
+      distance: [1.0, 2.5]       # hydrant beyond the cone
+      max_angle_deg: 20.0        # off the start→cone ray
+      others_min_angle_deg: 45.0 # other hydrants stay clearly not behind any cone
+    nearest_margin: 1.0          # the goal hydrant is this much nearer to a cone than the others
+    fov_deg: 120.0
+    max_tries: 2000
+  office-kitchen:      # thesis Table 7.5: office (start), hallway, kitchen down the hallway
+    hallway_length: [16, 22]     # whole metres
+    hallway_width: 3
+    room_depth: [4, 6]
+    room_width: [4, 6]
+    door_width: 1.2
+    sensor_range: 5.0
+    fov_deg: 120.0
+    spacing: 1.0
+    other_rooms: [office, lab, conference room, elevator lobby, bathroom]

@@ -1,0 +1,55 @@
+"""The mapper's parameters: `configs/mapper.yaml`, overridden by a dict or CLI flags.
+
+Noise, relation models and thresholds are data (STYLE.md), so they can be re-estimated from
+demonstrations (thesis §6.3) without touching code.
+"""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+from typing import Any, Mapping, Optional
+
+import yaml
+
+DEFAULT_PATH = Path(__file__).resolve().parent.parent / "configs" / "mapper.yaml"
+
+
+def merge(base: dict, override: Mapping) -> dict:
+    """Recursive dict update: nested sections are merged key by key, other values replaced."""
+    out = copy.deepcopy(base)
+    for key, value in override.items():
+        if isinstance(value, Mapping) and isinstance(out.get(key), dict):
+            out[key] = merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def load_config(override: Optional[Mapping[str, Any] | str | Path] = None) -> dict:
+    """The default file merged with `override` (a dict, or the path of another YAML file)."""
+    with open(DEFAULT_PATH) as f:
+        config = yaml.safe_load(f)
+    if isinstance(override, (str, Path)):
+        with open(override) as f:
+            override = yaml.safe_load(f) or {}
+    if override:
+        config = merge(config, override)
+    check(config)
+    return config
+
+
+def check(config: dict) -> None:
+    """Refuse a configuration that would make the filter meaningless, naming the key."""
+    def need(ok, key, reason):
+        if not ok:
+            raise ValueError(f"mapper config {key}: {reason}")
+
+    need(isinstance(config["particles"], int) and config["particles"] >= 1, "particles", "must be an integer >= 1")
+    need(config["alpha"] > 0, "alpha", "must be positive")
+    need(config["ground_alpha"] > 0, "ground_alpha", "must be positive")
+    need(0 <= config["resample_ess_fraction"] <= 1, "resample_ess_fraction", "must be in [0, 1]")
+    neg = config["negative_information"]
+    for key in ("miss_likelihood", "region_miss_likelihood", "prune_floor"):
+        need(0 < neg[key] <= 1, f"negative_information.{key}", "must be in (0, 1]")
+    need(config["default_relation"] in config["relations"], "default_relation", "must name a relation model")

@@ -1,0 +1,319 @@
+"""`langmap follow`: follow one direction with every part a Zenoh peer (thesis §7.3).
+
+By default the mapper, language, policy and simulated robot run in this process, each its
+own `Peer` on a private loopback hub, speaking exactly the wire they speak as separate
+daemons (docs/contracts.md, the follow loop). With `--connect` it attaches to running
+daemons instead, starts nothing, sends the command and follows the status stream.
+The follower itself only watches: parse, actions, distributions and status.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import logging
+import math
+import queue
+import sys
+import time
+import uuid
+from typing import Callable, Optional
+
+from bridge import keys
+from bridge.messages import Action, Command, MapDistribution, Parse, Status
+from bridge.schema import WireError
+from bridge.session import Peer, free_tcp_endpoint
+
+from .story import Run, Step, outcome, summary, tell
+
+log = logging.getLogger(__name__)
+
+# the peers a follow needs, named as their liveliness tokens (keys.alive)
+COMPONENTS = ("mapper", "language", "policy", "robot-sim")
+
+
+class FollowError(RuntimeError):
+    """The run could not start or be followed (a peer missing, no map stream, ...)."""
+
+
+def configure(parser, command: str) -> None:
+    parser.add_argument("text", help='the direction, e.g. "go to the hydrant behind the cone"')
+    parser.add_argument("--world", help="world file (YAML); required unless --connect attaches to a running robot")
+    add_run_arguments(parser)
+    parser.add_argument("--story", action="store_true", help="also print the story of the run, step by step")
+    parser.add_argument("--render", metavar="PNG", help="draw the run: path by SDC and the map distribution at chosen steps")
+
+
+def add_run_arguments(parser) -> None:
+    """Flags `follow` and `demo` share."""
+    parser.add_argument("--json", action="store_true", help="print the outcome as one JSON object")
+    parser.add_argument("--known-map", action="store_true", help="baseline: the simulator reveals the whole world at the start")
+    parser.add_argument("--no-language-prior", action="store_true",
+                        help="baseline: the mapper ignores the direction's annotations")
+    parser.add_argument("--max-steps", type=int, default=60, help="safety bound on decisions (default %(default)s)")
+    parser.add_argument("--timeout", type=float, default=300.0, help="seconds before giving up (default %(default)s)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the mapper, policy and simulator noise")
+    parser.add_argument("--model", default=None, help="policy model file (default: the packaged model)")
+
+
+# ---------------------------------------------------------------- the peers in one process
+
+@contextlib.contextmanager
+def local_peers(world, robot: str = keys.DEFAULT_ROBOT, *, seed: int = 0, model=None,
+                known_map: bool = False, language_prior: bool = True, config=None):
+    """Open the four peers on a private hub and `serve` each; yields (endpoint, simulator).
+
+    The mapper listens on the hub (as `langmap mapper` does); the others connect to it.
+    Everything opened is closed on exit, in reverse order.
+    """
+    from bridge.sim import peer as sim_peer
+    from language import peer as language_peer
+    from mapper import daemon as mapper_daemon
+    from policy import peer as policy_peer
+
+    endpoint = free_tcp_endpoint()
+    with contextlib.ExitStack() as stack:
+        def open_peer(component, **wire):
+            return stack.enter_context(Peer(component, robot, config=config, **wire))
+
+        mapper = open_peer("mapper", listen=[endpoint], connect=[])
+        language = open_peer("language", connect=[endpoint])
+        policy = open_peer("policy", connect=[endpoint])
+        robot_peer = open_peer("robot-sim", connect=[endpoint])
+        served = [mapper_daemon.serve(mapper, seed=seed, language_prior=language_prior),
+                  language_peer.serve(language),
+                  policy_peer.serve(policy, model=model, seed=seed)]
+        for handle in served:
+            stack.callback(handle.close)
+        sim = sim_peer.serve(robot_peer, world, seed=seed, known_map=known_map)
+        stack.callback(sim.close)
+        yield endpoint, sim
+
+
+# ---------------------------------------------------------------- following on the wire
+
+def wait_alive(peer: Peer, components=COMPONENTS, timeout: float = 10.0) -> None:
+    """Block until every component's liveliness token is visible, or name the missing ones."""
+    deadline = time.monotonic() + timeout
+    missing = set(components)
+    while missing and time.monotonic() < deadline:
+        replies = peer.session.liveliness().get(keys.alive(peer.robot), timeout=1.0)
+        alive = {str(r.ok.key_expr).rsplit("/", 1)[-1] for r in replies if r.ok}
+        missing = set(components) - alive
+        if missing:
+            time.sleep(0.1)
+    if missing:
+        raise FollowError(f"no {', '.join(sorted(missing))} peer alive on robot {peer.robot!r} within {timeout:g} s")
+
+
+def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps: int = 60,
+           timeout: float = 300.0, ready_timeout: float = 20.0,
+           components=COMPONENTS, robot_pose: Optional[Callable[[], tuple]] = None) -> Run:
+    """Send `text` on the command key and record the run until it ends (contracts.md, follow loop).
+
+    `robot_pose` (the simulator's ground truth, when in this process) gives the pose after
+    each move; otherwise the robot's status, then the mapper's estimate, stand in for it.
+    """
+    command = Command(text=text, id=command_id or uuid.uuid4().hex[:12])
+    command.validate()
+    events: queue.Queue = queue.Queue()
+    for key in (keys.status(peer.robot), keys.policy_action(peer.robot),
+                keys.map_distribution(peer.robot), keys.language_parse(peer.robot)):
+        peer.subscribe(key, lambda k, payload: events.put((k, payload)))
+    wait_alive(peer, components, ready_timeout)
+    watcher = _Watcher(peer.robot, command.id, robot_pose)
+    watcher.wait_for_map(events, ready_timeout)
+    run = Run(text=command.text, command_id=command.id, start_pose=watcher.pose(),
+              pose_source="simulator" if robot_pose else "robot status")
+    started = time.monotonic()
+    peer.put(keys.command(peer.robot), command)
+    deadline = started + timeout
+    while run.end_event == "timeout" and time.monotonic() < deadline:
+        try:
+            key, payload = events.get(timeout=min(1.0, max(0.0, deadline - time.monotonic())))
+        except queue.Empty:
+            continue
+        watcher.handle(run, key, payload)
+        if run.decisions >= max_steps and run.end_event == "timeout" and watcher.last_done:
+            run.end_event = "max_steps"
+    run.wall_time = time.monotonic() - started
+    run.final_distribution = watcher.latest
+    run.end_pose = watcher.pose()
+    if run.end_pose is not None and watcher.pose_source:
+        run.pose_source = watcher.pose_source
+    return run
+
+
+class _Watcher:
+    """Decodes the streams of one command into its `Run` (single-threaded: the follow loop)."""
+
+    def __init__(self, robot: str, command_id: str, robot_pose):
+        self.keys = {keys.status(robot): self._status, keys.policy_action(robot): self._action,
+                     keys.map_distribution(robot): self._distribution, keys.language_parse(robot): self._parse}
+        self.command_id = command_id
+        self.robot_pose = robot_pose
+        self.latest: Optional[MapDistribution] = None
+        self.reported_pose: Optional[tuple] = None
+        self.pose_source = ""
+        self.last_done = False  # the last action has been executed (or acknowledged)
+
+    def wait_for_map(self, events: queue.Queue, timeout: float) -> None:
+        """The first distribution shows the mapper folds the robot's observations: ready."""
+        deadline = time.monotonic() + timeout
+        while self.latest is None and time.monotonic() < deadline:
+            try:
+                key, payload = events.get(timeout=0.2)
+            except queue.Empty:
+                continue
+            if key == keys.map_distribution(key.split("/")[1]):
+                self._decode(self._distribution, None, payload)
+        if self.latest is None:
+            raise FollowError(f"no map distribution within {timeout:g} s: is the robot publishing observations "
+                              f"and the mapper folding them?")
+
+    def handle(self, run: Run, key: str, payload: bytes) -> None:
+        handler = self.keys.get(key)
+        if handler is not None:
+            self._decode(handler, run, payload)
+
+    def _decode(self, handler, run, payload) -> None:
+        try:
+            handler(run, payload)
+        except WireError as exc:
+            log.warning("follow: ignoring an invalid message: %s", exc)
+
+    def _distribution(self, run, payload) -> None:
+        self.latest = MapDistribution.from_json(payload)
+
+    def _parse(self, run, payload) -> None:
+        parse = Parse.from_json(payload)
+        if parse.command_id == self.command_id:
+            run.parse = parse
+
+    def _action(self, run, payload) -> None:
+        action = Action.from_json(payload)
+        if action.command_id == self.command_id:
+            run.steps.append(Step(action=action, distribution=self.latest))
+            self.last_done = False
+
+    def _status(self, run, payload) -> None:
+        status = Status.from_json(payload)
+        detail = status.detail or {}
+        if detail.get("command_id") not in (None, self.command_id):
+            return
+        pose = _pose_in(detail)
+        if pose is not None:
+            self.reported_pose, self.pose_source = pose, "robot status"
+        if status.event in ("action_done", "stopped") and run.steps:
+            self.last_done = True
+            run.steps[-1].pose = self.pose()
+            if "distance" in detail:
+                run.distance = float(detail["distance"])
+        elif status.event in ("arrived", "gave_up") and status.component == "policy":
+            run.end_event = status.event
+
+    def pose(self) -> Optional[tuple]:
+        if self.robot_pose is not None:
+            return tuple(float(v) for v in self.robot_pose())
+        if self.reported_pose is not None:
+            return self.reported_pose
+        if self.latest is not None:
+            self.pose_source = "mapper estimate"
+            r = self.latest.robot
+            return (r.x, r.y, r.theta)
+        return None
+
+
+def _pose_in(detail: dict) -> Optional[tuple]:
+    """A robot pose a status carries, as `pose: [x, y, theta]` or `{x, y, theta}`."""
+    pose = detail.get("pose")
+    try:
+        if isinstance(pose, dict):
+            values = (pose["x"], pose["y"], pose.get("theta", 0.0))
+        elif isinstance(pose, (list, tuple)) and len(pose) in (2, 3):
+            values = tuple(pose) + (0.0,) * (3 - len(pose))
+        else:
+            return None
+        values = tuple(float(v) for v in values)
+    except (KeyError, TypeError, ValueError):
+        return None
+    return values if all(math.isfinite(v) for v in values) else None
+
+
+# ---------------------------------------------------------------- the command
+
+def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int = 0, model=None,
+                 known_map: bool = False, language_prior: bool = True, max_steps: int = 60,
+                 timeout: float = 300.0, config=None) -> tuple[Run, object]:
+    """Run the four peers here, follow `text` through `world`; returns the run and the simulator."""
+    with local_peers(world, robot, seed=seed, model=model, known_map=known_map,
+                     language_prior=language_prior, config=config) as (endpoint, sim):
+        with Peer("follow", robot, config=config, connect=[endpoint]) as observer:
+            run = follow(observer, text, max_steps=max_steps, timeout=timeout,
+                         robot_pose=lambda: sim.robot.pose)
+        run.distance = float(sim.robot.distance)
+        run.goal = world_goal(world)
+        return run, sim
+
+
+def world_goal(world) -> Optional[tuple[float, float]]:
+    """The world's intended goal (x, y), when it names one."""
+    goal = getattr(world, "goal", None)
+    if goal is None:
+        return None
+    if isinstance(goal, dict):
+        return float(goal["x"]), float(goal["y"])
+    return float(goal[0]), float(goal[1])
+
+
+def run(args) -> int:
+    if args.max_steps < 1 or args.timeout <= 0:
+        print("langmap follow: --max-steps must be at least 1 and --timeout positive", file=sys.stderr)
+        return 2
+    try:
+        if args.connect:
+            result = _attach(args)
+        elif not args.world:
+            print("langmap follow: --world FILE is required (or --connect to attach to a running robot)", file=sys.stderr)
+            return 2
+        else:
+            result = _in_process(args)
+    except (FollowError, WireError, ValueError, OSError) as exc:
+        print(f"langmap follow: {exc}", file=sys.stderr)
+        return 1
+    report(result, args)
+    return 0
+
+
+def _in_process(args) -> Run:
+    from bridge.sim.world import load_world
+
+    world = load_world(args.world)
+    result, sim = follow_world(world, args.text, robot=args.robot, seed=args.seed, model=args.model,
+                               known_map=args.known_map, language_prior=not args.no_language_prior,
+                               max_steps=args.max_steps, timeout=args.timeout, config=args.config)
+    if getattr(args, "render", None):
+        from .picture import draw_run
+        draw_run(world, result, sim.robot.trajectory, args.render)
+    return result
+
+
+def _attach(args) -> Run:
+    if args.known_map or args.no_language_prior or args.model or args.render:
+        raise FollowError("--known-map, --no-language-prior, --model and --render configure the peers this "
+                          "process starts; with --connect, pass them to the running daemons instead")
+    with Peer("follow", args.robot, config=args.config, listen=args.listen, connect=args.connect) as observer:
+        result = follow(observer, args.text, max_steps=args.max_steps, timeout=args.timeout)
+    if args.world:
+        from bridge.sim.world import load_world
+        result.goal = world_goal(load_world(args.world))
+    return result
+
+
+def report(result: Run, args) -> None:
+    if args.json:
+        print(json.dumps(outcome(result)))
+        return
+    if getattr(args, "story", False):
+        print("\n".join(tell(result)))
+    print(summary(result))
