@@ -134,7 +134,8 @@ def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps
         except queue.Empty:
             continue
         watcher.handle(run, key, payload)
-        if run.decisions >= max_steps and run.end_event == "timeout" and watcher.last_done:
+        if (run.decisions >= max_steps and run.end_event == "timeout" and watcher.last_done
+                and run.steps[-1].action.kind != "stop"):
             run.end_event = "max_steps"
     run.wall_time = time.monotonic() - started
     run.final_distribution = watcher.latest
@@ -148,8 +149,9 @@ class _Watcher:
     """Decodes the streams of one command into its `Run` (single-threaded: the follow loop)."""
 
     def __init__(self, robot: str, command_id: str, robot_pose):
+        self.distribution_key = keys.map_distribution(robot)
         self.keys = {keys.status(robot): self._status, keys.policy_action(robot): self._action,
-                     keys.map_distribution(robot): self._distribution, keys.language_parse(robot): self._parse}
+                     self.distribution_key: self._distribution, keys.language_parse(robot): self._parse}
         self.command_id = command_id
         self.robot_pose = robot_pose
         self.latest: Optional[MapDistribution] = None
@@ -165,7 +167,7 @@ class _Watcher:
                 key, payload = events.get(timeout=0.2)
             except queue.Empty:
                 continue
-            if key == keys.map_distribution(key.split("/")[1]):
+            if key == self.distribution_key:
                 self._decode(self._distribution, None, payload)
         if self.latest is None:
             raise FollowError(f"no map distribution within {timeout:g} s: is the robot publishing observations "
