@@ -1,0 +1,68 @@
+"""The journal keeps every accepted record and cuts a damaged tail at the last valid one."""
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from bridge.journal import HEADER, Journal, scan, write_atomically
+
+records = st.lists(st.tuples(st.sampled_from(["observation", "annotations"]), st.binary(max_size=300)), max_size=30)
+
+
+@settings(max_examples=40, deadline=None)
+@given(records)
+def test_what_is_appended_is_read_back_in_order(tmp_path_factory, items):
+    path = tmp_path_factory.mktemp("j") / "journal.log"
+    journal = Journal(path, fsync_every=4)
+    for kind, payload in items:
+        journal.append(kind, payload)
+    journal.close()
+    got, report = Journal(path).recover()
+    assert got == items and report.clean
+
+
+@settings(max_examples=60, deadline=None)
+@given(records.filter(bool), st.data())
+def test_a_truncated_tail_is_cut_and_everything_before_it_kept(tmp_path_factory, items, data):
+    path = tmp_path_factory.mktemp("j") / "journal.log"
+    journal = Journal(path)
+    for kind, payload in items:
+        journal.append(kind, payload)
+    journal.close()
+    full = path.read_bytes()
+    cut = data.draw(st.integers(0, len(full) - 1))
+    path.write_bytes(full[:cut])
+    got, report = Journal(path).recover()
+    assert got == items[:len(got)]
+    # every record that ended before the cut survives
+    ends, offset = [], 0
+    for kind, payload in items:
+        offset += HEADER.size + len(kind) + 1 + len(payload)
+        ends.append(offset)
+    assert len(got) == sum(end <= cut for end in ends)
+    assert path.stat().st_size == report.valid_bytes
+
+
+def test_a_corrupt_record_is_detected_and_appends_continue_after_the_cut(tmp_path):
+    path = tmp_path / "journal.log"
+    journal = Journal(path)
+    for i in range(5):
+        journal.append("observation", f"obs {i}".encode())
+    journal.close()
+    raw = bytearray(path.read_bytes())
+    raw[-2] ^= 0xFF  # flip bits inside the last record's body
+    path.write_bytes(bytes(raw))
+
+    journal = Journal(path)
+    got, report = journal.recover()
+    assert [p for _, p in got] == [f"obs {i}".encode() for i in range(4)]
+    assert "checksum" in report.reason and report.cut_bytes > 0
+    journal.append("observation", b"obs 5")
+    journal.close()
+    assert [p for _, p in scan(path)[0]][-2:] == [b"obs 3", b"obs 5"]
+
+
+def test_atomic_write_replaces_the_file(tmp_path):
+    target = tmp_path / "snapshot.json"
+    write_atomically(target, b"one")
+    write_atomically(target, b"two")
+    assert target.read_bytes() == b"two" and not list(tmp_path.glob("*.tmp"))
