@@ -254,18 +254,17 @@ def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int
             run = follow(observer, text, max_steps=max_steps, timeout=timeout,
                          robot_pose=lambda: sim.robot.pose)
         run.distance = float(sim.robot.distance)
-        run.goal = world_goal(world)
-        return run, sim
+        return score_against(run, world), sim
 
 
-def world_goal(world) -> Optional[tuple[float, float]]:
-    """The world's intended goal (x, y), when it names one."""
-    goal = getattr(world, "goal", None)
-    if goal is None:
-        return None
-    if isinstance(goal, dict):
-        return float(goal["x"]), float(goal["y"])
-    return float(goal[0]), float(goal[1])
+def score_against(run: Run, world) -> Run:
+    """Give the run the world's intended goal (a point, and the polygon of a goal region)."""
+    goal = world.goal
+    if goal is not None:
+        run.goal = (goal.x, goal.y)
+        if goal.region is not None:
+            run.goal_region = [tuple(p) for p in next(r.polygon for r in world.regions if r.id == goal.region)]
+    return run
 
 
 def run(args) -> int:
@@ -308,7 +307,7 @@ def _attach(args) -> Run:
         result = follow(observer, args.text, max_steps=args.max_steps, timeout=args.timeout)
     if args.world:
         from bridge.sim.world import load_world
-        result.goal = world_goal(load_world(args.world))
+        score_against(result, load_world(args.world))
     return result
 
 

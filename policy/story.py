@@ -14,6 +14,7 @@ from typing import Optional
 
 from bridge.client import most_probable_hypotheses
 from bridge.messages import Action, MapDistribution, Parse
+from bridge.sim.geometry import point_in_polygon
 
 # Thesis §7.3/§7.4: "a run is successful if the robot's final destination is within
 # 1.5 m of the intended goal". A definition of the metric, not a tunable parameter.
@@ -46,6 +47,7 @@ class Run:
     end_pose: Optional[Pose] = None
     distance: Optional[float] = None  # metres traveled
     goal: Optional[tuple[float, float]] = None
+    goal_region: Optional[list[tuple[float, float]]] = None  # polygon, when the goal is a region
     wall_time: float = 0.0
     pose_source: str = "simulator"  # or "mapper estimate" when only the wire was seen
 
@@ -70,11 +72,14 @@ def goal_error(run: Run) -> Optional[float]:
 
 
 def reached(run: Run) -> Optional[bool]:
-    """Thesis §7.3: the robot stopped (arrived) within 1.5 m of the goal; None without a goal."""
+    """Thesis §7.3: the robot stopped (arrived) within 1.5 m of the goal, or inside the goal
+    region when the goal is one (the kitchen of Table 7.5); None without a goal."""
     error = goal_error(run)
     if error is None:
         return None
-    return run.end_event == "arrived" and error <= SUCCESS_RADIUS_M
+    near = error <= SUCCESS_RADIUS_M or (run.goal_region is not None
+                                              and point_in_polygon(run.end_pose[0], run.end_pose[1], run.goal_region))
+    return run.end_event == "arrived" and near
 
 
 def outcome(run: Run) -> dict:
