@@ -15,6 +15,7 @@ import numpy as np
 
 Point = tuple[float, float]
 Pose = tuple[float, float, float]  # x, y, theta (yaw, counter-clockwise)
+Segment = tuple[float, float, float, float]
 EPS = 1e-9
 
 
