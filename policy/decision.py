@@ -1,0 +1,92 @@
+"""The belief-space policy π(x, p(S_t)) = argmin_a W·F_a (thesis Eq. 6.2, 6.9).
+
+One decision: enumerate actions (Eq. 6.1), compute their features in every particle
+(§3.4), aggregate by particle weight into K moments (Eq. 6.3-6.5), cost them with the
+model's weights for the SDC's words, return the cheapest as a wire `Action`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Optional, Sequence
+
+import numpy as np
+
+from bridge.messages import SDC, Action, MapDistribution
+
+from .actions import Candidate, PlaceGraph, enumerate_actions
+from .belief import moments
+from .features import Featurizer, SdcStart, Similarity
+from .model import DEFAULT_MODEL, Model
+from .settings import settings
+
+
+@dataclass
+class Decision:
+    """Everything one decision computed: kept for status messages and for learning."""
+
+    candidates: list[Candidate]
+    features: np.ndarray          # actions × (K·d) moments
+    blocks: list[int]
+    costs: np.ndarray
+    chosen: int
+    start: SdcStart
+
+    def action(self, command_id: Optional[str], sdc_index: int) -> Action:
+        c = self.candidates[self.chosen]
+        return Action(command_id=command_id, sdc_index=sdc_index, kind=c.kind, target=c.target,
+                      path=list(c.path), landmark=c.landmark, cost=float(self.costs[self.chosen]))
+
+    def ranked(self, n: int) -> list[tuple[Candidate, float]]:
+        order = np.argsort(self.costs, kind="stable")[:n]
+        return [(self.candidates[i], float(self.costs[i])) for i in order]
+
+
+def load_model(model: Model | str | Path | None, similarity: Similarity) -> Model:
+    if isinstance(model, Model):
+        return model
+    return Model.load(model or DEFAULT_MODEL, similarity.names)
+
+
+class Policy:
+    """`Policy(model=None)`: None loads the shipped default model (policy/models/default.json)."""
+
+    def __init__(self, model: Model | str | Path | None = None, similarity: Optional[Similarity] = None,
+                 config: Optional[dict] = None):
+        self.similarity = similarity or Similarity()
+        self.model = load_model(model, self.similarity)
+        self.config = config or settings("features")
+        if int(self.config.get("moments", self.model.moments)) != self.model.moments:
+            raise ValueError(f"the model has K={self.model.moments} moments, configs/policy.yaml asks for "
+                             f"{self.config['moments']}")
+        self.featurizer = Featurizer(self.similarity, self.config, self.model.canonical)
+        self._starts: dict[tuple[Optional[str], int], SdcStart] = {}
+
+    def sdc_start(self, distribution: MapDistribution, sdc_index: int) -> SdcStart:
+        """Where SDC `sdc_index` of this command began: the place of the first decision on it."""
+        key = (distribution.command_id, sdc_index)
+        if key not in self._starts:
+            self._starts = {k: v for k, v in self._starts.items() if k[0] == distribution.command_id}
+            self._starts[key] = SdcStart(distribution.places.visited, float(distribution.robot.theta))
+        return self._starts[key]
+
+    def evaluate(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution,
+                 loss_augment: Optional[np.ndarray] = None) -> Decision:
+        if not 0 <= sdc_index < len(sdcs):
+            raise ValueError(f"sdc_index {sdc_index} is outside the {len(sdcs)} SDCs of the command")
+        graph = PlaceGraph(distribution.places)
+        candidates = enumerate_actions(distribution, graph)
+        start = self.sdc_start(distribution, sdc_index)
+        sdc = sdcs[sdc_index]
+        per_particle = self.featurizer(candidates, distribution, graph, sdc, start)
+        weights = np.array([p.weight for p in distribution.particles]) if distribution.particles else np.ones(1)
+        F = moments(per_particle, weights, self.model.moments)
+        blocks = self.model.active_blocks(sdc)
+        costs = self.model.costs(F, blocks)
+        chosen = int(np.argmin(costs if loss_augment is None else costs - loss_augment))
+        return Decision(candidates, F, blocks, costs, chosen, start)
+
+    def decide(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution) -> Action:
+        """The lowest-cost action for SDC `sdc_index`; the robot is at `distribution.places.visited`."""
+        return self.evaluate(sdcs, sdc_index, distribution).action(distribution.command_id, sdc_index)

@@ -1,0 +1,234 @@
+"""State-action features (thesis §3.4), computed in every map particle (§6.1).
+
+For each action the features describe the shortest path from the start of the current SDC
+to the action's end (not the trajectory history, Fig. 3.8), the action's landmark grounding
+in that particle (the label's instance nearest the path end), what the words say about the
+label (linguistic similarity), their products (combinations), and a stop copy of all of it
+plus the distance of the path to the verb's canonical path (stop features).
+
+The result is an array actions × particles × features; `belief.moments` aggregates it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Callable, Optional, Sequence
+
+import numpy as np
+
+from bridge.messages import SDC, MapDistribution
+
+from .actions import Candidate, PlaceGraph, landmark_labels
+from .geometry import path_shape, project, wrap
+
+PATH_FEATURES = ("length", "total_turn", "net_turn", "abs_net_turn", "sin_net_turn", "cos_net_turn",
+                 "forward", "left", "displacement")
+KIND_FEATURES = ("explore", "backtrack", "step_length")
+LANDMARK_FEATURES = ("has_landmark", "missing_landmark", "observed", "start_distance", "end_distance",
+                     "approach", "closeness", "passes", "through", "ends_facing", "ends_near", "size",
+                     "uncertainty", "relation_exists", "relation_ground_observed", "all_observed")
+# the geometric entries crossed with the landmark similarity (combinations, §3.4)
+COMBINED = ("has_landmark", "observed", "closeness", "approach", "passes", "through", "ends_facing",
+            "ends_near", "relation_ground_observed", "all_observed")
+
+
+@dataclass(frozen=True)
+class SdcStart:
+    """Where the current SDC began: features are measured from here (§3.4, Fig. 3.8)."""
+
+    place: str
+    heading: float
+
+
+class Similarity:
+    """Linguistic features: the language package's similarity vector, cached per (phrase, label)."""
+
+    def __init__(self, similarity: Optional[Callable[[str, str], Sequence[float]]] = None,
+                 names: Optional[Sequence[str]] = None):
+        if similarity is None:
+            import language
+            similarity, names = language.similarity, language.SIMILARITY_FEATURES
+        self.names = tuple(names)
+        self._cached = lru_cache(maxsize=65536)(lambda phrase, label: np.asarray(similarity(phrase, label), float))
+
+    def __call__(self, phrase: Optional[str], label: str) -> np.ndarray:
+        if phrase is None:
+            return np.zeros(len(self.names))
+        value = self._cached(phrase, label)
+        if value.shape != (len(self.names),):
+            raise ValueError(f"similarity({phrase!r}, {label!r}) gave {value.shape[0]} values, "
+                             f"expected {len(self.names)} ({', '.join(self.names)})")
+        return value
+
+
+def base_layout(similarity_names: Sequence[str]) -> list[str]:
+    sims = [f"sim_landmark:{n}" for n in similarity_names] + [f"sim_nav_landmark:{n}" for n in similarity_names]
+    combos = [f"{g}*sim_landmark:{n}" for g in COMBINED for n in similarity_names]
+    return [*PATH_FEATURES, *KIND_FEATURES, *LANDMARK_FEATURES, *sims, *combos]
+
+
+def feature_layout(similarity_names: Sequence[str]) -> list[str]:
+    """Names of one particle's feature vector: move copy, stop copy, stop indicator, canonical distances."""
+    base = base_layout(similarity_names)
+    canon = [f"stop*canonical_diff:{n}" for n in PATH_FEATURES] + ["stop*canonical_distance"]
+    return [f"move*{n}" for n in base] + [f"stop*{n}" for n in base] + ["stop", *canon]
+
+
+def _path_vector(shape: dict, scale: float) -> np.ndarray:
+    net = shape["net_turn"]
+    return np.array([shape["length"] / scale, shape["total_turn"] / np.pi, net / np.pi, abs(net) / np.pi,
+                     np.sin(net), np.cos(net), shape["forward"] / scale, shape["left"] / scale,
+                     np.hypot(shape["forward"], shape["left"]) / scale])
+
+
+class _Nodes:
+    """All nodes of all particles flattened, with the per-(particle, label) instance table."""
+
+    def __init__(self, distribution: MapDistribution, labels: list[str]):
+        label_index = {label: i for i, label in enumerate(labels)}
+        rows = []
+        for p, particle in enumerate(distribution.particles):
+            status = {n.id: n.status for n in particle.nodes}
+            ground_observed, related = set(), set()
+            for figure, ground, _relation in particle.edges:
+                related.add(figure)
+                if status.get(ground) == "observed":
+                    ground_observed.add(figure)
+            for n in particle.nodes:
+                area = _polygon_area(n.extent) if n.extent else 0.0
+                rows.append((p, label_index[n.label], n.mean[0], n.mean[1], n.status == "observed",
+                             np.sqrt(area), np.sqrt(max(n.cov[0][0] + n.cov[1][1], 0.0)),
+                             n.id in related, n.id in ground_observed))
+        arr = np.array(rows, dtype=float).reshape(-1, 9)
+        self.particle = arr[:, 0].astype(int)
+        self.label = arr[:, 1].astype(int)
+        self.xy = arr[:, 2:4]
+        self.observed, self.size, self.uncertainty = arr[:, 4], arr[:, 5], arr[:, 6]
+        self.related, self.ground_observed = arr[:, 7], arr[:, 8]
+        n_p, n_l = len(distribution.particles), len(labels)
+        counts = np.zeros((n_p, n_l), dtype=int)
+        for p, l in zip(self.particle, self.label):
+            counts[p, l] += 1
+        width = max(int(counts.max(initial=0)), 1)
+        self.table = -np.ones((n_p, n_l, width), dtype=int)    # node index per instance, -1 = none
+        fill = np.zeros((n_p, n_l), dtype=int)
+        for i, (p, l) in enumerate(zip(self.particle, self.label)):
+            self.table[p, l, fill[p, l]] = i
+            fill[p, l] += 1
+
+
+def _polygon_area(poly) -> float:
+    x, y = np.asarray(poly, float).T
+    return 0.5 * abs(float(np.dot(x, np.roll(y, 1)) - np.dot(y, np.roll(x, 1))))
+
+
+class Featurizer:
+    """φ(x, a, S^(i)) for all actions a and particles i (§3.4, §6.1)."""
+
+    def __init__(self, similarity: Similarity, config: dict, canonical: Optional[dict] = None):
+        self.similarity = similarity
+        self.scale = float(config["length_scale"])
+        self.near = float(config["near_radius"])
+        self.pass_radius = float(config["pass_radius"])
+        self.through_radius = float(config["through_radius"])
+        self.canonical = canonical or {}
+        self.layout = feature_layout(similarity.names)
+        self.n_base = len(base_layout(similarity.names))
+
+    def canonical_for(self, verb: Optional[str]) -> Optional[np.ndarray]:
+        row = self.canonical.get(verb if verb in self.canonical else "*")
+        return None if row is None else np.asarray(row, float)
+
+    def path_features(self, graph: PlaceGraph, start: SdcStart, end: str) -> tuple[np.ndarray, np.ndarray, float]:
+        """Path features of the SDC-start→end shortest path, its polyline and final heading."""
+        ids = graph.path(start.place, end) or [end]
+        points = graph.polyline(ids)
+        shape = path_shape(points, start.heading)
+        return _path_vector(shape, self.scale), points, shape["final_heading"]
+
+    def __call__(self, candidates: list[Candidate], distribution: MapDistribution, graph: PlaceGraph,
+                 sdc: SDC, start: SdcStart) -> np.ndarray:
+        robot = distribution.places.visited
+        if start.place not in graph.index:
+            start = SdcStart(robot, start.heading)
+        labels = landmark_labels(distribution)
+        label_index = {label: i for i, label in enumerate(labels)}
+        nodes = _Nodes(distribution, labels)
+        n_p = len(distribution.particles)
+        sims = np.array([np.concatenate([self.similarity(sdc.landmark, lab), self.similarity(sdc.nav_landmark, lab)])
+                         for lab in labels]).reshape(len(labels), -1)
+        n_sim = len(self.similarity.names)
+        canon = self.canonical_for(sdc.verb)
+
+        ends = sorted({c.target or robot for c in candidates})
+        needs_ground = sdc.nav_landmark is not None
+        per_end = {e: self._end_features(graph, start, e, nodes, n_p, len(labels), canon, needs_ground)
+                   for e in ends}
+
+        out = np.zeros((len(candidates), max(n_p, 1), len(self.layout)))
+        nb = self.n_base
+        for a, c in enumerate(candidates):
+            path_vec, landmark_block, canon_vec = per_end[c.target or robot]
+            base = np.zeros((max(n_p, 1), nb))
+            base[:, :len(PATH_FEATURES)] = path_vec
+            k = len(PATH_FEATURES)
+            if c.kind != "stop":
+                step = graph.polyline(c.path)
+                base[:, k + (0 if c.kind == "explore" else 1)] = 1.0
+                base[:, k + 2] = np.hypot(*np.diff(step, axis=0).T).sum() / self.scale if len(step) > 1 else 0.0
+            k += len(KIND_FEATURES)
+            if c.landmark is not None and n_p:
+                li = label_index[c.landmark]
+                lm = landmark_block[:, li, :]                       # particles × landmark features
+                base[:, k:k + len(LANDMARK_FEATURES)] = lm
+                s = sims[li]
+                base[:, k + len(LANDMARK_FEATURES):k + len(LANDMARK_FEATURES) + 2 * n_sim] = s
+                combo_idx = [LANDMARK_FEATURES.index(g) for g in COMBINED]
+                combos = lm[:, combo_idx][:, :, None] * s[None, None, :n_sim]
+                base[:, k + len(LANDMARK_FEATURES) + 2 * n_sim:] = combos.reshape(len(lm), -1)
+            if c.kind == "stop":
+                out[a, :, nb:2 * nb] = base
+                out[a, :, 2 * nb] = 1.0
+                out[a, :, 2 * nb + 1:] = canon_vec
+            else:
+                out[a, :, :nb] = base
+        return out
+
+    def _end_features(self, graph, start, end, nodes: _Nodes, n_p, n_l, canon, needs_ground: bool):
+        """Path vector, landmark features [particles × labels × features], canonical distances."""
+        path_vec, points, final_heading = self.path_features(graph, start, end)
+        if canon is None:
+            canon_vec = np.zeros(len(PATH_FEATURES) + 1)
+        else:
+            diff = np.abs(path_vec - canon)
+            canon_vec = np.concatenate([diff, [np.linalg.norm(diff)]])
+        block = np.zeros((n_p, n_l, len(LANDMARK_FEATURES)))
+        if not len(nodes.xy):
+            block[:, :, 1] = 1.0
+            return path_vec, block, canon_vec
+        q = nodes.xy
+        start_d = np.hypot(*(q - points[0]).T)
+        end_d = np.hypot(*(q - points[-1]).T)
+        arc, lateral = project(points, q)
+        length = path_vec[0] * self.scale
+        inside = (arc > 1e-6) & (arc < length - 1e-6)
+        bearing = np.arctan2(q[:, 1] - points[-1][1], q[:, 0] - points[-1][0])
+        facing = np.where(end_d > 1e-6, np.cos(wrap(bearing - final_heading)), 1.0)
+        # §7.3's failure closed: a landmark whose relation ground is only hypothesized is not "all observed"
+        all_observed = nodes.observed * (nodes.ground_observed if needs_ground else 1.0)
+        per_node = np.stack([
+            np.ones(len(q)), np.zeros(len(q)), nodes.observed, start_d / self.scale, end_d / self.scale,
+            (start_d - end_d) / self.scale, np.exp(-end_d / self.near),
+            (inside & (lateral < self.pass_radius)).astype(float),
+            ((lateral < self.through_radius) & (arc < length - 1e-6)).astype(float),
+            facing, (end_d < self.near).astype(float), nodes.size / self.scale, nodes.uncertainty / self.scale,
+            nodes.related, nodes.ground_observed, all_observed], axis=1)
+        # the grounding in each particle: the label's instance nearest the path end
+        table = nodes.table
+        d = np.where(table >= 0, end_d[np.maximum(table, 0)], np.inf)
+        choice = table[np.arange(n_p)[:, None], np.arange(n_l)[None, :], d.argmin(axis=2)]
+        present = choice >= 0
+        block[present] = per_node[choice[present]]
+        block[~present, 1] = 1.0
+        return path_vec, block, canon_vec
