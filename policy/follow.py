@@ -24,7 +24,7 @@ from bridge.messages import Action, Command, MapDistribution, Parse, Status
 from bridge.schema import WireError
 from bridge.session import Peer, free_tcp_endpoint
 
-from .story import Run, Step, outcome, summary, tell
+from .story import Run, Step, outcome, score_against, summary, tell
 
 log = logging.getLogger(__name__)
 
@@ -255,16 +255,6 @@ def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int
                          robot_pose=lambda: sim.robot.pose)
         run.distance = float(sim.robot.distance)
         return score_against(run, world), sim
-
-
-def score_against(run: Run, world) -> Run:
-    """Give the run the world's intended goal (a point, and the polygon of a goal region)."""
-    goal = world.goal
-    if goal is not None:
-        run.goal = (goal.x, goal.y)
-        if goal.region is not None:
-            run.goal_region = [tuple(p) for p in next(r.polygon for r in world.regions if r.id == goal.region)]
-    return run
 
 
 def run(args) -> int:

@@ -65,6 +65,16 @@ class Run:
         return len({s.action.sdc_index for s in self.steps if s.action.kind == "stop"})
 
 
+def score_against(run: Run, world) -> Run:
+    """Give the run the world's intended goal (a point, and the polygon of a goal region)."""
+    goal = world.goal
+    if goal is not None:
+        run.goal = (goal.x, goal.y)
+        if goal.region is not None:
+            run.goal_region = [tuple(p) for p in next(r.polygon for r in world.regions if r.id == goal.region)]
+    return run
+
+
 def goal_error(run: Run) -> Optional[float]:
     if run.goal is None or run.end_pose is None:
         return None

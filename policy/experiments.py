@@ -1,0 +1,338 @@
+"""`langmap bench table7.4` / `table7.5`: the thesis' simulated experiments, ours beside theirs.
+
+Thesis §7.4: hydrant/cone open-room worlds (Table 7.4, the sensing-range sweep of
+Fig 7.9) and the kitchen down the hallway (Table 7.5). Each run is one
+`policy.episode.run_episode`: the same mapper, language, policy and simulator cores as
+`langmap follow`, in one process without Zenoh, so hundreds of runs finish in minutes.
+The thesis' published numbers are printed beside ours as reference data only.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import statistics
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from typing import Optional
+
+from .story import SUCCESS_RADIUS_M, Run, goal_error, reached, score_against
+
+COMMANDS = {None: "go to the hydrant",
+            "behind": "go to the hydrant behind the cone",
+            "nearest": "go to the hydrant nearest to the cone"}
+KITCHEN_COMMAND = "go to the kitchen that is down the hallway"
+ENVIRONMENTS = 10  # thesis §7.4: "for each configuration, we sample ten environments"
+SWEEP_RANGES = (2.0, 3.0, 5.0, 10.0, 15.0, 20.0)  # thesis Fig 7.9
+SWEEP_SCENARIOS = (("1H1C", "behind"), ("2H1C", "nearest"))
+
+
+@dataclass(frozen=True)
+class Row:
+    """One condition of Table 7.4, with the thesis' published results (reference data only)."""
+
+    world: str
+    range: float
+    relation: Optional[str]
+    thesis_success_known: float
+    thesis_success_ours: float
+    thesis_distance_known: tuple[float, float]  # mean, standard deviation (m)
+    thesis_distance_ours: tuple[float, float]
+
+
+# Thesis Table 7.4, "Direction following performance in simulation", as published.
+THESIS_TABLE_7_4 = (
+    Row("1H1C", 3.0, None, 100.0, 93.9, (8.8, 1.7), (16.8, 7.9)),
+    Row("1H1C", 3.0, "behind", 100.0, 98.3, (8.8, 1.7), (13.4, 7.0)),
+    Row("1H2C", 3.0, None, 100.0, 100.0, (11.2, 1.4), (32.5, 18.5)),
+    Row("1H2C", 3.0, "behind", 100.0, 99.5, (11.2, 1.4), (40.0, 29.7)),
+    Row("2H1C", 3.0, None, 100.0, 54.4, (10.5, 1.8), (21.6, 10.3)),
+    Row("2H1C", 3.0, "behind", 100.0, 67.4, (10.4, 1.8), (18.7, 10.2)),
+    Row("2H1C", 5.0, "nearest", 100.0, 46.2, (9.2, 1.5), (12.1, 5.8)),
+)
+
+# Thesis Table 7.5 (simulation, 10 trials), as published: distance (m) and time (s), mean and sd.
+THESIS_TABLE_7_5 = {
+    "known map": {"distance": (12.9, 0.1), "time": (18.3, 3.5)},
+    "with language": {"distance": (16.6, 6.9), "time": (82.8, 10.6)},
+    "without language": {"distance": (25.3, 13.0), "time": (85.6, 17.8)},
+}
+
+
+def configure(parser, command: str) -> None:
+    parser.description = (f"{parser.description}. Runs in-process with policy.episode.run_episode (the same "
+                          "cores as `langmap follow`, no Zenoh) so hundreds of runs take minutes; "
+                          "the thesis' published numbers are shown as reference.")
+    default_runs = 100 if command == "table7.4" else 10
+    parser.add_argument("--runs", type=int, default=default_runs,
+                        help=f"runs per condition (default %(default)s; the thesis ran "
+                             f"{'about 100' if command == 'table7.4' else '10'})")
+    if command == "table7.4":
+        parser.add_argument("--sweep-runs", type=int, default=None,
+                            help="runs per point of the Fig 7.9 range sweep (default: --runs / 5, at least 5; 0 skips it)")
+        parser.add_argument("--plot", default="fig7_9.png", help="where to write the Fig 7.9 sweep (PNG)")
+    parser.add_argument("--jobs", type=int, default=2, help="worker processes (default %(default)s)")
+    parser.add_argument("--seed", type=int, default=0, help="first seed; run i uses seed + i")
+    parser.add_argument("--model", default=None, help="policy model file (default: the packaged model)")
+    parser.add_argument("--max-steps", type=int, default=60, help="decision bound per run (default %(default)s)")
+    parser.add_argument("--json", action="store_true", help="print the results as one JSON object")
+
+
+# ---------------------------------------------------------------- one run
+
+@dataclass(frozen=True)
+class Trial:
+    """One episode to run: which world, which command, which condition."""
+
+    generator: str          # "hydrant-cone" or "office-kitchen"
+    config: str             # "1H2C", ... (hydrant-cone) or "" (office-kitchen)
+    range: Optional[float]  # sensing range override (m)
+    relation: Optional[str]
+    text: str
+    env_seed: int
+    run_seed: int
+    known_map: bool = False
+    language_prior: bool = True
+    model: Optional[str] = None
+    max_steps: int = 60
+
+
+def make_world(trial: Trial):
+    """The trial's generated world (goal chosen by the generator per the command's meaning)."""
+    from bridge.sim import hydrant_cone, office_kitchen
+
+    if trial.generator == "hydrant-cone":
+        return hydrant_cone.generate(trial.config, seed=trial.env_seed, sensor_range=trial.range,
+                                     relation=trial.relation)
+    return office_kitchen.generate(seed=trial.env_seed)
+
+
+def run_trial(trial: Trial) -> dict:
+    """Run one episode in this process and score it as thesis §7.3 does."""
+    from .episode import run_episode
+
+    world = make_world(trial)
+    episode = run_episode(world, trial.text, _policy(trial.model), seed=trial.run_seed,
+                          known_map=trial.known_map, language_prior=trial.language_prior,
+                          max_steps=trial.max_steps)
+    run = score_against(Run(text=trial.text, command_id=str(trial.run_seed), end_event=episode.end_event,
+                            end_pose=tuple(episode.end_pose), distance=episode.distance), world)
+    run.steps = list(episode.steps)
+    return {"success": bool(reached(run)), "distance": float(run.distance), "decisions": run.decisions,
+            "error": goal_error(run), "end": run.end_event}
+
+
+_POLICIES: dict = {}
+
+
+def _policy(model):
+    """One policy per worker process and model file (loading it is the slow part)."""
+    if model not in _POLICIES:
+        from . import Policy
+        from .model import load_model
+
+        _POLICIES[model] = Policy(load_model(model))
+    return _POLICIES[model]
+
+
+def run_trials(trials: list[Trial], jobs: int, label: str) -> list[dict]:
+    """All trials, `jobs` at a time, in order; progress on stderr."""
+    results: list[dict] = []
+    bar = Progress(len(trials), label)
+    if jobs <= 1:
+        for trial in trials:
+            results.append(run_trial(trial))
+            bar.step()
+    else:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            for result in pool.map(run_trial, trials, chunksize=1):
+                results.append(result)
+                bar.step()
+    bar.done()
+    return results
+
+
+class Progress:
+    """A one-line progress bar on stderr."""
+
+    def __init__(self, total: int, label: str):
+        self.total, self.label, self.count, self.started = total, label, 0, time.monotonic()
+        self._draw()
+
+    def step(self) -> None:
+        self.count += 1
+        self._draw()
+
+    def _draw(self) -> None:
+        width = 30
+        filled = width * self.count // max(1, self.total)
+        elapsed = time.monotonic() - self.started
+        print(f"\r{self.label:<28} [{'#' * filled}{'.' * (width - filled)}] {self.count}/{self.total} "
+              f"{elapsed:5.0f} s", end="", file=sys.stderr, flush=True)
+
+    def done(self) -> None:
+        print(file=sys.stderr, flush=True)
+
+
+# ---------------------------------------------------------------- statistics
+
+def summarize(results: list[dict]) -> dict:
+    """Success rate (%) and mean/sd of distance and decisions over runs."""
+    def mean_sd(values):
+        return [round(statistics.fmean(values), 2), round(statistics.pstdev(values), 2)] if values else [None, None]
+
+    n = len(results)
+    return {"runs": n,
+            "success": round(100.0 * sum(r["success"] for r in results) / n, 1) if n else None,
+            "distance": mean_sd([r["distance"] for r in results]),
+            "decisions": mean_sd([r["decisions"] for r in results])}
+
+
+def _pm(pair) -> str:
+    return "-" if pair[0] is None else f"{pair[0]:.1f} ± {pair[1]:.1f}"
+
+
+def _pct(value) -> str:
+    return "-" if value is None else f"{value:.1f}"
+
+
+# ---------------------------------------------------------------- Table 7.4 and Fig 7.9
+
+def hydrant_trials(world: str, rng: float, relation, runs: int, known_map: bool, args) -> list[Trial]:
+    """`runs` episodes over the thesis' ten sampled environments (run i in environment i mod 10)."""
+    return [Trial("hydrant-cone", world, rng, relation, COMMANDS[relation], env_seed=args.seed + i % ENVIRONMENTS,
+                  run_seed=args.seed + i, known_map=known_map, model=args.model, max_steps=args.max_steps)
+            for i in range(runs)]
+
+
+def table_7_4(args) -> dict:
+    rows = []
+    for row in THESIS_TABLE_7_4:
+        name = f"{row.world} {row.range:g} m {row.relation or 'null'}"
+        ours = run_trials(hydrant_trials(row.world, row.range, row.relation, args.runs, False, args), args.jobs, name)
+        # thesis §7.4: ten runs of each configuration with the known map, one per environment
+        known = run_trials(hydrant_trials(row.world, row.range, row.relation, min(args.runs, ENVIRONMENTS), True, args),
+                           args.jobs, name + " known")
+        rows.append({"world": row.world, "range": row.range, "relation": row.relation,
+                     "text": COMMANDS[row.relation], "ours": summarize(ours), "known": summarize(known),
+                     "thesis": {"success_known": row.thesis_success_known, "success_ours": row.thesis_success_ours,
+                                "distance_known": list(row.thesis_distance_known),
+                                "distance_ours": list(row.thesis_distance_ours)}})
+    return {"rows": rows}
+
+
+def range_sweep(args, runs: int) -> list[dict]:
+    """Fig 7.9: success and distance against sensing range, ours and known map."""
+    points = []
+    for world, relation in SWEEP_SCENARIOS:
+        for rng in SWEEP_RANGES:
+            name = f"sweep {world} {relation} {rng:g} m"
+            ours = run_trials(hydrant_trials(world, rng, relation, runs, False, args), args.jobs, name)
+            known = run_trials(hydrant_trials(world, rng, relation, min(runs, ENVIRONMENTS), True, args),
+                               args.jobs, name + " known")
+            points.append({"world": world, "relation": relation, "range": rng,
+                           "ours": summarize(ours), "known": summarize(known)})
+    return points
+
+
+def plot_sweep(points: list[dict], path: str) -> None:
+    """Fig 7.9's layout: distance and success against sensing range, one line per scenario and map."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax_d, ax_s) = plt.subplots(1, 2, figsize=(10, 4))
+    for world, relation in SWEEP_SCENARIOS:
+        pts = [p for p in points if p["world"] == world and p["relation"] == relation]
+        ranges = [p["range"] for p in pts]
+        for cond, style in (("ours", "-o"), ("known", "--s")):
+            label = f"{world} '{relation}' {'no prior map (ours)' if cond == 'ours' else 'known map'}"
+            ax_d.errorbar(ranges, [p[cond]["distance"][0] for p in pts], yerr=[p[cond]["distance"][1] for p in pts],
+                          fmt=style, capsize=3, label=label)
+            ax_s.plot(ranges, [p[cond]["success"] for p in pts], style, label=label)
+    ax_d.set(xlabel="sensing range (m)", ylabel="distance traveled (m)", title="Distance")
+    ax_s.set(xlabel="sensing range (m)", ylabel="success rate (%)", title="Success (stop within 1.5 m)", ylim=(0, 105))
+    ax_s.legend(fontsize=7, loc="lower right")
+    fig.suptitle("langmap, thesis Fig 7.9 layout: performance vs sensing range")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def format_7_4(result: dict) -> str:
+    head = (f"{'World':<6} {'Range':>5} {'Relation':<9} | {'Success %':^31} | {'Distance (m)':^55}\n"
+            f"{'':<6} {'(m)':>5} {'':<9} | {'Known':>7} {'Ours':>7} {'Th.Known':>8} {'Th.Ours':>7} | "
+            f"{'Known':>12} {'Ours':>12} {'Th.Known':>12} {'Th.Ours':>13}")
+    lines = [head, "-" * len(head.splitlines()[1])]
+    for r in result["rows"]:
+        t = r["thesis"]
+        lines.append(f"{r['world']:<6} {r['range']:>5.1f} {r['relation'] or 'null':<9} | "
+                     f"{_pct(r['known']['success']):>7} {_pct(r['ours']['success']):>7} "
+                     f"{t['success_known']:>8.1f} {t['success_ours']:>7.1f} | "
+                     f"{_pm(r['known']['distance']):>12} {_pm(r['ours']['distance']):>12} "
+                     f"{_pm(t['distance_known']):>12} {_pm(t['distance_ours']):>13}")
+    lines.append(f"Th.* = published in the thesis, Table 7.4 (reference only). Ours: {result['runs']} runs per row "
+                 f"over {ENVIRONMENTS} sampled environments; known map: one run per environment. "
+                 f"Success = stopped within {SUCCESS_RADIUS_M} m of the intended hydrant.")
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------- Table 7.5
+
+CONDITIONS_7_5 = (("known map", True, True), ("with language", False, True), ("without language", False, False))
+
+
+def table_7_5(args) -> dict:
+    rows = []
+    for name, known_map, language_prior in CONDITIONS_7_5:
+        trials = [Trial("office-kitchen", "", None, None, KITCHEN_COMMAND, env_seed=args.seed + i % ENVIRONMENTS,
+                        run_seed=args.seed + i, known_map=known_map, language_prior=language_prior,
+                        model=args.model, max_steps=args.max_steps) for i in range(args.runs)]
+        rows.append({"algorithm": name, **summarize(run_trials(trials, args.jobs, name)),
+                     "thesis": THESIS_TABLE_7_5[name]})
+    return {"rows": rows}
+
+
+def format_7_5(result: dict) -> str:
+    head = (f"{'Algorithm':<17} | {'Success %':>9} {'Distance (m)':>13} {'Decisions':>12} | "
+            f"{'Th.Distance':>12} {'Th.Time (s)':>12}")
+    lines = [head, "-" * len(head)]
+    for r in result["rows"]:
+        lines.append(f"{r['algorithm']:<17} | {_pct(r['success']):>9} {_pm(r['distance']):>13} "
+                     f"{_pm(r['decisions']):>12} | {_pm(r['thesis']['distance']):>12} {_pm(r['thesis']['time']):>12}")
+    lines.append(f'Command: "{KITCHEN_COMMAND}". Th.* = published in the thesis, Table 7.5 (reference only; its time '
+                 f"is simulated seconds, ours counts decisions). {result['runs']} runs per condition.")
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------- the command
+
+def run(args) -> int:
+    if args.runs < 1 or args.jobs < 1 or args.max_steps < 1:
+        print(f"langmap {args.command}: --runs, --jobs and --max-steps must be at least 1", file=sys.stderr)
+        return 2
+    started = time.monotonic()
+    if args.command.endswith("table7.4"):
+        result = table_7_4(args)
+        sweep_runs = args.sweep_runs if args.sweep_runs is not None else max(5, args.runs // 5)
+        if sweep_runs > 0:
+            result["sweep"] = range_sweep(args, sweep_runs)
+            result["sweep_runs"] = sweep_runs
+            plot_sweep(result["sweep"], args.plot)
+            result["plot"] = args.plot
+        text = format_7_4
+    else:
+        result = table_7_5(args)
+        text = format_7_5
+    result.update(runs=args.runs, seed=args.seed, wall_time_s=round(time.monotonic() - started, 1))
+    if args.json:
+        print(json.dumps(result))
+    else:
+        print(text(result))
+        if result.get("plot"):
+            print(f"Fig 7.9 sweep ({result['sweep_runs']} runs per point): {result['plot']}")
+        print(f"wall time {result['wall_time_s']:.0f} s")
+    return 0
