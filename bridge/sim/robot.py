@@ -21,6 +21,7 @@ import numpy as np
 
 from bridge.messages import (Action, Detection, Observation, Odometry, PlaceNode, Places,
                              RegionObservation, Sensor)
+from bridge.schema import WireError
 
 from . import geometry as geo
 from . import sensing
@@ -93,8 +94,8 @@ class SimRobot:
     def execute(self, action: Action) -> list[Observation]:
         """Move along `action.path` to `action.target`, one observation per place reached.
 
-        A stop moves nothing and returns []. An invalid action raises ValueError naming the
-        problem and leaves the robot where it was.
+        A stop moves nothing and returns []. An invalid action raises WireError (a ValueError)
+        naming the field and the problem, and leaves the robot where it was.
         """
         if self._seq < 0:
             raise RuntimeError("take the initial observation before executing actions")
@@ -107,36 +108,36 @@ class SimRobot:
         return observations
 
     def check_route(self, action: Action) -> list[str]:
-        """The places `action` would reach in order, or ValueError saying why it cannot."""
+        """The places `action` would reach in order, or WireError saying why it cannot."""
         nodes, neighbors = self.world.places.nodes, self.world.places.neighbors
         target = action.target
         if target not in nodes:
-            raise ValueError(f"target: unknown place {target!r}")
+            raise WireError("target", f"unknown place {target!r}")
         path = list(action.path)
         for i, p in enumerate(path):
             if p not in nodes:
-                raise ValueError(f"path[{i}]: unknown place {p!r}")
+                raise WireError(f"path[{i}]", f"unknown place {p!r}")
         if not path:
             path = self._plan(target)
         if path[0] == self._place:
             path = path[1:]
         if path and path[-1] != target:
-            raise ValueError(f"path: ends at {path[-1]!r}, not at the target {target!r}")
+            raise WireError("path", f"ends at {path[-1]!r}, not at the target {target!r}")
         if not path and target != self._place:
-            raise ValueError(f"path: empty, but the robot is at {self._place!r}, not at the target {target!r}")
+            raise WireError("path", f"empty, but the robot is at {self._place!r}, not at the target {target!r}")
         previous = self._place
         for i, p in enumerate(path):
             if p not in self._known:
-                raise ValueError(f"path: place {p!r} has not been seen by the robot")
+                raise WireError("path", f"place {p!r} has not been seen by the robot")
             if p not in neighbors[previous]:
-                raise ValueError(f"path: no edge from {previous!r} to {p!r} in the place graph")
+                raise WireError("path", f"no edge from {previous!r} to {p!r} in the place graph")
             previous = p
         return path
 
     def _plan(self, target: str) -> list[str]:
         """Breadth-first path over the places the robot knows (an empty action path)."""
         if target not in self._known:
-            raise ValueError(f"target: place {target!r} has not been seen by the robot")
+            raise WireError("target", f"place {target!r} has not been seen by the robot")
         parent = {self._place: None}
         queue = [self._place]
         while queue:
@@ -148,7 +149,7 @@ class SimRobot:
                     parent[n] = here
                     queue.append(n)
         if target not in parent:
-            raise ValueError(f"target: no known route from {self._place!r} to {target!r}")
+            raise WireError("target", f"no known route from {self._place!r} to {target!r}")
         path = [target]
         while parent[path[-1]] is not None:
             path.append(parent[path[-1]])

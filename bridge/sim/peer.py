@@ -1,0 +1,112 @@
+"""`langmap robot-sim`: the simulated robot as a peer on the wire (the shell of `SimRobot`).
+
+It speaks only the wire contract (DESIGN.md), so a real robot bridge can take its place:
+observations out on `langmap/<robot>/observations`, actions in from
+`langmap/<robot>/policy/action`, progress on `status`, rejected actions on `errors`
+(docs/contracts.md, the follow loop).
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+import threading
+from typing import Optional
+
+from bridge import keys
+from bridge.messages import Action, Observation
+from bridge.session import Peer
+
+from .config import load_config
+from .robot import SimRobot
+from .world import World, WorldError, load_world
+
+
+class SimServer:
+    """A `SimRobot` served on a Peer; `.robot` is the core, `.close()` stops serving."""
+
+    def __init__(self, peer: Peer, robot: SimRobot, republish_s: float):
+        self.peer, self.robot = peer, robot
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._key = keys.observations(peer.robot)
+        self._publish([robot.initial_observation()])
+        peer.status("started", observation_seq=0, place=robot.place, world=robot.world.name,
+                    known_map=robot.known_map, **self._where())
+        peer.subscribe(keys.policy_action(peer.robot), self._on_action)
+        self._republisher = threading.Thread(target=self._republish, args=(republish_s,),
+                                             name="robot-sim:republish", daemon=True)
+        self._republisher.start()
+
+    def _where(self) -> dict:
+        return {"pose": list(self.robot.pose), "distance": self.robot.distance}
+
+    def _publish(self, observations: list[Observation]) -> None:
+        for observation in observations:
+            self.peer.put(self._key, observation)
+
+    def _republish(self, period: float) -> None:
+        """While idle, repeat the latest observation (same seq) so late joiners catch up."""
+        while not self._stop.wait(period):
+            if self._lock.acquire(blocking=False):
+                try:
+                    self._publish([self.robot.latest])
+                finally:
+                    self._lock.release()
+
+    def _on_action(self, key: str, payload: bytes) -> None:
+        if self._stop.is_set():
+            return
+        action = Action.from_json(payload)  # a WireError is reported on errors by the Peer
+        with self._lock:
+            try:
+                observations = self.robot.execute(action)
+            except ValueError as exc:
+                self.peer.report_error(key, exc, payload)
+                return
+            self._publish(observations)
+            detail = dict(observation_seq=self.robot.latest.seq, target=action.target, place=self.robot.place,
+                          command_id=action.command_id, sdc_index=action.sdc_index, **self._where())
+            self.peer.status("stopped" if action.kind == "stop" else "action_done", **detail)
+
+    def close(self) -> None:
+        self._stop.set()
+        self._republisher.join(timeout=2)
+
+
+def serve(peer: Peer, world: World, seed: int = 0, known_map: bool = False, noise: bool = True,
+          config: Optional[dict] = None) -> SimServer:
+    """Serve a simulated robot in `world` on an open Peer (docs/contracts.md)."""
+    config = config or load_config()
+    robot = SimRobot(world, seed=seed, noise=noise, known_map=known_map, config=config)
+    return SimServer(peer, robot, float(config["peer"]["republish_s"]))
+
+
+def configure(parser, command: str) -> None:
+    parser.add_argument("--world", required=True, help="world file (YAML, DESIGN.md §World)")
+    parser.add_argument("--known-map", action="store_true",
+                        help="reveal the whole world in the first observation (the thesis' known-map baseline)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the odometry and detection noise")
+    parser.add_argument("--no-noise", action="store_true", help="exact odometry and detections")
+
+
+def run(args) -> int:
+    try:
+        world = load_world(args.world)
+    except WorldError as exc:
+        print(f"langmap robot-sim: {exc}", file=sys.stderr)
+        return 2
+    done = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: done.set())
+    with Peer("robot-sim", args.robot, config=args.config, listen=args.listen, connect=args.connect) as peer:
+        server = serve(peer, world, seed=args.seed, known_map=args.known_map, noise=not args.no_noise)
+        print(f"robot-sim: world {world.name!r} ({len(world.places.nodes)} places, {len(world.objects)} objects); "
+              f"observations on {keys.observations(args.robot)}, actions from {keys.policy_action(args.robot)}",
+              flush=True)
+        try:
+            done.wait()
+        except KeyboardInterrupt:
+            pass
+        finally:
+            server.close()
+    return 0
