@@ -30,10 +30,11 @@ class SimServer:
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self._key = keys.observations(peer.robot)
-        self._publish([robot.initial_observation()])
+        first = robot.initial_observation()
+        peer.subscribe(keys.policy_action(peer.robot), self._on_action)
+        self._publish([first])
         peer.status("started", observation_seq=0, place=robot.place, world=robot.world.name,
                     known_map=robot.known_map, **self._where())
-        peer.subscribe(keys.policy_action(peer.robot), self._on_action)
         self._republisher = threading.Thread(target=self._republish, args=(republish_s,),
                                              name="robot-sim:republish", daemon=True)
         self._republisher.start()
