@@ -13,6 +13,7 @@ import logging
 import sys
 
 from . import keys
+from .access import DEFAULT_ACCESS
 
 # benchmark name → (module, one-line help)
 BENCHES: dict[str, tuple[str, str]] = {
@@ -55,6 +56,13 @@ def add_wire_arguments(parser: argparse.ArgumentParser) -> None:
                       help="endpoint to listen on, e.g. tcp/127.0.0.1:7447")
     wire.add_argument("--connect", action="append", default=None, metavar="ENDPOINT",
                       help="endpoint to connect to, e.g. tcp/127.0.0.1:7447")
+    access = parser.add_argument_group("access control", "off unless --user is given (see configs/access.yaml)")
+    access.add_argument("--user", default=None, help="this peer's user name, e.g. mapper, robot, operator")
+    access.add_argument("--password-file", default=None, help="file holding this peer's password")
+    access.add_argument("--credentials", default=None, metavar="FILE",
+                        help="'user:password' lines of every peer allowed to connect")
+    access.add_argument("--access", default=str(DEFAULT_ACCESS), metavar="YAML",
+                        help="who may write which key (default configs/access.yaml)")
     parser.add_argument("--log-level", default="WARNING", choices=["DEBUG", "INFO", "WARNING", "ERROR"])
 
 

@@ -18,7 +18,7 @@ import zenoh
 from . import keys
 from .messages import Command, MapDistribution, Parse
 from .schema import WireError
-from .session import open_session, wait_for_peer
+from .session import credentials_from_args, open_session, wait_for_peer
 
 
 def configure(parser, command: str) -> None:
@@ -42,7 +42,7 @@ def run(args) -> int:
 
 
 def _session(args):
-    return open_session(args.config, args.listen, args.connect)
+    return open_session(args.config, args.listen, args.connect, credentials_from_args(args))
 
 
 def say(args) -> int:

@@ -14,12 +14,14 @@ import queue
 import socket
 import threading
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable, Optional
 
 import zenoh
 
 from . import keys
+from .access import DEFAULT_ACCESS, acl_section, credential_users, load_writers, read_password
 from .messages import ErrorReport, Status
 from .schema import Message, WireError
 
@@ -38,9 +40,19 @@ def free_tcp_endpoint(host: str = "127.0.0.1") -> str:
         return f"tcp/{host}:{s.getsockname()[1]}"
 
 
+@dataclass
+class Credentials:
+    """Who this peer is, and whom it lets write what (bridge.access)."""
+
+    user: str
+    password: str
+    credentials_file: str  # `user:password` lines of every peer allowed to connect
+    access_file: str = str(DEFAULT_ACCESS)
+
+
 def make_config(path: Optional[str | Path] = None, listen: Optional[Iterable[str]] = None,
-                connect: Optional[Iterable[str]] = None) -> zenoh.Config:
-    """Config from the json5 file, with listen/connect endpoints overridden when given."""
+                connect: Optional[Iterable[str]] = None, credentials: Optional[Credentials] = None) -> zenoh.Config:
+    """Config from the json5 file, with endpoints and access control overridden when given."""
     path = Path(path) if path else DEFAULT_ZENOH_CONFIG
     if not path.exists():
         raise FileNotFoundError(f"zenoh config {path} does not exist")
@@ -49,11 +61,26 @@ def make_config(path: Optional[str | Path] = None, listen: Optional[Iterable[str
         conf.insert_json5("listen/endpoints", json.dumps(list(listen)))
     if connect is not None:
         conf.insert_json5("connect/endpoints", json.dumps(list(connect)))
+    if credentials is not None:
+        users = credential_users(credentials.credentials_file)
+        conf.insert_json5("transport/auth/usrpwd", json.dumps({
+            "user": credentials.user, "password": credentials.password,
+            "dictionary_file": str(Path(credentials.credentials_file).resolve())}))
+        conf.insert_json5("access_control", json.dumps(acl_section(load_writers(credentials.access_file), users)))
     return conf
 
 
-def open_session(config_path=None, listen=None, connect=None) -> zenoh.Session:
-    return zenoh.open(make_config(config_path, listen, connect))
+def credentials_from_args(args) -> Optional[Credentials]:
+    """The --user/--password-file/--credentials/--access flags, or None when access control is off."""
+    if not getattr(args, "user", None):
+        return None
+    if not args.password_file or not args.credentials:
+        raise ValueError("--user needs --password-file and --credentials")
+    return Credentials(args.user, read_password(args.password_file), args.credentials, args.access)
+
+
+def open_session(config_path=None, listen=None, connect=None, credentials=None) -> zenoh.Session:
+    return zenoh.open(make_config(config_path, listen, connect, credentials))
 
 
 def wait_for_peer(session: zenoh.Session, timeout: float = 5.0) -> bool:
@@ -71,11 +98,12 @@ class Peer:
     """One component on the wire. Use as a context manager so the session always closes."""
 
     def __init__(self, component: str, robot: str = keys.DEFAULT_ROBOT, *, config=None,
-                 listen=None, connect=None, session: Optional[zenoh.Session] = None):
+                 listen=None, connect=None, credentials: Optional[Credentials] = None,
+                 session: Optional[zenoh.Session] = None):
         self.component = keys.check_robot(component)
         self.robot = keys.check_robot(robot)
         self._owns_session = session is None
-        self.session = session or open_session(config, listen, connect)
+        self.session = session or open_session(config, listen, connect, credentials)
         self._token = self.session.liveliness().declare_token(keys.alive(self.robot, self.component))
         self._subscribers = []
         self._queryables = []
@@ -169,6 +197,14 @@ class Peer:
         self._threads.append(t)
 
     # -- lifecycle
+    @classmethod
+    def from_args(cls, component: str, args, **overrides) -> "Peer":
+        """A Peer configured by the shared CLI wire flags (bridge.cli.add_wire_arguments)."""
+        options = dict(config=args.config, listen=args.listen, connect=args.connect,
+                       credentials=credentials_from_args(args))
+        options.update(overrides)
+        return cls(component, args.robot, **options)
+
     def close(self) -> None:
         """Undeclare everything and close the session; closing twice is harmless."""
         if self._stop.is_set():

@@ -1,0 +1,14 @@
+# Who may write which keys under langmap/<robot>/ once access control is on
+# (`--user`, `--password-file`, `--credentials`; see README "Access control").
+# Every authenticated peer may read (subscribe, query, liveliness); only the users
+# listed may put on a key. A user in the credentials file with no entry here can
+# connect and read but write nothing. Every peer enforces this on what it receives.
+writers:
+  command: [operator, follow]
+  language/parse: [language]
+  annotations: [language]
+  observations: [robot]
+  map/distribution: [mapper]
+  policy/action: [policy]
+  status: [operator, follow, language, mapper, policy, robot]
+  errors: [language, mapper, policy, robot]
