@@ -63,3 +63,5 @@ relations:
   to:           {frame: view, mean: [0.0, 0.0], cov: [[4.0, 0.0], [0.0, 4.0]]}
   towards:      {frame: view, mean: [0.0, 0.0], cov: [[4.0, 0.0], [0.0, 4.0]]}
 default_relation: near          # a relation word with no model of its own
+nearest_not_closest: 0.05       # likelihood of "nearest" for a figure that is not the closest of its label
+language_prior: true            # false: annotations only set command_id (the "no language" baseline, Table 7.5)

@@ -1,0 +1,179 @@
+"""`Mapper`: the distribution of semantic maps, folded from observations and annotations (thesis §5.3).
+
+A pure core (no Zenoh): `fold_observation`, `fold_annotations`, `distribution`, plus the
+`label` and `summary` views the daemon serves. Every fold validates first and builds its new
+state aside, committing only when it succeeded, so bad input raises and changes nothing.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from typing import Any, Mapping, Optional
+
+import gtsam
+import numpy as np
+
+from bridge.schema import encode
+from bridge.messages import (Annotations, MapDistribution, MapNode, Observation, Particle as WireParticle,
+                             RobotEstimate)
+
+from . import filter as pf
+from .checks import check_annotations, check_observation
+from .config import load_config
+from .footprint import ObservedSpace
+from .grounding import Context
+from .particles import Particle, Track, rotation, same_label
+from .places import PlaceGraph
+from .relations import RelationModel, RelationModels
+
+
+def _cov2(cov: np.ndarray) -> tuple:
+    c = 0.5 * (cov + cov.T)
+    return ((float(c[0, 0]), float(c[0, 1])), (float(c[1, 0]), float(c[1, 1])))
+
+
+class Mapper:
+    """The map distribution p(S_t | α^t, z^t, u^t) as weighted particles (Eq. 5.8–5.9)."""
+
+    def __init__(self, config: Optional[Mapping[str, Any] | str] = None, seed: int = 0):
+        self.config = load_config(config)
+        self.rng = np.random.default_rng(seed)
+        self.models = RelationModels(self.config)
+        self.unanchored = {kind: RelationModel(f"unanchored {kind}", "view", np.asarray(spec["mean"], dtype=float),
+                                               np.asarray(spec["cov"], dtype=float))
+                           for kind, spec in self.config["placement"]["unanchored"].items()}
+        n = self.config["particles"]
+        track = Track.start(self.config["noise"])
+        self.particles = [Particle({}, track, -math.log(n)) for _ in range(n)]
+        self.space = ObservedSpace()
+        self.places = PlaceGraph()
+        self.odom = gtsam.Pose2()           # dead-reckoned pose in the robot's odom frame
+        self.ess = float(n)
+        self.seq = 0                        # update counter
+        self.observation_seq = -1
+        self.stamp = 0.0
+        self.command_id: Optional[str] = None
+        self._latest: Optional[MapDistribution] = None
+
+    # ---------------------------------------------------------------- folds
+
+    def _context(self) -> Context:
+        return Context(self.models, self.unanchored, self.space, self.rng, self.config)
+
+    def _transaction(self, step):
+        """Run `step` on the current state; on any error restore the random state and re-raise."""
+        rng_state = copy.deepcopy(self.rng.bit_generator.state)
+        try:
+            return step()
+        except Exception:
+            self.rng.bit_generator.state = rng_state
+            raise
+
+    def fold_observation(self, obs: Observation) -> MapDistribution:
+        """Eq. 5.10–5.13 for a robot observation. A seq already folded is ignored; an older one is refused."""
+        if not isinstance(obs, Observation):
+            raise TypeError(f"fold_observation needs an Observation, got {type(obs).__name__}")
+        obs.validate()
+        check_observation(obs, self.config["limits"], self.config["association"]["min_range"])
+        if obs.seq == self.observation_seq:
+            return self.distribution()
+        if obs.seq < self.observation_seq:
+            raise ValueError(f"seq: observation {obs.seq} is out of order (already folded {self.observation_seq})")
+
+        def step():
+            ctx = self._context()
+            particles, space = pf.observe(self.particles, self.space, obs, ctx)
+            particles, ess = pf.maybe_resample(particles, self.config["resample_ess_fraction"], self.rng)
+            odom = self.odom.compose(gtsam.Pose2(obs.odometry.dx, obs.odometry.dy, obs.odometry.dtheta))
+            best = max(particles, key=lambda p: p.log_weight).track.pose()
+            places = self.places.updated(obs.places, best.compose(odom.inverse()))
+            return particles, space, ess, odom, places
+
+        self.particles, self.space, self.ess, self.odom, self.places = self._transaction(step)
+        self.observation_seq, self.stamp = obs.seq, obs.stamp
+        return self._updated()
+
+    def fold_annotations(self, annotations: Annotations) -> MapDistribution:
+        """Eq. 5.11 for language: ground each annotation per particle (skipped without a language prior)."""
+        if not isinstance(annotations, Annotations):
+            raise TypeError(f"fold_annotations needs Annotations, got {type(annotations).__name__}")
+        annotations.validate()
+        check_annotations(annotations, self.config["limits"])
+        if self.config["language_prior"]:
+            def step():
+                particles = pf.annotate(self.particles, annotations, self._context())
+                return pf.maybe_resample(particles, self.config["resample_ess_fraction"], self.rng)
+
+            self.particles, self.ess = self._transaction(step)
+        self.command_id = annotations.command_id
+        return self._updated()
+
+    def _updated(self) -> MapDistribution:
+        self.seq += 1
+        self._latest = None
+        return self.distribution()
+
+    # ---------------------------------------------------------------- views
+
+    def weights(self) -> np.ndarray:
+        w = np.exp([p.log_weight for p in self.particles])
+        return w / w.sum()
+
+    def _nodes(self, p: Particle, label: Optional[str] = None) -> list[MapNode]:
+        sigma = self.config["noise"]["hypothesis_sigma"]
+        out = []
+        for node in p.nodes.values():
+            if label is not None and not same_label(node.label, label):
+                continue
+            mean, cov = p.marginal(node.id, sigma)
+            extent = p.extent(node.id)
+            out.append(MapNode(id=node.id, kind=node.kind, label=node.label, status=node.status,
+                               mean=(float(mean[0]), float(mean[1])), cov=_cov2(cov),
+                               extent=None if extent is None else [(float(x), float(y)) for x, y in extent]))
+        return out
+
+    def robot(self) -> RobotEstimate:
+        """The robot pose of the heaviest particle's metric map, covariance in the map frame."""
+        track = max(self.particles, key=lambda p: p.log_weight).track
+        pose = track.pose()
+        rot = np.eye(3)
+        rot[:2, :2] = rotation(pose.theta())
+        cov = rot @ track.pose_cov() @ rot.T
+        cov = 0.5 * (cov + cov.T)
+        return RobotEstimate(x=pose.x(), y=pose.y(), theta=pose.theta(), cov=cov.tolist())
+
+    def distribution(self) -> MapDistribution:
+        """The wire view of the distribution (DESIGN.md map distribution), cached until the next fold."""
+        if self._latest is None:
+            weights = self.weights()
+            particles = [WireParticle(weight=float(w), nodes=self._nodes(p), edges=list(p.edges))
+                         for p, w in zip(self.particles, weights)]
+            self._latest = MapDistribution(seq=self.seq, observation_seq=self.observation_seq, stamp=self.stamp,
+                                           ess=self.ess, robot=self.robot(), places=self.places.message(),
+                                           particles=particles, command_id=self.command_id)
+        return self._latest
+
+    def label_view(self, label: str) -> dict:
+        """That label's nodes per particle with the particle's weight (the `label=<l>` query)."""
+        if not isinstance(label, str) or not label.strip():
+            raise ValueError("label: the query parameter must be a non-empty label")
+        dist = self.distribution()
+        return {"schema": "langmap.map.label/1", "label": label, "seq": dist.seq,
+                "observation_seq": dist.observation_seq,
+                "particles": [{"weight": p.weight,
+                               "nodes": [encode(m) for m in p.nodes if same_label(m.label, label)]}
+                              for p in dist.particles]}
+
+    def summary(self) -> dict:
+        """Particles, ESS, node counts, last seq (the `summary` query)."""
+        counts: dict[str, int] = {}
+        for p in self.particles:
+            for node in p.nodes.values():
+                key = f"{node.kind}/{node.status}"
+                counts[key] = counts.get(key, 0) + 1
+        n = len(self.particles)
+        return {"schema": "langmap.map.summary/1", "particles": n, "ess": self.ess, "seq": self.seq,
+                "observation_seq": self.observation_seq, "command_id": self.command_id,
+                "nodes_per_particle": {k: v / n for k, v in sorted(counts.items())},
+                "places": len(self.places.nodes)}

@@ -1,0 +1,243 @@
+"""The Rao-Blackwellized particle filter over semantic maps (thesis §5.3, Eq. 5.10–5.13).
+
+Each fold reads as the thesis' three steps: `propose` topology modifications per particle
+(association / grounding, Eq. 5.10–5.12), `update_metric` (one ISAM2 solve per distinct
+observed structure, shared by the particles that have it), `reweight` (Eq. 5.13, in log
+space) and `resample` (systematic, when the ESS falls below a fraction). Functions take and
+return new particles; the inputs are never modified, so a failed fold changes nothing.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Optional
+
+import gtsam
+import numpy as np
+from gtsam.symbol_shorthand import X
+from scipy.spatial import ConvexHull, QhullError
+
+from . import grounding
+from .footprint import Footprint, ObservedSpace
+from .observe import (HYPOTHESIZED, NEW, OBSERVED, Assignment, associate, bearing_range_noise,
+                      negative_information, predict_pose, region_case)
+from .particles import Node, Particle, Track, landmark_key, rotation
+
+
+@dataclass
+class Proposal:
+    """One particle's sampled modification for an observation, and its log-likelihood."""
+
+    particle: Particle
+    assignments: list[Assignment]
+    region: Optional[tuple]
+    log_lik: float
+
+    def signature(self) -> tuple:
+        """Equal for particles whose observed structure gets the same factors (they share a solve)."""
+        dets = tuple(("L", self.particle.nodes[a.node_id].key) if a.kind == OBSERVED else (NEW,)
+                     for a in self.assignments)
+        return id(self.particle.track), dets, self.region
+
+
+def propose(particles: list[Particle], obs, config: dict, rng: np.random.Generator) -> list[Proposal]:
+    """Eq. 5.10/5.12: the motion node, then a sampled association per detection and the region case."""
+    predicted: dict[int, tuple] = {}
+    out = []
+    for p in particles:
+        if id(p.track) not in predicted:
+            pose, cov = predict_pose(p.track, obs.odometry)
+            predicted[id(p.track)] = (pose, cov, region_case(p.track, np.array([pose.x(), pose.y()]), obs.region))
+        pose, cov, region = predicted[id(p.track)]
+        assignments, log_lik = associate(p, pose, cov, obs.detections, config, rng)
+        out.append(Proposal(p, assignments, region, log_lik))
+    return out
+
+
+def _extent_in_map(pose: gtsam.Pose2, polygon) -> np.ndarray:
+    return np.asarray([pose.transformFrom(np.asarray(v, dtype=float)) for v in polygon], dtype=float)
+
+
+def _merge_extent(old: Optional[np.ndarray], new: np.ndarray) -> np.ndarray:
+    """A region's extent grows as the robot sees more of it: the convex hull of both."""
+    if old is None:
+        return new
+    points = np.vstack([old, new])
+    try:
+        return points[ConvexHull(points).vertices]
+    except QhullError:
+        return new
+
+
+def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, list[Optional[int]], Optional[int]]:
+    """Extend a copy of `track` with this step's factors; returns it, the new detection keys, the region key."""
+    noise = config["noise"]
+    k = track.poses
+    graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
+    odo = obs.odometry
+    pose, _ = predict_pose(track, odo)
+    graph.add(gtsam.BetweenFactorPose2(X(k - 1), X(k), gtsam.Pose2(odo.dx, odo.dy, odo.dtheta),
+                                       gtsam.noiseModel.Diagonal.Sigmas(np.asarray(odo.sigma))))  # odometry
+    values.insert(X(k), pose)
+    landmarks = track.landmarks
+    det_keys: list[Optional[int]] = []
+    for det, a in zip(obs.detections, proposal.assignments):
+        if a.kind == OBSERVED:
+            key = proposal.particle.nodes[a.node_id].key
+        else:
+            key = landmark_key("object", landmarks)
+            landmarks += 1
+            values.insert(key, pose.transformFrom(np.array([det.x, det.y])))
+        det_keys.append(None if a.kind == OBSERVED else key)
+        graph.add(gtsam.BearingRangeFactor2D(X(k), key, gtsam.Rot2(math.atan2(det.y, det.x)), math.hypot(det.x, det.y),
+                                             bearing_range_noise(det.x, det.y, det.sigma)))  # detection of an object
+    region_key = None
+    regions = dict(track.regions)
+    if proposal.region is not None:
+        if proposal.region[0] == "new":
+            region_key = landmark_key("region", landmarks)
+            landmarks += 1
+            extent = obs.region.extent
+            centroid = np.mean(np.asarray(extent, dtype=float), axis=0) if extent else np.zeros(2)
+            at = np.asarray(pose.transformFrom(centroid))
+            graph.add(gtsam.PriorFactorPoint2(region_key, at, gtsam.noiseModel.Diagonal.Sigmas(
+                np.asarray(noise["region_centroid_sigma"], dtype=float))))  # region centroid from its extent
+            values.insert(region_key, at)
+            regions[region_key] = (obs.region.label, None)
+        else:
+            region_key = proposal.region[1]
+    new = track.extended(graph, values, k + 1, landmarks, regions, region_key if proposal.region else track.current_region)
+    if proposal.region is not None and obs.region.extent:
+        label, old = new.regions[region_key]
+        new.regions[region_key] = (label, _merge_extent(old, _extent_in_map(new.pose(), obs.region.extent)))
+    return new, det_keys, (region_key if proposal.region and proposal.region[0] == "new" else None)
+
+
+def _apply(proposal: Proposal, track: Track, det_keys, region_key, obs) -> tuple[Particle, list[str]]:
+    """The particle after the step: new Track, detected nodes observed; returns it and the nodes just observed."""
+    q = proposal.particle.copy()
+    previous_region = q.track.current_region
+    q.track = track
+    observed_now = []
+    for det, a, key in zip(obs.detections, proposal.assignments, det_keys):
+        if a.kind == HYPOTHESIZED:
+            node = q.nodes[a.node_id]
+            node.key, node.anchor, node.offset, node.existence = key, None, None, 1.0
+            observed_now.append(node.id)
+        elif a.kind == NEW:
+            q.nodes[f"L{gtsam.Symbol(key).index()}"] = Node(f"L{gtsam.Symbol(key).index()}", "object", det.label, key)
+    if region_key is not None:
+        here = np.array([track.pose().x(), track.pose().y()])
+        hyps = [n for n in q.of_label(obs.region.label, "region") if n.status == HYPOTHESIZED]
+        if hyps:   # the region the language hypothesized is this one (§5.3)
+            node = min(hyps, key=lambda n: np.hypot(*(q.marginal(n.id, 0.0)[0] - here)))
+            node.key, node.anchor, node.offset, node.existence = region_key, None, None, 1.0
+            observed_now.append(node.id)
+        else:
+            node = Node(f"R{gtsam.Symbol(region_key).index()}", "region", obs.region.label, region_key)
+            q.nodes[node.id] = node
+        before = [n.id for n in q.nodes.values() if n.key == previous_region and previous_region is not None]
+        if before:
+            q.edges.append((node.id, before[0], "connected"))   # the robot traversed between them
+    return q, observed_now
+
+
+def update_metric(proposals: list[Proposal], obs, config: dict) -> list[tuple[Particle, list[str], float]]:
+    """Bayesian update of the Gaussian metric map: one ISAM2 solve per distinct signature."""
+    solved: dict[tuple, tuple] = {}
+    out = []
+    for prop in proposals:
+        sig = prop.signature()
+        if sig not in solved:
+            solved[sig] = _solve(prop.particle.track, prop, obs, config)
+        q, observed_now = _apply(prop, *solved[sig], obs)
+        out.append((q, observed_now, prop.log_lik))
+    return out
+
+
+def footprint_of(track: Track, obs) -> Optional[Footprint]:
+    if obs.sensor is None:
+        return None
+    pose = track.pose()
+    walls = np.zeros((0, 4))
+    if obs.occluders:
+        segs = np.asarray(obs.occluders, dtype=float)
+        a = np.asarray([pose.transformFrom(s[:2]) for s in segs])
+        b = np.asarray([pose.transformFrom(s[2:]) for s in segs])
+        walls = np.hstack([a, b])
+    return Footprint(pose.x(), pose.y(), pose.theta(), obs.sensor.range, obs.sensor.fov, walls)
+
+
+def observe(particles: list[Particle], space: ObservedSpace, obs, ctx: grounding.Context
+            ) -> tuple[list[Particle], ObservedSpace]:
+    """One observation: propose, update metric, negative information, re-place dependents, reweight."""
+    config = ctx.config
+    updated = update_metric(propose(particles, obs, config, ctx.rng), obs, config)
+    best = max(updated, key=lambda u: u[0].log_weight + u[2])[0]
+    footprint = footprint_of(best.track, obs)
+    if footprint is not None:
+        space = space.with_footprint(footprint)
+    region_extent = None
+    if obs.region is not None and obs.region.extent:
+        region_extent = _extent_in_map(best.track.pose(), obs.region.extent)
+        space = space.with_region(region_extent)
+    ctx.space = space
+    out = []
+    for q, observed_now, log_lik in updated:
+        matched = set(observed_now)
+        log_lik += negative_information(q, footprint, region_extent, obs.region.label if obs.region else None,
+                                        matched, config)
+        for node_id in observed_now:
+            log_lik += grounding.replace_dependents(q, node_id, ctx)
+        q.log_weight += log_lik
+        out.append(q)
+    return out, space
+
+
+def annotate(particles: list[Particle], annotations, ctx: grounding.Context) -> list[Particle]:
+    """Eq. 5.11: ground the annotations in every particle and weight by p(α | S) (Eq. 5.13)."""
+    out = []
+    for p in particles:
+        q = p.copy()
+        q.log_weight += grounding.ground_annotations(q, annotations, ctx)
+        out.append(q)
+    return out
+
+
+def reweight(particles: list[Particle]) -> tuple[np.ndarray, float]:
+    """Normalize log weights (log-sum-exp) in place; returns the weights and the ESS."""
+    logs = np.array([p.log_weight for p in particles])
+    top = logs.max()
+    if not np.isfinite(top):
+        logs = np.zeros(len(particles))
+        top = 0.0
+    logs = logs - (top + math.log(np.exp(logs - top).sum()))
+    for p, lw in zip(particles, logs):
+        p.log_weight = float(lw)
+    weights = np.exp(logs)
+    weights /= weights.sum()
+    return weights, float(1.0 / np.sum(weights ** 2))
+
+
+def resample(particles: list[Particle], weights: np.ndarray, rng: np.random.Generator) -> list[Particle]:
+    """Systematic resampling; each copy is an independent particle with weight 1/N."""
+    n = len(particles)
+    positions = (rng.random() + np.arange(n)) / n
+    indices = np.minimum(np.searchsorted(np.cumsum(weights), positions), n - 1)
+    out = []
+    for i in indices:
+        q = particles[i].copy()
+        q.log_weight = -math.log(n)
+        out.append(q)
+    return out
+
+
+def maybe_resample(particles: list[Particle], fraction: float, rng: np.random.Generator
+                   ) -> tuple[list[Particle], float]:
+    """Reweight, then resample when ESS < fraction · N; returns the particles and the ESS."""
+    weights, ess = reweight(particles)
+    if ess < fraction * len(particles):
+        particles = resample(particles, weights, rng)
+        weights, ess = reweight(particles)
+    return particles, ess

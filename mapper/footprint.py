@@ -1,0 +1,80 @@
+"""What the robot has already seen: sensor footprints (range, field of view, line of sight).
+
+New hypothesized nodes must not be sampled in observed space (thesis §5.3), and a hypothesized
+object inside this step's footprint that was not detected is negative information (Eq. 5.13).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from matplotlib.path import Path as Polygon
+
+
+def _blocked(origin: np.ndarray, points: np.ndarray, walls: np.ndarray) -> np.ndarray:
+    """For each point, whether the segment origin → point crosses any wall segment (m, 4)."""
+    if len(walls) == 0 or len(points) == 0:
+        return np.zeros(len(points), dtype=bool)
+    d = points - origin                                  # (n, 2)
+    a, b = walls[:, :2], walls[:, 2:]                    # (m, 2)
+    e = b - a
+    denom = d[:, None, 0] * e[None, :, 1] - d[:, None, 1] * e[None, :, 0]   # (n, m)
+    w = a[None, :, :] - origin                           # (1, m, 2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (w[..., 0] * e[None, :, 1] - w[..., 1] * e[None, :, 0]) / denom   # along the ray
+        u = (w[..., 0] * d[:, None, 1] - w[..., 1] * d[:, None, 0]) / denom   # along the wall
+    hit = (np.abs(denom) > 1e-12) & (t > 1e-9) & (t < 1 - 1e-9) & (u >= 0) & (u <= 1)
+    return hit.any(axis=1)
+
+
+@dataclass(frozen=True)
+class Footprint:
+    """One observation's sensed area, map frame. `walls` are occluder segments (m, 4)."""
+
+    x: float
+    y: float
+    theta: float
+    range: float
+    fov: float
+    walls: np.ndarray
+
+    def contains(self, points: np.ndarray) -> np.ndarray:
+        points = np.atleast_2d(np.asarray(points, dtype=float))
+        origin = np.array([self.x, self.y])
+        d = points - origin
+        dist = np.hypot(d[:, 0], d[:, 1])
+        bearing = np.arctan2(d[:, 1], d[:, 0]) - self.theta
+        bearing = (bearing + math.pi) % (2 * math.pi) - math.pi
+        inside = (dist <= self.range) & ((np.abs(bearing) <= self.fov / 2) | (self.fov >= 2 * math.pi - 1e-9))
+        if inside.any():
+            inside[inside] = ~_blocked(origin, points[inside], self.walls)
+        return inside
+
+
+@dataclass(frozen=True)
+class ObservedSpace:
+    """The union of footprints and traversed region extents so far (immutable: folds build a new one)."""
+
+    footprints: tuple[Footprint, ...] = ()
+    regions: tuple[np.ndarray, ...] = ()
+
+    def with_footprint(self, footprint: Footprint) -> "ObservedSpace":
+        return ObservedSpace(self.footprints + (footprint,), self.regions)
+
+    def with_region(self, polygon: np.ndarray) -> "ObservedSpace":
+        return ObservedSpace(self.footprints, self.regions + (np.asarray(polygon, dtype=float),))
+
+    def contains(self, points: np.ndarray, include_regions: bool = False) -> np.ndarray:
+        points = np.atleast_2d(np.asarray(points, dtype=float))
+        seen = np.zeros(len(points), dtype=bool)
+        for fp in self.footprints:
+            todo = ~seen
+            if not todo.any():
+                break
+            seen[todo] = fp.contains(points[todo])
+        if include_regions:
+            for poly in self.regions:
+                seen |= Polygon(poly).contains_points(points)
+        return seen

@@ -1,0 +1,209 @@
+"""Grounding language annotations in one particle: the Dirichlet (CRP) prior (thesis §5.3, Eq. 5.11).
+
+An entity of label L refers to each existing L-node with prior weight 1, or to a new node with
+weight α. For a relation (figure, ground) the pair is sampled jointly with weight
+prior(figure) · prior(ground) · p(relation | figure, ground), so an existing pair that agrees
+with the relation wins over one that does not, and the ground (a landmark the speaker expects
+the listener to find) is new only "if necessary" (its own, smaller α). The particle's weight
+is multiplied by Σ prior·likelihood / Σ prior, the annotation's likelihood under the map
+(Eq. 5.13). A new node is placed by sampling the relation model relative to its ground and the
+robot's pose at utterance time; samples in observed space are rejected.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from .footprint import ObservedSpace
+from .particles import HYPOTHESIZED, Node, Particle, Placement
+from .relations import RelationModel, RelationModels, frame_rotation, normalize
+
+NEW = None
+MIN_LIKELIHOOD = 1e-12
+
+
+@dataclass
+class Context:
+    """What grounding needs besides the particle: models, observed space, randomness, config."""
+
+    models: RelationModels
+    unanchored: dict[str, RelationModel]   # kind → placement model relative to the robot
+    space: ObservedSpace
+    rng: np.random.Generator
+    config: dict
+
+    @property
+    def sigma(self) -> float:
+        return self.config["noise"]["hypothesis_sigma"]
+
+
+def speaker_of(particle: Particle) -> tuple[tuple[float, float, float], str]:
+    """The robot pose at utterance time and the anchor id of that pose."""
+    pose = particle.track.pose()
+    return (pose.x(), pose.y(), pose.theta()), f"X{particle.track.poses - 1}"
+
+
+def relation_likelihood(particle: Particle, model: RelationModel, figure: str, ground: str,
+                        speaker, ctx: Context) -> float:
+    """p(relation | figure, ground) for two existing nodes (§6.3 model, or "nearest" semantics)."""
+    f_mean, f_cov = particle.marginal(figure, ctx.sigma)
+    g_mean, g_cov = particle.marginal(ground, ctx.sigma)
+    if model.nearest:
+        label = particle.nodes[figure].label
+        others = [n.id for n in particle.of_label(label) if n.id not in (figure, ground)]
+        d = np.hypot(*(f_mean - g_mean))
+        closest = all(d <= np.hypot(*(particle.marginal(o, ctx.sigma)[0] - g_mean)) for o in others)
+        return 1.0 if closest else ctx.config["nearest_not_closest"]
+    rot = frame_rotation(model, g_mean, speaker, particle.extent(ground))
+    return model.likelihood(rot, f_mean - g_mean, f_cov + g_cov)
+
+
+def _nearest_ok(particle: Particle, points: np.ndarray, label: str, ground_at: Optional[np.ndarray],
+                figure_at: Optional[np.ndarray], exclude: set, ctx: Context) -> np.ndarray:
+    """For "nearest": the figure must be closer to the ground than every other node of its label."""
+    others = [particle.marginal(n.id, ctx.sigma)[0] for n in particle.of_label(label) if n.id not in exclude]
+    if not others:
+        return np.ones(len(points), dtype=bool)
+    others = np.asarray(others)
+    if ground_at is not None:   # new figures at `points`, ground fixed
+        d = np.hypot(*(points - ground_at).T)
+        return np.all(d[:, None] < np.hypot(*(others[None, :, :] - ground_at).transpose(2, 0, 1)), axis=1)
+    d = np.hypot(*(points - figure_at).T)   # new grounds at `points`, figure fixed
+    return np.all(d[:, None] < np.hypot(*(others[None, :, :] - points[:, None, :]).transpose(2, 0, 1)), axis=1)
+
+
+def place(particle: Particle, node: Node, placement: Placement, model: RelationModel, ctx: Context,
+          nearest_label: Optional[str] = None) -> float:
+    """Sample node's offset from `placement.other`, rejecting observed space; returns the log factor.
+
+    When every sample lands in observed space the proposal keeps the first and the particle pays
+    `reject_likelihood`: the relation can hardly hold where the robot has looked.
+    """
+    anchor_mean, _ = particle.marginal(placement.other, ctx.sigma)
+    tries = ctx.config["placement"]["max_tries"]
+    rot = frame_rotation(model, anchor_mean, placement.speaker, particle.extent(placement.other))
+    offsets = model.sample(rot, ctx.rng, tries)
+    if placement.inverse:
+        offsets = -offsets
+    points = anchor_mean + offsets
+    ok = ~ctx.space.contains(points, include_regions=node.kind == "region")
+    if model.nearest and nearest_label is not None:
+        exclude = {node.id, placement.other}
+        if placement.inverse:
+            ok &= _nearest_ok(particle, points, nearest_label, None, anchor_mean, exclude, ctx)
+        else:
+            ok &= _nearest_ok(particle, points, nearest_label, anchor_mean, None, exclude, ctx)
+    chosen = int(np.argmax(ok)) if ok.any() else 0
+    node.anchor, node.offset, node.placement = placement.other, offsets[chosen], placement
+    return 0.0 if ok.any() else math.log(ctx.config["placement"]["reject_likelihood"])
+
+
+def _new_node(particle: Particle, entity) -> Node:
+    node = Node(particle.hypothesis_id(), entity.kind, entity.label)
+    particle.nodes[node.id] = node
+    return node
+
+
+def _place_unanchored(particle: Particle, node: Node, ctx: Context) -> float:
+    speaker, pose_id = speaker_of(particle)
+    return place(particle, node, Placement("unanchored", pose_id, speaker), ctx.unanchored[node.kind], ctx)
+
+
+def _choose(weights: list[float], priors: list[float], ctx: Context) -> tuple[int, float]:
+    """Sample an index ∝ weights; the log of Σ weights / Σ priors is the annotation likelihood."""
+    w = np.asarray(weights, dtype=float)
+    index = int(ctx.rng.choice(len(w), p=w / w.sum()))
+    return index, math.log(w.sum() / sum(priors))
+
+
+def ground_relation(particle: Particle, relation, figure, ground, assigned: dict, ctx: Context) -> float:
+    """Ground (figure, ground) of one relation jointly and hypothesize what is new."""
+    model = ctx.models.get(relation.relation)
+    speaker, _ = speaker_of(particle)
+
+    def candidates(entity):
+        if entity.ref in assigned:
+            return [assigned[entity.ref]], False
+        return [n.id for n in particle.of_label(entity.label, entity.kind)] + [NEW], True
+
+    fig_cands, fig_free = candidates(figure)
+    gnd_cands, gnd_free = candidates(ground)
+    pairs, weights, priors = [], [], []
+    for f in fig_cands:
+        for g in gnd_cands:
+            if f is not NEW and f == g:
+                continue
+            prior = (ctx.config["alpha"] if f is NEW and fig_free else 1.0) * \
+                    (ctx.config["ground_alpha"] if g is NEW and gnd_free else 1.0)
+            lik = relation_likelihood(particle, model, f, g, speaker, ctx) if f is not NEW and g is not NEW else 1.0
+            lik = max(lik, MIN_LIKELIHOOD)   # keeps every weight positive: no particle is lost to underflow
+            pairs.append((f, g))
+            priors.append(prior)
+            weights.append(prior * lik)
+    if not pairs:   # figure and ground were both grounded to the same node earlier: nothing to add
+        return 0.0
+    index, log_lik = _choose(weights, priors, ctx)
+    f, g = pairs[index]
+    nearest_label = figure.label if model.nearest else None
+    if g is NEW:
+        g_node = _new_node(particle, ground)
+        if f is NEW:
+            log_lik += _place_unanchored(particle, g_node, ctx)
+        else:
+            log_lik += place(particle, g_node, Placement(model.name, f, speaker, inverse=True), model, ctx,
+                             nearest_label)
+        g = g_node.id
+    if f is NEW:
+        f_node = _new_node(particle, figure)
+        log_lik += place(particle, f_node, Placement(model.name, g, speaker), model, ctx, nearest_label)
+        f = f_node.id
+    assigned[figure.ref], assigned[ground.ref] = f, g
+    edge = (f, g, normalize(relation.relation))
+    if edge not in particle.edges:
+        particle.edges.append(edge)
+    return log_lik
+
+
+def ground_entity(particle: Particle, entity, ctx: Context) -> tuple[str, float]:
+    """A standalone entity (or the figure of a goal-only relation): CRP over existing L-nodes and new."""
+    existing = [n.id for n in particle.of_label(entity.label, entity.kind)]
+    priors = [1.0] * len(existing) + [ctx.config["alpha"]]
+    index, log_lik = _choose(priors, priors, ctx)
+    if index < len(existing):
+        return existing[index], log_lik
+    node = _new_node(particle, entity)
+    return node.id, log_lik + _place_unanchored(particle, node, ctx)
+
+
+def ground_annotations(particle: Particle, annotations, ctx: Context) -> float:
+    """Eq. 5.11 for one particle: modify its topology; returns log p(α | S) (Eq. 5.13)."""
+    entities = {e.ref: e for e in annotations.entities}
+    assigned: dict[str, str] = {}
+    log_lik = 0.0
+    for relation in annotations.relations:
+        if relation.ground is not None:
+            log_lik += ground_relation(particle, relation, entities[relation.figure], entities[relation.ground],
+                                       assigned, ctx)
+    for entity in annotations.entities:
+        if entity.ref not in assigned:
+            assigned[entity.ref], lik = ground_entity(particle, entity, ctx)
+            log_lik += lik
+    return log_lik
+
+
+def replace_dependents(particle: Particle, observed_id: str, ctx: Context) -> float:
+    """Re-sample hypothesized nodes placed relative to a node that just became observed (§5.3)."""
+    log_lik = 0.0
+    for node in list(particle.nodes.values()):
+        p = node.placement
+        if node.status == HYPOTHESIZED and p is not None and p.other == observed_id and node.anchor == observed_id:
+            model = ctx.models.get(p.relation)
+            nearest_label = None
+            if model.nearest:
+                nearest_label = particle.nodes[observed_id].label if p.inverse else node.label
+            log_lik += place(particle, node, p, model, ctx, nearest_label)
+    return log_lik

@@ -1,0 +1,131 @@
+"""Robot observations in one particle: detection association, region cases, negative information.
+
+Thesis §5.3 "Graph modifications from robot observations" (Eq. 5.12) and the observation
+likelihood of Eq. 5.13: a detection is associated by label and Mahalanobis gating first with
+observed nodes, then with hypothesized ones (which then become observed at the measured place),
+else it is a new object; a hypothesized object inside the sensor footprint that was not
+detected lowers the particle by the miss likelihood.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Optional
+
+import gtsam
+import numpy as np
+from matplotlib.path import Path as Polygon
+
+from .footprint import Footprint
+from .particles import HYPOTHESIZED, OBSERVED, Particle, Track, rotation, same_label
+
+NEW = "new"
+
+
+@dataclass(frozen=True)
+class Assignment:
+    """What one detection is in one particle: an observed node, a hypothesized node, or new."""
+
+    kind: str                  # OBSERVED | HYPOTHESIZED | NEW
+    node_id: Optional[str] = None
+
+
+def predict_pose(track: Track, odometry) -> tuple[gtsam.Pose2, np.ndarray]:
+    """The motion step of Eq. 5.10: X(k+1) = X(k) ⊕ u with its propagated 3x3 covariance."""
+    step = gtsam.Pose2(odometry.dx, odometry.dy, odometry.dtheta)
+    adj = step.inverse().AdjointMap()
+    cov = adj @ track.pose_cov() @ adj.T + np.diag(np.square(odometry.sigma))
+    return track.pose().compose(step), cov
+
+
+def detection_in_map(pose: gtsam.Pose2, pose_cov: np.ndarray, det) -> tuple[np.ndarray, np.ndarray]:
+    """A robot-frame detection as a map-frame point with covariance (sensor + pose uncertainty)."""
+    rot = rotation(pose.theta())
+    point = np.asarray(pose.transformFrom(np.array([det.x, det.y])), dtype=float)
+    jac = np.hstack([rot, (rot @ np.array([-det.y, det.x]))[:, None]])
+    return point, rot @ np.diag(np.square(det.sigma)) @ rot.T + jac @ pose_cov @ jac.T
+
+
+def bearing_range_noise(x: float, y: float, sigma) -> gtsam.noiseModel.Base:
+    """First-order propagation of a robot-frame (x, y) sigma into (bearing, range)."""
+    r2 = x * x + y * y
+    r = math.sqrt(r2)
+    jac = np.array([[-y / r2, x / r2], [x / r, y / r]])
+    return gtsam.noiseModel.Gaussian.Covariance(jac @ np.diag(np.square(sigma)) @ jac.T)
+
+
+def associate(particle: Particle, pose: gtsam.Pose2, pose_cov: np.ndarray, detections, config: dict,
+              rng: np.random.Generator) -> tuple[list[Assignment], float]:
+    """Sample an association per detection (observed first, then hypothesized); log p(z | S)."""
+    gate = config["association"]["gate_chi2"]
+    sigma = config["noise"]["hypothesis_sigma"]
+    taken: set[str] = set()
+    out, log_lik = [], 0.0
+    for det in detections:
+        z, z_cov = detection_in_map(pose, pose_cov, det)
+        for status in (OBSERVED, HYPOTHESIZED):
+            ids, dens = [], []
+            for node in particle.of_label(det.label, "object"):
+                if node.status != status or node.id in taken:
+                    continue
+                mean, cov = particle.marginal(node.id, sigma)
+                s = cov + z_cov
+                d = z - mean
+                d2 = float(d @ np.linalg.solve(s, d))
+                if d2 <= gate:
+                    ids.append(node.id)
+                    dens.append(node.existence * math.exp(-0.5 * d2) / (2 * math.pi * math.sqrt(np.linalg.det(s))))
+            if ids:
+                dens = np.asarray(dens)
+                chosen = ids[int(rng.choice(len(ids), p=dens / dens.sum()))]
+                taken.add(chosen)
+                out.append(Assignment(status, chosen))
+                log_lik += math.log(dens.sum())
+                break
+        else:
+            out.append(Assignment(NEW))
+            log_lik += math.log(config["association"]["new_object_density"])
+    return out, log_lik
+
+
+def region_case(track: Track, position: np.ndarray, region) -> Optional[tuple]:
+    """The three cases of §5.3: ("same", key), ("revisit", key) or ("new",); None without a region."""
+    if region is None:
+        return None
+    current = track.current_region
+    if not region.transition and current is not None and same_label(track.regions[current][0], region.label):
+        return ("same", current)
+    for key, (label, extent) in track.regions.items():
+        if same_label(label, region.label) and extent is not None and Polygon(extent).contains_point(position):
+            return ("revisit", key)
+    return ("new",)
+
+
+def negative_information(particle: Particle, footprint: Optional[Footprint], region_extent: Optional[np.ndarray],
+                         region_label: Optional[str], matched: set, config: dict) -> float:
+    """Eq. 5.13 negative information: misses lower the weight; nodes below the floor are pruned.
+
+    An object is missed when its mean is inside this step's footprint (range, fov, line of
+    sight) and no detection was associated with it; a hypothesized region of another label is
+    missed when its mean lies inside the region the robot observes itself to be in.
+    """
+    neg = config["negative_information"]
+    sigma = config["noise"]["hypothesis_sigma"]
+    log_lik = 0.0
+    for node in list(particle.nodes.values()):
+        if node.status != HYPOTHESIZED or node.id in matched or node.id not in particle.nodes:
+            continue
+        mean, _ = particle.marginal(node.id, sigma)
+        if node.kind == "object":
+            missed, factor = footprint is not None and bool(footprint.contains(mean[None])[0]), neg["miss_likelihood"]
+        else:
+            missed = (region_extent is not None and not same_label(node.label, region_label)
+                      and Polygon(region_extent).contains_point(mean))
+            factor = neg["region_miss_likelihood"]
+        if missed:
+            node.existence *= factor
+            log_lik += math.log(factor)
+            if node.existence < neg["prune_floor"]:
+                particle.remove(node.id, sigma)
+    return log_lik

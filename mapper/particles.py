@@ -1,0 +1,171 @@
+"""Map particles (thesis Eq. 5.9): a sampled topology, a Gaussian metric map, a log weight.
+
+The metric map of the observed structure (robot Pose2 chain X(k), observed objects L(j) and
+region centroids R(j)) is a GTSAM ISAM2 held in a `Track`. Particles whose observed structure
+is identical hold the same Track; a Track is never modified once built — an update copies it
+(`gtsam.ISAM2(other)`, ~0.1 ms) and extends the copy — so a resampled copy of a particle is
+independent of its original (copy on write).
+
+A hypothesized node is not in the ISAM2: it hangs from one anchor (a node or a robot pose) by
+one sampled constraint, a linear Point2 offset with isotropic noise. For such a leaf the
+marginal is exactly anchor marginal + offset, covariance anchor covariance + constraint
+covariance, so it needs no re-solve (§5.3, "samples a new metric constraint for the edge").
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from typing import Optional
+
+import gtsam
+import numpy as np
+from gtsam.symbol_shorthand import L, R, X
+
+OBSERVED, HYPOTHESIZED = "observed", "hypothesized"
+
+
+def same_label(a: str, b: str) -> bool:
+    return " ".join(a.lower().split()) == " ".join(b.lower().split())
+
+
+def rotation(theta: float) -> np.ndarray:
+    c, s = math.cos(theta), math.sin(theta)
+    return np.array([[c, -s], [s, c]])
+
+
+@dataclass(frozen=True)
+class Placement:
+    """How a hypothesized node was sampled: its relation to `other` as the robot saw it then.
+
+    `inverse` marks a ground placed from its (known) figure. Kept so the node can be re-sampled
+    when `other` becomes observed (§5.3, region observations: "resample the location of
+    hypothesized regions with a spatial relation to the new region").
+    """
+
+    relation: str
+    other: str
+    speaker: tuple[float, float, float]
+    inverse: bool = False
+
+
+@dataclass
+class Node:
+    id: str
+    kind: str                          # "object" | "region"
+    label: str
+    key: Optional[int] = None          # GTSAM key in the Track once observed
+    anchor: Optional[str] = None       # hypothesized: id of the node it hangs from, or "X<k>" for a pose
+    offset: Optional[np.ndarray] = None  # hypothesized: map-frame offset from the anchor
+    placement: Optional[Placement] = None
+    existence: float = 1.0             # hypothesized: survives misses until it drops below the floor
+
+    @property
+    def status(self) -> str:
+        return OBSERVED if self.key is not None else HYPOTHESIZED
+
+
+class Track:
+    """The ISAM2 over the observed structure plus what the filter needs to read from it."""
+
+    def __init__(self, isam: gtsam.ISAM2, poses: int, landmarks: int,
+                 regions: dict[int, tuple[str, Optional[np.ndarray]]], current_region: Optional[int]):
+        self.isam = isam
+        self.poses = poses                  # X(0) .. X(poses-1)
+        self.landmarks = landmarks          # next landmark index (L and R share the counter)
+        self.regions = regions              # R key → (label, extent polygon in map frame or None)
+        self.current_region = current_region
+        self.estimate = isam.calculateEstimate()
+        self._cov: dict[int, np.ndarray] = {}
+
+    @classmethod
+    def start(cls, noise: dict) -> "Track":
+        """X(0) at the origin: the map frame is the robot's start pose (DESIGN.md coordinates)."""
+        graph = gtsam.NonlinearFactorGraph()
+        values = gtsam.Values()
+        prior = gtsam.noiseModel.Diagonal.Sigmas(np.asarray(noise["prior_pose_sigma"], dtype=float))
+        graph.add(gtsam.PriorFactorPose2(X(0), gtsam.Pose2(0, 0, 0), prior))  # the start pose defines the map frame
+        values.insert(X(0), gtsam.Pose2(0, 0, 0))
+        params = gtsam.ISAM2Params()
+        params.setRelinearizeThreshold(noise["isam_relinearize_threshold"])
+        isam = gtsam.ISAM2(params)
+        isam.update(graph, values)
+        return cls(isam, 1, 0, {}, None)
+
+    def extended(self, graph: gtsam.NonlinearFactorGraph, values: gtsam.Values, poses: int, landmarks: int,
+                 regions: dict, current_region: Optional[int]) -> "Track":
+        """A new Track: a copy of this ISAM2 with the factors added (this one is left as it was)."""
+        isam = gtsam.ISAM2(self.isam)
+        isam.update(graph, values)
+        return Track(isam, poses, landmarks, regions, current_region)
+
+    def pose(self, k: Optional[int] = None) -> gtsam.Pose2:
+        return self.estimate.atPose2(X(self.poses - 1 if k is None else k))
+
+    def pose_cov(self, k: Optional[int] = None) -> np.ndarray:
+        """3x3 marginal of X(k) in its tangent space (body-frame x, y, theta)."""
+        key = X(self.poses - 1 if k is None else k)
+        if key not in self._cov:
+            self._cov[key] = self.isam.marginalCovariance(key)
+        return self._cov[key]
+
+    def point(self, key: int) -> np.ndarray:
+        return np.asarray(self.estimate.atPoint2(key), dtype=float)
+
+    def point_cov(self, key: int) -> np.ndarray:
+        if key not in self._cov:
+            self._cov[key] = self.isam.marginalCovariance(key)
+        return self._cov[key]
+
+
+def landmark_key(kind: str, index: int) -> int:
+    return R(index) if kind == "region" else L(index)
+
+
+@dataclass
+class Particle:
+    nodes: dict[str, Node]
+    track: Track
+    log_weight: float = 0.0
+    edges: list[tuple[str, str, str]] = field(default_factory=list)  # (figure, ground, relation)
+    next_hypothesis: int = 0
+
+    def copy(self) -> "Particle":
+        """An independent particle: its own topology, the same (immutable) Track."""
+        return Particle({k: replace(n) for k, n in self.nodes.items()}, self.track, self.log_weight,
+                        list(self.edges), self.next_hypothesis)
+
+    def hypothesis_id(self) -> str:
+        self.next_hypothesis += 1
+        return f"h{self.next_hypothesis - 1}"
+
+    def of_label(self, label: str, kind: Optional[str] = None) -> list[Node]:
+        return [n for n in self.nodes.values() if same_label(n.label, label) and (kind is None or n.kind == kind)]
+
+    def marginal(self, node_id: str, sigma: float) -> tuple[np.ndarray, np.ndarray]:
+        """Mean and covariance (map frame) of a node; `sigma` is the hypothesis constraint sd."""
+        if node_id.startswith("X") and node_id not in self.nodes:
+            k = int(node_id[1:])
+            pose = self.track.pose(k)
+            rot = rotation(pose.theta())
+            return np.array([pose.x(), pose.y()]), rot @ self.track.pose_cov(k)[:2, :2] @ rot.T
+        node = self.nodes[node_id]
+        if node.key is not None:
+            return self.track.point(node.key), self.track.point_cov(node.key)
+        mean, cov = self.marginal(node.anchor, sigma)
+        return mean + node.offset, cov + sigma ** 2 * np.eye(2)
+
+    def extent(self, node_id: str) -> Optional[np.ndarray]:
+        node = self.nodes.get(node_id)
+        if node is None or node.key is None or node.kind != "region":
+            return None
+        return self.track.regions[node.key][1]
+
+    def remove(self, node_id: str, sigma: float) -> None:
+        """Prune a node; nodes hanging from it keep their place, re-anchored to its anchor."""
+        gone = self.nodes.pop(node_id)
+        for node in self.nodes.values():
+            if node.anchor == node_id:
+                node.anchor = gone.anchor
+                node.offset = node.offset + gone.offset
+        self.edges = [e for e in self.edges if node_id not in e[:2]]
