@@ -1,1 +1,10 @@
-"""Directions → extended spatial description clauses, annotations and behaviors."""
+"""Directions → extended spatial description clauses, annotations and behaviors.
+
+The pure core of the language peer (thesis §3.1, §5.1, §5.2): `parse` (extended SDCs),
+`read` (the wire `Parse`: SDCs, annotations, behaviors) and `similarity` (WordNet
+grounding features). `language.peer` is the only module that touches Zenoh.
+"""
+
+from .sdc import parse
+
+__all__ = ["parse"]

@@ -1,0 +1,47 @@
+"""Checking and tokenizing a direction before parsing (issue 4, bad input).
+
+A direction is refused with a `WireError` naming the reason when it is empty, too long,
+or holds control characters; otherwise it becomes lower-case word tokens with the
+punctuation that ends clauses kept as its own token.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+
+from bridge.schema import WireError
+
+from .vocabulary import Vocabulary
+
+CLAUSE_PUNCTUATION = frozenset(",;.!?:")
+_TOKEN = re.compile(r"[^\W_]+(?:'[^\W_]+)?|[,;.!?:]")
+_ALLOWED_CONTROLS = frozenset("\t\n\r")
+
+
+def check(text: object, vocabulary: Vocabulary) -> str:
+    """`text` itself if it is a direction worth parsing, else raise WireError("text", why)."""
+    if isinstance(text, (bytes, bytearray)):
+        try:
+            text = bytes(text).decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise WireError("text", f"is not UTF-8 ({exc.reason} at byte {exc.start})") from None
+    if not isinstance(text, str):
+        raise WireError("text", f"must be a string, got {type(text).__name__}")
+    if not text.strip():
+        raise WireError("text", "is empty: say where to go, e.g. 'go to the kitchen'")
+    if len(text) > vocabulary.max_chars:
+        raise WireError("text", f"is {len(text)} characters, more than the {vocabulary.max_chars} allowed")
+    for i, ch in enumerate(text):
+        if unicodedata.category(ch) == "Cc" and ch not in _ALLOWED_CONTROLS:
+            raise WireError("text", f"holds the control character U+{ord(ch):04X} at position {i}")
+    return text
+
+
+def tokens(text: str, vocabulary: Vocabulary) -> list[str]:
+    """Lower-case word tokens and clause punctuation, contractions and variants rewritten."""
+    text = unicodedata.normalize("NFKC", text).lower().replace("\u2019", "'").replace("`", "'")
+    out: list[str] = []
+    for token in _TOKEN.findall(text):
+        out.extend(vocabulary.rewrites.get(token, (token,)))
+    return out
