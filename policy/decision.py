@@ -63,6 +63,10 @@ class Policy:
         self.featurizer = Featurizer(self.similarity, self.config, self.model.canonical)
         self._starts: dict[tuple[Optional[str], int], SdcStart] = {}
 
+    def reset(self) -> None:
+        """Forget where SDCs started (a new episode begins)."""
+        self._starts = {}
+
     def sdc_start(self, distribution: MapDistribution, sdc_index: int) -> SdcStart:
         """Where SDC `sdc_index` of this command began: the place of the first decision on it."""
         key = (distribution.command_id, sdc_index)

@@ -1,0 +1,143 @@
+"""Expert recovery, hinge-loss learning and DAgger on a tiny corpus of hand-made maps."""
+
+import numpy as np
+import pytest
+
+from bridge.messages import SDC, MapDistribution, MapNode, Particle, PlaceNode, Places, RobotEstimate
+from policy.decision import Policy
+from policy.expert import Expert
+from policy.learning import Learner, dagger, make_example
+from policy.model import Model, word_keys
+from test_policy_core import EXACT
+
+# A plus-shaped junction: start s facing +x, corridor to j, arms left (+y), right (−y), ahead (+x).
+PLACES = {"s": (0, 0), "a": (1, 0), "j": (2, 0), "l1": (2, 1), "l2": (2, 2), "r1": (2, -1), "r2": (2, -2),
+          "f1": (3, 0), "f2": (4, 0)}
+EDGES = [("s", "a"), ("a", "j"), ("j", "l1"), ("l1", "l2"), ("j", "r1"), ("r1", "r2"), ("j", "f1"), ("f1", "f2")]
+ARM_END = {"left": "l2", "right": "r2", "ahead": "f2"}
+ROUTE = {"left": ["s", "a", "j", "l1", "l2"], "right": ["s", "a", "j", "r1", "r2"],
+         "ahead": ["s", "a", "j", "f1", "f2"]}
+
+
+class KnownMap:
+    """A fully observed map (one particle) in which the robot moves along the place graph."""
+
+    def __init__(self, objects):
+        self.objects = objects          # {label: arm}
+        self.place = "s"
+        self.theta = 0.0
+
+    def distribution(self):
+        nodes = [PlaceNode(p, x, y, frontier=False) for p, (x, y) in PLACES.items()]
+        objs = []
+        for label, arm in self.objects.items():
+            x, y = PLACES[ARM_END[arm]]
+            dx, dy = {"left": (0, 0.6), "right": (0, -0.6), "ahead": (0.6, 0)}[arm]
+            objs.append(MapNode(label, "object", label, "observed", (x + dx, y + dy), ((0.01, 0), (0, 0.01))))
+        x, y = PLACES[self.place]
+        return MapDistribution(seq=0, observation_seq=0, stamp=0.0, ess=1.0, robot=RobotEstimate(x, y, self.theta),
+                               places=Places(self.place, nodes, EDGES), particles=[Particle(1.0, objs)],
+                               command_id="tiny")
+
+    def move(self, path):
+        (x0, y0), (x1, y1) = PLACES[path[-2]], PLACES[path[-1]]
+        self.theta = float(np.arctan2(y1 - y0, x1 - x0))
+        self.place = path[-1]
+
+
+def follow(policy, sdc, objects, expert=None, follow_expert=False, examples=None, rng=None, max_steps=6):
+    """Algorithm 1 on a KnownMap; with an expert, record DAgger examples. Returns (end place, stopped, wrong)."""
+    world = KnownMap(objects)
+    policy.reset()
+    wrong = 0
+    for _ in range(max_steps):
+        d = world.distribution()
+        decision = policy.evaluate([sdc], 0, d)
+        chosen = decision.chosen
+        if expert is not None:
+            expert.visit(world.place)
+            known = {c.target for c in decision.candidates if c.target} | {world.place}
+            index = expert.choose(decision.candidates, world.place, known)
+            examples.append(make_example(decision, index, rng, 48, recovery=not expert.on_path(world.place)))
+            wrong += int(index != chosen)
+            if follow_expert:
+                chosen = index
+        c = decision.candidates[chosen]
+        if c.kind == "stop":
+            return world.place, True, wrong
+        world.move(c.path)
+    return world.place, False, wrong
+
+
+TRAIN = [("turn right", "right", "chair", {"chair": "right", "lamp": "left"}),
+         ("turn left", "left", "lamp", {"chair": "right", "lamp": "left"}),
+         ("turn right", "right", "plant", {"plant": "right", "chair": "left", "lamp": "ahead"}),
+         ("turn left", "left", "chair", {"plant": "right", "chair": "left"}),
+         ("go straight", "ahead", "lamp", {"lamp": "ahead", "plant": "left"}),
+         ("turn right", "right", "lamp", {"lamp": "right", "plant": "ahead", "chair": "left"})]
+
+
+def tiny_model():
+    keys = sorted({k for verb, _, lm, _ in TRAIN for k in word_keys(SDC(verb=verb, relation="to", landmark=lm))})
+    return Model(EXACT.names, keys)
+
+
+def test_expert_recovers_from_a_divergence():
+    expert = Expert(ROUTE["right"], "chair")
+    for place in ["s", "a", "j", "l1"]:             # the robot turned left by mistake
+        expert.visit(place)
+    assert expert.progress == 2 and not expert.on_path("l1")
+    assert expert.target("l1", set(PLACES)) == "r2"
+    # only what the robot has seen: it must come back to the junction first
+    assert expert.target("l1", {"s", "a", "j", "l1", "l2"}) == "j"
+    expert.visit("r2")
+    assert expert.target("r2", set(PLACES)) is None        # at the end: stop
+
+
+def test_subgradient_step_lowers_the_hinge_loss_of_a_disagreement():
+    model = Model(EXACT.names)
+    F = np.zeros((3, len(model.layout)))
+    F[0, 0], F[1, 1], F[2, 2] = 1.0, 1.0, 1.0
+    from policy.learning import Example
+    ex = Example(F, expert=0, blocks=[0])
+    learner = Learner(model, gamma=0.7, regularization=1e-4)
+    assert learner.hinge(ex) == pytest.approx(1.0)
+    learner.step(ex)                                   # α_1 = 1: W −= F_a* − F_a'
+    assert model.weights[0, 0] == pytest.approx(-1.0)
+    assert learner.hinge(ex) == pytest.approx(0.0)
+
+
+def test_dagger_lowers_training_loss_and_follows_a_held_out_turn_right():
+    model = tiny_model()
+    policy = Policy(model, similarity=EXACT)
+    held_out = SDC(verb="turn right", relation="to", landmark="box")
+    box_world = {"box": "right", "lamp": "left", "chair": "ahead"}
+    untrained_end = follow(policy, held_out, box_world)
+    assert untrained_end != ("r2", True, 0)
+    rng = np.random.default_rng(0)
+
+    def rollout(task, model, follow_expert):
+        verb, arm, lm, objects = task
+        examples = []
+        _, _, wrong = follow(policy, SDC(verb=verb, relation="to", landmark=lm), objects,
+                             Expert(ROUTE[arm], lm), follow_expert, examples, rng)
+        return examples, wrong
+
+    result = dagger(TRAIN, model, rollout, iterations=6, gamma=0.7, regularization=1e-4, passes=3, seed=0)
+    first, last = result.reports[0], result.reports[-1]
+    assert last.hinge_after < first.hinge_before
+    assert last.disagreement < result.reports[1].disagreement or last.disagreement == 0
+    assert follow(policy, held_out, box_world)[:2] == ("r2", True)
+
+
+def test_a_diverging_policy_yields_recovery_examples_that_lead_back():
+    model = tiny_model()
+    model.weights[0, model.layout.index("m1:move*sin_net_turn")] = -1.0    # a policy that likes left turns
+    policy = Policy(model, similarity=EXACT)
+    examples = []
+    follow(policy, SDC(verb="turn right", relation="to", landmark="chair"), {"chair": "right"},
+           Expert(ROUTE["right"], "chair"), False, examples, np.random.default_rng(0))
+    recoveries = [e for e in examples if e.recovery]
+    assert recoveries, "the left-turning policy never left the demonstration"
+    for e in recoveries:
+        assert e.expert_path[0] in ("l1", "l2") and "j" in e.expert_path and e.expert_path[-1] == "r2"
