@@ -5,6 +5,7 @@ The pure core of the language peer (thesis §3.1, §5.1, §5.2): `parse` (extend
 grounding features). `language.peer` is the only module that touches Zenoh.
 """
 
+from .reading import read
 from .sdc import parse
 
-__all__ = ["parse"]
+__all__ = ["parse", "read"]
