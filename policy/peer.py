@@ -1,0 +1,165 @@
+"""`langmap policy`: the belief-space policy as a Zenoh peer (docs/contracts.md, "The follow loop").
+
+The only policy module that touches the wire. Subscriptions decode and enqueue; one worker
+thread runs the loop: on a parse, wait for a distribution carrying its command id, decide,
+put the action; after a move wait for the robot's `action_done` and a distribution that
+has folded that observation; a stop advances the SDC, a stop on the last one is "arrived".
+A new parse preempts the current command. A silent mapper gives a "waiting" status, not a crash.
+"""
+
+from __future__ import annotations
+
+import logging
+import queue
+import threading
+import time
+from typing import Optional
+
+from bridge import keys
+from bridge.messages import MapDistribution, Parse, Status
+from bridge.session import Peer
+
+from .decision import Policy
+from .settings import settings
+
+log = logging.getLogger(__name__)
+
+
+class PolicyPeer:
+    """The follow loop's policy side, running on its own thread until `close()`."""
+
+    def __init__(self, peer: Peer, policy: Policy, max_steps: Optional[int] = None, config: Optional[dict] = None):
+        self.peer = peer
+        self.policy = policy
+        self.config = config or settings("peer")
+        self.max_steps = int(max_steps or settings("episode")["max_steps"])
+        self.events: queue.Queue = queue.Queue()
+        self.parse: Optional[Parse] = None
+        self.latest: Optional[MapDistribution] = None
+        self.sdc = 0
+        self.decisions = 0
+        self.waiting_for: Optional[str] = None     # "map" | "action_done" | "observation"
+        self.need_seq = -1
+        self.since = time.monotonic()
+        self._stop = threading.Event()
+        robot = peer.robot
+        peer.subscribe(keys.language_parse(robot), lambda k, p: self.events.put(("parse", Parse.from_json(p))))
+        peer.subscribe(keys.map_distribution(robot),
+                       lambda k, p: self.events.put(("map", MapDistribution.from_json(p))))
+        peer.subscribe(keys.status(robot), lambda k, p: self.events.put(("status", Status.from_json(p))))
+        self._thread = threading.Thread(target=self._loop, name="policy-loop", daemon=True)
+        self._thread.start()
+
+    def close(self) -> None:
+        self._stop.set()
+        self._thread.join(timeout=2)
+
+    # ------------------------------------------------------------------ loop
+    def _loop(self) -> None:
+        while not self._stop.is_set():
+            timeout = float(self.config["map_timeout"])
+            try:
+                kind, message = self.events.get(timeout=0.1)
+            except queue.Empty:
+                if self.waiting_for and time.monotonic() - self.since > timeout:
+                    self._report_waiting(timeout)
+                continue
+            try:
+                self._handle(kind, message)
+                self._advance()
+            except Exception as exc:  # a bad decision must not stop the peer
+                log.exception("policy loop")
+                self.peer.report_error(keys.policy_action(self.peer.robot), exc)
+
+    def _handle(self, kind: str, message) -> None:
+        if kind == "parse":
+            self.parse, self.sdc, self.decisions = message, 0, 0
+            self.policy.reset()
+            self._wait("map")
+            self.peer.status("command", command_id=message.command_id, sdcs=len(message.sdcs))
+            if not message.sdcs:
+                self._finish("gave_up", reason="the direction has no SDC to follow")
+        elif kind == "map":
+            self.latest = message
+        elif kind == "status" and self.waiting_for == "action_done" and message.event == "action_done":
+            cid = message.detail.get("command_id")
+            if cid is None or self.parse is None or cid == self.parse.command_id:
+                self.need_seq = int(message.detail.get("observation_seq", -1))
+                self._wait("observation")
+
+    def _ready(self) -> bool:
+        d = self.latest
+        if self.parse is None or d is None or d.command_id != self.parse.command_id:
+            return False
+        return self.waiting_for == "map" or (self.waiting_for == "observation" and d.observation_seq >= self.need_seq)
+
+    def _advance(self) -> None:
+        while self._ready():
+            if self.decisions >= self.max_steps:
+                self._finish("gave_up", reason=f"no arrival within {self.max_steps} decisions")
+                return
+            self._decide()
+
+    def _decide(self) -> None:
+        parse, d = self.parse, self.latest
+        decision = self.policy.evaluate(parse.sdcs, self.sdc, d)
+        action = decision.action(parse.command_id, self.sdc)
+        self.decisions += 1
+        self.peer.put(keys.policy_action(self.peer.robot), action)
+        alternatives = [{"kind": c.kind, "target": c.target, "landmark": c.landmark, "cost": round(cost, 4)}
+                        for c, cost in decision.ranked(int(self.config["top_alternatives"]) + 1)[1:]]
+        self.peer.status("decision", command_id=parse.command_id, sdc=self.sdc + 1, of=len(parse.sdcs),
+                         kind=action.kind, target=action.target, landmark=action.landmark,
+                         cost=round(action.cost, 4), alternatives=alternatives, decisions=self.decisions,
+                         observation_seq=d.observation_seq)
+        if action.kind != "stop":
+            self._wait("action_done")
+        elif self.sdc + 1 < len(parse.sdcs):
+            self.sdc += 1                               # contracts.md step 4: on to the next SDC at once
+        else:
+            self._finish("arrived")
+
+    def _finish(self, event: str, **detail) -> None:
+        self.peer.status(event, command_id=self.parse.command_id,
+                         sdcs_completed=self.sdc + (event == "arrived"), decisions=self.decisions, **detail)
+        self.parse, self.waiting_for = None, None
+
+    def _wait(self, what: str) -> None:
+        self.waiting_for, self.since = what, time.monotonic()
+
+    def _report_waiting(self, timeout: float) -> None:
+        cid = self.parse.command_id if self.parse else None
+        reason = {"map": f"no map distribution for command {cid} after {timeout:g} s: is the mapper running?",
+                  "action_done": f"the robot has not reported action_done after {timeout:g} s: is it running?",
+                  "observation": f"no distribution with observation_seq >= {self.need_seq} after {timeout:g} s: "
+                                 "is the mapper running?"}[self.waiting_for]
+        self.peer.status("waiting", command_id=cid, reason=reason)
+        self.since = time.monotonic()
+
+
+def serve(peer: Peer, model=None, seed: int = 0, *, policy: Optional[Policy] = None,
+          max_steps: Optional[int] = None) -> PolicyPeer:
+    """Declare the policy's subscriptions on an open peer; `.close()` the result to stop.
+
+    The policy is deterministic (argmin), so `seed` only names the run in its status.
+    """
+    served = PolicyPeer(peer, policy or Policy(model), max_steps)
+    peer.status("ready", model=str(model) if model else "default", seed=seed)
+    return served
+
+
+def configure(parser, command: str) -> None:
+    parser.add_argument("--model", default=None, help="policy model file (default: the shipped policy/models/default.json)")
+    parser.add_argument("--seed", type=int, default=0, help="run seed (default %(default)s)")
+    parser.add_argument("--max-steps", type=int, default=None, help="decisions per command before giving up")
+
+
+def run(args) -> int:
+    with Peer("policy", args.robot, config=args.config, listen=args.listen, connect=args.connect) as peer:
+        served = serve(peer, args.model, args.seed, max_steps=args.max_steps)
+        print(f"policy peer for {args.robot} ready (Ctrl-C to stop)", flush=True)
+        try:
+            while True:
+                time.sleep(1.0)
+        finally:
+            served.close()

@@ -1,0 +1,82 @@
+"""The policy peer over real in-process Zenoh, with a scripted mapper and robot."""
+
+import queue
+
+from bridge import keys
+from bridge.messages import SDC, Action, Annotations, Parse, Status
+from conftest import wait_until
+from policy.decision import Policy
+from policy.model import Model
+from policy.peer import serve
+from test_policy_core import EXACT
+from test_policy_learning import KnownMap
+
+
+def go_to_landmark_model():
+    """Hand weights: moves prefer ending near the landmark, stops prefer it even more."""
+    model = Model(EXACT.names)
+    model.weights[0, model.layout.index("m1:move*closeness*sim_landmark:exact")] = -1.0
+    model.weights[0, model.layout.index("m1:stop*closeness*sim_landmark:exact")] = -2.0
+    return model
+
+
+def test_peer_publishes_actions_then_stop_and_arrives(make_peer):
+    policy_peer = make_peer("policy")
+    mapper, robot, language, user = (make_peer(n) for n in ("mapper", "robot", "language", "user"))
+    actions, statuses = queue.Queue(), []
+    user.subscribe(keys.policy_action(), lambda k, p: actions.put(Action.from_json(p)))
+    user.subscribe(keys.status(), lambda k, p: statuses.append(Status.from_json(p)))
+    served = serve(policy_peer, policy=Policy(go_to_landmark_model(), similarity=EXACT))
+    try:
+        world = KnownMap({"chair": "right", "lamp": "left"})
+        seq = 0
+
+        def publish_map():
+            d = world.distribution()
+            d.observation_seq = seq
+            mapper.put(keys.map_distribution(), d)
+
+        publish_map()                                   # a map for no command yet: ignored until the parse
+        sdcs = [SDC(verb="go", relation="to", landmark="chair")]
+        language.put(keys.language_parse(), Parse(command_id="tiny", text="go to the chair", sdcs=sdcs,
+                                                  annotations=Annotations(command_id="tiny")))
+        wait_until(lambda: any(s.event == "command" for s in statuses), 5)
+        publish_map()
+        seen = []
+        for _ in range(5):
+            action = actions.get(timeout=5)
+            seen.append(action)
+            assert action.command_id == "tiny" and action.sdc_index == 0
+            if action.kind == "stop":
+                break
+            world.move(action.path)
+            seq += len(action.path) - 1
+            robot.status("action_done", observation_seq=seq, command_id="tiny")
+            publish_map()
+        assert seen[0].kind != "stop" and seen[0].landmark == "chair"
+        assert seen[-1].kind == "stop" and world.place == "r2"
+        arrived = wait_until(lambda: [s for s in statuses if s.event == "arrived"], 5)
+        assert arrived[0].detail["sdcs_completed"] == 1 and arrived[0].detail["decisions"] == len(seen)
+        decisions = [s for s in statuses if s.event == "decision"]
+        assert decisions[0].detail["sdc"] == 1 and decisions[0].detail["of"] == 1
+        assert decisions[0].detail["alternatives"] and all("cost" in a for a in decisions[0].detail["alternatives"])
+    finally:
+        served.close()
+
+
+def test_peer_reports_a_missing_mapper_and_keeps_serving(make_peer):
+    policy_peer = make_peer("policy")
+    language, user = make_peer("language"), make_peer("user")
+    statuses = []
+    user.subscribe(keys.status(), lambda k, p: statuses.append(Status.from_json(p)))
+    served = serve(policy_peer, policy=Policy(go_to_landmark_model(), similarity=EXACT))
+    served.config = dict(served.config, map_timeout=0.3)
+    try:
+        language.put(keys.language_parse(), Parse(command_id="lonely", text="go to the chair",
+                                                  sdcs=[SDC(verb="go", landmark="chair")],
+                                                  annotations=Annotations(command_id="lonely")))
+        waiting = wait_until(lambda: [s for s in statuses if s.event == "waiting"], 5)
+        assert "mapper" in waiting[0].detail["reason"] and waiting[0].detail["command_id"] == "lonely"
+        assert served._thread.is_alive()
+    finally:
+        served.close()
