@@ -7,5 +7,8 @@ grounding features). `language.peer` is the only module that touches Zenoh.
 
 from .reading import read
 from .sdc import parse
+from .similarity import SIMILARITY_FEATURES, relatedness, similarity
 
-__all__ = ["parse", "read"]
+similarity_features = similarity  # the name the policy's linguistic features use (docs/contracts.md)
+
+__all__ = ["SIMILARITY_FEATURES", "parse", "read", "relatedness", "similarity", "similarity_features"]
