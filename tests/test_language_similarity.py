@@ -77,7 +77,7 @@ def test_empty_phrases_are_refused(bad):
 
 def test_parse_and_similarity_run_on_when_the_process_has_no_wordnet(monkeypatch):
     from language import lemma
-    from language import similarity as similarity_mod
+    from language import grounding as similarity_mod
 
     monkeypatch.setattr(similarity_mod, "wordnet", lambda: None)
     monkeypatch.setattr(lemma, "wordnet", lambda: None)
