@@ -46,7 +46,7 @@ generators:
     fov_deg: 120.0
     max_tries: 2000
   office-kitchen:      # thesis Table 7.5: office (start), hallway, kitchen down the hallway
-    hallway_length: [16, 22]     # whole metres
+    hallway_length: [12, 16]     # whole metres (the thesis kitchen is ~13 m from the office)
     hallway_width: 3
     room_depth: [4, 6]
     room_width: [4, 6]

@@ -108,17 +108,23 @@ def line_of_sight(p: Point, q: Point, walls: np.ndarray, end_margin: float = 1e-
     return not bool(segments_cross(p, q_short, walls).any())
 
 
-def point_segment_distance(p: Point, walls: np.ndarray) -> np.ndarray:
-    """Distance from p to each segment."""
-    if len(walls) == 0:
-        return np.full(0, np.inf)
-    x1, y1, x2, y2 = walls.T
+def points_segments_distance(points: np.ndarray, walls: np.ndarray) -> np.ndarray:
+    """Distance matrix (points × segments)."""
+    if len(walls) == 0 or len(points) == 0:
+        return np.full((len(points), len(walls)), np.inf)
+    px, py = points[:, 0:1], points[:, 1:2]
+    x1, y1, x2, y2 = (walls[:, k][None, :] for k in range(4))
     sx, sy = x2 - x1, y2 - y1
     ll = sx * sx + sy * sy
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.where(ll > EPS, ((p[0] - x1) * sx + (p[1] - y1) * sy) / np.where(ll > EPS, ll, 1.0), 0.0)
+    safe = np.where(ll > EPS, ll, 1.0)
+    t = np.where(ll > EPS, ((px - x1) * sx + (py - y1) * sy) / safe, 0.0)
     t = np.clip(t, 0.0, 1.0)
-    return np.hypot(x1 + t * sx - p[0], y1 + t * sy - p[1])
+    return np.hypot(x1 + t * sx - px, y1 + t * sy - py)
+
+
+def point_segment_distance(p: Point, walls: np.ndarray) -> np.ndarray:
+    """Distance from p to each segment."""
+    return points_segments_distance(np.array([p], dtype=float), walls)[0]
 
 
 def segment_clearance(p: Point, q: Point, walls: np.ndarray) -> float:
@@ -127,11 +133,10 @@ def segment_clearance(p: Point, q: Point, walls: np.ndarray) -> float:
         return math.inf
     if segments_cross(p, q, walls).any():
         return 0.0
-    ends = np.minimum(point_segment_distance(p, walls), point_segment_distance(q, walls))
-    own = as_segments([p[0], p[1], q[0], q[1]])
-    wall_ends = np.array([[w[0], w[1]] for w in walls] + [[w[2], w[3]] for w in walls])
-    back = min(float(point_segment_distance((x, y), own)[0]) for x, y in wall_ends)
-    return float(min(ends.min(), back))
+    ends = points_segments_distance(np.array([p, q], dtype=float), walls).min()
+    wall_ends = np.concatenate([walls[:, :2], walls[:, 2:]])
+    back = points_segments_distance(wall_ends, as_segments([p[0], p[1], q[0], q[1]])).min()
+    return float(min(ends, back))
 
 
 def polygon_area(poly: Sequence[Point]) -> float:

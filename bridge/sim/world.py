@@ -404,8 +404,15 @@ def _goal(raw: Any, objects: list[WorldObject], regions: list[Region]) -> Option
     return Goal(x, y, obj, reg)
 
 
+class _PlainDumper(yaml.SafeDumper):
+    """YAML without anchors, so that a shared vertex list reads as plain numbers."""
+
+    def ignore_aliases(self, data):
+        return True
+
+
 def dump_world(data: dict, path: str | Path) -> None:
     """Write a world mapping as YAML (after validating it)."""
     load_world(data)
     with open(path, "w", encoding="utf-8") as f:
-        yaml.safe_dump(data, f, sort_keys=False, default_flow_style=None, width=100)
+        yaml.dump(data, f, Dumper=_PlainDumper, sort_keys=False, default_flow_style=None, width=100)

@@ -1,0 +1,57 @@
+"""`langmap worlds <generator>`: write generated world files (seeded, deterministic).
+
+    langmap worlds hydrant-cone --config 2H1C --command behind --range 3 --seed 3 -o w.yaml
+    langmap worlds office-kitchen --seed 0 -o kitchen.yaml
+    langmap worlds hydrant-cone --config 1H2C --count 10 -o worlds/   # seeds 0..9
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from . import hydrant_cone, office_kitchen
+from .world import World, dump_world
+
+
+def configure(parser, command: str) -> None:
+    sub = parser.add_subparsers(dest="generator", metavar="GENERATOR", required=True)
+    hc = sub.add_parser("hydrant-cone", help="open room with hydrants and cones (thesis Tables 7.2/7.4)")
+    hc.add_argument("--config", dest="layout", default="1H1C", help="hydrants and cones, e.g. 2H1C (default %(default)s)")
+    hc.add_argument("--command", dest="relation", default="behind", choices=["behind", "nearest", "null"],
+                    help="the direction whose meaning picks the goal hydrant (default %(default)s)")
+    hc.add_argument("--range", type=float, default=None, help="sensing range in m (default configs/sim.yaml)")
+    ok = sub.add_parser("office-kitchen", help="office, hallway and kitchen down the hallway (thesis Table 7.5)")
+    ok.add_argument("--range", type=float, default=None, help="sensing range in m (default configs/sim.yaml)")
+    for p in (hc, ok):
+        p.add_argument("--seed", type=int, default=0, help="world seed (default %(default)s)")
+        p.add_argument("--count", type=int, default=1, help="worlds for seeds SEED..SEED+COUNT-1; -o is then a directory")
+        p.add_argument("-o", "--out", required=True, help="world file to write (a directory with --count > 1)")
+
+
+def make(args, seed: int) -> World:
+    if args.generator == "hydrant-cone":
+        return hydrant_cone.generate(args.layout, seed=seed, sensor_range=args.range, relation=args.relation)
+    return office_kitchen.generate(seed=seed, sensor_range=args.range)
+
+
+def run(args) -> int:
+    if args.count < 1:
+        print("langmap worlds: --count must be at least 1", file=sys.stderr)
+        return 2
+    out = Path(args.out)
+    if args.count > 1:
+        out.mkdir(parents=True, exist_ok=True)
+    for seed in range(args.seed, args.seed + args.count):
+        try:
+            world = make(args, seed)
+        except ValueError as exc:
+            print(f"langmap worlds {args.generator}: {exc}", file=sys.stderr)
+            return 2
+        path = out / f"{world.name}.yaml" if args.count > 1 else out
+        dump_world(world.raw, path)
+        goal = world.goal
+        where = f"goal {goal.object or goal.region} at ({goal.x:.2f}, {goal.y:.2f})" if goal else "no goal"
+        print(f"{path}: {world.name}: {len(world.objects)} objects, {len(world.regions)} regions, "
+              f"{len(world.places.nodes)} places, {where}; command: {world.command!r}")
+    return 0
