@@ -76,41 +76,43 @@ def _nearest_ok(particle: Particle, points: np.ndarray, label: str, ground_at: O
     return np.all(d[:, None] < np.hypot(*(others[None, :, :] - points[:, None, :]).transpose(2, 0, 1)), axis=1)
 
 
-def place(particle: Particle, node: Node, placement: Placement, model: RelationModel, ctx: Context,
-          nearest_label: Optional[str] = None) -> float:
-    """Sample node's offset from `placement.other`, rejecting observed space; returns the log factor.
-
-    When every sample lands in observed space the proposal keeps the first and the particle pays
-    `reject_likelihood`: the relation can hardly hold where the robot has looked.
-    """
+def draw(particle: Particle, kind: str, placement: Placement, model: RelationModel, ctx: Context,
+         nearest_label: Optional[str] = None, moving: Optional[str] = None) -> tuple[np.ndarray, np.ndarray]:
+    """Candidate offsets from `placement.other` for a new node and which lie in unobserved space."""
     anchor_mean, _ = particle.marginal(placement.other, ctx.sigma)
-    tries = ctx.config["placement"]["max_tries"]
     rot = frame_rotation(model, anchor_mean, placement.speaker, particle.extent(placement.other))
-    offsets = model.sample(rot, ctx.rng, tries)
+    offsets = model.sample(rot, ctx.rng, ctx.config["placement"]["max_tries"])
     if placement.inverse:
         offsets = -offsets
     points = anchor_mean + offsets
-    ok = ~ctx.space.contains(points, include_regions=node.kind == "region")
+    ok = ~ctx.space.contains(points, include_regions=kind == "region")
     if model.nearest and nearest_label is not None:
-        exclude = {node.id, placement.other}
-        if placement.inverse:
-            ok &= _nearest_ok(particle, points, nearest_label, None, anchor_mean, exclude, ctx)
-        else:
-            ok &= _nearest_ok(particle, points, nearest_label, anchor_mean, None, exclude, ctx)
+        fixed = (None, anchor_mean) if placement.inverse else (anchor_mean, None)
+        ok &= _nearest_ok(particle, points, nearest_label, *fixed, {placement.other, moving}, ctx)
+    return offsets, ok
+
+
+def commit(node: Node, placement: Placement, offsets: np.ndarray, ok: np.ndarray, ctx: Context) -> float:
+    """Hang `node` from its anchor by the first sample in unobserved space; returns the log factor.
+
+    When every sample landed in observed space the proposal keeps the first and the particle pays
+    `reject_likelihood`: the relation can hardly hold where the robot has looked.
+    """
     chosen = int(np.argmax(ok)) if ok.any() else 0
     node.anchor, node.offset, node.placement = placement.other, offsets[chosen], placement
     return 0.0 if ok.any() else math.log(ctx.config["placement"]["reject_likelihood"])
+
+
+def place(particle: Particle, node: Node, placement: Placement, model: RelationModel, ctx: Context,
+          nearest_label: Optional[str] = None) -> float:
+    """Sample node's offset from `placement.other`, rejecting observed space (§5.3)."""
+    return commit(node, placement, *draw(particle, node.kind, placement, model, ctx, nearest_label, node.id), ctx)
 
 
 def _new_node(particle: Particle, entity) -> Node:
     node = Node(particle.hypothesis_id(), entity.kind, entity.label)
     particle.nodes[node.id] = node
     return node
-
-
-def _place_unanchored(particle: Particle, node: Node, ctx: Context) -> float:
-    speaker, pose_id = speaker_of(particle)
-    return place(particle, node, Placement("unanchored", pose_id, speaker), ctx.unanchored[node.kind], ctx)
 
 
 def _choose(weights: list[float], priors: list[float], ctx: Context) -> tuple[int, float]:
@@ -121,9 +123,14 @@ def _choose(weights: list[float], priors: list[float], ctx: Context) -> tuple[in
 
 
 def ground_relation(particle: Particle, relation, figure, ground, assigned: dict, ctx: Context) -> float:
-    """Ground (figure, ground) of one relation jointly and hypothesize what is new."""
+    """Ground (figure, ground) of one relation jointly and hypothesize what is new.
+
+    A pair that needs a new node is weighted by the share of its sampled places that lie in
+    unobserved space: the relation cannot hold through a node the robot would have seen.
+    """
     model = ctx.models.get(relation.relation)
-    speaker, _ = speaker_of(particle)
+    speaker, pose_id = speaker_of(particle)
+    nearest_label = figure.label if model.nearest else None
 
     def candidates(entity):
         if entity.ref in assigned:
@@ -132,34 +139,42 @@ def ground_relation(particle: Particle, relation, figure, ground, assigned: dict
 
     fig_cands, fig_free = candidates(figure)
     gnd_cands, gnd_free = candidates(ground)
-    pairs, weights, priors = [], [], []
+    pairs, weights, priors, drawn = [], [], [], []
     for f in fig_cands:
         for g in gnd_cands:
             if f is not NEW and f == g:
                 continue
             prior = (ctx.config["alpha"] if f is NEW and fig_free else 1.0) * \
                     (ctx.config["ground_alpha"] if g is NEW and gnd_free else 1.0)
-            lik = relation_likelihood(particle, model, f, g, speaker, ctx) if f is not NEW and g is not NEW else 1.0
-            lik = max(lik, MIN_LIKELIHOOD)   # keeps every weight positive: no particle is lost to underflow
-            pairs.append((f, g))
+            if g is NEW and f is NEW:     # the ground hangs from the robot, the figure from the ground
+                placement = Placement("unanchored", pose_id, speaker)
+                samples = draw(particle, ground.kind, placement, ctx.unanchored[ground.kind], ctx)
+            elif g is NEW:
+                placement = Placement(model.name, f, speaker, inverse=True)
+                samples = draw(particle, ground.kind, placement, model, ctx, nearest_label)
+            elif f is NEW:
+                placement = Placement(model.name, g, speaker)
+                samples = draw(particle, figure.kind, placement, model, ctx, nearest_label)
+            else:
+                placement, samples = None, None
+            lik = relation_likelihood(particle, model, f, g, speaker, ctx) if samples is None else samples[1].mean()
+            pairs.append((f, g, placement, samples))
             priors.append(prior)
-            weights.append(prior * lik)
+            weights.append(prior * max(lik, MIN_LIKELIHOOD))   # every weight stays positive: no underflow
     if not pairs:   # figure and ground were both grounded to the same node earlier: nothing to add
         return 0.0
     index, log_lik = _choose(weights, priors, ctx)
-    f, g = pairs[index]
-    nearest_label = figure.label if model.nearest else None
+    f, g, placement, samples = pairs[index]
     if g is NEW:
         g_node = _new_node(particle, ground)
-        if f is NEW:
-            log_lik += _place_unanchored(particle, g_node, ctx)
-        else:
-            log_lik += place(particle, g_node, Placement(model.name, f, speaker, inverse=True), model, ctx,
-                             nearest_label)
+        log_lik += commit(g_node, placement, *samples, ctx)
         g = g_node.id
     if f is NEW:
         f_node = _new_node(particle, figure)
-        log_lik += place(particle, f_node, Placement(model.name, g, speaker), model, ctx, nearest_label)
+        if samples is not None and placement.other == g:
+            log_lik += commit(f_node, placement, *samples, ctx)
+        else:
+            log_lik += place(particle, f_node, Placement(model.name, g, speaker), model, ctx, nearest_label)
         f = f_node.id
     assigned[figure.ref], assigned[ground.ref] = f, g
     edge = (f, g, normalize(relation.relation))
@@ -176,7 +191,9 @@ def ground_entity(particle: Particle, entity, ctx: Context) -> tuple[str, float]
     if index < len(existing):
         return existing[index], log_lik
     node = _new_node(particle, entity)
-    return node.id, log_lik + _place_unanchored(particle, node, ctx)
+    speaker, pose_id = speaker_of(particle)
+    return node.id, log_lik + place(particle, node, Placement("unanchored", pose_id, speaker),
+                                    ctx.unanchored[node.kind], ctx)
 
 
 def ground_annotations(particle: Particle, annotations, ctx: Context) -> float:
