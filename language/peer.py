@@ -1,0 +1,92 @@
+"""The language peer (thesis Fig. 5.3, the NLU module) on the wire: the package's only Zenoh shell.
+
+Each command put on `langmap/<robot>/command` (plain text or JSON `{"text", "id"}`) is
+read into a `Parse`, published on `language/parse`, and its annotations on `annotations`,
+both under the command's id (a counter id when the user gave none). A command that cannot
+be read is reported on `errors` (Peer.subscribe reports what a handler raises) and the
+peer keeps serving.
+"""
+
+from __future__ import annotations
+
+import itertools
+import signal
+import sys
+import threading
+
+from bridge import keys
+from bridge.messages import Command
+from bridge.schema import WireError
+from bridge.session import Peer
+
+from .reading import read
+from .wordnet import wordnet
+
+COMPONENT = "language"
+
+
+def decode_command(payload: bytes | str) -> Command:
+    """A command from a wire payload; WireError naming the problem otherwise."""
+    if isinstance(payload, (bytes, bytearray)):
+        try:
+            payload = bytes(payload).decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise WireError("text", f"command is not UTF-8 ({exc.reason} at byte {exc.start})") from None
+    return Command.from_payload(payload)
+
+
+class LanguageService:
+    """Subscribed to the command key of `peer`'s robot; `close()` stops answering."""
+
+    def __init__(self, peer: Peer):
+        self.peer = peer
+        self._ids = itertools.count(1)
+        self._closed = threading.Event()
+        self.answered = 0
+        peer.subscribe(keys.command(peer.robot), self.handle)
+
+    def handle(self, key: str, payload: bytes) -> None:
+        if self._closed.is_set():
+            return
+        command = decode_command(payload)
+        command_id = command.id if command.id is not None else f"cmd-{next(self._ids)}"
+        parse = read(command.text, command_id)
+        if not parse.sdcs:
+            raise WireError("text", "; ".join(parse.warnings))
+        self.peer.put(keys.language_parse(self.peer.robot), parse)
+        self.peer.put(keys.annotations(self.peer.robot), parse.annotations)
+        self.answered += 1
+        self.peer.status("parsed", command_id=command_id, sdcs=len(parse.sdcs),
+                         entities=len(parse.annotations.entities), warnings=parse.warnings)
+
+    def close(self) -> None:
+        self._closed.set()
+
+
+def serve(peer: Peer) -> LanguageService:
+    """Declare the language peer's subscription on an open Peer (docs/contracts.md)."""
+    wordnet()  # load once now (seconds), so the first command is not the slow one
+    return LanguageService(peer)
+
+
+def configure(parser, command: str) -> None:
+    parser.epilog = ("Reads commands on langmap/<robot>/command; publishes langmap/<robot>/language/parse "
+                     "and langmap/<robot>/annotations.")
+
+
+def run(args) -> int:
+    done = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: done.set())
+    with Peer.from_args(COMPONENT, args) as peer:
+        service = serve(peer)
+        peer.status("ready")
+        print(f"language: reading commands on {keys.command(args.robot)}; parses on "
+              f"{keys.language_parse(args.robot)}, annotations on {keys.annotations(args.robot)}"
+              + ("" if wordnet() else " (no WordNet: string matching only)"), file=sys.stderr, flush=True)
+        try:
+            done.wait()
+        except KeyboardInterrupt:
+            pass
+        finally:
+            service.close()
+    return 0
