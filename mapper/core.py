@@ -74,7 +74,7 @@ class Mapper:
         """Eq. 5.10–5.13 for a robot observation. A seq already folded is ignored; an older one is refused."""
         if not isinstance(obs, Observation):
             raise TypeError(f"fold_observation needs an Observation, got {type(obs).__name__}")
-        obs.validate()
+        obs = Observation.from_dict(obs.to_dict())   # the wire's full validation, nested fields included
         check_observation(obs, self.config["limits"], self.config["association"]["min_range"])
         if obs.seq == self.observation_seq:
             return self.distribution()
@@ -98,7 +98,7 @@ class Mapper:
         """Eq. 5.11 for language: ground each annotation per particle (skipped without a language prior)."""
         if not isinstance(annotations, Annotations):
             raise TypeError(f"fold_annotations needs Annotations, got {type(annotations).__name__}")
-        annotations.validate()
+        annotations = Annotations.from_dict(annotations.to_dict())
         check_annotations(annotations, self.config["limits"])
         if self.config["language_prior"]:
             def step():
