@@ -33,8 +33,11 @@ def check(text: object, vocabulary: Vocabulary) -> str:
     if len(text) > vocabulary.max_chars:
         raise WireError("text", f"is {len(text)} characters, more than the {vocabulary.max_chars} allowed")
     for i, ch in enumerate(text):
-        if unicodedata.category(ch) == "Cc" and ch not in _ALLOWED_CONTROLS:
+        category = unicodedata.category(ch)
+        if category == "Cc" and ch not in _ALLOWED_CONTROLS:
             raise WireError("text", f"holds the control character U+{ord(ch):04X} at position {i}")
+        if category == "Cs":  # a lone surrogate: bytes that were not UTF-8 (e.g. from argv)
+            raise WireError("text", f"is not UTF-8 (undecodable byte at position {i})")
     return text
 
 
