@@ -18,11 +18,10 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from typing import Optional
 
+from bridge.sim.hydrant_cone import COMMANDS
+
 from .story import SUCCESS_RADIUS_M, Run, goal_error, reached, score_against
 
-COMMANDS = {None: "go to the hydrant",
-            "behind": "go to the hydrant behind the cone",
-            "nearest": "go to the hydrant nearest to the cone"}
 KITCHEN_COMMAND = "go to the kitchen that is down the hallway"
 ENVIRONMENTS = 10  # thesis §7.4: "for each configuration, we sample ten environments"
 SWEEP_RANGES = (2.0, 3.0, 5.0, 10.0, 15.0, 20.0)  # thesis Fig 7.9
@@ -106,7 +105,7 @@ def make_world(trial: Trial):
     if trial.generator == "hydrant-cone":
         return hydrant_cone.generate(trial.config, seed=trial.env_seed, sensor_range=trial.range,
                                      relation=trial.relation)
-    return office_kitchen.generate(seed=trial.env_seed)
+    return office_kitchen.generate(seed=trial.env_seed, sensor_range=trial.range)
 
 
 def run_trial(trial: Trial) -> dict:
@@ -130,10 +129,9 @@ _POLICIES: dict = {}
 def _policy(model):
     """One policy per worker process and model file (loading it is the slow part)."""
     if model not in _POLICIES:
-        from . import Policy
-        from .model import load_model
+        from .decision import Policy
 
-        _POLICIES[model] = Policy(load_model(model))
+        _POLICIES[model] = Policy(model)
     return _POLICIES[model]
 
 

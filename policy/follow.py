@@ -30,6 +30,7 @@ log = logging.getLogger(__name__)
 
 # the peers a follow needs, named as their liveliness tokens (keys.alive)
 COMPONENTS = ("mapper", "language", "policy", "robot-sim")
+PEERS_NOT_ROBOT = ("mapper", "language", "policy")  # a robot bridge may have any other name
 
 
 class FollowError(RuntimeError):
@@ -59,8 +60,8 @@ def add_run_arguments(parser) -> None:
 # ---------------------------------------------------------------- the peers in one process
 
 @contextlib.contextmanager
-def local_peers(world, robot: str = keys.DEFAULT_ROBOT, *, seed: int = 0, model=None,
-                known_map: bool = False, language_prior: bool = True, config=None):
+def local_peers(world, robot: str = keys.DEFAULT_ROBOT, *, seed: int = 0, model=None, known_map: bool = False,
+                language_prior: bool = True, max_steps: Optional[int] = None, config=None):
     """Open the four peers on a private hub and `serve` each; yields (endpoint, simulator).
 
     The mapper listens on the hub (as `langmap mapper` does); the others connect to it.
@@ -82,7 +83,7 @@ def local_peers(world, robot: str = keys.DEFAULT_ROBOT, *, seed: int = 0, model=
         robot_peer = open_peer("robot-sim", connect=[endpoint])
         served = [mapper_daemon.serve(mapper, seed=seed, language_prior=language_prior),
                   language_peer.serve(language),
-                  policy_peer.serve(policy, model=model, seed=seed)]
+                  policy_peer.serve(policy, model=model, seed=seed, max_steps=max_steps)]
         for handle in served:
             stack.callback(handle.close)
         sim = sim_peer.serve(robot_peer, world, seed=seed, known_map=known_map)
@@ -122,9 +123,8 @@ def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps
         peer.subscribe(key, lambda k, payload: events.put((k, payload)))
     wait_alive(peer, components, ready_timeout)
     watcher = _Watcher(peer.robot, command.id, robot_pose)
-    watcher.wait_for_map(events, ready_timeout)
-    run = Run(text=command.text, command_id=command.id, start_pose=watcher.pose(),
-              pose_source="simulator" if robot_pose else "robot status")
+    watcher.wait_for_map(peer, ready_timeout)
+    run = Run(text=command.text, command_id=command.id, start_pose=watcher.pose())
     started = time.monotonic()
     peer.put(keys.command(peer.robot), command)
     deadline = started + timeout
@@ -139,9 +139,7 @@ def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps
             run.end_event = "max_steps"
     run.wall_time = time.monotonic() - started
     run.final_distribution = watcher.latest
-    run.end_pose = watcher.pose()
-    if run.end_pose is not None and watcher.pose_source:
-        run.pose_source = watcher.pose_source
+    run.end_pose, run.pose_source = watcher.pose(), watcher.pose_source()
     return run
 
 
@@ -156,22 +154,26 @@ class _Watcher:
         self.robot_pose = robot_pose
         self.latest: Optional[MapDistribution] = None
         self.reported_pose: Optional[tuple] = None
-        self.pose_source = ""
         self.last_done = False  # the last action has been executed (or acknowledged)
 
-    def wait_for_map(self, events: queue.Queue, timeout: float) -> None:
-        """The first distribution shows the mapper folds the robot's observations: ready."""
+    def wait_for_map(self, peer: Peer, timeout: float) -> None:
+        """Ready when the mapper answers a map query with a distribution that folded an observation.
+
+        (The stream alone cannot say so: the mapper publishes only on change, and may have
+        published its first distribution before this follower subscribed.)
+        """
         deadline = time.monotonic() + timeout
         while self.latest is None and time.monotonic() < deadline:
-            try:
-                key, payload = events.get(timeout=0.2)
-            except queue.Empty:
-                continue
-            if key == self.distribution_key:
-                self._decode(self._distribution, None, payload)
+            for reply in peer.session.get(keys.map_query(peer.robot), timeout=1.0):
+                if reply.ok:
+                    self._decode(self._distribution, None, reply.ok.payload.to_bytes())
+            if self.latest is not None and self.latest.observation_seq < 0:
+                self.latest = None
+            if self.latest is None:
+                time.sleep(0.2)
         if self.latest is None:
-            raise FollowError(f"no map distribution within {timeout:g} s: is the robot publishing observations "
-                              f"and the mapper folding them?")
+            raise FollowError(f"no map from the mapper within {timeout:g} s: is the mapper running, and the robot "
+                              f"publishing observations?")
 
     def handle(self, run: Run, key: str, payload: bytes) -> None:
         handler = self.keys.get(key)
@@ -205,8 +207,8 @@ class _Watcher:
             return
         pose = _pose_in(detail)
         if pose is not None:
-            self.reported_pose, self.pose_source = pose, "robot status"
-        if status.event in ("action_done", "stopped") and run.steps:
+            self.reported_pose = pose
+        if status.event in ("action_done", "stopped") and status.component not in PEERS_NOT_ROBOT and run.steps:
             self.last_done = True
             run.steps[-1].pose = self.pose()
             if "distance" in detail:
@@ -215,15 +217,20 @@ class _Watcher:
             run.end_event = status.event
 
     def pose(self) -> Optional[tuple]:
+        """The best pose at hand: the simulator's truth, the robot's own report, the mapper's estimate."""
         if self.robot_pose is not None:
             return tuple(float(v) for v in self.robot_pose())
         if self.reported_pose is not None:
             return self.reported_pose
         if self.latest is not None:
-            self.pose_source = "mapper estimate"
             r = self.latest.robot
             return (r.x, r.y, r.theta)
         return None
+
+    def pose_source(self) -> str:
+        if self.robot_pose is not None:
+            return "simulator"
+        return "robot status" if self.reported_pose is not None else "mapper estimate"
 
 
 def _pose_in(detail: dict) -> Optional[tuple]:
@@ -248,8 +255,8 @@ def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int
                  known_map: bool = False, language_prior: bool = True, max_steps: int = 60,
                  timeout: float = 300.0, config=None) -> tuple[Run, object]:
     """Run the four peers here, follow `text` through `world`; returns the run and the simulator."""
-    with local_peers(world, robot, seed=seed, model=model, known_map=known_map,
-                     language_prior=language_prior, config=config) as (endpoint, sim):
+    with local_peers(world, robot, seed=seed, model=model, known_map=known_map, language_prior=language_prior,
+                     max_steps=max_steps, config=config) as (endpoint, sim):
         with Peer("follow", robot, config=config, connect=[endpoint]) as observer:
             run = follow(observer, text, max_steps=max_steps, timeout=timeout,
                          robot_pose=lambda: sim.robot.pose)

@@ -18,11 +18,10 @@ import pytest
 from bridge import keys
 from bridge.messages import Status
 from bridge.session import Peer, free_tcp_endpoint
-from bridge.sim.world import load_world
+from bridge.sim import hydrant_cone
+from bridge.sim.world import dump_world
 from policy.follow import COMPONENTS, wait_alive
 from policy.story import SUCCESS_RADIUS_M
-
-from .test_follow_inprocess import write_hydrant_world
 
 TEXT = "go to the hydrant behind the cone"
 STARTUP_S = 40.0
@@ -68,8 +67,10 @@ def private_config(tmp_path):
 
 
 def test_separate_processes_follow_a_direction_to_the_hydrant(tmp_path, processes):
-    world_path = write_hydrant_world(tmp_path)
-    hydrant = load_world(world_path).goal
+    world = hydrant_cone.generate("1H1C", seed=0, sensor_range=10.0, relation="behind")
+    world_path = tmp_path / "world.yaml"
+    dump_world(world.raw, world_path)
+    hydrant = world.goal
     config = private_config(tmp_path)
     hub = free_tcp_endpoint()
     daemons = [processes(langmap("mapper", "--listen", hub, config=config))]

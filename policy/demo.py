@@ -1,0 +1,56 @@
+"""`langmap demo` (what `make demo` runs): the hydrant behind one of two cones (thesis §7.3, Fig 7.6).
+
+It generates the thesis' two-cone one-hydrant world (1H2C) with a fixed seed, follows
+"go to the hydrant behind the cone" with every part a Zenoh peer in this process (the
+same code as `langmap follow`), prints the story of the run and writes demo.png.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+
+from .follow import FollowError, add_run_arguments, follow_world
+from .story import outcome, reached, summary, tell
+
+DEMO_TEXT = "go to the hydrant behind the cone"
+DEMO_WORLD = "1H2C"    # thesis Table 7.2/7.4 row 3: two cones, one hydrant
+DEMO_RANGE = 3.0       # m, the thesis' 1H2C sensing range
+DEMO_SEED = 7
+
+
+def configure(parser, command: str) -> None:
+    parser.add_argument("--out", default="demo.png", help="picture of the run (default %(default)s)")
+    parser.add_argument("--world-seed", type=int, default=DEMO_SEED,
+                        help="seed of the generated world (default %(default)s)")
+    parser.add_argument("--range", type=float, default=DEMO_RANGE, help="sensing range in m (default %(default)s)")
+    add_run_arguments(parser)
+
+
+def demo_world(seed: int = DEMO_SEED, sensor_range: float = DEMO_RANGE):
+    from bridge.sim import hydrant_cone
+
+    return hydrant_cone.generate(DEMO_WORLD, seed=seed, sensor_range=sensor_range, relation="behind")
+
+
+def run(args) -> int:
+    from .story import draw_run
+
+    world = demo_world(args.world_seed, args.range)
+    try:
+        result, sim = follow_world(world, DEMO_TEXT, robot=args.robot, seed=args.seed, model=args.model,
+                                   known_map=args.known_map, language_prior=not args.no_language_prior,
+                                   max_steps=args.max_steps, timeout=args.timeout, config=args.config)
+    except FollowError as exc:
+        print(f"langmap demo: {exc}", file=sys.stderr)
+        return 1
+    draw_run(world, result, sim.robot.trajectory, args.out)
+    if args.json:
+        print(json.dumps({**outcome(result), "picture": args.out}))
+        return 0
+    print(f"World: {DEMO_WORLD} (seed {args.world_seed}), sensing range {args.range:g} m; "
+          "every part ran as a Zenoh peer in this process.")
+    print("\n".join(tell(result)))
+    print(summary(result))
+    print(f"The hydrant was {'REACHED' if reached(result) else 'NOT reached'}. Picture: {args.out}")
+    return 0
