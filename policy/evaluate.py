@@ -1,0 +1,129 @@
+"""`langmap eval`: follow every direction of any corpus from its start and score it (§4.5.1).
+
+Success is stopping (on the last SDC) within a radius of the direction's goal (default 1.5 m,
+thesis §7.3); also reported: whether it stopped at the demonstration's last place, the mean
+ending error, and the ratio of distance traveled to the demonstration's length. `--random`
+scores the thesis' random-destination baseline in expectation over the world's places.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from dataclasses import asdict, dataclass
+from typing import Optional, Sequence
+
+import numpy as np
+
+from .corpus import Corpus, CorpusError, load_corpus
+from .episode import run_episode, with_start
+
+
+@dataclass
+class DirectionResult:
+    corpus: str
+    id: str
+    text: str
+    success: bool
+    at_last_place: bool
+    error: float
+    distance: float
+    demo_length: float
+    decisions: int
+    end_event: str
+
+
+def demo_length(world, path: Sequence[str]) -> float:
+    pts = np.array([world.places.nodes[p] for p in path], float)
+    return float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
+
+
+def random_destination(corpus: Corpus, radius: float) -> list[DirectionResult]:
+    """Thesis Table 4.1's random baseline: a uniformly random place, in expectation."""
+    out = []
+    pts = np.array(list(corpus.world.places.nodes.values()), float)
+    for d in corpus.directions:
+        errors = np.hypot(pts[:, 0] - d.goal[0], pts[:, 1] - d.goal[1])
+        out.append(DirectionResult(corpus.path.name, d.id, d.text, bool(np.mean(errors <= radius) >= 0.5),
+                                   False, float(errors.mean()), float("nan"), demo_length(corpus.world, d.path),
+                                   0, "random"))
+    return out
+
+
+def evaluate(corpora: Sequence[Corpus], policy, radius: float = 1.5, known_map: bool = False,
+             language_prior: bool = True, seed: int = 0, max_steps: Optional[int] = None,
+             progress=None) -> list[DirectionResult]:
+    results = []
+    for corpus in corpora:
+        world = corpus.world
+        for d in corpus.directions:
+            run = run_episode(with_start(world, d.start), d.text, policy, seed=seed, known_map=known_map,
+                              language_prior=language_prior, max_steps=max_steps, goal=d.goal, success_radius=radius)
+            end_place = world.places.nearest(run.end_pose[0], run.end_pose[1])
+            results.append(DirectionResult(
+                corpus.path.name, d.id, d.text, bool(run.reached), run.end_event == "arrived" and end_place == d.path[-1],
+                float(run.goal_distance), float(run.distance), demo_length(world, d.path), run.decisions, run.end_event))
+            if progress:
+                progress(len(results))
+    return results
+
+
+def summary(results: Sequence[DirectionResult]) -> dict:
+    n = len(results)
+    ratios = [r.distance / r.demo_length for r in results if r.demo_length > 0 and math.isfinite(r.distance)]
+    return {"directions": n,
+            "success_rate": sum(r.success for r in results) / n if n else 0.0,
+            "at_last_place_rate": sum(r.at_last_place for r in results) / n if n else 0.0,
+            "mean_error_m": float(np.mean([r.error for r in results])) if n else float("nan"),
+            "path_length_ratio": float(np.mean(ratios)) if ratios else float("nan")}
+
+
+def configure(parser, command: str) -> None:
+    parser.add_argument("--corpus", nargs="+", required=True, metavar="FILE", help="corpus files (DESIGN.md §Corpus)")
+    parser.add_argument("--model", default=None, help="policy model (default: the shipped default model)")
+    parser.add_argument("--radius", type=float, default=1.5, help="success radius around the goal, m (default %(default)s)")
+    parser.add_argument("--known-map", action="store_true", help="baseline: the simulator reveals everything")
+    parser.add_argument("--no-language-prior", action="store_true", help="baseline: the mapper ignores annotations")
+    parser.add_argument("--random", action="store_true", help="baseline: a random destination (in expectation)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--max-steps", type=int, default=None)
+    parser.add_argument("--json", action="store_true", help="print per-direction results and the summary as JSON")
+
+
+def run(args) -> int:
+    try:
+        corpora = [load_corpus(p) for p in args.corpus]
+    except CorpusError as exc:
+        print(f"langmap eval: {exc}", file=sys.stderr)
+        return 2
+    total = sum(len(c.directions) for c in corpora)
+    if args.random:
+        results = [r for c in corpora for r in random_destination(c, args.radius)]
+    else:
+        from .decision import Policy
+        from .model import ModelError
+
+        try:
+            policy = Policy(args.model)
+        except ModelError as exc:
+            print(f"langmap eval: {exc}", file=sys.stderr)
+            return 2
+
+        def progress(i):
+            print(f"\r{i}/{total} directions", end="" if i < total else "\n", file=sys.stderr, flush=True)
+
+        results = evaluate(corpora, policy, args.radius, args.known_map, not args.no_language_prior, args.seed,
+                           args.max_steps, progress)
+    stats = summary(results)
+    if args.json:
+        print(json.dumps({"summary": stats, "directions": [asdict(r) for r in results]}, indent=1))
+        return 0
+    print(f"{'direction':<44} {'ok':>3} {'error m':>8} {'dist m':>7} {'demo m':>7} {'steps':>5}  end")
+    for r in results:
+        print(f"{(r.corpus + ':' + r.id)[:44]:<44} {'yes' if r.success else 'no':>3} {r.error:8.2f} "
+              f"{r.distance:7.2f} {r.demo_length:7.2f} {r.decisions:5d}  {r.end_event}")
+    print(f"\nsuccess within {args.radius:g} m: {stats['success_rate']:.0%} of {stats['directions']}   "
+          f"at the path's last place: {stats['at_last_place_rate']:.0%}   mean ending error: "
+          f"{stats['mean_error_m']:.2f} m   path-length ratio: {stats['path_length_ratio']:.2f}")
+    return 0
