@@ -169,6 +169,7 @@ class Observation(Message):
     sensor: Optional[Sensor] = None
     occluders: Optional[list[Segment]] = None  # wall segments seen, robot frame
     places: Optional[Places] = None
+    regions: Optional[list[RegionObservation]] = None  # known-map mode: every region, extent in the robot frame
 
     def validate(self) -> None:
         _need(self.seq >= 0, "seq", "must not be negative")

@@ -119,6 +119,10 @@ def test_known_map_reveals_everything():
     assert len(obs.places.edges) == len(w.places.edges)
     assert sum(not n.frontier for n in obs.places.nodes) == 1
     assert len(obs.occluders) == len(w.segments)
+    assert sorted(r.label for r in obs.regions) == ["kitchen", "office"]
+    kitchen = next(r for r in obs.regions if r.label == "kitchen")
+    assert kitchen.extent[0] == pytest.approx(geo.to_frame(w.robot, *w.regions[1].polygon[0]))
+    assert SimRobot(w).initial_observation().regions is None  # unknown map: only the region it is in
 
 
 def test_stop_and_invalid_actions_move_nothing():

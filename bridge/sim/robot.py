@@ -26,7 +26,7 @@ from bridge.schema import WireError
 from . import geometry as geo
 from . import sensing
 from .config import load_config
-from .world import World
+from .world import Region, World
 
 
 class SimRobot:
@@ -185,7 +185,8 @@ class SimRobot:
         observation = Observation(
             seq=self._seq, stamp=self._time, odometry=odometry, detections=detections,
             region=self._region(pose), sensor=Sensor(range=self.world.sensor.range, fov=self.world.sensor.fov),
-            occluders=occluders, places=self._places())
+            occluders=occluders, places=self._places(),
+            regions=[self._region_extent(r, pose) for r in self.world.regions] if reveal else None)
         self._trajectory.append(pose)
         self.latest = observation
         return observation
@@ -225,6 +226,10 @@ class SimRobot:
             return None
         transition = region.id != self._region_id
         self._region_id = region.id
+        return self._region_extent(region, pose, transition)
+
+    @staticmethod
+    def _region_extent(region: Region, pose: geo.Pose, transition: bool = False) -> RegionObservation:
         extent = [geo.to_frame(pose, x, y) for x, y in region.polygon]
         return RegionObservation(label=region.label, transition=transition, extent=extent)
 
