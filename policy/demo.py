@@ -11,7 +11,7 @@ import json
 import sys
 
 from .follow import FollowError, add_run_arguments, follow_world
-from .story import outcome, reached, summary, tell
+from .story import draw_run, outcome, reached, summary, tell
 
 DEMO_TEXT = "go to the hydrant behind the cone"
 DEMO_WORLD = "1H2C"    # thesis Table 7.2/7.4 row 3: two cones, one hydrant
@@ -34,8 +34,6 @@ def demo_world(seed: int = DEMO_SEED, sensor_range: float = DEMO_RANGE):
 
 
 def run(args) -> int:
-    from .story import draw_run
-
     world = demo_world(args.world_seed, args.range)
     try:
         result, sim = follow_world(world, DEMO_TEXT, robot=args.robot, seed=args.seed, model=args.model,
@@ -44,7 +42,7 @@ def run(args) -> int:
     except FollowError as exc:
         print(f"langmap demo: {exc}", file=sys.stderr)
         return 1
-    draw_run(world, result, sim.robot.trajectory, args.out)
+    draw_run(world, result, args.out)
     if args.json:
         print(json.dumps({**outcome(result), "picture": args.out}))
         return 0

@@ -24,7 +24,7 @@ from bridge.messages import Action, Command, MapDistribution, Parse, Status
 from bridge.schema import WireError
 from bridge.session import Peer, free_tcp_endpoint
 
-from .story import Run, Step, outcome, score_against, summary, tell
+from .story import Run, Step, draw_run, outcome, score_against, summary, tell
 
 log = logging.getLogger(__name__)
 
@@ -140,6 +140,8 @@ def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps
     run.wall_time = time.monotonic() - started
     run.final_distribution = watcher.latest
     run.end_pose, run.pose_source = watcher.pose(), watcher.pose_source()
+    if run.steps and run.steps[-1].pose is None:
+        run.steps[-1].pose = run.end_pose  # the final stop, before the robot's acknowledgement came
     return run
 
 
@@ -290,21 +292,24 @@ def _in_process(args) -> Run:
     result, sim = follow_world(world, args.text, robot=args.robot, seed=args.seed, model=args.model,
                                known_map=args.known_map, language_prior=not args.no_language_prior,
                                max_steps=args.max_steps, timeout=args.timeout, config=args.config)
-    if getattr(args, "render", None):
-        from .picture import draw_run
-        draw_run(world, result, sim.robot.trajectory, args.render)
+    if args.render:
+        draw_run(world, result, args.render)
     return result
 
 
 def _attach(args) -> Run:
-    if args.known_map or args.no_language_prior or args.model or args.render:
-        raise FollowError("--known-map, --no-language-prior, --model and --render configure the peers this "
-                          "process starts; with --connect, pass them to the running daemons instead")
+    if args.known_map or args.no_language_prior or args.model:
+        raise FollowError("--known-map, --no-language-prior and --model configure the peers this process "
+                          "starts; with --connect, pass them to the running daemons instead")
+    if args.render and not args.world:
+        raise FollowError("--render with --connect needs --world FILE to draw the run on")
     with Peer("follow", args.robot, config=args.config, listen=args.listen, connect=args.connect) as observer:
         result = follow(observer, args.text, max_steps=args.max_steps, timeout=args.timeout)
     if args.world:
         from bridge.sim.world import load_world
         score_against(result, load_world(args.world))
+        if args.render:
+            draw_run(load_world(args.world), result, args.render)
     return result
 
 

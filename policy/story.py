@@ -14,7 +14,7 @@ from typing import Optional
 
 from bridge.client import most_probable_hypotheses
 from bridge.messages import Action, MapDistribution, Parse
-from bridge.sim.geometry import point_in_polygon
+from bridge.sim.geometry import from_frame, point_in_polygon
 
 # Thesis §7.3/§7.4: "a run is successful if the robot's final destination is within
 # 1.5 m of the intended goal". A definition of the metric, not a tunable parameter.
@@ -50,6 +50,7 @@ class Run:
     goal_region: Optional[list[tuple[float, float]]] = None  # polygon, when the goal is a region
     wall_time: float = 0.0
     pose_source: str = "simulator"  # or "mapper estimate" when only the wire was seen
+    map_origin: Optional[Pose] = None  # the mapper's `map` frame (the start pose) in the world frame
 
     @property
     def decisions(self) -> int:
@@ -66,12 +67,14 @@ class Run:
 
 
 def score_against(run: Run, world) -> Run:
-    """Give the run the world's intended goal (a point, and the polygon of a goal region)."""
+    """Relate the run to the world's truth: its intended goal (a point, and the polygon of a
+    goal region) and where the mapper's `map` frame (the robot's start) sits in the world."""
     goal = world.goal
     if goal is not None:
         run.goal = (goal.x, goal.y)
         if goal.region is not None:
             run.goal_region = [tuple(p) for p in next(r.polygon for r in world.regions if r.id == goal.region)]
+    run.map_origin = tuple(world.robot)
     return run
 
 
@@ -148,31 +151,41 @@ def _ending(run: Run) -> str:
 # ---------------------------------------------------------------- the story
 
 def tell(run: Run) -> list[str]:
-    """What it read, hypothesized, looked at and where it stopped, one line per event."""
+    """What it read, hypothesized, looked at and where it stopped, one line per event.
+
+    Positions are in the world frame when the run knows where the map frame sits
+    (`score_against`), else in the mapper's `map` frame.
+    """
     lines = [f'Direction: "{run.text}"']
     if run.parse is not None:
         clauses = "; ".join(f"{i + 1}) {_clause(sdc)}" for i, sdc in enumerate(run.parse.sdcs)) or "nothing to follow"
         lines.append(f"Read it as {len(run.parse.sdcs)} clause(s): {clauses}")
     if run.start_pose is not None:
-        lines.append(f"Started at ({run.start_pose[0]:.1f}, {run.start_pose[1]:.1f}).")
+        lines.append(f"Started at {_xy(run.start_pose)}.")
+    here = _to_world(run)
     seen: list[tuple[str, float, float]] = []
     for i, step in enumerate(run.steps, start=1):
         dist = step.distribution
         if dist is not None:
-            new = _newly_observed(dist, seen)
-            if new:
-                lines.append("  saw " + ", ".join(f"a {label} at ({x:.1f}, {y:.1f})" for label, x, y in new))
+            lines += _saw(dist, seen, here)
             hyps = most_probable_hypotheses(dist, top=2)
             if hyps:
                 lines.append("  believed " + ", ".join(
-                    f"a {label} exists with p={p:.2f}, around ({x:.1f}, {y:.1f})" for label, p, (x, y) in hyps))
-        lines.append(f"Step {i}: {_decision(step)}")
+                    f"a {label} exists with p={p:.2f}, around {_xy(here(x, y))}" for label, p, (x, y) in hyps))
+        lines.append(f"Step {i}: {_decision(step, here)}")
     if run.final_distribution is not None:
-        new = _newly_observed(run.final_distribution, seen)
-        if new:
-            lines.append("  saw " + ", ".join(f"a {label} at ({x:.1f}, {y:.1f})" for label, x, y in new))
+        lines += _saw(run.final_distribution, seen, here)
     lines.append(_where_it_stopped(run))
     return lines
+
+
+def _to_world(run: Run):
+    origin = run.map_origin
+    return (lambda x, y: from_frame(origin, x, y)) if origin is not None else (lambda x, y: (x, y))
+
+
+def _xy(point) -> str:
+    return f"({point[0]:.1f}, {point[1]:.1f})"
 
 
 def _clause(sdc) -> str:
@@ -180,13 +193,13 @@ def _clause(sdc) -> str:
     return " ".join(w for w in words if w)
 
 
-def _decision(step: Step) -> str:
+def _decision(step: Step, here) -> str:
     action = step.action
-    where = f" at ({step.pose[0]:.1f}, {step.pose[1]:.1f})" if step.pose else ""
+    where = f" at {_xy(step.pose)}" if step.pose else ""
     if action.kind == "stop":
         return f"declared clause {action.sdc_index + 1} done and stopped{where}"
     place = _place_position(step.distribution, action.target)
-    target = f"place {action.target}" + (f" ({place[0]:.1f}, {place[1]:.1f})" if place else "")
+    target = f"place {action.target}" + (f" {_xy(here(*place))}" if place else "")
     toward = f", looking for the {action.landmark}" if action.landmark else ""
     verb = "backtracked to" if action.kind == "backtrack" else "explored toward"
     return f"{verb} {target}{toward} (clause {action.sdc_index + 1}, cost {action.cost:.2f}); now{where}"
@@ -201,8 +214,8 @@ def _place_position(dist: Optional[MapDistribution], place_id) -> Optional[tuple
     return None
 
 
-def _newly_observed(dist: MapDistribution, seen: list, radius: float = SUCCESS_RADIUS_M) -> list:
-    """Observed objects/regions of the most probable map not yet told (within `radius` of one told)."""
+def _saw(dist: MapDistribution, seen: list, here, radius: float = SUCCESS_RADIUS_M) -> list[str]:
+    """The observed objects/regions of the most probable map not yet told (none within `radius` of one told)."""
     if not dist.particles:
         return []
     best = max(dist.particles, key=lambda p: p.weight)
@@ -210,17 +223,83 @@ def _newly_observed(dist: MapDistribution, seen: list, radius: float = SUCCESS_R
     for node in best.nodes:
         if node.status != "observed":
             continue
-        x, y = node.mean
+        x, y = here(*node.mean)
         if any(label == node.label and math.hypot(x - sx, y - sy) < radius for label, sx, sy in seen):
             continue
         seen.append((node.label, x, y))
-        new.append((node.label, x, y))
-    return new
+        new.append(f"a {node.label} at {_xy((x, y))}")
+    return ["  saw " + ", ".join(new)] if new else []
 
 
 def _where_it_stopped(run: Run) -> str:
-    where = f" at ({run.end_pose[0]:.1f}, {run.end_pose[1]:.1f})" if run.end_pose else ""
+    where = f" at {_xy(run.end_pose)}" if run.end_pose else ""
     error = goal_error(run)
     verdict = {True: "the goal was reached", False: "the goal was NOT reached", None: "no goal to compare"}[reached(run)]
     off = f", {error:.1f} m from the goal" if error is not None else ""
     return f"Ended{where} ({_ending(run)}){off}: {verdict}."
+
+
+# ---------------------------------------------------------------- the picture
+
+def path_by_sdc(run: Run, world) -> tuple[list[tuple[float, float]], list[int]]:
+    """The places the robot passed, in the world frame, and the indices where each SDC began.
+
+    Read from the actions' place paths (the robot moves place to place), so it works for
+    any run whose world is known, in process or over the wire.
+    """
+    nodes = world.places.nodes
+    points = [tuple(run.start_pose[:2]) if run.start_pose else tuple(world.robot[:2])]
+    breaks, sdc = [], 0
+    for step in run.steps:
+        if step.action.sdc_index != sdc:
+            sdc = step.action.sdc_index
+            breaks.append(len(points) - 1)
+        points += [tuple(nodes[p]) for p in step.action.path if p in nodes and tuple(nodes[p]) != points[-1]]
+    return points, breaks
+
+
+def chosen_steps(run: Run, panels: int = 3) -> list[int]:
+    """Which steps to picture (thesis Figs 7.6/7.7: the start, the middle, the end)."""
+    have = [i for i, s in enumerate(run.steps) if s.distribution is not None]
+    if len(have) <= panels:
+        return have
+    return sorted({have[round(k * (len(have) - 1) / (panels - 1))] for k in range(panels)})
+
+
+def draw_run(world, run: Run, path: str, panels: int = 3) -> None:
+    """One PNG: the map distribution at chosen steps with the path so far, coloured by SDC."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from bridge.sim.render import draw_distribution, draw_path, draw_world
+
+    points, breaks = path_by_sdc(run, world)
+    chosen = chosen_steps(run, panels) or [None]
+    fig, axes = plt.subplots(1, len(chosen), figsize=(max(6.0, 4.6 * len(chosen)), 4.8), squeeze=False)
+    for ax, index in zip(axes[0], chosen):
+        draw_world(ax, world, places=False, truth_alpha=0.3)
+        if index is None:
+            draw_path(ax, points, breaks)
+            ax.set_title("path")
+            continue
+        step = run.steps[index]
+        draw_distribution(ax, step.distribution, origin=run.map_origin or world.robot)
+        upto = _points_before(run, index, world)
+        draw_path(ax, points[:upto], [b for b in breaks if b < upto])
+        ax.set_title(f"step {index + 1} of {run.decisions}: {step.action.kind}", fontsize=9)
+    handles, names = axes[0][-1].get_legend_handles_labels()
+    if handles:
+        axes[0][-1].legend(handles, names, loc="upper right", fontsize=7)
+    verdict = {True: "reached", False: "not reached", None: "no goal"}[reached(run)]
+    fig.suptitle(f'"{run.text}": {verdict}, {run.distance or 0:.1f} m, {run.decisions} decisions', fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def _points_before(run: Run, index: int, world) -> int:
+    """How many path points the robot had reached when it made decision `index` (+1: the start)."""
+    before = Run(text=run.text, command_id=run.command_id, start_pose=run.start_pose, steps=run.steps[:index])
+    return len(path_by_sdc(before, world)[0])
