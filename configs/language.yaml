@@ -239,6 +239,22 @@ relative_markers:
   - that
   - which
 
+# Sides after a landmark ("the first door on your left"): an SDC cannot hold them yet;
+# dropped with a warning rather than glued onto the landmark.
+side_phrases:
+  - on your left
+  - on your right
+  - on the left
+  - on the right
+  - to your left
+  - to your right
+  - on the left side
+  - on the right side
+  - on your left side
+  - on your right side
+  - on the left hand side
+  - on the right hand side
+
 # Determiners and quantifiers stripped from landmark phrases.
 determiners: [the, a, an, this, that, these, those, your, my, our, its, some, any, another, other, each, every, one]
 

@@ -155,6 +155,9 @@ def _landmark_phrase(words: Tokens, i: int, vocab: Vocabulary,
     label, i = _noun_phrase(words, i, vocab, warnings)
     if label is None:
         return _Landmark(), i
+    if side := vocab.side_phrases.match(words, i):
+        warnings.append(f"side {' '.join(words[i:i + side[1]])!r} of {label!r} is not part of an SDC; ignored")
+        i += side[1]
     start = i
     if marker := vocab.relative_markers.match(words, i):
         i += marker[1]
@@ -191,7 +194,8 @@ def _noun_phrase(words: Tokens, i: int, vocab: Vocabulary,
 def _ends_noun_phrase(words: Tokens, i: int, vocab: Vocabulary, after_first: bool) -> bool:
     """A relation, relative clause or precondition ends it; so does a verb (a missing comma)."""
     if (vocab.nav_relations.match(words, i) or vocab.path_relations.match(words, i)
-            or vocab.relative_markers.match(words, i) or vocab.preconditions.match(words, i)):
+            or vocab.relative_markers.match(words, i) or vocab.preconditions.match(words, i)
+            or vocab.side_phrases.match(words, i)):
         return True
     if not after_first:
         return False

@@ -67,6 +67,7 @@ class Vocabulary:
     path_only_relations: frozenset[str]
     preconditions: PhraseTable
     relative_markers: PhraseTable
+    side_phrases: PhraseTable
     determiners: frozenset[str]
     counts: PhraseTable  # cardinals and ordinals: stripped from landmarks
     repeats: PhraseTable
@@ -99,6 +100,7 @@ def from_config(data: dict) -> Vocabulary:
         path_only_relations=frozenset(data["path_only_relations"]),
         preconditions=_table(data["preconditions"]),
         relative_markers=_table(data["relative_markers"]),
+        side_phrases=_table(data["side_phrases"]),
         determiners=frozenset(data["determiners"]),
         counts=_table({**digits, **numbers, **{k: int(v) for k, v in data["ordinals"].items()}}),
         repeats=_table({**{k: int(v) for k, v in data["repeats"].items()},

@@ -1,0 +1,110 @@
+"""`langmap bench language`: parser accuracy on the hand-annotated gold SDCs (issue 4).
+
+Per set of fixtures: how often the number of SDCs is right, per-field accuracy over SDC
+slots (a missing or extra SDC counts as wrong in every field), and whole-direction exact
+match. The thesis corpus and the user development set are what the parser was tuned on;
+the held-out set was written before the parser and never tuned on.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from bridge.messages import SDC
+from bridge.schema import WireError
+
+from .fixtures import FIELDS, FIXTURE_DIR, GoldDirection, load_gold
+from .sdc import parse
+
+# (name, fixture file, tuned on it?)
+SETS = (("corpus", "corpus.yaml", True), ("user", "user.yaml", True), ("held-out", "heldout.yaml", False))
+
+
+@dataclass
+class Score:
+    name: str
+    tuned: bool
+    directions: int
+    sdcs: int
+    count: float
+    fields: dict[str, float]
+    exact: float
+    ms_per_direction: float
+    misses: list[dict]
+
+    def to_dict(self, with_misses: bool) -> dict:
+        out = {k: v for k, v in vars(self).items() if k != "misses"}
+        if with_misses:
+            out["misses"] = self.misses
+        return out
+
+
+def _predict(text: str) -> list[SDC]:
+    try:
+        return parse(text)
+    except WireError:
+        return []
+
+
+def score(name: str, gold: list[GoldDirection], tuned: bool) -> Score:
+    """Accuracy of `language.parse` against `gold`."""
+    slots = right_count = exact = 0
+    right = dict.fromkeys(FIELDS, 0)
+    misses = []
+    started = time.perf_counter()
+    predictions = [_predict(g.text) for g in gold]
+    elapsed = time.perf_counter() - started
+    for g, got in zip(gold, predictions):
+        n = max(len(g.sdcs), len(got))
+        slots += n
+        right_count += len(got) == len(g.sdcs)
+        exact += tuple(got) == g.sdcs
+        for i in range(min(len(got), len(g.sdcs))):
+            for f in FIELDS:
+                right[f] += getattr(got[i], f) == getattr(g.sdcs[i], f)
+        if tuple(got) != g.sdcs:
+            misses.append({"text": g.text, "gold": [vars(s) for s in g.sdcs], "got": [vars(s) for s in got]})
+    total = len(gold) or 1
+    return Score(name=name, tuned=tuned, directions=len(gold), sdcs=sum(len(g.sdcs) for g in gold),
+                 count=right_count / total, fields={f: right[f] / (slots or 1) for f in FIELDS},
+                 exact=exact / total, ms_per_direction=1000 * elapsed / total, misses=misses)
+
+
+def run_bench(fixture_dir: Path = FIXTURE_DIR) -> list[Score]:
+    parse("go to the door")  # load WordNet and the tables before timing
+    return [score(name, load_gold(fixture_dir / file), tuned) for name, file, tuned in SETS
+            if (fixture_dir / file).exists()]
+
+
+def render(scores: list[Score]) -> str:
+    head = ["set", "tuned", "dirs", "sdcs", "#sdcs", *FIELDS, "exact", "ms/dir"]
+    rows = [head] + [[s.name, "yes" if s.tuned else "no", str(s.directions), str(s.sdcs), f"{s.count:.1%}",
+                      *(f"{s.fields[f]:.1%}" for f in FIELDS), f"{s.exact:.1%}", f"{s.ms_per_direction:.2f}"]
+                     for s in scores]
+    widths = [max(len(r[i]) for r in rows) for i in range(len(head))]
+    return "\n".join("  ".join(c.rjust(w) if j else c.ljust(w) for j, (c, w) in enumerate(zip(r, widths)))
+                     for r in rows)
+
+
+def configure(parser, command: str) -> None:
+    parser.add_argument("--json", action="store_true", help="print the scores as JSON")
+    parser.add_argument("--fixtures", type=Path, default=FIXTURE_DIR,
+                        help="directory of gold fixtures (default %(default)s)")
+    parser.add_argument("--misses", action="store_true", help="also list every direction not matched exactly")
+
+
+def run(args) -> int:
+    scores = run_bench(args.fixtures)
+    if args.json:
+        print(json.dumps({"sets": [s.to_dict(args.misses) for s in scores]}, indent=2))
+        return 0
+    print("language parser vs hand-annotated gold SDCs (per-field accuracy over SDC slots)")
+    print(render(scores))
+    if args.misses:
+        for s in scores:
+            for m in s.misses:
+                print(f"\n[{s.name}] {m['text']}\n  gold: {m['gold']}\n  got:  {m['got']}")
+    return 0
