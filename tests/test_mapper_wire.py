@@ -1,0 +1,177 @@
+"""The mapper daemon over real in-process Zenoh: stream, queries, and a fuzz of bad payloads."""
+
+import json
+import math
+import queue
+import random
+
+import pytest
+
+from bridge import keys
+from bridge.messages import Annotations, Entity, ErrorReport, MapDistribution, Relation
+from mapper.daemon import serve
+from mapper.scripted import ScriptedRobot, behind
+from tests.conftest import wait_until
+
+CONE_A, CONE_B = (4.0, 2.0), (4.0, -2.0)
+HYDRANT = tuple(behind(CONE_B, 1.5))
+ANNOTATIONS = Annotations(command_id="c7",
+                          entities=[Entity(ref="e0", label="hydrant"), Entity(ref="e1", label="cone")],
+                          relations=[Relation(relation="behind", figure="e0", ground="e1")])
+
+
+def query(peer, selector, timeout=10.0):
+    replies = list(peer.session.get(selector, timeout=timeout))
+    assert len(replies) == 1, f"{len(replies)} replies to {selector}"
+    reply = replies[0]
+    return (True, reply.ok.payload.to_bytes()) if reply.ok is not None else (False, reply.err.payload.to_bytes())
+
+
+@pytest.fixture
+def wire(make_peer):
+    mapper_peer = make_peer("mapper")
+    service = serve(mapper_peer, config={"particles": 30}, seed=1)
+    client = make_peer("robot")
+    stream, errors = queue.Queue(), queue.Queue()
+    client.subscribe(keys.map_distribution(), lambda k, p: stream.put(MapDistribution.from_json(p)))
+    client.subscribe(keys.errors(), lambda k, p: errors.put(ErrorReport.from_json(p)))
+    wait_until(lambda: list(client.session.liveliness().get(keys.alive(component="mapper"), timeout=1.0)))
+    yield service, client, stream, errors
+    service.close()
+
+
+def next_distribution(stream, timeout=10.0):
+    return stream.get(timeout=timeout)
+
+
+def test_stream_and_label_query_over_the_wire(wire):
+    service, client, stream, errors = wire
+    robot = ScriptedRobot([("cone", *CONE_A), ("cone", *CONE_B), ("hydrant", *HYDRANT)])
+    start = robot.move((0.0, 0.0, 0.0))
+    client.put(keys.observations(), start)
+    first = next_distribution(stream)
+    assert first.observation_seq == 0 and len(first.particles) == 30
+    client.put(keys.observations(), start)     # the robot republishes while idle: ignored, nothing published
+    client.put(keys.annotations(), ANNOTATIONS)
+    second = next_distribution(stream)
+    assert second.command_id == "c7" and second.seq == first.seq + 1
+    for pose in [(2.0, 2.5, 0.3), (4.0, 3.5, -0.3), (5.5, 1.0, -1.57), (5.0, -0.5, -1.57)]:
+        client.put(keys.observations(), robot.move(pose))
+    last = None
+    while last is None or last.observation_seq < 4:
+        last = next_distribution(stream)
+    assert last.seq == second.seq + 4 and errors.empty()
+
+    ok, payload = query(client, keys.map_query() + "?label=hydrant")
+    assert ok
+    view = json.loads(payload)
+    assert view["label"] == "hydrant" and len(view["particles"]) == 30
+    near = sum(p["weight"] for p in view["particles"]
+               if any(n["status"] == "observed" and math.dist(n["mean"], HYDRANT) < 1.0 for n in p["nodes"]))
+    assert near > 0.95
+    assert all(n["label"] == "hydrant" for p in view["particles"] for n in p["nodes"])
+
+    ok, payload = query(client, keys.map_query() + "?summary")
+    summary = json.loads(payload)
+    assert ok and summary["particles"] == 30 and summary["observation_seq"] == 4 and summary["command_id"] == "c7"
+    ok, payload = query(client, keys.map_query())
+    assert ok and MapDistribution.from_json(payload).seq == last.seq
+    ok, payload = query(client, keys.map_query() + "?colour=blue")
+    assert not ok and "unknown colour" in ErrorReport.from_json(payload).reason
+
+
+def bad_payloads(valid_obs: dict, valid_ann: dict, folded: int, count: int, seed: int = 0) -> list[tuple[str, bytes]]:
+    """Payloads each invalid by construction: random bytes, truncations, poisoned or missing fields,
+    seqs older than `folded`, semantic nonsense, wrong schema tags, one oversized payload."""
+    rng = random.Random(seed)
+    obs_key, ann_key = keys.observations(), keys.annotations()
+
+    def numeric_paths(value, path=()):
+        if isinstance(value, dict):
+            for k, v in value.items():
+                yield from numeric_paths(v, path + (k,))
+        elif isinstance(value, list):
+            for i, v in enumerate(value):
+                yield from numeric_paths(v, path + (i,))
+        elif isinstance(value, (int, float)) and not isinstance(value, bool):
+            yield path
+
+    def with_value(doc, path, value):
+        doc = json.loads(json.dumps(doc))
+        node = doc
+        for p in path[:-1]:
+            node = node[p]
+        if value is KeyError:
+            del node[path[-1]]
+        else:
+            node[path[-1]] = value
+        return doc
+
+    obs_numbers = list(numeric_paths(valid_obs))
+    required_obs = [("seq",), ("stamp",), ("odometry",), ("odometry", "dx"), ("detections", 0, "x"),
+                    ("detections", 0, "label"), ("sensor", "range"), ("schema",)]
+    required_ann = [("command_id",), ("entities", 0, "ref"), ("entities", 0, "label"), ("relations", 0, "figure")]
+    out = [(obs_key, b"{" * 10 + b"x" * (9 * 1024 * 1024))]        # oversized
+    while len(out) < count:
+        kind = rng.randrange(10)
+        if kind == 0:
+            out.append((rng.choice([obs_key, ann_key]), bytes(rng.randrange(256) for _ in range(rng.randrange(1, 64)))))
+        elif kind == 1:
+            text = json.dumps(rng.choice([valid_obs, valid_ann]))
+            out.append((rng.choice([obs_key, ann_key]), text[:rng.randrange(1, len(text) - 1)].encode()))
+        elif kind == 2:
+            poison = rng.choice(["NaN", "Infinity", "-Infinity", '"7"', "null", "[]", "{}", "true"])
+            marker = 987654.321
+            doc = with_value(valid_obs, rng.choice(obs_numbers), marker)
+            out.append((obs_key, json.dumps(doc).replace(str(marker), poison).encode()))
+        elif kind == 3:
+            out.append((obs_key, json.dumps(with_value(valid_obs, rng.choice(required_obs), KeyError)).encode()))
+        elif kind == 4:
+            out.append((ann_key, json.dumps(with_value(valid_ann, rng.choice(required_ann), KeyError)).encode()))
+        elif kind == 5:
+            out.append((obs_key, json.dumps(with_value(valid_obs, ("seq",), rng.randrange(0, folded))).encode()))
+        elif kind == 6:
+            path, value = rng.choice([(("detections", 0, "sigma", 0), -1.0), (("detections", 0, "x"), 1e9),
+                                      (("detections", 0, "label"), "  "), (("sensor", "fov"), 0.0),
+                                      (("odometry", "dx"), 5e3), (("detections", 0, "x"), 0.0),
+                                      (("odometry", "sigma"), [0.1, 0.1]), (("detections",), [valid_obs["detections"][0]] * 600)])
+            doc = with_value(valid_obs, path, value)
+            if path == ("detections", 0, "x"):
+                doc["detections"][0]["y"] = 0.0 if value == 0.0 else doc["detections"][0]["y"]
+            out.append((obs_key, json.dumps(doc).encode()))
+        elif kind == 7:
+            path, value = rng.choice([(("relations", 0, "ground"), "e9"), (("entities", 1, "ref"), "e0"),
+                                      (("entities", 0, "kind"), "thing"), (("entities", 0, "label"), ""),
+                                      (("relations", 0, "ground"), "e0")])
+            out.append((ann_key, json.dumps(with_value(valid_ann, path, value)).encode()))
+        elif kind == 8:
+            out.append((rng.choice([obs_key, ann_key]), json.dumps(with_value(
+                rng.choice([valid_obs, valid_ann]), ("schema",), rng.choice(["langmap.map/1", "x", 3]))).encode()))
+        else:
+            out.append((rng.choice([obs_key, ann_key]), json.dumps(rng.choice([[1, 2], "text", 3.5, None])).encode()))
+    return out
+
+
+def test_fuzz_of_bad_payloads_changes_nothing_and_the_daemon_keeps_answering(wire):
+    service, client, stream, errors = wire
+    robot = ScriptedRobot([("cone", *CONE_A), ("cone", *CONE_B)])
+    for pose in [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (2.0, 0.0, 0.1)]:
+        client.put(keys.observations(), robot.move(pose))
+    client.put(keys.annotations(), ANNOTATIONS)
+    wait_until(lambda: service.mapper.command_id == "c7", timeout=10)
+    ok, before = query(client, keys.map_query())
+    assert ok
+    valid_obs = robot.move((2.5, 0.0, 0.1)).to_dict()
+    valid_obs["seq"] = 5
+    payloads = bad_payloads(valid_obs, ANNOTATIONS.to_dict(), 2, 1000)
+    for key, payload in payloads:
+        client.put(key, payload)
+    reports = [errors.get(timeout=30) for _ in payloads]
+    assert all(r.component == "mapper" and r.reason for r in reports)
+    assert {r.key for r in reports} == {keys.observations(), keys.annotations()}
+    ok, after = query(client, keys.map_query())
+    assert ok and after == before
+    ok, summary = query(client, keys.map_query() + "?summary")
+    assert ok and json.loads(summary)["observation_seq"] == 2
+    client.put(keys.observations(), robot.move((3.0, 0.0, 0.1)))     # still folding good input
+    wait_until(lambda: service.mapper.observation_seq == robot.seq, timeout=10)
