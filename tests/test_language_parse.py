@@ -1,12 +1,16 @@
 """language.parse against hand-annotated gold SDCs (thesis §3.1, §5.1 Table 5.2)."""
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from bridge.messages import SDC
-from language import parse
+from bridge.messages import SDC, Parse
+from bridge.schema import WireError
+from language import parse, read
 from language.fixtures import FIXTURE_DIR, load_gold
 
 CORPUS = load_gold(FIXTURE_DIR / "corpus.yaml")
+USER = load_gold(FIXTURE_DIR / "user.yaml")  # the development set; heldout.yaml is only benchmarked
 
 
 def test_the_gold_covers_every_corpus_direction():
@@ -20,6 +24,12 @@ def test_the_gold_covers_every_corpus_direction():
 
 @pytest.mark.parametrize("gold", CORPUS, ids=[f"{g.group}-{i}" for i, g in enumerate(CORPUS)])
 def test_corpus_direction_parses_to_its_gold(gold):
+    assert tuple(parse(gold.text)) == gold.sdcs
+
+
+@pytest.mark.parametrize("gold", USER, ids=[f"{g.group}-{i}" for i, g in enumerate(USER)])
+def test_user_phrasing_parses_to_its_gold(gold):
+    """Reordered clauses, "until you see", numbers, synonyms, politeness (issue 4)."""
     assert tuple(parse(gold.text)) == gold.sdcs
 
 
@@ -88,3 +98,28 @@ def test_separators_split_clauses():
 def test_plural_landmarks_are_lemmatized():
     assert [s.landmark for s in parse("go past the stairs, go to the couches, go through the doors")] == [
         "stair", "couch", "door"]
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.text(max_size=300))
+def test_any_text_is_parsed_or_refused_with_a_wire_error(text):
+    try:
+        parse_ = read(text, "fuzz")
+    except WireError as exc:
+        assert exc.field == "text" and exc.reason
+        return
+    assert Parse.from_json(parse_.to_json()) == parse_
+    assert parse_.sdcs or parse_.warnings
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.sampled_from(["go", "to", "the", "door", "near", "turn", "left", ",", "and", "that", "is",
+                                 "past", "kitchen", "at", "twice", "two", "until", "you", "see", "please"]),
+                max_size=25))
+def test_direction_like_word_salad_never_breaks_the_parser(words):
+    text = " ".join(words)
+    if text.strip():
+        for sdc in read(text, "fuzz").sdcs:
+            assert sdc.verb is not None
+            assert (sdc.relation is None) == (sdc.landmark is None)
+            assert (sdc.nav_relation is None) == (sdc.nav_landmark is None)
