@@ -119,6 +119,7 @@ verbs:
   cross: go
   follow: go
   stop: go
+  arrive: go
 
 # Verbs that carry their spatial relation ("enter the kitchen" = go to the kitchen).
 implied_relations:
@@ -128,6 +129,7 @@ implied_relations:
   find: to
   get: to
   stop: to
+  arrive: to
   face: towards
   pass: past
   cross: through

@@ -48,7 +48,7 @@ def read_sdcs(direction: str, vocabulary: Optional[Vocabulary] = None) -> Readin
         reading.sdcs.extend(_clause(clean(clause, vocab, reading.warnings), vocab, reading.warnings))
     if not reading.sdcs:
         reading.warnings.append(
-            f"no direction recognized in {_excerpt(direction)!r}: no verb or spatial relation "
+            f"no direction recognized in {_excerpt(direction)!r}: nothing to follow "
             "(directions are English, e.g. 'go to the kitchen')")
     return reading
 
@@ -113,14 +113,17 @@ def _clause(words: Tokens, vocab: Vocabulary, warnings: list[str]) -> list[SDC]:
         if got := vocab.verbs.match(words, 0):
             verb, i = got[0], got[1]
             implied = vocab.implied_relations.get(" ".join(words[:i]))
-    if (pre := _precondition_at(words, i, vocab)) and (verb or i == 0):
+    relation = None
+    pre = _precondition_at(words, i, vocab)
+    if pre and implied and pre[1] == 1:  # "stop at the printer": "at" is the verb's own relation
+        relation, i, pre = implied, i + 1, None
+    if pre:
         landmark, i = _landmark_phrase(words, i + pre[1], vocab, warnings)
         if landmark.label:
             out.append(SDC("go", pre[0], landmark.label, landmark.nav_relation, landmark.nav_landmark))
         if verb is None:  # "at the elevator turn left": the rest is the clause proper
             return out + _clause(words[i:], vocab, warnings)
-    relation = None
-    if got := vocab.path_relations.match(words, i):
+    if relation is None and (got := vocab.path_relations.match(words, i)):
         relation, i = got[0], i + got[1]
     landmark, i = _landmark_phrase(words, i, vocab, warnings)
     if landmark.label is None and relation is not None:
@@ -129,14 +132,19 @@ def _clause(words: Tokens, vocab: Vocabulary, warnings: list[str]) -> list[SDC]:
     if verb is None and relation is None:
         warnings.append(f"clause {' '.join(words)!r} has no verb or spatial relation; ignored")
         return out
+    if implied and landmark.label is None:  # "stop", "enter": nothing to do without a landmark
+        warnings.append(f"{' '.join(words)!r} names no landmark; ignored")
+        return out
     if landmark.label is not None and relation is None:
         relation = implied or vocab.default_relation
     out.extend(SDC(verb or "go", relation, landmark.label, landmark.nav_relation, landmark.nav_landmark)
                for _ in range(repeat))
     if i < len(words):  # "head down the hall to the lab": a second path relation, a second SDC
-        rest = _clause(words[i:], vocab, [])
+        notes: list[str] = []
+        rest = _clause(words[i:], vocab, notes)
         if rest:
             out.extend(rest)
+            warnings.extend(notes)
         else:
             warnings.append(f"words {' '.join(words[i:])!r} were not understood; ignored")
     return out
