@@ -42,7 +42,6 @@ class LanguageService:
         self.peer = peer
         self._ids = itertools.count(1)
         self._closed = threading.Event()
-        self.answered = 0
         peer.subscribe(keys.command(peer.robot), self.handle)
 
     def handle(self, key: str, payload: bytes) -> None:
@@ -55,7 +54,6 @@ class LanguageService:
             raise WireError("text", "; ".join(parse.warnings))
         self.peer.put(keys.language_parse(self.peer.robot), parse)
         self.peer.put(keys.annotations(self.peer.robot), parse.annotations)
-        self.answered += 1
         self.peer.status("parsed", command_id=command_id, sdcs=len(parse.sdcs),
                          entities=len(parse.annotations.entities), warnings=parse.warnings)
 

@@ -9,13 +9,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, Optional, Sequence
 
 import yaml
 
 CONFIG_PATH = Path(__file__).resolve().parent.parent / "configs" / "language.yaml"
 
-Tokens = tuple[str, ...]
+Tokens = Sequence[str]
 
 
 class PhraseTable:
@@ -40,9 +40,6 @@ class PhraseTable:
             if key in self._entries:
                 return self._entries[key], n
         return None
-
-    def __contains__(self, phrase: str) -> bool:
-        return tuple(phrase.split()) in self._entries
 
 
 def _table(values) -> PhraseTable:
