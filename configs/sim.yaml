@@ -55,3 +55,68 @@ generators:
     fov_deg: 120.0
     spacing: 1.0
     other_rooms: [office, lab, conference room, elevator lobby, bathroom]
+  office-floor:        # thesis §4.5 / §6.3: office floors with corridors, rooms, doors, landmarks
+    size: [[30, 40], [20, 28]]   # cells (1 m) along x and y
+    corridor_width: 2
+    horizontal_corridors: [1, 2]
+    vertical_corridors: [2, 3]
+    min_block: 5                 # rooms between corridors are at least this deep
+    split_depth: 10              # a block this deep and open on both sides holds two rows of rooms
+    room_width: [4, 7]
+    sensor_range: 5.0
+    fov_deg: 120.0
+    rooms:                       # how many of each room kind per floor; the rest are offices
+      kitchen: [1, 1]
+      bathroom: [1, 2]
+      lounge: [1, 1]
+      conference room: [1, 2]
+      copy room: [0, 1]
+      lab: [0, 2]
+    furniture:                   # objects in rooms, by room label
+      kitchen: [refrigerator, microwave, table]
+      office: [desk, cabinet]
+      lounge: [couch, couch, table]
+      conference room: [table, whiteboard]
+      copy room: [copier, printer]
+      lab: [table, cabinet, whiteboard]
+      bathroom: []
+    corridor_objects:            # per floor: [min, max] instances along corridor walls
+      water fountain: [1, 2]
+      trash can: [1, 3]
+      whiteboard: [1, 2]
+      mailbox: [0, 1]
+      tank: [0, 1]
+      phone: [0, 1]
+      cabinet: [0, 2]
+      copier: [0, 1]
+      elevator: [1, 2]
+      stairs: [1, 2]
+      couch: [0, 1]
+    windows: [2, 4]              # on the outer walls at corridor ends and in rooms
+  floor-directions:    # the corpus of directions over an office floor (DESIGN.md §Corpus)
+    sdcs: [0.15, 0.3, 0.3, 0.15, 0.1]  # probability of 1..5 SDCs per direction
+    clause_weights: {to: 4, past: 2, turn: 1.5, through: 1, region: 1, after: 1.5}
+    route_length: [3.0, 25.0]    # m per clause
+    clear_ratio: 1.5             # a landmark is unambiguous if the next of its label is this much farther
+    near_radius: 3.0             # "the door near the X": X within this of the door
+    pass_distance: 1.5           # a route passes a landmark when it comes this close
+    beyond: [2, 3]               # places travelled beyond a landmark one goes past
+    turn_steps: [2, 4]
+    max_tries: 60
+    synonyms:                    # world label → words a direction may use (thesis Appendix A)
+      couch: [couch, sofa, seats]
+      copier: [copier, photocopier]
+      refrigerator: [fridge, refrigerator]
+      trash can: [trash, trashcan, trash can]
+      water fountain: [water fountain, fountain]
+      stairs: [stairs, stair, staircase]
+      cabinet: [cabinet, cabinets]
+      hallway: [hall, hallway]
+    verbs:
+      to: [go to, walk to, head to, go towards, walk towards]
+      straight: [go straight to, go straight towards, walk straight to]
+      left: [turn left to, turn left towards]
+      right: [turn right to, turn right towards]
+      past: [go past, walk past, go straight past, continue past]
+      through: [go through]
+      region: [go to, go into, walk into]

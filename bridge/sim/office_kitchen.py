@@ -22,7 +22,7 @@ FURNITURE = {"kitchen": ["refrigerator", "microwave"], "office": ["desk"], "lab"
              "conference room": ["table"], "elevator lobby": ["elevator"], "bathroom": ["sink"]}
 
 
-def _widths(rng, total: int, lo: int, hi: int) -> list[int]:
+def room_widths(rng, total: int, lo: int, hi: int) -> list[int]:
     """Room widths (whole metres) filling `total` along one side of the hallway."""
     widths = []
     while total > 0:
@@ -47,7 +47,7 @@ def generate(seed: int = 0, sensor_range: Optional[float] = None, params: Option
     rooms = []  # (side, xa, xb, door_x)
     for side in (-1, 1):
         xa = x0
-        for w in _widths(rng, length, *p["room_width"]):
+        for w in room_widths(rng, length, *p["room_width"]):
             door = int(rng.integers(int(xa + 1.5), int(xa + w - 1.5) + 1))
             rooms.append((side, xa, xa + w, door))
             xa += w

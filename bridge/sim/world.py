@@ -49,6 +49,9 @@ class Region:
     polygon: tuple[geo.Point, ...]
 
     def contains(self, x: float, y: float) -> bool:
+        xs, ys = zip(*self.polygon)
+        if not (min(xs) - 1e-9 <= x <= max(xs) + 1e-9 and min(ys) - 1e-9 <= y <= max(ys) + 1e-9):
+            return False
         return geo.point_in_polygon(x, y, self.polygon)
 
     @property
