@@ -16,7 +16,6 @@ import numpy as np
 from bridge.messages import SDC, Action, MapDistribution
 
 from .actions import Candidate, PlaceGraph, enumerate_actions
-from .belief import moments
 from .features import Featurizer, SdcStart, Similarity
 from .model import DEFAULT_MODEL, Model
 from .settings import settings
@@ -75,20 +74,17 @@ class Policy:
             self._starts[key] = SdcStart(distribution.places.visited, float(distribution.robot.theta))
         return self._starts[key]
 
-    def evaluate(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution,
-                 loss_augment: Optional[np.ndarray] = None) -> Decision:
+    def evaluate(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution) -> Decision:
         if not 0 <= sdc_index < len(sdcs):
             raise ValueError(f"sdc_index {sdc_index} is outside the {len(sdcs)} SDCs of the command")
         graph = PlaceGraph(distribution.places)
         candidates = enumerate_actions(distribution, graph)
         start = self.sdc_start(distribution, sdc_index)
         sdc = sdcs[sdc_index]
-        per_particle = self.featurizer(candidates, distribution, graph, sdc, start)
-        weights = np.array([p.weight for p in distribution.particles]) if distribution.particles else np.ones(1)
-        F = moments(per_particle, weights, self.model.moments)
+        F = self.featurizer(candidates, distribution, graph, sdc, start, self.model.moments)
         blocks = self.model.active_blocks(sdc)
         costs = self.model.costs(F, blocks)
-        chosen = int(np.argmin(costs if loss_augment is None else costs - loss_augment))
+        chosen = int(np.argmin(costs))
         return Decision(candidates, F, blocks, costs, chosen, start)
 
     def decide(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution) -> Action:

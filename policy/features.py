@@ -6,7 +6,7 @@ in that particle (the label's instance nearest the path end), what the words say
 label (linguistic similarity), their products (combinations), and a stop copy of all of it
 plus the distance of the path to the verb's canonical path (stop features).
 
-The result is an array actions × particles × features; `belief.moments` aggregates it.
+Per-particle features are aggregated by particle weight into K moments (Eq. 6.3-6.5, 6.8).
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ import numpy as np
 from bridge.messages import SDC, MapDistribution
 
 from .actions import Candidate, PlaceGraph, landmark_labels
+from .belief import moments
 from .geometry import path_shape, project, wrap
 
 PATH_FEATURES = ("length", "total_turn", "net_turn", "abs_net_turn", "sin_net_turn", "cos_net_turn",
@@ -147,53 +148,76 @@ class Featurizer:
         shape = path_shape(points, start.heading)
         return _path_vector(shape, self.scale), points, shape["final_heading"]
 
+    def particle_landmarks(self, distribution: MapDistribution, graph: PlaceGraph, sdc: SDC, start: SdcStart,
+                           end: str) -> tuple[list[str], np.ndarray]:
+        """The landmark features of the path ending at `end` in every particle: labels, particles × labels × f."""
+        labels, nodes = self._nodes(distribution)
+        _, block, _ = self._end_features(graph, start, end, nodes, len(distribution.particles), len(labels),
+                                         None, sdc.nav_landmark is not None)
+        return labels, block
+
+    def _nodes(self, distribution):
+        labels = landmark_labels(distribution)
+        return labels, _Nodes(distribution, labels)
+
     def __call__(self, candidates: list[Candidate], distribution: MapDistribution, graph: PlaceGraph,
-                 sdc: SDC, start: SdcStart) -> np.ndarray:
+                 sdc: SDC, start: SdcStart, k: int = 2) -> np.ndarray:
+        """F of Eq. 6.8 for every action: actions × (K·d), laid out as `moment_layout(feature_layout(...))`.
+
+        Only the landmark features differ between particles, so their K moments are taken per
+        (path end, label) with `belief.moments` and the rest is assembled around them; the moments
+        of a combination (landmark feature × similarity, the similarity fixed per label) are the
+        landmark feature's moments times the similarity's power.
+        """
         robot = distribution.places.visited
         if start.place not in graph.index:
             start = SdcStart(robot, start.heading)
-        labels = landmark_labels(distribution)
-        label_index = {label: i for i, label in enumerate(labels)}
-        nodes = _Nodes(distribution, labels)
-        n_p = len(distribution.particles)
-        sims = np.array([np.concatenate([self.similarity(sdc.landmark, lab), self.similarity(sdc.nav_landmark, lab)])
-                         for lab in labels]).reshape(len(labels), -1)
-        n_sim = len(self.similarity.names)
+        labels, nodes = self._nodes(distribution)
+        n_p, n_l, n_sim, n_lm = len(distribution.particles), len(labels), len(self.similarity.names), len(LANDMARK_FEATURES)
+        weights = np.array([p.weight for p in distribution.particles]) if n_p else np.ones(1)
         canon = self.canonical_for(sdc.verb)
-
         ends = sorted({c.target or robot for c in candidates})
-        needs_ground = sdc.nav_landmark is not None
-        per_end = {e: self._end_features(graph, start, e, nodes, n_p, len(labels), canon, needs_ground)
-                   for e in ends}
+        end_index = {e: i for i, e in enumerate(ends)}
+        paths = np.zeros((len(ends), len(PATH_FEATURES)))
+        canons = np.zeros((len(ends), len(PATH_FEATURES) + 1))
+        landmark_moments = np.zeros((len(ends), n_l, k, n_lm))
+        for i, e in enumerate(ends):
+            paths[i], block, canons[i] = self._end_features(graph, start, e, nodes, n_p, n_l, canon,
+                                                            sdc.nav_landmark is not None)
+            if n_l:
+                landmark_moments[i] = moments(block.transpose(1, 0, 2), weights, k).reshape(n_l, k, n_lm)
+        sims = np.array([np.concatenate([self.similarity(sdc.landmark, lab), self.similarity(sdc.nav_landmark, lab)])
+                         for lab in labels]).reshape(n_l, 2 * n_sim)
 
-        out = np.zeros((len(candidates), max(n_p, 1), len(self.layout)))
+        end_of = np.array([end_index[c.target or robot] for c in candidates])
+        label_of = np.array([labels.index(c.landmark) if c.landmark is not None else -1 for c in candidates])
+        stop = np.array([c.kind == "stop" for c in candidates])
+        step_dist, _ = graph.tree(robot)
         nb = self.n_base
-        for a, c in enumerate(candidates):
-            path_vec, landmark_block, canon_vec = per_end[c.target or robot]
-            base = np.zeros((max(n_p, 1), nb))
-            base[:, :len(PATH_FEATURES)] = path_vec
-            k = len(PATH_FEATURES)
-            if c.kind != "stop":
-                step = graph.polyline(c.path)
-                base[:, k + (0 if c.kind == "explore" else 1)] = 1.0
-                base[:, k + 2] = np.hypot(*np.diff(step, axis=0).T).sum() / self.scale if len(step) > 1 else 0.0
-            k += len(KIND_FEATURES)
-            if c.landmark is not None and n_p:
-                li = label_index[c.landmark]
-                lm = landmark_block[:, li, :]                       # particles × landmark features
-                base[:, k:k + len(LANDMARK_FEATURES)] = lm
-                s = sims[li]
-                base[:, k + len(LANDMARK_FEATURES):k + len(LANDMARK_FEATURES) + 2 * n_sim] = s
-                combo_idx = [LANDMARK_FEATURES.index(g) for g in COMBINED]
-                combos = lm[:, combo_idx][:, :, None] * s[None, None, :n_sim]
-                base[:, k + len(LANDMARK_FEATURES) + 2 * n_sim:] = combos.reshape(len(lm), -1)
-            if c.kind == "stop":
-                out[a, :, nb:2 * nb] = base
-                out[a, :, 2 * nb] = 1.0
-                out[a, :, 2 * nb + 1:] = canon_vec
-            else:
-                out[a, :, :nb] = base
-        return out
+        base = np.zeros((len(candidates), k, nb))
+        col = len(PATH_FEATURES)
+        base[:, 0, :col] = paths[end_of]
+        base[:, 0, col] = [c.kind == "explore" for c in candidates]
+        base[:, 0, col + 1] = [c.kind == "backtrack" for c in candidates]
+        base[:, 0, col + 2] = [step_dist[graph.index[c.target]] / self.scale if c.target else 0.0 for c in candidates]
+        col += len(KIND_FEATURES)
+        has = label_of >= 0
+        lm = landmark_moments[end_of[has], label_of[has]]                          # n × K × f
+        s = sims[label_of[has]]                                                      # n × 2S
+        base[has, :, col:col + n_lm] = lm
+        col += n_lm
+        base[has, 0, col:col + 2 * n_sim] = s
+        col += 2 * n_sim
+        combined = lm[:, :, [LANDMARK_FEATURES.index(g) for g in COMBINED]]         # n × K × g
+        for j in range(k):
+            base[has, j, col:] = (combined[:, j, :, None] * s[:, None, :n_sim] ** (j + 1)).reshape(len(lm), -1)
+
+        F = np.zeros((len(candidates), k, len(self.layout)))
+        F[~stop, :, :nb] = base[~stop]
+        F[stop, :, nb:2 * nb] = base[stop]
+        F[stop, 0, 2 * nb] = 1.0
+        F[stop, 0, 2 * nb + 1:] = canons[end_of[stop]]
+        return F.reshape(len(candidates), -1)
 
     def _end_features(self, graph, start, end, nodes: _Nodes, n_p, n_l, canon, needs_ground: bool):
         """Path vector, landmark features [particles × labels × features], canonical distances."""

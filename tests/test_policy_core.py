@@ -8,9 +8,9 @@ import pytest
 
 from bridge.messages import SDC, MapDistribution, MapNode, Particle, PlaceNode, Places, RobotEstimate
 from policy.actions import PlaceGraph, enumerate_actions
-from policy.belief import moments
+from policy.belief import moment_layout, moments
 from policy.decision import Policy
-from policy.features import Featurizer, SdcStart, Similarity, feature_layout
+from policy.features import LANDMARK_FEATURES, Featurizer, SdcStart, Similarity, feature_layout
 from policy.model import Model, ModelError
 from policy.settings import settings
 
@@ -81,19 +81,25 @@ def test_belief_features_use_each_particles_landmark_position():
     graph = PlaceGraph(d.places)
     acts = enumerate_actions(d, graph)
     feat = Featurizer(EXACT, settings("features"))
-    phi = feat(acts, d, graph, SDC(verb="go", relation="to", landmark="hydrant"), SdcStart("p0", 0.0))
-    names = feature_layout(EXACT.names)
-    end = names.index("move*end_distance")
-    a = next(i for i, c in enumerate(acts) if c.target == "p4" and c.landmark == "hydrant")
+    sdc = SDC(verb="go", relation="to", landmark="hydrant")
     scale = settings("features")["length_scale"]
-    np.testing.assert_allclose(phi[a, :, end] * scale, [0.0, 3.0], atol=1e-9)
-    F = moments(phi, np.array([0.5, 0.5]))
-    np.testing.assert_allclose(F[a, end] * scale, 1.5)
-    np.testing.assert_allclose(F[a, len(names) + end] * scale ** 2, 2.25)   # variance of {0, 3}
+    labels, block = feat.particle_landmarks(d, graph, sdc, SdcStart("p0", 0.0), "p4")
+    end = LANDMARK_FEATURES.index("end_distance")
+    np.testing.assert_allclose(block[:, labels.index("hydrant"), end] * scale, [0.0, 3.0], atol=1e-9)
+    F = feat(acts, d, graph, sdc, SdcStart("p0", 0.0), k=2)
+    names = moment_layout(feature_layout(EXACT.names), 2)
+    a = next(i for i, c in enumerate(acts) if c.target == "p4" and c.landmark == "hydrant")
+    np.testing.assert_allclose(F[a, names.index("m1:move*end_distance")] * scale, 1.5)
+    np.testing.assert_allclose(F[a, names.index("m2:move*end_distance")] * scale ** 2, 2.25)   # variance of {0, 3}
+    # a combination's moments: the similarity (1 for "hydrant") times the landmark feature's
+    np.testing.assert_allclose(F[a, names.index("m2:move*closeness*sim_landmark:exact")],
+                               F[a, names.index("m2:move*closeness")])
+    none = next(i for i, c in enumerate(acts) if c.target == "p4" and c.landmark is None)
+    assert F[none, names.index("m1:move*has_landmark")] == 0.0
 
 
-def feature(phi_row, name):
-    return phi_row[feature_layout(EXACT.names).index(name)]
+def feature(row, name):
+    return row[moment_layout(feature_layout(EXACT.names), 2).index("m1:" + name)]
 
 
 def test_geometric_features_right_turn_passing_and_ending_near():
@@ -104,11 +110,11 @@ def test_geometric_features_right_turn_passing_and_ending_near():
     d = distribution(places, [Particle(1.0, [node("s", "stairs", 1, 0.5), node("x", "exit", 2, -2.5)])])
     graph = PlaceGraph(d.places)
     acts = enumerate_actions(d, graph)
-    phi = Featurizer(EXACT, settings("features"))(acts, d, graph, SDC(verb="turn right", landmark="exit"),
-                                                  SdcStart("a", 0.0))
+    F = Featurizer(EXACT, settings("features"))(acts, d, graph, SDC(verb="turn right", landmark="exit"),
+                                                SdcStart("a", 0.0))
     to_e_exit = next(i for i, c in enumerate(acts) if c.target == "e" and c.landmark == "exit")
     to_e_stairs = next(i for i, c in enumerate(acts) if c.target == "e" and c.landmark == "stairs")
-    row = phi[to_e_exit, 0]
+    row = F[to_e_exit]
     assert feature(row, "move*net_turn") == pytest.approx(-0.5)           # −π/2 over π
     assert feature(row, "move*sin_net_turn") == pytest.approx(-1.0)
     assert feature(row, "move*ends_near") == 1.0
@@ -116,7 +122,7 @@ def test_geometric_features_right_turn_passing_and_ending_near():
     assert feature(row, "move*sim_landmark:exact") == 1.0
     assert feature(row, "move*ends_near*sim_landmark:exact") == 1.0
     assert feature(row, "move*explore") == 0.0 and feature(row, "move*backtrack") == 1.0
-    stairs = phi[to_e_stairs, 0]
+    stairs = F[to_e_stairs]
     assert feature(stairs, "move*passes") == 1.0 and feature(stairs, "move*ends_near") == 0.0
     assert feature(stairs, "move*sim_landmark:exact") == 0.0
     assert feature(row, "stop") == 0.0 and feature(row, "stop*ends_near") == 0.0
@@ -135,9 +141,9 @@ def test_stop_features_need_the_relation_ground_observed():
         d = distribution(places, [particle])
         graph = PlaceGraph(d.places)
         acts = enumerate_actions(d, graph)
-        phi = Featurizer(EXACT, settings("features"))(acts, d, graph, sdc, SdcStart("p0", 0.0))
+        F = Featurizer(EXACT, settings("features"))(acts, d, graph, sdc, SdcStart("p0", 0.0))
         stop = next(i for i, c in enumerate(acts) if c.kind == "stop" and c.landmark == "hydrant")
-        values.append((feature(phi[stop, 0], "stop*observed"), feature(phi[stop, 0], "stop*all_observed")))
+        values.append((feature(F[stop], "stop*observed"), feature(F[stop], "stop*all_observed")))
     assert values == [(1.0, 0.0), (1.0, 1.0)]
 
 
