@@ -3,7 +3,8 @@
 # lower-case token sequences; matching is longest-first. Keys map to the normalized term.
 
 # Words dropped wherever they stand in a clause.
-filler_words: [please, kindly, just, simply, now, okay, ok, so, also, hey, um, uh, again]
+filler_words: [please, kindly, just, simply, now, okay, ok, so, also, hey, um, uh, again, quickly, slowly,
+               carefully, immediately, directly]
 
 # Phrases dropped at the start of a clause (politeness, sequencing).
 filler_prefixes:
@@ -191,6 +192,10 @@ relations:
   till you see: to
   till you reach: to
   until: to
+  in: in
+  inside: in
+  inside of: in
+  within: in
 
 # Overrides of `relations` where a phrase means something else after a landmark
 # ("the door past the kitchen" = the door after the kitchen; "the box by the door").
@@ -202,6 +207,9 @@ nav_relations:
 # Overrides of `relations` after a verb ("go by the kitchen" = go past it).
 path_relations:
   by: past
+  in: to
+  inside: to
+  inside of: to
 
 # Relations that only constrain the path, never a landmark's place: after a landmark they
 # start a new clause with verb `go` ("head down the hall to the lab").
@@ -345,6 +353,7 @@ constraint_kinds:
   nearest: goal
   left of: goal
   right of: goal
+  in: goal
 # Heading a verb itself imposes (no landmark needed).
 verb_headings:
   turn right: right

@@ -141,13 +141,21 @@ def _clause(words: Tokens, vocab: Vocabulary, warnings: list[str]) -> list[SDC]:
                for _ in range(repeat))
     if i < len(words):  # "head down the hall to the lab": a second path relation, a second SDC
         notes: list[str] = []
-        rest = _clause(words[i:], vocab, notes)
+        rest = _clause(words[i:], vocab, notes) if _starts_clause(words, i, vocab) else []
         if rest:
             out.extend(rest)
             warnings.extend(notes)
         else:
             warnings.append(f"words {' '.join(words[i:])!r} were not understood; ignored")
     return out
+
+
+def _starts_clause(words: Tokens, i: int, vocab: Vocabulary) -> bool:
+    """A verb, a precondition or a path relation can start a clause; a nested navigation
+    relation ("the door near the desk behind the stairs") cannot."""
+    relation = vocab.path_relations.match(words, i)
+    return bool(vocab.verbs.match(words, i) or _precondition_at(words, i, vocab)
+                or (relation and relation[0] in vocab.path_only_relations))
 
 
 def _precondition_at(words: Tokens, i: int, vocab: Vocabulary):
