@@ -17,7 +17,7 @@ from typing import Optional
 
 from .lemma import singular
 from .vocabulary import Vocabulary, load
-from .wordnet import wordnet
+from .wordnet import LOOKUP_LOCK, wordnet
 
 SIMILARITY_FEATURES: tuple[str, ...] = (
     "exact",          # same words, ignoring case, spacing and underscores
@@ -136,7 +136,8 @@ def _features(phrase: str, label: str, use_wordnet: bool) -> tuple[float, ...]:
     values = _string_features(phrase, label)
     wn = wordnet() if use_wordnet else None
     if wn is not None:
-        values.update(_wordnet_features(phrase, label, wn, int(vocab.similarity["max_senses"])))
+        with LOOKUP_LOCK:
+            values.update(_wordnet_features(phrase, label, wn, int(vocab.similarity["max_senses"])))
     return tuple(min(1.0, max(0.0, float(values.get(name, 0.0)))) for name in SIMILARITY_FEATURES)
 
 

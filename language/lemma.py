@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from .wordnet import wordnet
+from .wordnet import LOOKUP_LOCK, wordnet
 
 
 def _rule_singular(word: str) -> str:
@@ -26,7 +26,9 @@ def singular(word: str) -> str:
     wn = wordnet()
     if wn is None:
         return _rule_singular(word)
-    forms = [f for f in wn._morphy(word, "n") if f != word]
+    with LOOKUP_LOCK:
+        forms = [f for f in wn._morphy(word, "n") if f != word]  # every candidate, not just the first
+        known = bool(forms) or bool(wn.synsets(word, "n"))
     if forms:
         return min(forms, key=len)
-    return word if wn.synsets(word, "n") or not word.endswith("s") else _rule_singular(word)
+    return word if known or not word.endswith("s") else _rule_singular(word)

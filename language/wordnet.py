@@ -1,7 +1,8 @@
 """The one WordNet reader of the process (DESIGN.md, WordNet): loaded once, or None.
 
-Loading takes seconds, so it happens once, lazily, under a lock. When no WordNet can be
-had the reason is logged loudly once and callers fall back to string matching.
+Loading takes seconds, so it happens once, lazily, under a lock; lookups hold
+`LOOKUP_LOCK`. When no WordNet can be had the reason is logged loudly once and callers
+fall back to string matching.
 """
 
 from __future__ import annotations
@@ -19,6 +20,9 @@ log = logging.getLogger(__name__)
 _lock = threading.Lock()
 _loaded = False
 _reader = None
+# nltk's reader seeks and reads shared file handles: two threads (the language peer and the
+# policy in one `langmap follow` process) must not interleave WordNet lookups.
+LOOKUP_LOCK = threading.RLock()
 
 
 def open_wordnet(root: Path):

@@ -89,3 +89,20 @@ def test_parse_and_similarity_run_on_when_the_process_has_no_wordnet(monkeypatch
     finally:
         similarity_mod._features.cache_clear()
         lemma.singular.cache_clear()
+
+
+def test_threads_sharing_wordnet_get_the_same_answers_as_one_thread():
+    from concurrent.futures import ThreadPoolExecutor
+
+    from language import grounding, lemma
+
+    words = ["sofa", "couch", "elevator", "lift", "kitchen", "microwave", "stairs", "doors", "fridge", "cones"]
+    pairs = [(a, b) for a in words for b in words]
+    serial = [similarity(a, b) for a, b in pairs]
+    grounding._features.cache_clear()
+    lemma.singular.cache_clear()
+    with ThreadPoolExecutor(4) as pool:
+        parallel = list(pool.map(lambda ab: similarity(*ab), pairs))
+        parses = list(pool.map(language.parse, ["go past the stairs near the doors"] * 8))
+    assert parallel == serial
+    assert all(p == parses[0] for p in parses)
