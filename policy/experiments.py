@@ -135,43 +135,52 @@ def _policy(model):
     return _POLICIES[model]
 
 
-def run_trials(trials: list[Trial], jobs: int, label: str) -> list[dict]:
-    """All trials, `jobs` at a time, in order; progress on stderr."""
-    results: list[dict] = []
-    bar = Progress(len(trials), label)
+def run_groups(groups: dict[str, list[Trial]], jobs: int, label: str) -> dict[str, list[dict]]:
+    """Every trial of every group through one pool of `jobs` workers (each loads the policy
+    once); results come back per group, in order. Progress on stderr."""
+    names = [name for name, trials in groups.items() for _ in trials]
+    flat = [trial for trials in groups.values() for trial in trials]
+    bar = Progress(len(flat), label)
+    results: dict[str, list[dict]] = {name: [] for name in groups}
     if jobs <= 1:
-        for trial in trials:
-            results.append(run_trial(trial))
-            bar.step()
+        outcomes = map(run_trial, flat)
+        for name, result in zip(names, outcomes):
+            results[name].append(result)
+            bar.step(name)
     else:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
-            for result in pool.map(run_trial, trials, chunksize=1):
-                results.append(result)
-                bar.step()
+            for name, result in zip(names, pool.map(run_trial, flat, chunksize=1)):
+                results[name].append(result)
+                bar.step(name)
     bar.done()
     return results
 
 
 class Progress:
-    """A one-line progress bar on stderr."""
+    """A progress bar on stderr: redrawn in place on a terminal, a line per 10% otherwise."""
 
-    def __init__(self, total: int, label: str):
-        self.total, self.label, self.count, self.started = total, label, 0, time.monotonic()
-        self._draw()
+    def __init__(self, total: int, label: str, stream=sys.stderr):
+        self.total, self.label, self.count, self.stream = total, label, 0, stream
+        self.started = time.monotonic()
+        self.tty = stream.isatty()
+        self.shown = -1
 
-    def step(self) -> None:
+    def step(self, detail: str = "") -> None:
         self.count += 1
-        self._draw()
-
-    def _draw(self) -> None:
+        tenth = 10 * self.count // max(1, self.total)
+        if not self.tty and tenth == self.shown:
+            return
+        self.shown = tenth
         width = 30
         filled = width * self.count // max(1, self.total)
         elapsed = time.monotonic() - self.started
-        print(f"\r{self.label:<28} [{'#' * filled}{'.' * (width - filled)}] {self.count}/{self.total} "
-              f"{elapsed:5.0f} s", end="", file=sys.stderr, flush=True)
+        line = (f"{self.label} [{'#' * filled}{'.' * (width - filled)}] {self.count}/{self.total} "
+                f"{elapsed:4.0f} s  {detail}")
+        print(f"\r{line:<100}" if self.tty else line, end="" if self.tty else "\n", file=self.stream, flush=True)
 
     def done(self) -> None:
-        print(file=sys.stderr, flush=True)
+        if self.tty:
+            print(file=self.stream, flush=True)
 
 
 # ---------------------------------------------------------------- statistics
@@ -205,34 +214,35 @@ def hydrant_trials(world: str, rng: float, relation, runs: int, known_map: bool,
             for i in range(runs)]
 
 
-def table_7_4(args) -> dict:
-    rows = []
+def table_7_4(args, sweep_runs: int) -> dict:
+    """Every row of Table 7.4 and, with `sweep_runs`, the Fig 7.9 sweep: one pool for all runs."""
+    groups: dict[str, list[Trial]] = {}
     for row in THESIS_TABLE_7_4:
-        name = f"{row.world} {row.range:g} m {row.relation or 'null'}"
-        ours = run_trials(hydrant_trials(row.world, row.range, row.relation, args.runs, False, args), args.jobs, name)
-        # thesis §7.4: ten runs of each configuration with the known map, one per environment
-        known = run_trials(hydrant_trials(row.world, row.range, row.relation, min(args.runs, ENVIRONMENTS), True, args),
-                           args.jobs, name + " known")
-        rows.append({"world": row.world, "range": row.range, "relation": row.relation,
-                     "text": COMMANDS[row.relation], "ours": summarize(ours), "known": summarize(known),
-                     "thesis": {"success_known": row.thesis_success_known, "success_ours": row.thesis_success_ours,
-                                "distance_known": list(row.thesis_distance_known),
-                                "distance_ours": list(row.thesis_distance_ours)}})
-    return {"rows": rows}
+        _add_hydrant_groups(groups, ("row", row.world, row.range, row.relation), args.runs, args)
+    sweep = [(world, relation, rng) for world, relation in SWEEP_SCENARIOS for rng in SWEEP_RANGES] if sweep_runs else []
+    for world, relation, rng in sweep:
+        _add_hydrant_groups(groups, ("sweep", world, rng, relation), sweep_runs, args)
+    results = run_groups(groups, args.jobs, "table7.4")
+
+    def measured(key):
+        return {"ours": summarize(results[repr((*key, "ours"))]), "known": summarize(results[repr((*key, "known"))])}
+
+    rows = [{"world": row.world, "range": row.range, "relation": row.relation, "text": COMMANDS[row.relation],
+             **measured(("row", row.world, row.range, row.relation)),
+             "thesis": {"success_known": row.thesis_success_known, "success_ours": row.thesis_success_ours,
+                        "distance_known": list(row.thesis_distance_known),
+                        "distance_ours": list(row.thesis_distance_ours)}}
+            for row in THESIS_TABLE_7_4]
+    points = [{"world": world, "relation": relation, "range": rng, **measured(("sweep", world, rng, relation))}
+              for world, relation, rng in sweep]
+    return {"rows": rows, "sweep": points}
 
 
-def range_sweep(args, runs: int) -> list[dict]:
-    """Fig 7.9: success and distance against sensing range, ours and known map."""
-    points = []
-    for world, relation in SWEEP_SCENARIOS:
-        for rng in SWEEP_RANGES:
-            name = f"sweep {world} {relation} {rng:g} m"
-            ours = run_trials(hydrant_trials(world, rng, relation, runs, False, args), args.jobs, name)
-            known = run_trials(hydrant_trials(world, rng, relation, min(runs, ENVIRONMENTS), True, args),
-                               args.jobs, name + " known")
-            points.append({"world": world, "relation": relation, "range": rng,
-                           "ours": summarize(ours), "known": summarize(known)})
-    return points
+def _add_hydrant_groups(groups: dict, key: tuple, runs: int, args) -> None:
+    """Ours (`runs` runs) and the known-map baseline (thesis §7.4: ten runs, one per environment)."""
+    _, world, rng, relation = key
+    groups[repr((*key, "ours"))] = hydrant_trials(world, rng, relation, runs, False, args)
+    groups[repr((*key, "known"))] = hydrant_trials(world, rng, relation, min(runs, ENVIRONMENTS), True, args)
 
 
 def plot_sweep(points: list[dict], path: str) -> None:
@@ -284,14 +294,13 @@ CONDITIONS_7_5 = (("known map", True, True), ("with language", False, True), ("w
 
 
 def table_7_5(args) -> dict:
-    rows = []
-    for name, known_map, language_prior in CONDITIONS_7_5:
-        trials = [Trial("office-kitchen", "", None, None, KITCHEN_COMMAND, env_seed=args.seed + i % ENVIRONMENTS,
-                        run_seed=args.seed + i, known_map=known_map, language_prior=language_prior,
-                        model=args.model, max_steps=args.max_steps) for i in range(args.runs)]
-        rows.append({"algorithm": name, **summarize(run_trials(trials, args.jobs, name)),
-                     "thesis": THESIS_TABLE_7_5[name]})
-    return {"rows": rows}
+    groups = {name: [Trial("office-kitchen", "", None, None, KITCHEN_COMMAND, env_seed=args.seed + i % ENVIRONMENTS,
+                           run_seed=args.seed + i, known_map=known_map, language_prior=language_prior,
+                           model=args.model, max_steps=args.max_steps) for i in range(args.runs)]
+              for name, known_map, language_prior in CONDITIONS_7_5}
+    results = run_groups(groups, args.jobs, "table7.5")
+    return {"rows": [{"algorithm": name, **summarize(results[name]), "thesis": THESIS_TABLE_7_5[name]}
+                     for name, _, _ in CONDITIONS_7_5]}
 
 
 def format_7_5(result: dict) -> str:
@@ -314,13 +323,11 @@ def run(args) -> int:
         return 2
     started = time.monotonic()
     if args.command.endswith("table7.4"):
-        result = table_7_4(args)
         sweep_runs = args.sweep_runs if args.sweep_runs is not None else max(5, args.runs // 5)
-        if sweep_runs > 0:
-            result["sweep"] = range_sweep(args, sweep_runs)
-            result["sweep_runs"] = sweep_runs
+        result = table_7_4(args, max(0, sweep_runs))
+        if result["sweep"]:
             plot_sweep(result["sweep"], args.plot)
-            result["plot"] = args.plot
+            result.update(sweep_runs=sweep_runs, plot=args.plot)
         text = format_7_4
     else:
         result = table_7_5(args)

@@ -51,6 +51,7 @@ class Run:
     wall_time: float = 0.0
     pose_source: str = "simulator"  # or "mapper estimate" when only the wire was seen
     map_origin: Optional[Pose] = None  # the mapper's `map` frame (the start pose) in the world frame
+    places: Optional[dict] = None  # place id → true (x, y), when the world is known
 
     @property
     def decisions(self) -> int:
@@ -75,6 +76,7 @@ def score_against(run: Run, world) -> Run:
         if goal.region is not None:
             run.goal_region = [tuple(p) for p in next(r.polygon for r in world.regions if r.id == goal.region)]
     run.map_origin = tuple(world.robot)
+    run.places = dict(world.places.nodes)
     return run
 
 
@@ -172,7 +174,7 @@ def tell(run: Run) -> list[str]:
             if hyps:
                 lines.append("  believed " + ", ".join(
                     f"a {label} exists with p={p:.2f}, around {_xy(here(x, y))}" for label, p, (x, y) in hyps))
-        lines.append(f"Step {i}: {_decision(step, here)}")
+        lines.append(f"Step {i}: {_decision(step, run.places, here)}")
     if run.final_distribution is not None:
         lines += _saw(run.final_distribution, seen, here)
     lines.append(_where_it_stopped(run))
@@ -193,13 +195,17 @@ def _clause(sdc) -> str:
     return " ".join(w for w in words if w)
 
 
-def _decision(step: Step, here) -> str:
+def _decision(step: Step, places: Optional[dict], here) -> str:
     action = step.action
     where = f" at {_xy(step.pose)}" if step.pose else ""
     if action.kind == "stop":
         return f"declared clause {action.sdc_index + 1} done and stopped{where}"
-    place = _place_position(step.distribution, action.target)
-    target = f"place {action.target}" + (f" {_xy(here(*place))}" if place else "")
+    if places and action.target in places:
+        place = places[action.target]  # the truth, when the world is known
+    else:
+        place = _place_position(step.distribution, action.target)
+        place = here(*place) if place else None
+    target = f"place {action.target}" + (f" {_xy(place)}" if place else "")
     toward = f", looking for the {action.landmark}" if action.landmark else ""
     verb = "backtracked to" if action.kind == "backtrack" else "explored toward"
     return f"{verb} {target}{toward} (clause {action.sdc_index + 1}, cost {action.cost:.2f}); now{where}"
