@@ -3,6 +3,7 @@
     langmap worlds hydrant-cone --config 2H1C --command behind --range 3 --seed 3 -o w.yaml
     langmap worlds office-kitchen --seed 0 -o kitchen.yaml
     langmap worlds hydrant-cone --config 1H2C --count 10 -o worlds/   # seeds 0..9
+    langmap worlds office-floor --floors 10 --directions 24 -o floors/  # worlds + corpus files
 """
 
 from __future__ import annotations
@@ -10,7 +11,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from . import hydrant_cone, office_kitchen
+from . import floor_directions, hydrant_cone, office_floor, office_kitchen
 from .world import World, dump_world
 
 
@@ -23,6 +24,13 @@ def configure(parser, command: str) -> None:
     hc.add_argument("--range", type=float, default=None, help="sensing range in m (default configs/sim.yaml)")
     ok = sub.add_parser("office-kitchen", help="office, hallway and kitchen down the hallway (thesis Table 7.5)")
     ok.add_argument("--range", type=float, default=None, help="sensing range in m (default configs/sim.yaml)")
+    of = sub.add_parser("office-floor", help="office floors and a corpus of directions with demonstrations "
+                                             "(thesis §4.5, §6.3)")
+    of.add_argument("--floors", type=int, default=10, help="floors, seeds SEED..SEED+FLOORS-1 (default %(default)s)")
+    of.add_argument("--directions", type=int, default=24, help="directions per floor (default %(default)s)")
+    of.add_argument("--range", type=float, default=None, help="sensing range in m (default configs/sim.yaml)")
+    of.add_argument("--seed", type=int, default=0, help="first floor seed (default %(default)s)")
+    of.add_argument("-o", "--out", required=True, help="directory for the floors and their corpus files")
     for p in (hc, ok):
         p.add_argument("--seed", type=int, default=0, help="world seed (default %(default)s)")
         p.add_argument("--count", type=int, default=1, help="worlds for seeds SEED..SEED+COUNT-1; -o is then a directory")
@@ -35,7 +43,33 @@ def make(args, seed: int) -> World:
     return office_kitchen.generate(seed=seed, sensor_range=args.range)
 
 
+def write_floors(out: Path, floors: int, per_floor: int, seed: int = 0, sensor_range=None) -> list[Path]:
+    """Office floors with one corpus file each; returns the corpus paths."""
+    out.mkdir(parents=True, exist_ok=True)
+    corpora = []
+    for s in range(seed, seed + floors):
+        world = office_floor.generate(seed=s, sensor_range=sensor_range)
+        world_path = out / f"{world.name}.yaml"
+        dump_world(world.raw, world_path)
+        corpus_path = out / f"{world.name}.corpus.yaml"
+        floor_directions.write_corpus(world, world_path, floor_directions.compose(world, per_floor, seed=s), corpus_path)
+        corpora.append(corpus_path)
+        print(f"{corpus_path}: {per_floor} directions on {world.name} ({len(world.places.nodes)} places, "
+              f"{len(world.objects)} objects, {len(world.regions)} regions)", flush=True)
+    return corpora
+
+
 def run(args) -> int:
+    if args.generator == "office-floor":
+        if args.floors < 1 or args.directions < 1:
+            print("langmap worlds office-floor: --floors and --directions must be at least 1", file=sys.stderr)
+            return 2
+        try:
+            write_floors(Path(args.out), args.floors, args.directions, args.seed, args.range)
+        except ValueError as exc:
+            print(f"langmap worlds office-floor: {exc}", file=sys.stderr)
+            return 2
+        return 0
     if args.count < 1:
         print("langmap worlds: --count must be at least 1", file=sys.stderr)
         return 2
