@@ -1,17 +1,15 @@
-"""`langmap follow` end to end over real in-process Zenoh: four peers on a private hub."""
-
-import json
+"""`langmap follow` and `langmap demo` end to end over real in-process Zenoh: four peers on a private hub."""
 
 from bridge.cli import main
 from bridge.sim import hydrant_cone
-from bridge.sim.world import dump_world
 from policy.follow import follow_world
-from policy.story import reached, tell
+from policy.story import draw_run, path_by_sdc, reached, tell
 
 TEXT = "go to the hydrant behind the cone"
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 
-def test_follow_reaches_the_hydrant_behind_the_cone_with_a_generous_range():
+def test_follow_reaches_the_hydrant_behind_the_cone_with_a_generous_range(tmp_path):
     world = hydrant_cone.generate("1H1C", seed=0, sensor_range=10.0, relation="behind")
     run, sim = follow_world(world, TEXT, seed=0, max_steps=30, timeout=60)
     story = "\n".join(tell(run))
@@ -21,19 +19,24 @@ def test_follow_reaches_the_hydrant_behind_the_cone_with_a_generous_range():
     assert run.steps[-1].action.kind == "stop" and run.sdcs_completed == 1
     assert run.end_pose == tuple(sim.robot.pose) and run.distance == sim.robot.distance > 0
     assert "saw a hydrant" in story
+    points, _ = path_by_sdc(run, world)
+    assert points[-1] == tuple(sim.robot.pose[:2])  # the path the actions name is the one the robot drove
+    draw_run(world, run, tmp_path / "run.png")
+    assert (tmp_path / "run.png").read_bytes().startswith(PNG_MAGIC)
 
 
-def test_follow_command_prints_json_and_rejects_bad_input(tmp_path, capsys):
+def test_follow_refuses_bad_input_with_a_clear_message(tmp_path, capsys):
     assert main(["follow", "--max-steps", "0", "--world", "w.yaml", TEXT]) == 2
     assert main(["follow", TEXT]) == 2  # neither --world nor --connect
     assert "--world FILE is required" in capsys.readouterr().err
-    missing = tmp_path / "missing.yaml"
-    assert main(["follow", "--world", str(missing), TEXT]) == 1
+    assert main(["follow", "--world", str(tmp_path / "missing.yaml"), TEXT]) == 1
     assert "cannot read the world file" in capsys.readouterr().err
 
-    path = tmp_path / "w.yaml"
-    dump_world(hydrant_cone.generate("1H1C", seed=0, sensor_range=10.0, relation="behind").raw, path)
-    assert main(["follow", "--world", str(path), "--json", "--max-steps", "30", "--timeout", "60", TEXT]) == 0
-    out = json.loads(capsys.readouterr().out)
-    assert out["reached"] is True and out["end"] == "arrived"
-    assert out["decisions"] == len(out["actions"]) and out["actions"][-1]["kind"] == "stop"
+
+def test_demo_follows_the_direction_and_writes_its_picture(tmp_path, capsys):
+    out = tmp_path / "demo.png"
+    assert main(["demo", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert 'Direction: "go to the hydrant behind the cone"' in printed
+    assert "The hydrant was REACHED" in printed or "The hydrant was NOT reached" in printed
+    assert out.read_bytes().startswith(PNG_MAGIC)
