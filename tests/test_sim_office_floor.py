@@ -97,3 +97,20 @@ def test_office_floor_command_writes_corpora_that_validate(tmp_path):
             segs = sdc_segments(d, len(d.segments))
             assert segs[-1][-1] == d.path[-1]
             assert d.goal == corpus.world.places.nodes[d.path[-1]]
+
+
+def test_shipped_default_corpus_is_current_and_large_enough():
+    """configs/worlds/office-floor: `langmap worlds office-floor -o configs/worlds/office-floor`."""
+    import yaml
+
+    from bridge.sim.config import DEFAULT_PATH
+
+    shipped = DEFAULT_PATH.parent / "worlds" / "office-floor"
+    corpora = sorted(shipped.glob("*.corpus.yaml"))
+    loaded = [load_corpus(p) for p in corpora]
+    assert len({c.world.name for c in loaded}) >= 10
+    assert sum(len(c.directions) for c in loaded) >= 200
+    first = yaml.safe_load((shipped / "office-floor-s0.corpus.yaml").read_text())
+    world = office_floor.generate(seed=0)
+    assert loaded[0].world.raw == world.raw
+    assert first["directions"][:6] == floor_directions.compose(world, 6, seed=0)
