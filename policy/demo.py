@@ -34,12 +34,12 @@ def demo_world(seed: int = DEMO_SEED, sensor_range: float = DEMO_RANGE):
 
 
 def run(args) -> int:
-    world = demo_world(args.world_seed, args.range)
     try:
+        world = demo_world(args.world_seed, args.range)
         result, sim = follow_world(world, DEMO_TEXT, robot=args.robot, seed=args.seed, model=args.model,
                                    known_map=args.known_map, language_prior=not args.no_language_prior,
                                    max_steps=args.max_steps, timeout=args.timeout, config=args.config)
-    except FollowError as exc:
+    except (FollowError, ValueError, OSError) as exc:  # a missing peer, a bad model file, ...
         print(f"langmap demo: {exc}", file=sys.stderr)
         return 1
     draw_run(world, result, args.out)
