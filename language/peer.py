@@ -62,9 +62,14 @@ class LanguageService:
 
 
 def serve(peer: Peer) -> LanguageService:
-    """Declare the language peer's subscription on an open Peer (docs/contracts.md)."""
-    wordnet()  # load once now (seconds), so the first command is not the slow one
-    return LanguageService(peer)
+    """Declare the language peer's subscription on an open Peer (docs/contracts.md).
+
+    Subscribes first, then loads WordNet (seconds): a command that arrives meanwhile waits
+    in the queue instead of being missed.
+    """
+    service = LanguageService(peer)
+    wordnet()
+    return service
 
 
 def configure(parser, command: str) -> None:
@@ -75,6 +80,7 @@ def configure(parser, command: str) -> None:
 def run(args) -> int:
     done = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: done.set())
+    wordnet()  # before the liveliness token: peers that see "language" alive can send at once
     with Peer.from_args(COMPONENT, args) as peer:
         service = serve(peer)
         peer.status("ready")
