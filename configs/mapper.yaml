@@ -54,7 +54,7 @@ relations:
   next to:      {frame: view, mean: [0.0, 0.0], cov: [[0.36, 0.0], [0.0, 1.0]]}
   left of:      {frame: view, mean: [0.0, 1.5], cov: [[0.25, 0.0], [0.0, 0.25]]}
   right of:     {frame: view, mean: [0.0, -1.5], cov: [[0.25, 0.0], [0.0, 0.25]]}
-  down:         {frame: axis, mean: [6.0, 0.0], cov: [[9.0, 0.0], [0.0, 0.5]]}
+  down:         {frame: axis, mean: [6.0, 0.0], cov: [[9.0, 0.0], [0.0, 2.25]]}   # along it, off either side
   after:        {frame: view, mean: [3.0, 0.0], cov: [[2.25, 0.0], [0.0, 1.0]]}
   across from:  {frame: view, mean: [2.5, 0.0], cov: [[0.64, 0.0], [0.0, 2.25]]}
   at the end of: {frame: axis, mean: [8.0, 0.0], cov: [[4.0, 0.0], [0.0, 0.5]]}

@@ -21,7 +21,7 @@ from scipy.spatial import ConvexHull, QhullError
 from . import grounding
 from .footprint import Footprint, ObservedSpace
 from .observe import (HYPOTHESIZED, NEW, OBSERVED, Assignment, associate, bearing_range_noise,
-                      negative_information, predict_pose, region_case)
+                      CURRENT, extent_in_map, negative_information, predict_pose, region_cases)
 from .particles import Node, Particle, Track, landmark_key, rotation
 
 
@@ -31,14 +31,14 @@ class Proposal:
 
     particle: Particle
     assignments: list[Assignment]
-    region: Optional[tuple]
+    regions: tuple            # ((index, case), ...) from observe.region_cases
     log_lik: float
 
     def signature(self) -> tuple:
         """Equal for particles whose observed structure gets the same factors (they share a solve)."""
         dets = tuple(("L", self.particle.nodes[a.node_id].key) if a.kind == OBSERVED else (NEW,)
                      for a in self.assignments)
-        return id(self.particle.track), dets, self.region
+        return id(self.particle.track), dets, self.regions
 
 
 def propose(particles: list[Particle], obs, config: dict, rng: np.random.Generator) -> list[Proposal]:
@@ -48,15 +48,11 @@ def propose(particles: list[Particle], obs, config: dict, rng: np.random.Generat
     for p in particles:
         if id(p.track) not in predicted:
             pose, cov = predict_pose(p.track, obs.odometry)
-            predicted[id(p.track)] = (pose, cov, region_case(p.track, np.array([pose.x(), pose.y()]), obs.region))
-        pose, cov, region = predicted[id(p.track)]
+            predicted[id(p.track)] = (pose, cov, region_cases(p.track, pose, obs))
+        pose, cov, regions = predicted[id(p.track)]
         assignments, log_lik = associate(p, pose, cov, obs.detections, config, rng)
-        out.append(Proposal(p, assignments, region, log_lik))
+        out.append(Proposal(p, assignments, regions, log_lik))
     return out
-
-
-def _extent_in_map(pose: gtsam.Pose2, polygon) -> np.ndarray:
-    return np.asarray([pose.transformFrom(np.asarray(v, dtype=float)) for v in polygon], dtype=float)
 
 
 def _merge_extent(old: Optional[np.ndarray], new: np.ndarray) -> np.ndarray:
@@ -70,8 +66,8 @@ def _merge_extent(old: Optional[np.ndarray], new: np.ndarray) -> np.ndarray:
         return new
 
 
-def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, list[Optional[int]], Optional[int]]:
-    """Extend a copy of `track` with this step's factors; returns it, the new detection keys, the region key."""
+def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, list[Optional[int]], list[tuple[int, int]]]:
+    """Extend a copy of `track` with this step's factors; returns it, the new detection keys and the new (region index, key)s."""
     noise = config["noise"]
     k = track.poses
     graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
@@ -92,29 +88,37 @@ def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, 
         det_keys.append(None if a.kind == OBSERVED else key)
         graph.add(gtsam.BearingRangeFactor2D(X(k), key, gtsam.Rot2(math.atan2(det.y, det.x)), math.hypot(det.x, det.y),
                                              bearing_range_noise(det.x, det.y, det.sigma)))  # detection of an object
-    region_key = None
-    regions = dict(track.regions)
-    if proposal.region is not None:
-        if proposal.region[0] == "new":
-            region_key = landmark_key("region", landmarks)
+    regions, current, seen, new_regions = dict(track.regions), track.current_region, [], []
+    for index, case in proposal.regions:
+        region = _region(obs, index)
+        if case[0] == "new":
+            key = landmark_key("region", landmarks)
             landmarks += 1
-            extent = obs.region.extent
-            centroid = np.mean(np.asarray(extent, dtype=float), axis=0) if extent else np.zeros(2)
+            centroid = np.mean(np.asarray(region.extent, dtype=float), axis=0) if region.extent else np.zeros(2)
             at = np.asarray(pose.transformFrom(centroid))
-            graph.add(gtsam.PriorFactorPoint2(region_key, at, gtsam.noiseModel.Diagonal.Sigmas(
+            graph.add(gtsam.PriorFactorPoint2(key, at, gtsam.noiseModel.Diagonal.Sigmas(
                 np.asarray(noise["region_centroid_sigma"], dtype=float))))  # region centroid from its extent
-            values.insert(region_key, at)
-            regions[region_key] = (obs.region.label, None)
+            values.insert(key, at)
+            regions[key] = (region.label, None)
+            new_regions.append((index, key))
         else:
-            region_key = proposal.region[1]
-    new = track.extended(graph, values, k + 1, landmarks, regions, region_key if proposal.region else track.current_region)
-    if proposal.region is not None and obs.region.extent:
-        label, old = new.regions[region_key]
-        new.regions[region_key] = (label, _merge_extent(old, _extent_in_map(new.pose(), obs.region.extent)))
-    return new, det_keys, (region_key if proposal.region and proposal.region[0] == "new" else None)
+            key = case[1]
+        seen.append((region, key))
+        if index == CURRENT:
+            current = key
+    new = track.extended(graph, values, k + 1, landmarks, regions, current)
+    for region, key in seen:
+        if region.extent:
+            label, old = new.regions[key]
+            new.regions[key] = (label, _merge_extent(old, extent_in_map(new.pose(), region.extent)))
+    return new, det_keys, new_regions
 
 
-def _apply(proposal: Proposal, track: Track, det_keys, region_key, obs) -> tuple[Particle, list[str]]:
+def _region(obs, index: int):
+    return obs.region if index == CURRENT else obs.regions[index]
+
+
+def _apply(proposal: Proposal, track: Track, det_keys, new_regions, obs) -> tuple[Particle, list[str]]:
     """The particle after the step: new Track, detected nodes observed; returns it and the nodes just observed."""
     q = proposal.particle.copy()
     previous_region = q.track.current_region
@@ -127,18 +131,19 @@ def _apply(proposal: Proposal, track: Track, det_keys, region_key, obs) -> tuple
             observed_now.append(node.id)
         elif a.kind == NEW:
             q.nodes[f"L{gtsam.Symbol(key).index()}"] = Node(f"L{gtsam.Symbol(key).index()}", "object", det.label, key)
-    if region_key is not None:
-        here = np.array([track.pose().x(), track.pose().y()])
-        hyps = [n for n in q.of_label(obs.region.label, "region") if n.status == HYPOTHESIZED]
+    for index, key in new_regions:
+        region = _region(obs, index)
+        centroid = track.point(key)
+        hyps = [n for n in q.of_label(region.label, "region") if n.status == HYPOTHESIZED]
         if hyps:   # the region the language hypothesized is this one (§5.3)
-            node = min(hyps, key=lambda n: np.hypot(*(q.marginal(n.id, 0.0)[0] - here)))
-            node.key, node.anchor, node.offset, node.existence = region_key, None, None, 1.0
+            node = min(hyps, key=lambda n: np.hypot(*(q.marginal(n.id, 0.0)[0] - centroid)))
+            node.key, node.anchor, node.offset, node.existence = key, None, None, 1.0
             observed_now.append(node.id)
         else:
-            node = Node(f"R{gtsam.Symbol(region_key).index()}", "region", obs.region.label, region_key)
+            node = Node(f"R{gtsam.Symbol(key).index()}", "region", region.label, key)
             q.nodes[node.id] = node
         before = [n.id for n in q.nodes.values() if n.key == previous_region and previous_region is not None]
-        if before:
+        if index == CURRENT and before:
             q.edges.append((node.id, before[0], "connected"))   # the robot traversed between them
     return q, observed_now
 
@@ -179,9 +184,11 @@ def observe(particles: list[Particle], space: ObservedSpace, obs, ctx: grounding
     if footprint is not None:
         space = space.with_footprint(footprint)
     region_extent = None
-    if obs.region is not None and obs.region.extent:
-        region_extent = _extent_in_map(best.track.pose(), obs.region.extent)
-        space = space.with_region(region_extent)
+    for region in ([obs.region] if obs.region else []) + list(obs.regions or []):
+        if region.extent:
+            polygon = extent_in_map(best.track.pose(), region.extent)
+            space = space.with_region(polygon)
+            region_extent = polygon if region is obs.region else region_extent
     ctx.space = space
     out = []
     for q, observed_now, log_lik in updated:

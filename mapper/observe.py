@@ -89,10 +89,15 @@ def associate(particle: Particle, pose: gtsam.Pose2, pose_cov: np.ndarray, detec
     return out, log_lik
 
 
-def region_case(track: Track, position: np.ndarray, region) -> Optional[tuple]:
-    """The three cases of §5.3: ("same", key), ("revisit", key) or ("new",); None without a region."""
-    if region is None:
-        return None
+CURRENT = -1   # index of the region the robot is in, among a step's region observations
+
+
+def extent_in_map(pose: gtsam.Pose2, polygon) -> np.ndarray:
+    return np.asarray([pose.transformFrom(np.asarray(v, dtype=float)) for v in polygon], dtype=float)
+
+
+def region_case(track: Track, position: np.ndarray, region) -> tuple:
+    """The three cases of §5.3 for the region the robot is in: ("same", key), ("revisit", key), ("new",)."""
     current = track.current_region
     if not region.transition and current is not None and same_label(track.regions[current][0], region.label):
         return ("same", current)
@@ -100,6 +105,29 @@ def region_case(track: Track, position: np.ndarray, region) -> Optional[tuple]:
         if same_label(label, region.label) and extent is not None and Polygon(extent).contains_point(position):
             return ("revisit", key)
     return ("new",)
+
+
+def region_cases(track: Track, pose: gtsam.Pose2, obs) -> tuple:
+    """((index, case), ...) for this step's regions: CURRENT for `obs.region`, i for `obs.regions[i]`.
+
+    `obs.regions` (a known map revealing every region) are matched to a known region of the
+    same label containing their centroid, else new; the one the robot stands in is `obs.region`.
+    """
+    here = np.array([pose.x(), pose.y()])
+    out = []
+    if obs.region is not None:
+        out.append((CURRENT, region_case(track, here, obs.region)))
+    for i, r in enumerate(obs.regions or []):
+        if r.extent is None:
+            continue
+        polygon = extent_in_map(pose, r.extent)
+        if obs.region is not None and same_label(r.label, obs.region.label) and Polygon(polygon).contains_point(here):
+            continue
+        centroid = polygon.mean(axis=0)
+        known = [key for key, (label, extent) in track.regions.items()
+                 if same_label(label, r.label) and extent is not None and Polygon(extent).contains_point(centroid)]
+        out.append((i, ("same", known[0]) if known else ("new",)))
+    return tuple(out)
 
 
 def negative_information(particle: Particle, footprint: Optional[Footprint], region_extent: Optional[np.ndarray],

@@ -174,3 +174,30 @@ def test_distribution_is_a_valid_wire_message_with_places_in_the_map_frame():
     p1 = next(n for n in dist.places.nodes if n.id == "p1")
     assert (p1.x, p1.y) == pytest.approx((2.0, 0.0), abs=0.05) and p1.frontier
     assert dist.robot.x == pytest.approx(0.5, abs=0.05)
+
+
+def test_known_map_regions_all_become_observed_once():
+    from bridge.messages import RegionObservation
+    office = [(-3.0, -3.0), (3.0, -3.0), (3.0, 3.0), (-3.0, 3.0)]
+    hallway = [(3.0, -1.0), (20.0, -1.0), (20.0, 1.0), (3.0, 1.0)]
+    kitchen = [(20.0, -4.0), (26.0, -4.0), (26.0, 4.0), (20.0, 4.0)]
+    mapper = Mapper({"particles": 10}, seed=0)
+    obs = observation(0, odometry=Odometry(dx=0.0, dy=0.0, dtheta=0.0), detections=[],
+                      region=RegionObservation(label="office", transition=True, extent=office),
+                      regions=[RegionObservation(label=l, extent=e)
+                               for l, e in (("office", office), ("hallway", hallway), ("kitchen", kitchen))])
+    dist = mapper.fold_observation(obs)
+    for p in dist.particles:
+        regions = sorted((n.label, n.status) for n in p.nodes if n.kind == "region")
+        assert regions == [("hallway", "observed"), ("kitchen", "observed"), ("office", "observed")]
+        kitchen_node = next(n for n in p.nodes if n.label == "kitchen")
+        assert kitchen_node.mean == pytest.approx((23.0, 0.0), abs=0.1) and len(kitchen_node.extent) == 4
+    dist = mapper.fold_annotations(Annotations(
+        command_id="k", entities=[Entity(ref="a", label="kitchen", kind="region"),
+                                  Entity(ref="b", label="hallway", kind="region")],
+        relations=[Relation(relation="down", figure="a", ground="b")]))
+    def share(label):
+        return sum(p.weight for p in dist.particles
+                   if all(n.status == "observed" for n in p.nodes if n.label == label))
+    # the ground is new only if necessary (ground_alpha); the figure keeps the CRP's chance of a new kitchen
+    assert share("hallway") > 0.9 and 0.25 < share("kitchen") <= 0.5 + 0.1

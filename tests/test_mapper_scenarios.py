@@ -146,7 +146,7 @@ def test_kitchen_down_the_hallway_moves_along_the_observed_hallway_axis():
         mass = 0.0
         for p in dist.particles:
             for n in p.nodes:
-                if n.label == "kitchen" and abs(n.mean[0] - 4.5) < 1.5 and n.mean[1] > 3.0:
+                if n.label == "kitchen" and abs(n.mean[0] - 4.5) < 3.0 and n.mean[1] > 3.0:
                     mass += p.weight
         return mass
 

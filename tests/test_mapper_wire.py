@@ -6,6 +6,7 @@ import queue
 import random
 
 import pytest
+import zenoh
 
 from bridge import keys
 from bridge.messages import Annotations, Entity, ErrorReport, MapDistribution, Relation
@@ -111,8 +112,8 @@ def bad_payloads(valid_obs: dict, valid_ann: dict, folded: int, count: int, seed
     required_obs = [("seq",), ("stamp",), ("odometry",), ("odometry", "dx"), ("detections", 0, "x"),
                     ("detections", 0, "label"), ("sensor", "range"), ("schema",)]
     required_ann = [("command_id",), ("entities", 0, "ref"), ("entities", 0, "label"), ("relations", 0, "figure")]
-    out = [(obs_key, b"{" * 10 + b"x" * (9 * 1024 * 1024))]        # oversized
-    while len(out) < count:
+    out = []
+    while len(out) < count - 1:
         kind = rng.randrange(10)
         if kind == 0:
             out.append((rng.choice([obs_key, ann_key]), bytes(rng.randrange(256) for _ in range(rng.randrange(1, 64)))))
@@ -149,7 +150,7 @@ def bad_payloads(valid_obs: dict, valid_ann: dict, folded: int, count: int, seed
                 rng.choice([valid_obs, valid_ann]), ("schema",), rng.choice(["langmap.map/1", "x", 3]))).encode()))
         else:
             out.append((rng.choice([obs_key, ann_key]), json.dumps(rng.choice([[1, 2], "text", 3.5, None])).encode()))
-    return out
+    return out + [(obs_key, b"{" * 10 + b"x" * (9 * 1024 * 1024))]        # oversized, alone in the last batch
 
 
 def test_fuzz_of_bad_payloads_changes_nothing_and_the_daemon_keeps_answering(wire):
@@ -158,15 +159,19 @@ def test_fuzz_of_bad_payloads_changes_nothing_and_the_daemon_keeps_answering(wir
     for pose in [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (2.0, 0.0, 0.1)]:
         client.put(keys.observations(), robot.move(pose))
     client.put(keys.annotations(), ANNOTATIONS)
-    wait_until(lambda: service.mapper.command_id == "c7", timeout=10)
+    # the two inputs have their own worker threads: wait for both, not for the last one sent
+    wait_until(lambda: service.mapper.command_id == "c7" and service.mapper.observation_seq == 2, timeout=10)
     ok, before = query(client, keys.map_query())
     assert ok
     valid_obs = robot.move((2.5, 0.0, 0.1)).to_dict()
     valid_obs["seq"] = 5
     payloads = bad_payloads(valid_obs, ANNOTATIONS.to_dict(), 2, 1000)
-    for key, payload in payloads:
-        client.put(key, payload)
-    reports = [errors.get(timeout=30) for _ in payloads]
+    reports = []
+    for start in range(0, len(payloads), 25):    # in batches, blocking: a default put drops under congestion
+        batch = payloads[start:start + 25]
+        for key, payload in batch:
+            client.session.put(key, payload, congestion_control=zenoh.CongestionControl.BLOCK)
+        reports += [errors.get(timeout=10) for _ in batch]
     assert all(r.component == "mapper" and r.reason for r in reports)
     assert {r.key for r in reports} == {keys.observations(), keys.annotations()}
     ok, after = query(client, keys.map_query())
