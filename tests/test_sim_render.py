@@ -68,3 +68,13 @@ def test_render_refuses_bad_input(tmp_path, capsys):
     assert main(["render", "-o", str(tmp_path / "x.png")]) == 2
     assert main(["render", "--world", "missing.yaml", "-o", str(tmp_path / "x.png")]) == 2
     assert not (tmp_path / "x.png").exists()
+
+
+def test_render_draws_a_corpus_demonstration(tmp_path):
+    from bridge.sim.config import DEFAULT_PATH
+
+    corpus = DEFAULT_PATH.parent / "worlds" / "office-floor" / "office-floor-s1.corpus.yaml"
+    out = tmp_path / "demo.png"
+    assert main(["render", "--corpus", str(corpus), "--direction", "office-floor-s1-d2", "-o", str(out)]) == 0
+    assert mpimg.imread(out).shape[:2] == (800, 800)
+    assert main(["render", "--corpus", str(corpus), "--direction", "nope", "-o", str(tmp_path / "x.png")]) == 2

@@ -171,3 +171,12 @@ def test_observations_satisfy_the_wire_schema():
     _, out = drive(1)
     for o in out:
         assert Observation.from_json(o.to_json()) == o
+
+
+def test_world_noise_settings_override_the_defaults():
+    quiet, loud = corridor_world(), corridor_world(noise={"odometry": {"base": [0.5, 0.5, 0.2]}})
+    a = SimRobot(quiet, seed=2).initial_observation().odometry
+    b = SimRobot(loud, seed=2).initial_observation().odometry
+    assert b.sigma[:2] == [0.5, 0.5] and a.sigma[0] < 0.1
+    assert math.hypot(b.dx, b.dy) > math.hypot(a.dx, a.dy)  # same draws, ten times the spread
+    assert loud.noise["detection"] == quiet.noise["detection"]  # the rest stays as configured

@@ -128,6 +128,8 @@ def draw_path(ax, points: Sequence[Sequence[float]], sdc_breaks: Sequence[int] =
         xs, ys = [p[0] for p in seg], [p[1] for p in seg]
         ax.plot(xs, ys, color=plt.get_cmap("tab10").colors[k % 10], lw=2.2, marker=".", zorder=8,
                 label=f"SDC {k + 1}" if len(cuts) > 2 else "path")
+    ax.scatter([points[0][0]], [points[0][1]], s=90, marker="o", facecolor="white", edgecolor="black",
+               linewidth=1.5, zorder=9, label="path start")
     end = points[-1]
     draw_robot(ax, end if len(end) > 2 else (end[0], end[1], 0.0), color="tab:purple")
 
@@ -176,8 +178,33 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--timeout", type=float, default=10.0, help="seconds to wait for --live (default %(default)s)")
     parser.add_argument("--trajectory", default=None, metavar="FILE.json",
                         help='the robot\'s path: {"points": [[x, y, theta], ...], "sdc_breaks": [...]}')
+    parser.add_argument("--corpus", default=None, metavar="FILE.yaml",
+                        help="draw a corpus direction's demonstration (its world, its path by SDC)")
+    parser.add_argument("--direction", default=None, metavar="ID", help="which direction of --corpus (default: the first)")
     parser.add_argument("--size", default="800x800", help="picture size in pixels, WxH (default %(default)s)")
     parser.add_argument("--title", default=None)
+
+
+def read_demonstration(corpus_path: str | Path, ident: Optional[str]) -> tuple[World, dict, str]:
+    """A corpus direction (DESIGN.md §Corpus) as (world, trajectory by SDC, text)."""
+    import yaml
+
+    corpus_path = Path(corpus_path)
+    data = yaml.safe_load(corpus_path.read_text(encoding="utf-8"))
+    if not isinstance(data, dict) or "world" not in data or not isinstance(data.get("directions"), list):
+        raise ValueError(f"{corpus_path}: a corpus needs `world` and a `directions` list")
+    world = load_world(corpus_path.parent / data["world"])
+    directions = data["directions"]
+    match = [d for d in directions if ident is None or str(d.get("id")) == ident]
+    if not match:
+        raise ValueError(f"{corpus_path}: no direction {ident!r} (there are {len(directions)})")
+    d = match[0]
+    unknown = [p for p in d.get("path", []) if p not in world.places.nodes]
+    if unknown or not d.get("path"):
+        raise ValueError(f"{corpus_path}: direction {d.get('id')!r}: path has unknown places {unknown[:3]}")
+    points = [list(world.places.nodes[p]) for p in d["path"]]
+    breaks = [seg[0] for seg in d.get("segments") or []]
+    return world, {"points": points, "sdc_breaks": breaks}, str(d.get("text", ""))
 
 
 def _size(text: str) -> tuple[int, int]:
@@ -212,18 +239,22 @@ def run(args) -> int:
     try:
         size = _size(args.size)
         world = load_world(args.world) if args.world else None
+        title = args.title
+        trajectory = read_trajectory(args.trajectory) if args.trajectory else None
+        if args.corpus:
+            world, trajectory, text = read_demonstration(args.corpus, args.direction)
+            title = title or text
         dist = None
         if args.distribution:
             dist = MapDistribution.from_json(Path(args.distribution).read_bytes())
         elif args.live:
             dist = _live_distribution(args)
-        trajectory = read_trajectory(args.trajectory) if args.trajectory else None
     except (WorldError, WireError, ValueError, OSError) as exc:
         print(f"langmap render: {exc}", file=sys.stderr)
         return 2
     if world is None and dist is None:
-        print("langmap render: give --world, --distribution or --live", file=sys.stderr)
+        print("langmap render: give --world, --corpus, --distribution or --live", file=sys.stderr)
         return 2
-    picture(world, args.out, dist, trajectory, size, args.title)
+    picture(world, args.out, dist, trajectory, size, title)
     print(f"wrote {args.out} ({size[0]}x{size[1]})")
     return 0
