@@ -3,7 +3,8 @@
 Per set of fixtures: how often the number of SDCs is right, per-field accuracy over SDC
 slots (a missing or extra SDC counts as wrong in every field), and whole-direction exact
 match. The thesis corpus and the user development set are what the parser was tuned on;
-the held-out set was written before the parser and never tuned on.
+the held-out set was written before the parser and never tuned on; the late held-out set
+was written after it and never run before it was committed, nor tuned on.
 """
 
 from __future__ import annotations
@@ -20,7 +21,8 @@ from .fixtures import FIELDS, FIXTURE_DIR, GoldDirection, load_gold
 from .sdc import parse
 
 # (name, fixture file, tuned on it?)
-SETS = (("corpus", "corpus.yaml", True), ("user", "user.yaml", True), ("held-out", "heldout.yaml", False))
+SETS = (("corpus", "corpus.yaml", True), ("user", "user.yaml", True), ("held-out", "heldout.yaml", False),
+        ("held-out-late", "heldout_late.yaml", False))
 
 
 @dataclass

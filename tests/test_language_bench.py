@@ -38,7 +38,7 @@ def test_bad_input_in_a_fixture_scores_as_no_sdcs():
 def test_the_command_reports_every_set_including_held_out(capsys):
     assert main(["bench", "language", "--json"]) == 0
     sets = {s["name"]: s for s in json.loads(capsys.readouterr().out)["sets"]}
-    assert set(sets) == {"corpus", "user", "held-out"}
+    assert set(sets) == {"corpus", "user", "held-out", "held-out-late"}
     assert sets["held-out"]["tuned"] is False and sets["corpus"]["directions"] == 65
     assert sets["corpus"]["exact"] == 1.0
     assert all(0.0 <= v <= 1.0 for s in sets.values() for v in s["fields"].values())
