@@ -383,4 +383,3 @@ similarity:
     path: 0.6
     gloss_overlap: 0.5
     char: 0.4
-  cache_size: 65536

@@ -54,9 +54,8 @@ def _synsets(phrase: str, wn) -> list:
     words = _lemma_words(phrase)
     if not words:
         return []
-    candidates = ["_".join(words), "".join(words)]
     joined = "".join(words)
-    candidates += [f"{joined[:k]}_{joined[k:]}" for k in range(3, len(joined) - 2)]
+    candidates = ["_".join(words), joined, *(f"{joined[:k]}_{joined[k:]}" for k in range(3, len(joined) - 2))]
     for lemma in candidates:
         found = wn.synsets(lemma, "n")
         if found:
@@ -70,7 +69,7 @@ def _gloss_words(synset) -> set[str]:
 
 
 def _names(synset) -> set[str]:
-    return {w for name in synset.lemma_names() for w in [name.lower().replace("_", " ")]}
+    return {name.lower().replace("_", " ") for name in synset.lemma_names()}
 
 
 def _hypernym_distance(a, b) -> Optional[int]:
