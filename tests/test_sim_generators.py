@@ -114,3 +114,15 @@ def test_worlds_command_writes_a_world_file(tmp_path, capsys):
     assert main(["worlds", "office-kitchen", "--count", "2", "-o", str(tmp_path / "k")]) == 0
     assert len(list((tmp_path / "k").glob("*.yaml"))) == 2
     assert main(["worlds", "hydrant-cone", "--config", "9Q", "-o", str(tmp_path / "x.yaml")]) == 2
+
+
+def test_goal_distance_is_the_place_graph_shortest_path():
+    from bridge.sim.generate import goal_distance
+
+    world = load_world({"name": "l", "robot": {"x": 0, "y": 0}, "objects": [{"id": "h", "label": "hydrant", "x": 3, "y": 4.2}],
+                        "places": {"nodes": {"a": [0, 0], "b": [3, 0], "c": [3, 4]}, "edges": [["a", "b"], ["b", "c"]]},
+                        "goal": {"object": "h"}})
+    assert goal_distance(world) == pytest.approx(7.0)
+    kitchen = office_kitchen.generate(seed=0)
+    inside = goal_distance(kitchen)
+    assert 0 < inside < math.dist(kitchen.robot[:2], (kitchen.goal.x, kitchen.goal.y)) + 10

@@ -8,8 +8,13 @@
 
 from __future__ import annotations
 
+import math
+import statistics
 import sys
 from pathlib import Path
+from typing import Optional
+
+import networkx as nx
 
 from . import floor_directions, hydrant_cone, office_floor, office_kitchen
 from .world import World, dump_world
@@ -35,6 +40,22 @@ def configure(parser, command: str) -> None:
         p.add_argument("--seed", type=int, default=0, help="world seed (default %(default)s)")
         p.add_argument("--count", type=int, default=1, help="worlds for seeds SEED..SEED+COUNT-1; -o is then a directory")
         p.add_argument("-o", "--out", required=True, help="world file to write (a directory with --count > 1)")
+
+
+def goal_distance(world: World) -> Optional[float]:
+    """Shortest place-graph path from the start to the goal (into a goal region): the known-map
+    distance the thesis' Tables 7.4/7.5 compare against."""
+    if world.goal is None:
+        return None
+    graph = nx.Graph()
+    for a, b in world.places.edges:
+        graph.add_edge(a, b, weight=math.dist(world.places.nodes[a], world.places.nodes[b]))
+    dist = nx.single_source_dijkstra_path_length(graph, world.start_place, weight="weight")
+    if world.goal.region is not None:
+        region = next(r for r in world.regions if r.id == world.goal.region)
+        inside = [d for p, d in dist.items() if region.contains(*world.places.nodes[p])]
+        return min(inside) if inside else None
+    return dist.get(world.places.nearest(world.goal.x, world.goal.y))
 
 
 def make(args, seed: int) -> World:
@@ -76,6 +97,7 @@ def run(args) -> int:
     out = Path(args.out)
     if args.count > 1:
         out.mkdir(parents=True, exist_ok=True)
+    distances = []
     for seed in range(args.seed, args.seed + args.count):
         try:
             world = make(args, seed)
@@ -84,8 +106,14 @@ def run(args) -> int:
             return 2
         path = out / f"{world.name}.yaml" if args.count > 1 else out
         dump_world(world.raw, path)
-        goal = world.goal
+        goal, known = world.goal, goal_distance(world)
         where = f"goal {goal.object or goal.region} at ({goal.x:.2f}, {goal.y:.2f})" if goal else "no goal"
+        if known is not None:
+            distances.append(known)
+            where += f", {known:.1f} m from the start by the place graph"
         print(f"{path}: {world.name}: {len(world.objects)} objects, {len(world.regions)} regions, "
               f"{len(world.places.nodes)} places, {where}; command: {world.command!r}")
+    if len(distances) > 1:
+        print(f"known-map distance to the goal over {len(distances)} worlds: "
+              f"{statistics.mean(distances):.1f} ± {statistics.stdev(distances):.1f} m (mean ± sd)")
     return 0
