@@ -123,6 +123,10 @@ def test_goal_distance_is_the_place_graph_shortest_path():
                         "places": {"nodes": {"a": [0, 0], "b": [3, 0], "c": [3, 4]}, "edges": [["a", "b"], ["b", "c"]]},
                         "goal": {"object": "h"}})
     assert goal_distance(world) == pytest.approx(7.0)
-    kitchen = office_kitchen.generate(seed=0)
-    inside = goal_distance(kitchen)
-    assert 0 < inside < math.dist(kitchen.robot[:2], (kitchen.goal.x, kitchen.goal.y)) + 10
+    from bridge.sim import geometry as geo
+
+    world = office_kitchen.generate(seed=0)
+    kitchen = next(r for r in world.regions if r.id == "kitchen")
+    into = goal_distance(world)  # into the region, not to its centre
+    assert geo.point_segment_distance(world.robot[:2], geo.polygon_edges(kitchen.polygon)).min() <= into + 0.5
+    assert into < goal_distance(load_world({**world.raw, "goal": {"object": "kitchen-refrigerator"}}))
