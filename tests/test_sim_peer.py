@@ -40,8 +40,8 @@ def take(inbox, predicate, timeout=5.0):
     return wait_until(hit, timeout)
 
 
-def send(peer, **fields):
-    peer.put(keys.policy_action(), Action(command_id="t1", sdc_index=0, **fields))
+def send(peer, sdc_index=0, **fields):
+    peer.put(keys.policy_action(), Action(command_id="t1", sdc_index=sdc_index, **fields))
 
 
 def wait_for_subscriber(peer, key):
@@ -104,5 +104,12 @@ def test_sim_peer_executes_actions_and_reports_observations(make_peer):
         # idle: the latest observation is republished with the same seq
         again = take(observations, lambda o: True, timeout=3.0)
         assert again.seq == 3 and again.places.visited == "g3_0"
+
+        # the next SDC's move: the run record breaks the path where it began
+        send(user, sdc_index=1, kind="explore", target="g4_0", path=["g3_0", "g4_0"])
+        take(statuses, lambda s: s.event == "action_done" and s.detail["observation_seq"] == 4)
+        record = server.run_record()
+        assert record["sdc_breaks"] == [3] and len(record["points"]) == 5
+        assert record["distance"] == pytest.approx(4.0)
     finally:
         server.close()

@@ -8,9 +8,11 @@ observations out on `langmap/<robot>/observations`, actions in from
 
 from __future__ import annotations
 
+import json
 import signal
 import sys
 import threading
+from pathlib import Path
 from typing import Optional
 
 from bridge import keys
@@ -30,6 +32,8 @@ class SimServer:
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self._key = keys.observations(peer.robot)
+        self.sdc_breaks: list[int] = []  # trajectory indices where a new SDC's actions begin
+        self._last_sdc: Optional[tuple] = None
         first = robot.initial_observation()
         peer.subscribe(keys.policy_action(peer.robot), self._on_action)
         self._publish([first])
@@ -66,9 +70,18 @@ class SimServer:
                 self.peer.report_error(key, exc, payload)
                 return
             self._publish(observations)
+            if observations and self._last_sdc not in (None, (action.command_id, action.sdc_index)):
+                self.sdc_breaks.append(len(self.robot.trajectory) - len(observations) - 1)
+            if observations:
+                self._last_sdc = (action.command_id, action.sdc_index)
             detail = dict(observation_seq=self.robot.latest.seq, target=action.target, place=self.robot.place,
                           command_id=action.command_id, sdc_index=action.sdc_index, **self._where())
             self.peer.status("stopped" if action.kind == "stop" else "action_done", **detail)
+
+    def run_record(self) -> dict:
+        """The path so far for `langmap render --trajectory`: true poses and SDC starts."""
+        return {"points": [list(p) for p in self.robot.trajectory], "sdc_breaks": list(self.sdc_breaks),
+                "distance": self.robot.distance, "world": self.robot.world.name}
 
     def close(self) -> None:
         self._stop.set()
@@ -89,6 +102,8 @@ def configure(parser, command: str) -> None:
                         help="reveal the whole world in the first observation (the thesis' known-map baseline)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the odometry and detection noise")
     parser.add_argument("--no-noise", action="store_true", help="exact odometry and detections")
+    parser.add_argument("--trajectory-out", default=None, metavar="FILE.json",
+                        help="on exit, write the true path by SDC (for langmap render --trajectory)")
 
 
 def run(args) -> int:
@@ -110,4 +125,6 @@ def run(args) -> int:
             pass
         finally:
             server.close()
+            if args.trajectory_out:
+                Path(args.trajectory_out).write_text(json.dumps(server.run_record()), encoding="utf-8")
     return 0
