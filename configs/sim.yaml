@@ -95,7 +95,7 @@ generators:
     windows: [2, 4]              # on the outer walls at corridor ends and in rooms
   floor-directions:    # the corpus of directions over an office floor (DESIGN.md §Corpus)
     sdcs: [0.15, 0.3, 0.3, 0.15, 0.1]  # probability of 1..5 SDCs per direction
-    clause_weights: {to: 4, past: 2, turn: 1.5, through: 1, region: 1, after: 1.5}
+    clause_weights: {to: 5, past: 2, turn: 0.8, through: 0.8, region: 1.5, after: 1.5}
     route_length: [3.0, 25.0]    # m per clause
     clear_ratio: 1.5             # a landmark is unambiguous if the next of its label is this much farther
     near_radius: 3.0             # "the door near the X": X within this of the door
