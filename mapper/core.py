@@ -120,17 +120,22 @@ class Mapper:
         w = np.exp([p.log_weight for p in self.particles])
         return w / w.sum()
 
-    def _nodes(self, p: Particle, label: Optional[str] = None) -> list[MapNode]:
+    def _nodes(self, p: Particle) -> list[MapNode]:
+        """A particle's nodes for the wire; an observed node's view is built once per Track and shared."""
         sigma = self.config["noise"]["hypothesis_sigma"]
-        out = []
+        out, views = [], p.track.views
         for node in p.nodes.values():
-            if label is not None and not same_label(node.label, label):
-                continue
-            mean, cov = p.marginal(node.id, sigma)
-            extent = p.extent(node.id)
-            out.append(MapNode(id=node.id, kind=node.kind, label=node.label, status=node.status,
+            cache_key = (node.key, node.id, node.label)
+            view = views.get(cache_key) if node.key is not None else None
+            if view is None:
+                mean, cov = p.marginal(node.id, sigma)
+                extent = p.extent(node.id)
+                view = MapNode(id=node.id, kind=node.kind, label=node.label, status=node.status,
                                mean=(float(mean[0]), float(mean[1])), cov=_cov2(cov),
-                               extent=None if extent is None else [(float(x), float(y)) for x, y in extent]))
+                               extent=None if extent is None else [(float(x), float(y)) for x, y in extent])
+                if node.key is not None:
+                    views[cache_key] = view
+            out.append(view)
         return out
 
     def robot(self) -> RobotEstimate:

@@ -21,8 +21,9 @@ from scipy.spatial import ConvexHull, QhullError
 from . import grounding
 from .footprint import Footprint, ObservedSpace
 from .observe import (HYPOTHESIZED, NEW, OBSERVED, Assignment, associate, bearing_range_noise,
-                      CURRENT, extent_in_map, negative_information, predict_pose, region_cases)
-from .particles import Node, Particle, Track, landmark_key, rotation
+                      CURRENT, detection_in_map, extent_in_map, negative_information, observed_candidates,
+                      predict_pose, region_cases)
+from .particles import Node, Particle, Track, landmark_key, tag
 
 
 @dataclass
@@ -36,21 +37,23 @@ class Proposal:
 
     def signature(self) -> tuple:
         """Equal for particles whose observed structure gets the same factors (they share a solve)."""
-        dets = tuple(("L", self.particle.nodes[a.node_id].key) if a.kind == OBSERVED else (NEW,)
-                     for a in self.assignments)
+        dets = tuple(a.key if a.kind == OBSERVED else NEW for a in self.assignments)
         return id(self.particle.track), dets, self.regions
 
 
 def propose(particles: list[Particle], obs, config: dict, rng: np.random.Generator) -> list[Proposal]:
     """Eq. 5.10/5.12: the motion node, then a sampled association per detection and the region case."""
-    predicted: dict[int, tuple] = {}
+    gate = config["association"]["gate_chi2"]
+    per_track: dict[int, tuple] = {}
     out = []
     for p in particles:
-        if id(p.track) not in predicted:
+        if id(p.track) not in per_track:   # what depends on the observed structure only: once per Track
             pose, cov = predict_pose(p.track, obs.odometry)
-            predicted[id(p.track)] = (pose, cov, region_cases(p.track, pose, obs))
-        pose, cov, regions = predicted[id(p.track)]
-        assignments, log_lik = associate(p, pose, cov, obs.detections, config, rng)
+            dets = [(d.label, *detection_in_map(pose, cov, d)) for d in obs.detections]
+            observed = [observed_candidates(p.track, z, z_cov, label, gate) for label, z, z_cov in dets]
+            per_track[id(p.track)] = (dets, observed, region_cases(p.track, pose, obs))
+        dets, observed, regions = per_track[id(p.track)]
+        assignments, log_lik = associate(p, dets, observed, config, rng)
         out.append(Proposal(p, assignments, regions, log_lik))
     return out
 
@@ -76,14 +79,15 @@ def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, 
     graph.add(gtsam.BetweenFactorPose2(X(k - 1), X(k), gtsam.Pose2(odo.dx, odo.dy, odo.dtheta),
                                        gtsam.noiseModel.Diagonal.Sigmas(np.asarray(odo.sigma))))  # odometry
     values.insert(X(k), pose)
-    landmarks = track.landmarks
+    landmarks, objects = track.landmarks, dict(track.objects)
     det_keys: list[Optional[int]] = []
     for det, a in zip(obs.detections, proposal.assignments):
         if a.kind == OBSERVED:
-            key = proposal.particle.nodes[a.node_id].key
+            key = a.key
         else:
             key = landmark_key("object", landmarks)
             landmarks += 1
+            objects[key] = tag(det.label)
             values.insert(key, pose.transformFrom(np.array([det.x, det.y])))
         det_keys.append(None if a.kind == OBSERVED else key)
         graph.add(gtsam.BearingRangeFactor2D(X(k), key, gtsam.Rot2(math.atan2(det.y, det.x)), math.hypot(det.x, det.y),
@@ -106,7 +110,7 @@ def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, 
         seen.append((region, key))
         if index == CURRENT:
             current = key
-    new = track.extended(graph, values, k + 1, landmarks, regions, current)
+    new = track.extended(graph, values, k + 1, landmarks, objects, regions, current)
     for region, key in seen:
         if region.extent:
             label, old = new.regions[key]

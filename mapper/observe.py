@@ -18,17 +18,18 @@ import numpy as np
 from matplotlib.path import Path as Polygon
 
 from .footprint import Footprint
-from .particles import HYPOTHESIZED, OBSERVED, Particle, Track, rotation, same_label
+from .particles import HYPOTHESIZED, OBSERVED, Particle, Track, rotation, same_label, tag
 
 NEW = "new"
 
 
 @dataclass(frozen=True)
 class Assignment:
-    """What one detection is in one particle: an observed node, a hypothesized node, or new."""
+    """What one detection is in one particle: an observed node (by key), a hypothesized node, or new."""
 
     kind: str                  # OBSERVED | HYPOTHESIZED | NEW
     node_id: Optional[str] = None
+    key: Optional[int] = None
 
 
 def predict_pose(track: Track, odometry) -> tuple[gtsam.Pose2, np.ndarray]:
@@ -55,34 +56,55 @@ def bearing_range_noise(x: float, y: float, sigma) -> gtsam.noiseModel.Base:
     return gtsam.noiseModel.Gaussian.Covariance(jac @ np.diag(np.square(sigma)) @ jac.T)
 
 
-def associate(particle: Particle, pose: gtsam.Pose2, pose_cov: np.ndarray, detections, config: dict,
-              rng: np.random.Generator) -> tuple[list[Assignment], float]:
-    """Sample an association per detection (observed first, then hypothesized); log p(z | S)."""
+def _density(mean: np.ndarray, cov: np.ndarray, z: np.ndarray, z_cov: np.ndarray, gate: float) -> Optional[float]:
+    """Gaussian density of a detection at a node, None outside the Mahalanobis gate."""
+    s = cov + z_cov
+    d = z - mean
+    d2 = float(d @ np.linalg.solve(s, d))
+    return math.exp(-0.5 * d2) / (2 * math.pi * math.sqrt(np.linalg.det(s))) if d2 <= gate else None
+
+
+def observed_candidates(track: Track, z: np.ndarray, z_cov: np.ndarray, label: str, gate: float
+                        ) -> list[tuple[int, float]]:
+    """(key, density) of the observed objects of `label` gating a detection: shared by a Track's particles."""
+    t = tag(label)
+    out = []
+    for key, other in track.objects.items():
+        if other == t:
+            density = _density(track.point(key), track.point_cov(key), z, z_cov, gate)
+            if density is not None:
+                out.append((key, density))
+    return out
+
+
+def associate(particle: Particle, detections: list[tuple], observed: list[list[tuple[int, float]]],
+              config: dict, rng: np.random.Generator) -> tuple[list[Assignment], float]:
+    """Sample an association per detection (observed first, then hypothesized); log p(z | S).
+
+    `detections` are (label, z, z_cov) in the map frame, `observed` their observed candidates.
+    Each association is sampled in proportion to its density (§5.3: a grounding is sampled per
+    observation), and the particle is weighted by the sum of the densities.
+    """
     gate = config["association"]["gate_chi2"]
     sigma = config["noise"]["hypothesis_sigma"]
-    taken: set[str] = set()
+    taken: set = set()
     out, log_lik = [], 0.0
-    for det in detections:
-        z, z_cov = detection_in_map(pose, pose_cov, det)
-        for status in (OBSERVED, HYPOTHESIZED):
-            ids, dens = [], []
-            for node in particle.of_label(det.label, "object"):
-                if node.status != status or node.id in taken:
-                    continue
-                mean, cov = particle.marginal(node.id, sigma)
-                s = cov + z_cov
-                d = z - mean
-                d2 = float(d @ np.linalg.solve(s, d))
-                if d2 <= gate:
-                    ids.append(node.id)
-                    dens.append(node.existence * math.exp(-0.5 * d2) / (2 * math.pi * math.sqrt(np.linalg.det(s))))
-            if ids:
-                dens = np.asarray(dens)
-                chosen = ids[int(rng.choice(len(ids), p=dens / dens.sum()))]
-                taken.add(chosen)
-                out.append(Assignment(status, chosen))
-                log_lik += math.log(dens.sum())
-                break
+    for (label, z, z_cov), candidates in zip(detections, observed):
+        options = [(Assignment(OBSERVED, key=key), d) for key, d in candidates if key not in taken]
+        if not options:
+            t = tag(label)
+            for node in particle.nodes.values():
+                if node.key is None and node.kind == "object" and node.tag == t and node.id not in taken:
+                    mean, cov = particle.marginal(node.id, sigma)
+                    density = _density(mean, cov, z, z_cov, gate)
+                    if density is not None:
+                        options.append((Assignment(HYPOTHESIZED, node_id=node.id), node.existence * density))
+        if options:
+            dens = np.array([d for _, d in options])
+            chosen = options[int(rng.choice(len(options), p=dens / dens.sum()))][0]
+            taken.add(chosen.key if chosen.kind == OBSERVED else chosen.node_id)
+            out.append(chosen)
+            log_lik += math.log(dens.sum())
         else:
             out.append(Assignment(NEW))
             log_lik += math.log(config["association"]["new_object_density"])
@@ -141,8 +163,8 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
     neg = config["negative_information"]
     sigma = config["noise"]["hypothesis_sigma"]
     log_lik = 0.0
-    for node in list(particle.nodes.values()):
-        if node.status != HYPOTHESIZED or node.id in matched or node.id not in particle.nodes:
+    for node in [n for n in particle.nodes.values() if n.key is None and n.id not in matched]:
+        if node.id not in particle.nodes:   # pruned earlier in this loop
             continue
         mean, _ = particle.marginal(node.id, sigma)
         if node.kind == "object":

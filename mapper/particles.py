@@ -25,8 +25,13 @@ from gtsam.symbol_shorthand import L, R, X
 OBSERVED, HYPOTHESIZED = "observed", "hypothesized"
 
 
+def tag(label: str) -> str:
+    """The form labels are compared in: case and spacing do not make a different label."""
+    return " ".join(label.lower().split())
+
+
 def same_label(a: str, b: str) -> bool:
-    return " ".join(a.lower().split()) == " ".join(b.lower().split())
+    return tag(a) == tag(b)
 
 
 def rotation(theta: float) -> np.ndarray:
@@ -59,6 +64,10 @@ class Node:
     offset: Optional[np.ndarray] = None  # hypothesized: map-frame offset from the anchor
     placement: Optional[Placement] = None
     existence: float = 1.0             # hypothesized: survives misses until it drops below the floor
+    tag: str = field(init=False)
+
+    def __post_init__(self):
+        self.tag = tag(self.label)
 
     @property
     def status(self) -> str:
@@ -68,15 +77,17 @@ class Node:
 class Track:
     """The ISAM2 over the observed structure plus what the filter needs to read from it."""
 
-    def __init__(self, isam: gtsam.ISAM2, poses: int, landmarks: int,
+    def __init__(self, isam: gtsam.ISAM2, poses: int, landmarks: int, objects: dict[int, str],
                  regions: dict[int, tuple[str, Optional[np.ndarray]]], current_region: Optional[int]):
         self.isam = isam
         self.poses = poses                  # X(0) .. X(poses-1)
         self.landmarks = landmarks          # next landmark index (L and R share the counter)
+        self.objects = objects              # L key → label tag
         self.regions = regions              # R key → (label, extent polygon in map frame or None)
         self.current_region = current_region
         self.estimate = isam.calculateEstimate()
         self._cov: dict[int, np.ndarray] = {}
+        self.views: dict = {}               # cache for read-only views of observed nodes (core.Mapper)
 
     @classmethod
     def start(cls, noise: dict) -> "Track":
@@ -90,14 +101,14 @@ class Track:
         params.setRelinearizeThreshold(noise["isam_relinearize_threshold"])
         isam = gtsam.ISAM2(params)
         isam.update(graph, values)
-        return cls(isam, 1, 0, {}, None)
+        return cls(isam, 1, 0, {}, {}, None)
 
     def extended(self, graph: gtsam.NonlinearFactorGraph, values: gtsam.Values, poses: int, landmarks: int,
-                 regions: dict, current_region: Optional[int]) -> "Track":
+                 objects: dict, regions: dict, current_region: Optional[int]) -> "Track":
         """A new Track: a copy of this ISAM2 with the factors added (this one is left as it was)."""
         isam = gtsam.ISAM2(self.isam)
         isam.update(graph, values)
-        return Track(isam, poses, landmarks, regions, current_region)
+        return Track(isam, poses, landmarks, objects, regions, current_region)
 
     def pose(self, k: Optional[int] = None) -> gtsam.Pose2:
         return self.estimate.atPose2(X(self.poses - 1 if k is None else k))
@@ -131,16 +142,21 @@ class Particle:
     next_hypothesis: int = 0
 
     def copy(self) -> "Particle":
-        """An independent particle: its own topology, the same (immutable) Track."""
-        return Particle({k: replace(n) for k, n in self.nodes.items()}, self.track, self.log_weight,
-                        list(self.edges), self.next_hypothesis)
+        """An independent particle: its own topology, the same (immutable) Track.
+
+        Observed nodes are never modified (only hypothesized ones are converted, moved, weakened
+        or pruned, and those are copied), so copies share them.
+        """
+        nodes = {k: (n if n.key is not None else replace(n)) for k, n in self.nodes.items()}
+        return Particle(nodes, self.track, self.log_weight, list(self.edges), self.next_hypothesis)
 
     def hypothesis_id(self) -> str:
         self.next_hypothesis += 1
         return f"h{self.next_hypothesis - 1}"
 
     def of_label(self, label: str, kind: Optional[str] = None) -> list[Node]:
-        return [n for n in self.nodes.values() if same_label(n.label, label) and (kind is None or n.kind == kind)]
+        t = tag(label)
+        return [n for n in self.nodes.values() if n.tag == t and (kind is None or n.kind == kind)]
 
     def marginal(self, node_id: str, sigma: float) -> tuple[np.ndarray, np.ndarray]:
         """Mean and covariance (map frame) of a node; `sigma` is the hypothesis constraint sd."""
