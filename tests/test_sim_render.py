@@ -78,3 +78,30 @@ def test_render_draws_a_corpus_demonstration(tmp_path):
     assert main(["render", "--corpus", str(corpus), "--direction", "office-floor-s1-d2", "-o", str(out)]) == 0
     assert mpimg.imread(out).shape[:2] == (800, 800)
     assert main(["render", "--corpus", str(corpus), "--direction", "nope", "-o", str(tmp_path / "x.png")]) == 2
+
+
+def test_render_live_takes_the_distribution_from_the_stream(tmp_path, make_peer, endpoint):
+    import threading
+
+    from bridge import keys
+
+    world = hydrant_cone.generate("1H1C", seed=0)
+    wpath = tmp_path / "w.yaml"
+    dump_world(world.raw, wpath)
+    mapper = make_peer("mapper")
+    stop = threading.Event()
+
+    def stream():
+        while not stop.wait(0.1):
+            mapper.put(keys.map_distribution(), hypotheses(world))
+
+    feeder = threading.Thread(target=stream, daemon=True)
+    feeder.start()
+    try:
+        out = tmp_path / "live.png"
+        assert main(["render", "--world", str(wpath), "--live", "--timeout", "10", "-o", str(out),
+                     "--connect", endpoint, "--listen", "tcp/127.0.0.1:0"]) == 0
+        assert mpimg.imread(out).shape[:2] == (800, 800)
+    finally:
+        stop.set()
+        feeder.join()
