@@ -180,3 +180,13 @@ def test_world_noise_settings_override_the_defaults():
     assert b.sigma[:2] == [0.5, 0.5] and a.sigma[0] < 0.1
     assert math.hypot(b.dx, b.dy) > math.hypot(a.dx, a.dy)  # same draws, ten times the spread
     assert loud.noise["detection"] == quiet.noise["detection"]  # the rest stays as configured
+
+
+def test_occluders_are_the_wall_portions_in_range_and_sight():
+    near, hidden, side = [[2.0, -1.0], [2.0, 1.0]], [[3.0, -0.5], [3.0, 0.5]], [[0.0, -3.0], [4.0, -3.0]]
+    obs = SimRobot(world([], walls=[near, hidden, side], rng=3.5), noise=False).initial_observation()
+    assert any(s[0] == pytest.approx(2.0) and s[2] == pytest.approx(2.0) for s in obs.occluders)  # the near wall
+    assert not any(abs(s[0] - 3.0) < 1e-6 and abs(s[2] - 3.0) < 1e-6 for s in obs.occluders)  # hidden behind it
+    side_seen = [s for s in obs.occluders if abs(s[1] + 3.0) < 1e-6 and abs(s[3] + 3.0) < 1e-6]
+    assert side_seen and all(math.hypot(x, -3.0) <= 3.5 + 1e-9 for s in side_seen for x in (s[0], s[2]))
+    assert all(math.hypot(s[k], s[k + 1]) <= 3.5 + 1e-9 for s in obs.occluders for k in (0, 2))
