@@ -81,6 +81,7 @@ def test_sim_peer_executes_actions_and_reports_observations(make_peer):
         done = take(statuses, lambda s: s.event == "action_done")
         assert done.detail["observation_seq"] == 3 and done.detail["place"] == "g3_0"
         assert done.detail["pose"] == pytest.approx([4.0, 1.0, 0.0])
+        assert done.detail["distance"] == pytest.approx(3.0) and done.detail["sim_time"] > 0
         moved = [take(observations, lambda o, s=s: o.seq == s) for s in (1, 2, 3)]
         assert [o.places.visited for o in moved] == ["g1_0", "g2_0", "g3_0"]
         for o, pose in zip(moved, server.robot.trajectory[1:]):

@@ -6,6 +6,7 @@ import pytest
 
 from bridge.messages import Action, Observation
 from bridge.sim import geometry as geo
+from bridge.sim.config import load_config
 from bridge.sim.robot import SimRobot
 from bridge.sim.world import load_world
 
@@ -92,6 +93,9 @@ def test_frontier_places_appear_and_become_visited():
     assert not last["g1_0"].frontier and not last["g2_0"].frontier
     assert "g5_0" in last and last["g5_0"].frontier  # revealed by moving
     assert robot.place == "g2_0" and robot.distance == pytest.approx(2.0)
+    assert robot.visited == {"g0_0", "g1_0", "g2_0"} and robot.known_places == set(last)
+    speed = load_config()["motion"]["speed"]
+    assert robot.time == pytest.approx(2.0 / speed) and seen[-1].stamp == robot.time  # straight: no turning time
     assert robot.pose == pytest.approx((3.0, 1.0, 0.0))
     assert len(robot.trajectory) == 3
 

@@ -44,7 +44,7 @@ class SimServer:
         self._republisher.start()
 
     def _where(self) -> dict:
-        return {"pose": list(self.robot.pose), "distance": self.robot.distance}
+        return {"pose": list(self.robot.pose), "distance": self.robot.distance, "sim_time": self.robot.time}
 
     def _publish(self, observations: list[Observation]) -> None:
         for observation in observations:
