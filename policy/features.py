@@ -28,10 +28,14 @@ PATH_FEATURES = ("length", "total_turn", "net_turn", "abs_net_turn", "sin_net_tu
 KIND_FEATURES = ("explore", "backtrack", "step_length")
 LANDMARK_FEATURES = ("has_landmark", "missing_landmark", "observed", "start_distance", "end_distance",
                      "approach", "closeness", "passes", "through", "ends_facing", "ends_near", "size",
-                     "uncertainty", "relation_exists", "relation_ground_observed", "all_observed")
+                     "uncertainty", "relation_exists", "relation_ground_observed", "all_observed",
+                     "closeness_all_observed", "near_all_observed")
 # the geometric entries crossed with the landmark similarity (combinations, §3.4)
 COMBINED = ("has_landmark", "observed", "closeness", "approach", "passes", "through", "ends_facing",
             "ends_near", "relation_ground_observed", "all_observed")
+# the landmark entries that the stop action also gets a copy of, alone and × the landmark similarity:
+# nearness only counts for stopping when the landmark and its relation ground are observed (§7.3)
+STOP_LANDMARK = ("all_observed", "closeness_all_observed", "near_all_observed")
 
 
 @dataclass(frozen=True)
@@ -69,11 +73,18 @@ def base_layout(similarity_names: Sequence[str]) -> list[str]:
     return [*PATH_FEATURES, *KIND_FEATURES, *LANDMARK_FEATURES, *sims, *combos]
 
 
-def feature_layout(similarity_names: Sequence[str]) -> list[str]:
-    """Names of one particle's feature vector: move copy, stop copy, stop indicator, canonical distances."""
-    base = base_layout(similarity_names)
+def stop_layout(similarity_names: Sequence[str]) -> list[str]:
     canon = [f"stop*canonical_diff:{n}" for n in PATH_FEATURES] + ["stop*canonical_distance"]
-    return [f"move*{n}" for n in base] + [f"stop*{n}" for n in base] + ["stop", *canon]
+    landmark = [f"stop*{g}" for g in STOP_LANDMARK]
+    combos = [f"stop*{g}*sim_landmark:{n}" for g in STOP_LANDMARK for n in similarity_names]
+    return ["stop", *canon, *landmark, *combos]
+
+
+def feature_layout(similarity_names: Sequence[str]) -> list[str]:
+    """Names of one particle's feature vector: the features every action has (its path from the
+    SDC's start and its landmark), then the stop features (§3.4: an indicator, the distance to the
+    verb's canonical path, and whether the landmark, its relation ground included, is observed and near)."""
+    return base_layout(similarity_names) + stop_layout(similarity_names)
 
 
 def _path_vector(shape: dict, scale: float) -> np.ndarray:
@@ -181,11 +192,18 @@ class Featurizer:
         paths = np.zeros((len(ends), len(PATH_FEATURES)))
         canons = np.zeros((len(ends), len(PATH_FEATURES) + 1))
         landmark_moments = np.zeros((len(ends), n_l, k, n_lm))
+        stop_moments = np.zeros((n_l, k, n_lm))
+        observed_all = LANDMARK_FEATURES.index("all_observed")
         for i, e in enumerate(ends):
             paths[i], block, canons[i] = self._end_features(graph, start, e, nodes, n_p, n_l, canon,
                                                             sdc.nav_landmark is not None)
             if n_l:
                 landmark_moments[i] = moments(block.transpose(1, 0, 2), weights, k).reshape(n_l, k, n_lm)
+            if n_l and e == robot:
+                # stopping grounds the landmark only in particles where it and its relation ground
+                # are observed (§7.3): elsewhere the stop looks like a stop with no landmark
+                gated = block * block[:, :, observed_all:observed_all + 1]
+                stop_moments = moments(gated.transpose(1, 0, 2), weights, k).reshape(n_l, k, n_lm)
         sims = np.array([np.concatenate([self.similarity(sdc.landmark, lab), self.similarity(sdc.nav_landmark, lab)])
                          for lab in labels]).reshape(n_l, 2 * n_sim)
 
@@ -203,6 +221,7 @@ class Featurizer:
         col += len(KIND_FEATURES)
         has = label_of >= 0
         lm = landmark_moments[end_of[has], label_of[has]]                          # n × K × f
+        lm[stop[has]] = stop_moments[label_of[has & stop]]
         s = sims[label_of[has]]                                                      # n × 2S
         base[has, :, col:col + n_lm] = lm
         col += n_lm
@@ -213,10 +232,18 @@ class Featurizer:
             base[has, j, col:] = (combined[:, j, :, None] * s[:, None, :n_sim] ** (j + 1)).reshape(len(lm), -1)
 
         F = np.zeros((len(candidates), k, len(self.layout)))
-        F[~stop, :, :nb] = base[~stop]
-        F[stop, :, nb:2 * nb] = base[stop]
-        F[stop, 0, 2 * nb] = 1.0
-        F[stop, 0, 2 * nb + 1:] = canons[end_of[stop]]
+        F[:, :, :nb] = base
+        F[stop, 0, nb] = 1.0
+        col = nb + 1 + len(PATH_FEATURES) + 1
+        F[stop, 0, nb + 1:col] = canons[end_of[stop]]
+        stop_has = stop & has
+        lm_stop = landmark_moments[end_of[stop_has], label_of[stop_has]][:, :, [LANDMARK_FEATURES.index(g)
+                                                                                 for g in STOP_LANDMARK]]
+        s_stop = sims[label_of[stop_has], :n_sim]
+        F[stop_has, :, col:col + len(STOP_LANDMARK)] = lm_stop
+        col += len(STOP_LANDMARK)
+        for j in range(k):
+            F[stop_has, j, col:] = (lm_stop[:, j, :, None] * s_stop[:, None, :] ** (j + 1)).reshape(len(lm_stop), -1)
         return F.reshape(len(candidates), -1)
 
     def _end_features(self, graph, start, end, nodes: _Nodes, n_p, n_l, canon, needs_ground: bool):
@@ -247,7 +274,8 @@ class Featurizer:
             (inside & (lateral < self.pass_radius)).astype(float),
             ((lateral < self.through_radius) & (arc < length - 1e-6)).astype(float),
             facing, (end_d < self.near).astype(float), nodes.size / self.scale, nodes.uncertainty / self.scale,
-            nodes.related, nodes.ground_observed, all_observed], axis=1)
+            nodes.related, nodes.ground_observed, all_observed, np.exp(-end_d / self.near) * all_observed,
+            (end_d < self.near) * all_observed], axis=1)
         # the grounding in each particle: the label's instance nearest the path end
         table = nodes.table
         d = np.where(table >= 0, end_d[np.maximum(table, 0)], np.inf)

@@ -89,13 +89,13 @@ def test_belief_features_use_each_particles_landmark_position():
     F = feat(acts, d, graph, sdc, SdcStart("p0", 0.0), k=2)
     names = moment_layout(feature_layout(EXACT.names), 2)
     a = next(i for i, c in enumerate(acts) if c.target == "p4" and c.landmark == "hydrant")
-    np.testing.assert_allclose(F[a, names.index("m1:move*end_distance")] * scale, 1.5)
-    np.testing.assert_allclose(F[a, names.index("m2:move*end_distance")] * scale ** 2, 2.25)   # variance of {0, 3}
+    np.testing.assert_allclose(F[a, names.index("m1:end_distance")] * scale, 1.5)
+    np.testing.assert_allclose(F[a, names.index("m2:end_distance")] * scale ** 2, 2.25)   # variance of {0, 3}
     # a combination's moments: the similarity (1 for "hydrant") times the landmark feature's
-    np.testing.assert_allclose(F[a, names.index("m2:move*closeness*sim_landmark:exact")],
-                               F[a, names.index("m2:move*closeness")])
+    np.testing.assert_allclose(F[a, names.index("m2:closeness*sim_landmark:exact")],
+                               F[a, names.index("m2:closeness")])
     none = next(i for i, c in enumerate(acts) if c.target == "p4" and c.landmark is None)
-    assert F[none, names.index("m1:move*has_landmark")] == 0.0
+    assert F[none, names.index("m1:has_landmark")] == 0.0
 
 
 def feature(row, name):
@@ -115,17 +115,17 @@ def test_geometric_features_right_turn_passing_and_ending_near():
     to_e_exit = next(i for i, c in enumerate(acts) if c.target == "e" and c.landmark == "exit")
     to_e_stairs = next(i for i, c in enumerate(acts) if c.target == "e" and c.landmark == "stairs")
     row = F[to_e_exit]
-    assert feature(row, "move*net_turn") == pytest.approx(-0.5)           # −π/2 over π
-    assert feature(row, "move*sin_net_turn") == pytest.approx(-1.0)
-    assert feature(row, "move*ends_near") == 1.0
-    assert feature(row, "move*ends_facing") == pytest.approx(1.0)         # heading −y, exit further −y
-    assert feature(row, "move*sim_landmark:exact") == 1.0
-    assert feature(row, "move*ends_near*sim_landmark:exact") == 1.0
-    assert feature(row, "move*explore") == 0.0 and feature(row, "move*backtrack") == 1.0
+    assert feature(row, "net_turn") == pytest.approx(-0.5)           # −π/2 over π
+    assert feature(row, "sin_net_turn") == pytest.approx(-1.0)
+    assert feature(row, "ends_near") == 1.0
+    assert feature(row, "ends_facing") == pytest.approx(1.0)         # heading −y, exit further −y
+    assert feature(row, "sim_landmark:exact") == 1.0
+    assert feature(row, "ends_near*sim_landmark:exact") == 1.0
+    assert feature(row, "explore") == 0.0 and feature(row, "backtrack") == 1.0
     stairs = F[to_e_stairs]
-    assert feature(stairs, "move*passes") == 1.0 and feature(stairs, "move*ends_near") == 0.0
-    assert feature(stairs, "move*sim_landmark:exact") == 0.0
-    assert feature(row, "stop") == 0.0 and feature(row, "stop*ends_near") == 0.0
+    assert feature(stairs, "passes") == 1.0 and feature(stairs, "ends_near") == 0.0
+    assert feature(stairs, "sim_landmark:exact") == 0.0
+    assert feature(row, "stop") == 0.0 and feature(row, "stop*near_all_observed") == 0.0
 
 
 def test_stop_features_need_the_relation_ground_observed():
@@ -143,13 +143,16 @@ def test_stop_features_need_the_relation_ground_observed():
         acts = enumerate_actions(d, graph)
         F = Featurizer(EXACT, settings("features"))(acts, d, graph, sdc, SdcStart("p0", 0.0))
         stop = next(i for i, c in enumerate(acts) if c.kind == "stop" and c.landmark == "hydrant")
-        values.append((feature(F[stop], "stop*observed"), feature(F[stop], "stop*all_observed")))
-    assert values == [(1.0, 0.0), (1.0, 1.0)]
+        move = next(i for i, c in enumerate(acts) if c.target == "p1" and c.landmark == "hydrant")
+        values.append((feature(F[move], "observed"), feature(F[stop], "observed"),
+                       feature(F[stop], "stop*all_observed"), feature(F[stop], "stop*closeness_all_observed") > 0))
+    # a move still sees the observed hydrant; the stop grounds it only once the cone is observed too
+    assert values == [(1.0, 0.0, 0.0, False), (1.0, 1.0, 1.0, True)]
 
 
 def test_policy_argmin_and_sdc_start_tracking():
     model = Model(EXACT.names)
-    k = model.layout.index("m1:move*closeness")
+    k = model.layout.index("m1:closeness")
     model.weights[0, k] = -1.0                     # prefer ending near the grounded landmark
     policy = Policy(model, similarity=EXACT)
     places = line_places(6, frontier_from=5)

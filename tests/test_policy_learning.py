@@ -132,7 +132,7 @@ def test_dagger_lowers_training_loss_and_follows_a_held_out_turn_right():
 
 def test_a_diverging_policy_yields_recovery_examples_that_lead_back():
     model = tiny_model()
-    model.weights[0, model.layout.index("m1:move*sin_net_turn")] = -1.0    # a policy that likes left turns
+    model.weights[0, model.layout.index("m1:sin_net_turn")] = -1.0    # a policy that likes left turns
     policy = Policy(model, similarity=EXACT)
     examples = []
     follow(policy, SDC(verb="turn right", relation="to", landmark="chair"), {"chair": "right"},

@@ -15,8 +15,8 @@ from test_policy_learning import KnownMap
 def go_to_landmark_model():
     """Hand weights: moves prefer ending near the landmark, stops prefer it even more."""
     model = Model(EXACT.names)
-    model.weights[0, model.layout.index("m1:move*closeness*sim_landmark:exact")] = -1.0
-    model.weights[0, model.layout.index("m1:stop*closeness*sim_landmark:exact")] = -2.0
+    model.weights[0, model.layout.index("m1:closeness*sim_landmark:exact")] = -1.0
+    model.weights[0, model.layout.index("m1:stop*closeness_all_observed*sim_landmark:exact")] = -2.0
     return model
 
 
