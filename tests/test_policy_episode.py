@@ -1,0 +1,61 @@
+"""run_episode, corpora and eval over the real language, mapper and simulator cores."""
+
+import json
+
+import pytest
+import yaml
+
+from policy import Policy
+from policy.corpus import CorpusError, load_corpus
+from policy.demonstrations import write_corpora
+from policy.episode import run_episode
+from policy.evaluate import evaluate, random_destination, summary
+
+
+@pytest.fixture(scope="module")
+def policy():
+    return Policy()
+
+
+@pytest.fixture(scope="module")
+def corpus(tmp_path_factory):
+    out = tmp_path_factory.mktemp("corpus")
+    return load_corpus(write_corpora(["hydrant-cone:1H1C:behind:1"], out, first_seed=100)[0])
+
+
+def test_episode_reaches_the_hydrant_behind_the_cone(policy, corpus):
+    world = corpus.world
+    result = run_episode(world, "go to the hydrant behind the cone", policy, seed=0)
+    assert result.end_event == "arrived" and result.reached
+    assert result.goal_distance <= 1.5
+    assert result.actions[-1].kind == "stop" and result.actions[-1].landmark == "hydrant"
+    assert all(a.kind != "stop" for a in result.actions[:-1])
+    assert result.sdcs_completed == 1 and result.decisions == len(result.actions) == len(result.steps)
+    assert result.steps[0].distribution is not None and result.steps[-1].distribution is not None
+    assert result.distance > 0
+
+
+def test_episode_gives_up_at_max_steps(policy, corpus):
+    result = run_episode(corpus.world, "go to the hydrant behind the cone", policy, seed=0, max_steps=1)
+    assert result.end_event == "gave_up" and not result.reached and result.decisions == 1
+
+
+def test_eval_scores_a_generated_corpus_and_the_random_baseline(policy, corpus):
+    results = evaluate([corpus], policy)
+    stats = summary(results)
+    assert stats["directions"] == 1 and stats["success_rate"] == 1.0
+    assert results[0].error <= 1.5 and results[0].demo_length > 0
+    rand = summary(random_destination(corpus, 1.5))
+    assert rand["mean_error_m"] > 3 * stats["mean_error_m"]
+
+
+def test_corpus_errors_name_the_field(tmp_path, corpus):
+    world = corpus.path.parent / corpus.directions[0].id
+    bad = {"world": str(world) + ".yaml", "directions": [{"text": "go to the cone", "path": ["g0_0", "nowhere"]}]}
+    path = tmp_path / "bad.corpus.yaml"
+    path.write_text(yaml.safe_dump(bad))
+    with pytest.raises(CorpusError, match=r"directions\[0\]\.path\[1\].*nowhere"):
+        load_corpus(path)
+    path.write_text(json.dumps({"directions": []}))
+    with pytest.raises(CorpusError, match="needs `world`"):
+        load_corpus(path)
