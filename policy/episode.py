@@ -69,10 +69,10 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     first, last = sdc_range or (0, len(parse.sdcs))
     policy.reset()
     mapper = Mapper(mapper_config, seed=seed)
+    mapper.config["language_prior"] = bool(language_prior)   # without it annotations only set command_id
     robot = SimRobot(world, seed=seed, noise=noise, known_map=known_map)
     mapper.fold_observation(robot.initial_observation())
-    if language_prior:
-        mapper.fold_annotations(parse.annotations)
+    mapper.fold_annotations(parse.annotations)
 
     actions: list[Action] = []
     steps: list[Step] = []

@@ -10,6 +10,7 @@ features of the demonstrated segments per verb (§3.4, "Features of the stop act
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 from typing import Optional, Sequence
 
@@ -18,7 +19,7 @@ import numpy as np
 from bridge.messages import PlaceNode, Places, Parse
 
 from .actions import PlaceGraph
-from .corpus import Corpus, landmark_label, sdc_segments
+from .corpus import Corpus, CorpusError, landmark_label, sdc_segments
 from .decision import Policy
 from .episode import run_episode, with_start
 from .expert import Expert
@@ -44,16 +45,24 @@ def world_graph(world) -> PlaceGraph:
     return PlaceGraph(Places(visited=nodes[0].id, nodes=nodes, edges=list(world.places.edges)))
 
 
-def sdc_tasks(corpora: Sequence[Corpus], parse_fn) -> list[SdcTask]:
-    """One task per SDC of every direction (parse_fn(text, id) → Parse)."""
+def sdc_tasks(corpora: Sequence[Corpus], parse_fn, skipped: Optional[list[str]] = None) -> list[SdcTask]:
+    """One task per SDC of every direction (parse_fn(text, id) → Parse). A direction whose parse
+    has a different number of SDCs than its demonstration has segments is skipped (and named
+    in `skipped`): its segments cannot be matched to the clauses."""
     tasks = []
     for c, corpus in enumerate(corpora):
         nodes = corpus.world.places.nodes
         for d, direction in enumerate(corpus.directions):
             parse = parse_fn(direction.text, f"train-{c}-{direction.id}")
+            try:
+                segments = sdc_segments(direction, len(parse.sdcs))
+            except CorpusError as exc:
+                if skipped is not None:
+                    skipped.append(str(exc))
+                continue
             if not parse.sdcs:
                 continue
-            for i, segment in enumerate(sdc_segments(direction, len(parse.sdcs))):
+            for i, segment in enumerate(segments):
                 if i == 0:
                     pose = direction.start
                 else:
@@ -125,7 +134,11 @@ def train(corpora: Sequence[Corpus], iterations: Optional[int] = None, supervise
 
     cfg = settings("learning")
     similarity = similarity or Similarity()
-    tasks = sdc_tasks(corpora, language.read)
+    skipped: list[str] = []
+    tasks = sdc_tasks(corpora, language.read, skipped)
+    if skipped:
+        print(f"skipped {len(skipped)} direction(s) whose parse does not match their segments, e.g. {skipped[0]}",
+              file=sys.stderr)
     if not tasks:
         raise ValueError("the corpora hold no direction with a parsable SDC to train on")
     features_cfg = settings("features")

@@ -59,3 +59,17 @@ def test_corpus_errors_name_the_field(tmp_path, corpus):
     path.write_text(json.dumps({"directions": []}))
     with pytest.raises(CorpusError, match="needs `world`"):
         load_corpus(path)
+
+
+def test_without_the_language_prior_nothing_is_hypothesized(policy, corpus):
+    """The --no-language-prior baseline: annotations only name the command (thesis Table 7.5)."""
+    plain = run_episode(corpus.world, "go to the hydrant behind the cone", policy, seed=0, max_steps=1,
+                        language_prior=False)
+    prior = run_episode(corpus.world, "go to the hydrant behind the cone", policy, seed=0, max_steps=1)
+
+    def hypothesized(result):
+        d = result.steps[0].distribution
+        return sum(n.status == "hypothesized" for p in d.particles for n in p.nodes)
+
+    assert plain.steps[0].distribution.command_id == plain.command_id
+    assert hypothesized(plain) == 0 < hypothesized(prior)
