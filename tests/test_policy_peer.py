@@ -80,3 +80,26 @@ def test_peer_reports_a_missing_mapper_and_keeps_serving(make_peer):
         assert served._thread.is_alive()
     finally:
         served.close()
+
+
+def test_a_new_command_preempts_the_current_one(make_peer):
+    policy_peer = make_peer("policy")
+    mapper, language, user = make_peer("mapper"), make_peer("language"), make_peer("user")
+    actions = queue.Queue()
+    user.subscribe(keys.policy_action(), lambda k, p: actions.put(Action.from_json(p)))
+    served = serve(policy_peer, policy=Policy(go_to_landmark_model(), similarity=EXACT))
+    try:
+        world = KnownMap({"chair": "right", "lamp": "left"})
+        for command, landmark in (("first", "chair"), ("second", "lamp")):
+            language.put(keys.language_parse(), Parse(command_id=command, text=f"go to the {landmark}",
+                                                      sdcs=[SDC(verb="go", relation="to", landmark=landmark)],
+                                                      annotations=Annotations(command_id=command)))
+            d = world.distribution()
+            d.command_id = command
+            wait_until(lambda: served.parse is not None and served.parse.command_id == command, 5)
+            mapper.put(keys.map_distribution(), d)
+            action = actions.get(timeout=5)
+            assert (action.command_id, action.landmark) == (command, landmark)
+        assert served.parse.command_id == "second" and served.decisions == 1
+    finally:
+        served.close()
