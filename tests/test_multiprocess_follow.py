@@ -72,9 +72,9 @@ def test_separate_processes_follow_a_direction_to_the_hydrant(tmp_path, processe
     dump_world(world.raw, world_path)
     hydrant = world.goal
     config = private_config(tmp_path)
-    hub = free_tcp_endpoint()
+    hub, language_endpoint = free_tcp_endpoint(), free_tcp_endpoint()
     daemons = [processes(langmap("mapper", "--listen", hub, config=config))]
-    for cmd in (["language"], ["policy"], ["robot-sim", "--world", str(world_path)]):
+    for cmd in (["language", "--listen", language_endpoint], ["policy"], ["robot-sim", "--world", str(world_path)]):
         daemons.append(processes(langmap(*cmd, "--connect", hub, config=config)))
 
     watch = processes(langmap("watch", "--count", "1", "--timeout", str(STARTUP_S + RUN_S),
@@ -86,7 +86,9 @@ def test_separate_processes_follow_a_direction_to_the_hydrant(tmp_path, processe
             wait_alive(observer, COMPONENTS, timeout=STARTUP_S)
         except Exception:
             pytest.fail("peers did not come up:\n" + _logs(daemons))
-        say = subprocess.run(langmap("say", TEXT, "--id", "mp1", "--connect", hub, config=config),
+        # `say` puts at once and exits: Zenoh peers do not forward for each other, so it
+        # talks to the peer that reads commands directly (see the report on bridge.client.say)
+        say = subprocess.run(langmap("say", TEXT, "--id", "mp1", "--connect", language_endpoint, config=config),
                              capture_output=True, text=True, timeout=30)
         assert say.returncode == 0, say.stderr
 
