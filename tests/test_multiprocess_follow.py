@@ -94,18 +94,19 @@ def test_separate_processes_follow_a_direction_to_the_hydrant(tmp_path, processe
 
         end_pose, events = None, []
         deadline = time.monotonic() + RUN_S
-        while time.monotonic() < deadline:
+        while time.monotonic() < deadline and (end_pose is None or ("policy", "arrived") not in events):
             try:
                 status = statuses.get(timeout=1.0)
             except queue.Empty:
                 continue
+            if status.detail.get("command_id") not in (None, "mp1"):
+                continue
             events.append((status.component, status.event))
             if status.component == "robot-sim" and status.event == "stopped":
                 end_pose = status.detail.get("pose")
-                break
         assert end_pose is not None, f"the robot never acknowledged a stop; status events: {events[-20:]}\n" \
                                      + _logs(daemons)
-        assert ("policy", "arrived") in events
+        assert ("policy", "arrived") in events, events
         assert math.hypot(end_pose[0] - hydrant.x, end_pose[1] - hydrant.y) <= SUCCESS_RADIUS_M
 
     assert watch.wait(timeout=RUN_S) == 0, _logs([watch])
