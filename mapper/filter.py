@@ -111,6 +111,9 @@ def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, 
         if index == CURRENT:
             current = key
     new = track.extended(graph, values, k + 1, landmarks, objects, regions, current)
+    if k % noise["covariance_refresh"]:
+        new.inherit_covariances(track, {key for key in det_keys if key is not None} |
+                                {a.key for a in proposal.assignments if a.kind == OBSERVED})
     for region, key in seen:
         if region.extent:
             label, old = new.regions[key]

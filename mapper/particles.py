@@ -23,6 +23,7 @@ import numpy as np
 from gtsam.symbol_shorthand import L, R, X
 
 OBSERVED, HYPOTHESIZED = "observed", "hypothesized"
+POSE_CHR = gtsam.Symbol(X(0)).chr()
 
 
 def tag(label: str) -> str:
@@ -109,6 +110,17 @@ class Track:
         isam = gtsam.ISAM2(self.isam)
         isam.update(graph, values)
         return Track(isam, poses, landmarks, objects, regions, current_region)
+
+    def inherit_covariances(self, parent: "Track", measured: set) -> None:
+        """Take the parent's landmark covariances for landmarks not measured in this update.
+
+        An approximation (information elsewhere changes them, if little): a marginal costs more
+        as the pose chain grows, and the mapper recomputes all of them every
+        `noise.covariance_refresh` poses and the measured ones every time.
+        """
+        for key, cov in parent._cov.items():
+            if key not in measured and gtsam.Symbol(key).chr() != POSE_CHR:
+                self._cov[key] = cov
 
     def pose(self, k: Optional[int] = None) -> gtsam.Pose2:
         return self.estimate.atPose2(X(self.poses - 1 if k is None else k))
