@@ -26,7 +26,7 @@ def configure(parser, command: str) -> None:
         parser.add_argument("text", help='the direction, e.g. "go to the hydrant behind the cone"')
         parser.add_argument("--id", default=None, help="command id (default: a fresh uuid)")
         parser.add_argument("--wait", type=float, default=5.0,
-                            help="seconds to wait for a peer before giving up (default %(default)s)")
+                            help="seconds to wait for a reader of the command key (default %(default)s)")
     elif command == "watch":
         parser.add_argument("--json", action="store_true", help="print each message's raw JSON")
         parser.add_argument("--count", type=int, default=0, help="exit after N messages (default: run until Ctrl-C)")
@@ -51,12 +51,20 @@ def say(args) -> int:
     except WireError as exc:
         print(f"langmap say: {exc}", file=sys.stderr)
         return 2
+    key = keys.command(args.robot)
     with _session(args) as session:
-        if not wait_for_peer(session, args.wait):
-            print(f"langmap say: no langmap peer reachable within {args.wait:g} s "
-                  f"(is the mapper running? try --connect)", file=sys.stderr)
+        # Zenoh peers do not forward for each other: wait until a reader of the command key
+        # (the language peer) is linked to us, or the put would be lost.
+        publisher = session.declare_publisher(key, encoding=zenoh.Encoding.APPLICATION_JSON)
+        deadline = time.monotonic() + args.wait
+        while not publisher.matching_status.matching and time.monotonic() < deadline:
+            time.sleep(0.05)
+        if not publisher.matching_status.matching:
+            print(f"langmap say: nobody reads {key} within {args.wait:g} s "
+                  f"(is the language peer running? try --connect)", file=sys.stderr)
             return 1
-        session.put(keys.command(args.robot), command.to_json(), encoding=zenoh.Encoding.APPLICATION_JSON)
+        publisher.put(command.to_json())
+        publisher.undeclare()
     print(f"sent command {command.id} to {keys.command(args.robot)}: {command.text}")
     return 0
 
@@ -122,6 +130,11 @@ def watch(args) -> int:
     with _session(args) as session:
         session.declare_subscriber(keys.map_distribution(args.robot),
                                    lambda s: inbox.put(s.payload.to_bytes()))
+        # start with the current map, so a quiet mapper still shows where it stands
+        if wait_for_peer(session, 2.0):
+            for reply in session.get(keys.map_query(args.robot), timeout=2.0):
+                if reply.ok:
+                    inbox.put(reply.ok.payload.to_bytes())
         seen = 0
         while not args.count or seen < args.count:
             try:
@@ -156,5 +169,6 @@ def status(args) -> int:
     if summary is None:
         print("mapper: no answer on " + keys.map_query(args.robot))
     else:
-        print("mapper: " + " ".join(f"{k}={v}" for k, v in summary.items() if k != "schema" and not isinstance(v, (list, dict))))
+        print("mapper: " + " ".join(f"{k}={round(v, 2) if isinstance(v, float) else v}" for k, v in summary.items()
+                                    if k != "schema" and not isinstance(v, (list, dict))))
     return 0 if alive else 1

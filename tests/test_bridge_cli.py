@@ -51,7 +51,13 @@ def test_say_in_another_process_reaches_a_subscriber(hub, endpoint):
 
 def test_say_without_any_peer_fails_clearly(endpoint):
     result = langmap("say", "go", "--connect", endpoint, "--wait", "0.5")
-    assert result.returncode == 1 and "no langmap peer" in result.stderr
+    assert result.returncode == 1 and "nobody reads langmap/robot0/command" in result.stderr
+
+
+def test_say_waits_for_a_reader_not_just_any_peer(hub, endpoint):
+    hub.declare_subscriber(keys.status(), lambda s: None)  # a peer, but not one that reads commands
+    result = langmap("say", "go", "--connect", endpoint, "--listen", "tcp/127.0.0.1:0", "--wait", "1")
+    assert result.returncode == 1 and "nobody reads" in result.stderr
 
 
 def test_say_refuses_an_empty_direction(endpoint):
