@@ -180,3 +180,31 @@ def test_fuzz_of_bad_payloads_changes_nothing_and_the_daemon_keeps_answering(wir
     assert ok and json.loads(summary)["observation_seq"] == 2
     client.put(keys.observations(), robot.move((3.0, 0.0, 0.1)))     # still folding good input
     wait_until(lambda: service.mapper.observation_seq == robot.seq, timeout=10)
+
+
+def test_langmap_mapper_serves_until_interrupted():
+    import signal
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from bridge.session import Peer, free_tcp_endpoint, wait_for_peer
+    endpoint = free_tcp_endpoint()
+    exe = Path(sys.executable).with_name("langmap")
+    proc = subprocess.Popen([str(exe), "mapper", "--listen", endpoint, "--particles", "7", "--seed", "2"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        with Peer("user", listen=[], connect=[endpoint]) as user:
+            assert wait_for_peer(user.session, 20.0)
+
+            def summary():
+                replies = [r for r in user.session.get(keys.map_query() + "?summary", timeout=2.0) if r.ok]
+                return json.loads(replies[0].ok.payload.to_bytes()) if replies else None
+
+            answer = wait_until(summary, timeout=20.0)
+            assert answer["particles"] == 7 and answer["observation_seq"] == -1
+    finally:
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=20)
+    assert proc.returncode in (0, 130), err
+    assert "7 particles" in out
