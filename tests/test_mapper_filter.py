@@ -201,3 +201,27 @@ def test_known_map_regions_all_become_observed_once():
                    if all(n.status == "observed" for n in p.nodes if n.label == label))
     # the ground is new only if necessary (ground_alpha); the figure keeps the CRP's chance of a new kitchen
     assert share("hallway") > 0.9 and 0.25 < share("kitchen") <= 0.5 + 0.1
+
+
+def test_behind_is_the_far_side_as_seen_from_the_robot_at_utterance():
+    cone = (4.0, 0.0)
+    ann = Annotations(command_id="b", entities=[Entity(ref="h", label="hydrant"), Entity(ref="c", label="cone")],
+                      relations=[Relation(relation="behind", figure="h", ground="c")])
+    # said at the start (looking east at the cone), or after driving round to its south side
+    for route, far_side in (([(0.0, 0.0, 0.0)], lambda x, y: x > 4.5 and abs(y) < 1.0),
+                            ([(0.0, 0.0, 0.0), (4.0, -5.0, math.pi / 2)], lambda x, y: y > 0.5 and abs(x - 4.0) < 1.0)):
+        robot = ScriptedRobot([("cone", *cone)], sensor_range=5.2, fov=math.radians(30))
+        mapper = Mapper({"particles": 60}, seed=0)
+        for pose in route:
+            mapper.fold_observation(robot.move(pose))
+        dist = mapper.fold_annotations(ann)
+        hydrants = [n.mean for p in dist.particles for n in p.nodes if n.label == "hydrant"]
+        assert sum(far_side(*m) for m in hydrants) / len(hydrants) > 0.8, (route, hydrants[:5])  # ~9 % hypothesize a new cone
+
+
+def test_line_of_sight_a_hypothesis_behind_a_wall_is_not_missed():
+    from mapper.footprint import Footprint
+    wall = np.array([[3.0, -1.0, 3.0, 1.0]])                   # a wall across the view at x = 3
+    fp = Footprint(0.0, 0.0, 0.0, 6.0, math.radians(120), wall)
+    assert list(fp.contains(np.array([[4.0, 0.0], [4.0, 2.5], [2.0, 0.0], [7.0, 0.0], [-1.0, 0.0]]))) == \
+        [False, True, True, False, False]                      # behind wall, beside it, before it, too far, behind robot
