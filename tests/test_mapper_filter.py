@@ -225,3 +225,21 @@ def test_line_of_sight_a_hypothesis_behind_a_wall_is_not_missed():
     fp = Footprint(0.0, 0.0, 0.0, 6.0, math.radians(120), wall)
     assert list(fp.contains(np.array([[4.0, 0.0], [4.0, 2.5], [2.0, 0.0], [7.0, 0.0], [-1.0, 0.0]]))) == \
         [False, True, True, False, False]                      # behind wall, beside it, before it, too far, behind robot
+
+
+def test_region_cases_same_revisit_transition():
+    office = [(-3.0, -3.0), (3.0, -3.0), (3.0, 3.0), (-3.0, 3.0)]
+    hallway = [(3.0, -1.0), (12.0, -1.0), (12.0, 1.0), (3.0, 1.0)]
+    robot = ScriptedRobot([])
+    mapper = Mapper({"particles": 5}, seed=0)
+    mapper.fold_observation(robot.move((0.0, 0.0, 0.0), region=("office", True, office)))
+    mapper.fold_observation(robot.move((1.0, 0.0, 0.0), region=("office", False, office)))       # same region
+    mapper.fold_observation(robot.move((5.0, 0.0, 0.0), region=("hallway", True, hallway)))      # transition
+    dist = mapper.fold_observation(robot.move((1.0, 0.0, math.pi), region=("office", True, office)))  # revisit
+    for p in dist.particles:
+        regions = sorted(n.label for n in p.nodes if n.kind == "region")
+        assert regions == ["hallway", "office"]
+        ids = {n.label: n.id for n in p.nodes}
+        assert (ids["hallway"], ids["office"], "connected") in p.edges
+    assert mapper.particles[0].track.current_region == next(
+        n.key for n in mapper.particles[0].nodes.values() if n.label == "office")
