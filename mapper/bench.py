@@ -21,7 +21,7 @@ from bridge.messages import Annotations, Detection, Entity, Relation
 
 from .core import Mapper
 from .observe import bearing_range_noise
-from .scripted import ScriptedRobot, to_robot
+from .scripted import ScriptedRobot
 
 LABELS = ["cone", "chair", "door", "table", "plant", "bin", "sign", "lamp", "box", "bench"]
 
