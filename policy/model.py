@@ -135,11 +135,3 @@ class Model:
                 raise ModelError(f"{path}: weights[{word!r}] has {len(row)} entries, the layout has {len(model.layout)}")
             model.weights[model.block[word]] = row
         return model
-
-    def with_vocabulary(self, words: Sequence[str]) -> "Model":
-        """A copy whose vocabulary also holds `words` (new blocks start at zero)."""
-        extra = [w for w in words if w not in self.block]
-        grown = Model(self.similarity_names, self.vocabulary[1:] + extra, self.moments,
-                      canonical=self.canonical, provenance=self.provenance, ablate=self.ablate)
-        grown.weights[:len(self.vocabulary)] = self.weights
-        return grown
