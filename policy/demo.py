@@ -16,7 +16,10 @@ from .story import draw_run, outcome, reached, summary, tell
 DEMO_TEXT = "go to the hydrant behind the cone"
 DEMO_WORLD = "1H2C"    # thesis Table 7.2/7.4 row 3: two cones, one hydrant
 DEMO_RANGE = 3.0       # m, the thesis' 1H2C sensing range
-DEMO_SEED = 7
+# World seed 1: the first cone the robot reaches hides no hydrant, so the run shows the
+# thesis' Fig 7.6 behaviour (hypotheses behind both cones, the wrong one ruled out, the
+# hydrant found behind the other). Success rates over many worlds: `langmap bench table7.4`.
+DEMO_SEED = 1
 
 
 def configure(parser, command: str) -> None:

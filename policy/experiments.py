@@ -75,7 +75,8 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--jobs", type=int, default=2, help="worker processes (default %(default)s)")
     parser.add_argument("--seed", type=int, default=0, help="first seed; run i uses seed + i")
     parser.add_argument("--model", default=None, help="policy model file (default: the packaged model)")
-    parser.add_argument("--max-steps", type=int, default=60, help="decision bound per run (default %(default)s)")
+    parser.add_argument("--max-steps", type=int, default=None,
+                        help="decision bound per run (default: episode.max_steps of configs/policy.yaml)")
     parser.add_argument("--json", action="store_true", help="print the results as one JSON object")
 
 
@@ -95,7 +96,7 @@ class Trial:
     known_map: bool = False
     language_prior: bool = True
     model: Optional[str] = None
-    max_steps: int = 60
+    max_steps: Optional[int] = None  # None: configs/policy.yaml
 
 
 def make_world(trial: Trial):
@@ -225,7 +226,7 @@ def table_7_4(args, sweep_runs: int) -> dict:
     results = run_groups(groups, args.jobs, "table7.4")
 
     def measured(key):
-        return {"ours": summarize(results[repr((*key, "ours"))]), "known": summarize(results[repr((*key, "known"))])}
+        return {"ours": summarize(results[_group(key, "ours")]), "known": summarize(results[_group(key, "known")])}
 
     rows = [{"world": row.world, "range": row.range, "relation": row.relation, "text": COMMANDS[row.relation],
              **measured(("row", row.world, row.range, row.relation)),
@@ -241,8 +242,15 @@ def table_7_4(args, sweep_runs: int) -> dict:
 def _add_hydrant_groups(groups: dict, key: tuple, runs: int, args) -> None:
     """Ours (`runs` runs) and the known-map baseline (thesis §7.4: ten runs, one per environment)."""
     _, world, rng, relation = key
-    groups[repr((*key, "ours"))] = hydrant_trials(world, rng, relation, runs, False, args)
-    groups[repr((*key, "known"))] = hydrant_trials(world, rng, relation, min(runs, ENVIRONMENTS), True, args)
+    groups[_group(key, "ours")] = hydrant_trials(world, rng, relation, runs, False, args)
+    groups[_group(key, "known")] = hydrant_trials(world, rng, relation, min(runs, ENVIRONMENTS), True, args)
+
+
+def _group(key: tuple, condition: str) -> str:
+    """A group's name, as the progress bar shows it: "sweep 2H1C 5 m nearest, known map"."""
+    part, world, rng, relation = key
+    return f"{'sweep ' if part == 'sweep' else ''}{world} {rng:g} m {relation or 'null'}, " \
+           f"{'ours' if condition == 'ours' else 'known map'}"
 
 
 def plot_sweep(points: list[dict], path: str) -> None:
@@ -283,7 +291,7 @@ def format_7_4(result: dict) -> str:
                      f"{_pm(r['known']['distance']):>12} {_pm(r['ours']['distance']):>12} "
                      f"{_pm(t['distance_known']):>12} {_pm(t['distance_ours']):>13}")
     lines.append(f"Th.* = published in the thesis, Table 7.4 (reference only). Ours: {result['runs']} runs per row "
-                 f"over {ENVIRONMENTS} sampled environments; known map: one run per environment. "
+                 f"over {min(result['runs'], ENVIRONMENTS)} sampled environments; known map: one run per environment. "
                  f"Success = stopped within {SUCCESS_RADIUS_M} m of the intended hydrant.")
     return "\n".join(lines)
 
@@ -318,7 +326,7 @@ def format_7_5(result: dict) -> str:
 # ---------------------------------------------------------------- the command
 
 def run(args) -> int:
-    if args.runs < 1 or args.jobs < 1 or args.max_steps < 1:
+    if args.runs < 1 or args.jobs < 1 or (args.max_steps is not None and args.max_steps < 1):
         print(f"langmap {args.command}: --runs, --jobs and --max-steps must be at least 1", file=sys.stderr)
         return 2
     started = time.monotonic()

@@ -33,6 +33,13 @@ COMPONENTS = ("mapper", "language", "policy", "robot-sim")
 PEERS_NOT_ROBOT = ("mapper", "language", "policy")  # a robot bridge may have any other name
 
 
+def default_max_steps() -> int:
+    """The same bound the policy peer and `run_episode` apply (configs/policy.yaml)."""
+    from .settings import settings
+
+    return int(settings("episode")["max_steps"])
+
+
 class FollowError(RuntimeError):
     """The run could not start or be followed (a peer missing, no map stream, ...)."""
 
@@ -51,7 +58,8 @@ def add_run_arguments(parser) -> None:
     parser.add_argument("--known-map", action="store_true", help="baseline: the simulator reveals the whole world at the start")
     parser.add_argument("--no-language-prior", action="store_true",
                         help="baseline: the mapper ignores the direction's annotations")
-    parser.add_argument("--max-steps", type=int, default=60, help="safety bound on decisions (default %(default)s)")
+    parser.add_argument("--max-steps", type=int, default=None,
+                        help="safety bound on decisions (default: episode.max_steps of configs/policy.yaml)")
     parser.add_argument("--timeout", type=float, default=300.0, help="seconds before giving up (default %(default)s)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the mapper, policy and simulator noise")
     parser.add_argument("--model", default=None, help="policy model file (default: the packaged model)")
@@ -107,7 +115,7 @@ def wait_alive(peer: Peer, components=COMPONENTS, timeout: float = 10.0) -> None
         raise FollowError(f"no {', '.join(sorted(missing))} peer alive on robot {peer.robot!r} within {timeout:g} s")
 
 
-def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps: int = 60,
+def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps: Optional[int] = None,
            timeout: float = 300.0, ready_timeout: float = 20.0,
            components=COMPONENTS, robot_pose: Optional[Callable[[], tuple]] = None) -> Run:
     """Send `text` on the command key and record the run until it ends (contracts.md, follow loop).
@@ -115,6 +123,7 @@ def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps
     `robot_pose` (the simulator's ground truth, when in this process) gives the pose after
     each move; otherwise the robot's status, then the mapper's estimate, stand in for it.
     """
+    max_steps = max_steps or default_max_steps()
     command = Command(text=text, id=command_id or uuid.uuid4().hex[:12])
     command.validate()
     events: queue.Queue = queue.Queue()
@@ -254,7 +263,7 @@ def _pose_in(detail: dict) -> Optional[tuple]:
 # ---------------------------------------------------------------- the command
 
 def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int = 0, model=None,
-                 known_map: bool = False, language_prior: bool = True, max_steps: int = 60,
+                 known_map: bool = False, language_prior: bool = True, max_steps: Optional[int] = None,
                  timeout: float = 300.0, config=None) -> tuple[Run, object]:
     """Run the four peers here, follow `text` through `world`; returns the run and the simulator."""
     with local_peers(world, robot, seed=seed, model=model, known_map=known_map, language_prior=language_prior,
@@ -267,7 +276,7 @@ def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int
 
 
 def run(args) -> int:
-    if args.max_steps < 1 or args.timeout <= 0:
+    if (args.max_steps is not None and args.max_steps < 1) or args.timeout <= 0:
         print("langmap follow: --max-steps must be at least 1 and --timeout positive", file=sys.stderr)
         return 2
     try:
