@@ -25,7 +25,7 @@ class DirectionResult:
     corpus: str
     id: str
     text: str
-    success: bool
+    success: float                  # 1/0 for a run; the expected share for the random baseline
     at_last_place: bool
     error: float
     distance: float
@@ -45,7 +45,7 @@ def random_destination(corpus: Corpus, radius: float) -> list[DirectionResult]:
     pts = np.array(list(corpus.world.places.nodes.values()), float)
     for d in corpus.directions:
         errors = np.hypot(pts[:, 0] - d.goal[0], pts[:, 1] - d.goal[1])
-        out.append(DirectionResult(corpus.path.name, d.id, d.text, bool(np.mean(errors <= radius) >= 0.5),
+        out.append(DirectionResult(corpus.path.name, d.id, d.text, float(np.mean(errors <= radius)),
                                    False, float(errors.mean()), float("nan"), demo_length(corpus.world, d.path),
                                    0, "random"))
     return out
@@ -62,7 +62,7 @@ def evaluate(corpora: Sequence[Corpus], policy, radius: float = 1.5, known_map: 
                               language_prior=language_prior, max_steps=max_steps, goal=d.goal, success_radius=radius)
             end_place = world.places.nearest(run.end_pose[0], run.end_pose[1])
             results.append(DirectionResult(
-                corpus.path.name, d.id, d.text, bool(run.reached), run.end_event == "arrived" and end_place == d.path[-1],
+                corpus.path.name, d.id, d.text, float(bool(run.reached)), run.end_event == "arrived" and end_place == d.path[-1],
                 float(run.goal_distance), float(run.distance), demo_length(world, d.path), run.decisions, run.end_event))
             if progress:
                 progress(len(results))
@@ -77,6 +77,10 @@ def summary(results: Sequence[DirectionResult]) -> dict:
             "at_last_place_rate": sum(r.at_last_place for r in results) / n if n else 0.0,
             "mean_error_m": float(np.mean([r.error for r in results])) if n else float("nan"),
             "path_length_ratio": float(np.mean(ratios)) if ratios else float("nan")}
+
+
+def _ok(success: float) -> str:
+    return "yes" if success == 1 else "no" if success == 0 else f"{success:.0%}"
 
 
 def configure(parser, command: str) -> None:
@@ -121,7 +125,7 @@ def run(args) -> int:
         return 0
     print(f"{'direction':<44} {'ok':>3} {'error m':>8} {'dist m':>7} {'demo m':>7} {'steps':>5}  end")
     for r in results:
-        print(f"{(r.corpus + ':' + r.id)[:44]:<44} {'yes' if r.success else 'no':>3} {r.error:8.2f} "
+        print(f"{(r.corpus + ':' + r.id)[:44]:<44} {_ok(r.success):>3} {r.error:8.2f} "
               f"{r.distance:7.2f} {r.demo_length:7.2f} {r.decisions:5d}  {r.end_event}")
     print(f"\nsuccess within {args.radius:g} m: {stats['success_rate']:.0%} of {stats['directions']}   "
           f"at the path's last place: {stats['at_last_place_rate']:.0%}   mean ending error: "
