@@ -24,7 +24,7 @@ from bridge.messages import Action, Command, MapDistribution, Parse, Status
 from bridge.schema import WireError
 from bridge.session import Peer, free_tcp_endpoint
 
-from .story import Run, Step, draw_run, outcome, score_against, summary, tell
+from .story import Run, Step, draw_run, outcome, path_by_sdc, path_length, score_against, summary, tell
 
 log = logging.getLogger(__name__)
 
@@ -115,6 +115,23 @@ def wait_alive(peer: Peer, components=COMPONENTS, timeout: float = 10.0) -> None
         raise FollowError(f"no {', '.join(sorted(missing))} peer alive on robot {peer.robot!r} within {timeout:g} s")
 
 
+def wait_for_reader(peer: Peer, key: str, timeout: float) -> None:
+    """Block until a subscriber of `key` is reachable from this session.
+
+    Zenoh peers do not forward for one another: a put made before this session has its own
+    link to the reader (gossip makes it shortly after connecting) is lost.
+    """
+    publisher = peer.session.declare_publisher(key)
+    try:
+        deadline = time.monotonic() + timeout
+        while not publisher.matching_status.matching:
+            if time.monotonic() > deadline:
+                raise FollowError(f"nothing reads {key} within {timeout:g} s: is the language peer running?")
+            time.sleep(0.02)
+    finally:
+        publisher.undeclare()
+
+
 def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps: Optional[int] = None,
            timeout: float = 300.0, ready_timeout: float = 20.0,
            components=COMPONENTS, robot_pose: Optional[Callable[[], tuple]] = None) -> Run:
@@ -134,6 +151,7 @@ def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps
     watcher = _Watcher(peer.robot, command.id, robot_pose)
     watcher.wait_for_map(peer, ready_timeout)
     run = Run(text=command.text, command_id=command.id, start_pose=watcher.pose())
+    wait_for_reader(peer, keys.command(peer.robot), ready_timeout)
     started = time.monotonic()
     peer.put(keys.command(peer.robot), command)
     deadline = started + timeout
@@ -223,7 +241,7 @@ class _Watcher:
             self.last_done = True
             run.steps[-1].pose = self.pose()
             if "distance" in detail:
-                run.distance = float(detail["distance"])
+                run.distance, run.distance_source = float(detail["distance"]), "robot odometer"
         elif status.event in ("arrived", "gave_up") and status.component == "policy":
             run.end_event = status.event
 
@@ -316,9 +334,14 @@ def _attach(args) -> Run:
         result = follow(observer, args.text, max_steps=args.max_steps, timeout=args.timeout)
     if args.world:
         from bridge.sim.world import load_world
-        score_against(result, load_world(args.world))
+
+        world = load_world(args.world)
+        score_against(result, world)
+        # the robot's odometer counts since it started; the places this command's actions
+        # went through measure this run alone
+        result.distance, result.distance_source = path_length(path_by_sdc(result, world)[0]), "place path"
         if args.render:
-            draw_run(load_world(args.world), result, args.render)
+            draw_run(world, result, args.render)
     return result
 
 

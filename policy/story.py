@@ -46,6 +46,7 @@ class Run:
     end_event: str = "timeout"
     end_pose: Optional[Pose] = None
     distance: Optional[float] = None  # metres traveled
+    distance_source: str = "simulator"
     goal: Optional[tuple[float, float]] = None
     goal_region: Optional[list[tuple[float, float]]] = None  # polygon, when the goal is a region
     wall_time: float = 0.0
@@ -110,6 +111,7 @@ def outcome(run: Run) -> dict:
         "end_pose": [_round(v) for v in run.end_pose] if run.end_pose else None,
         "pose_source": run.pose_source,
         "distance_m": _round(run.distance),
+        "distance_source": run.distance_source,
         "decisions": run.decisions,
         "sdcs_completed": run.sdcs_completed,
         "sdcs_total": run.sdcs_total,
@@ -135,7 +137,7 @@ def summary(run: Run) -> str:
         x, y, theta = run.end_pose
         lines.append(f"  end pose    x={x:.2f} m  y={y:.2f} m  yaw={math.degrees(theta):.0f} deg ({run.pose_source})")
     if run.distance is not None:
-        lines.append(f"  distance    {run.distance:.2f} m")
+        lines.append(f"  distance    {run.distance:.2f} m ({run.distance_source})")
     total = run.sdcs_total if run.sdcs_total is not None else "?"
     lines.append(f"  decisions   {run.decisions}")
     lines.append(f"  SDCs done   {run.sdcs_completed} of {total}")
@@ -250,18 +252,25 @@ def _where_it_stopped(run: Run) -> str:
 def path_by_sdc(run: Run, world) -> tuple[list[tuple[float, float]], list[int]]:
     """The places the robot passed, in the world frame, and the indices where each SDC began.
 
-    Read from the actions' place paths (the robot moves place to place), so it works for
-    any run whose world is known, in process or over the wire.
+    Read from the actions' place paths (the robot moves place to place, and a path starts
+    at the robot's place), so it works for any run whose world is known, in process or
+    over the wire.
     """
     nodes = world.places.nodes
-    points = [tuple(run.start_pose[:2]) if run.start_pose else tuple(world.robot[:2])]
+    points: list[tuple[float, float]] = []
     breaks, sdc = [], 0
     for step in run.steps:
-        if step.action.sdc_index != sdc:
-            sdc = step.action.sdc_index
+        if step.action.sdc_index != sdc and points:
             breaks.append(len(points) - 1)
-        points += [tuple(nodes[p]) for p in step.action.path if p in nodes and tuple(nodes[p]) != points[-1]]
+        sdc = step.action.sdc_index
+        points += [tuple(nodes[p]) for p in step.action.path if p in nodes and (not points or tuple(nodes[p]) != points[-1])]
+    if not points:
+        points = [tuple(run.start_pose[:2]) if run.start_pose else tuple(world.robot[:2])]
     return points, breaks
+
+
+def path_length(points) -> float:
+    return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(points, points[1:]))
 
 
 def chosen_steps(run: Run, panels: int = 3) -> list[int]:

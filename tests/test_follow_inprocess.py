@@ -3,7 +3,7 @@
 from bridge.cli import main
 from bridge.sim import hydrant_cone
 from policy.follow import follow_world
-from policy.story import draw_run, path_by_sdc, reached, tell
+from policy.story import draw_run, path_by_sdc, path_length, reached, tell
 
 TEXT = "go to the hydrant behind the cone"
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -21,6 +21,7 @@ def test_follow_reaches_the_hydrant_behind_the_cone_with_a_generous_range(tmp_pa
     assert "saw a hydrant" in story
     points, _ = path_by_sdc(run, world)
     assert points[-1] == tuple(sim.robot.pose[:2])  # the path the actions name is the one the robot drove
+    assert abs(path_length(points) - sim.robot.distance) < 1e-6
     draw_run(world, run, tmp_path / "run.png")
     assert (tmp_path / "run.png").read_bytes().startswith(PNG_MAGIC)
 

@@ -112,6 +112,17 @@ def test_separate_processes_follow_a_direction_to_the_hydrant(tmp_path, processe
     assert watch.wait(timeout=RUN_S) == 0, _logs([watch])
     assert watch.log.read_text().startswith("seq="), _logs([watch])
 
+    # `langmap follow --connect` attaches to the running daemons and follows a second direction
+    # from where the robot stands (the policy's verdict there is its own: only the plumbing is checked)
+    attached = subprocess.run(langmap("follow", "--connect", hub, "--world", str(world_path), "--json",
+                                      "--max-steps", "5", "--timeout", str(RUN_S), "go to the cone", config=config),
+                              capture_output=True, text=True, timeout=RUN_S + 30)
+    assert attached.returncode == 0, attached.stderr
+    out = json.loads(attached.stdout)
+    assert out["end"] in ("arrived", "gave_up", "max_steps") and out["decisions"] >= 1, out
+    assert (out["pose_source"], out["sdcs_total"]) == ("robot status", 1), out
+    assert out["distance_source"] == "place path" and out["distance_m"] >= 0 and len(out["end_pose"]) == 3
+
 
 def _logs(procs) -> str:
     """What each process printed (its tail), and whether it exited: for failure messages."""
