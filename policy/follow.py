@@ -331,7 +331,9 @@ def _attach(args) -> Run:
     if args.render and not args.world:
         raise FollowError("--render with --connect needs --world FILE to draw the run on")
     with Peer("follow", args.robot, config=args.config, listen=args.listen, connect=args.connect) as observer:
-        result = follow(observer, args.text, max_steps=args.max_steps, timeout=args.timeout)
+        # a real robot's bridge may go by any name: its observations reaching the mapper show it is there
+        result = follow(observer, args.text, max_steps=args.max_steps, timeout=args.timeout,
+                        components=PEERS_NOT_ROBOT)
     if args.world:
         from bridge.sim.world import load_world
 
