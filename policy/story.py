@@ -235,7 +235,8 @@ def _saw(dist: MapDistribution, seen: list, here, radius: float = SUCCESS_RADIUS
         if any(label == node.label and math.hypot(x - sx, y - sy) < radius for label, sx, sy in seen):
             continue
         seen.append((node.label, x, y))
-        new.append(f"a {node.label} at {_xy((x, y))}")
+        new.append(f"a {node.label} region around {_xy((x, y))}" if node.kind == "region"
+                   else f"a {node.label} at {_xy((x, y))}")
     return ["  saw " + ", ".join(new)] if new else []
 
 
