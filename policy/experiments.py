@@ -110,13 +110,22 @@ def make_world(trial: Trial):
 
 
 def run_trial(trial: Trial) -> dict:
-    """Run one episode in this process and score it as thesis §7.3 does."""
+    """Run one episode in this process and score it as thesis §7.3 does.
+
+    A run that raises counts as a failure and keeps its error, so one bad episode
+    neither hides in the averages nor stops the bench.
+    """
     from .episode import run_episode
 
     world = make_world(trial)
-    episode = run_episode(world, trial.text, _policy(trial.model), seed=trial.run_seed,
-                          known_map=trial.known_map, language_prior=trial.language_prior,
-                          max_steps=trial.max_steps)
+    try:
+        episode = run_episode(world, trial.text, _policy(trial.model), seed=trial.run_seed,
+                              known_map=trial.known_map, language_prior=trial.language_prior,
+                              max_steps=trial.max_steps)
+    except Exception as exc:  # noqa: BLE001 - reported per run, see the docstring
+        return {"success": False, "distance": None, "decisions": None, "error": None, "end": "crashed",
+                "crash": f"{type(exc).__name__}: {exc}",
+                "trial": f"{world.name} run seed {trial.run_seed}{' known map' if trial.known_map else ''}"}
     run = score_against(Run(text=trial.text, command_id=str(trial.run_seed), end_event=episode.end_event,
                             end_pose=tuple(episode.end_pose), distance=episode.distance), world)
     run.steps = list(episode.steps)
@@ -187,15 +196,18 @@ class Progress:
 # ---------------------------------------------------------------- statistics
 
 def summarize(results: list[dict]) -> dict:
-    """Success rate (%) and mean/sd of distance and decisions over runs."""
+    """Success rate (%) over all runs; mean/sd of distance and decisions over the runs that did
+    not crash; the crashed runs (counted as failures) by name and error."""
     def mean_sd(values):
         return [round(statistics.fmean(values), 2), round(statistics.pstdev(values), 2)] if values else [None, None]
 
     n = len(results)
+    ran = [r for r in results if r["end"] != "crashed"]
     return {"runs": n,
             "success": round(100.0 * sum(r["success"] for r in results) / n, 1) if n else None,
-            "distance": mean_sd([r["distance"] for r in results]),
-            "decisions": mean_sd([r["decisions"] for r in results])}
+            "distance": mean_sd([r["distance"] for r in ran]),
+            "decisions": mean_sd([r["decisions"] for r in ran]),
+            "crashed": [f"{r['trial']}: {r['crash']}" for r in results if r["end"] == "crashed"]}
 
 
 def _pm(pair) -> str:
@@ -204,6 +216,15 @@ def _pm(pair) -> str:
 
 def _pct(value) -> str:
     return "-" if value is None else f"{value:.1f}"
+
+
+def crash_notes(summaries: list[dict]) -> list[str]:
+    """Footnotes naming every run that raised (each counted as a failure above)."""
+    crashed = [c for s in summaries for c in s["crashed"]]
+    if not crashed:
+        return []
+    return [f"{len(crashed)} run(s) raised an error and count as failures:"] + [f"  {c}" for c in crashed[:10]] + \
+        ([f"  ... and {len(crashed) - 10} more (see --json)"] if len(crashed) > 10 else [])
 
 
 # ---------------------------------------------------------------- Table 7.4 and Fig 7.9
@@ -293,6 +314,8 @@ def format_7_4(result: dict) -> str:
     lines.append(f"Th.* = published in the thesis, Table 7.4 (reference only). Ours: {result['runs']} runs per row "
                  f"over {min(result['runs'], ENVIRONMENTS)} sampled environments; known map: one run per environment. "
                  f"Success = stopped within {SUCCESS_RADIUS_M} m of the intended hydrant.")
+    lines += crash_notes([r[c] for r in result["rows"] for c in ("ours", "known")] +
+                         [p[c] for p in result.get("sweep", []) for c in ("ours", "known")])
     return "\n".join(lines)
 
 
@@ -320,6 +343,7 @@ def format_7_5(result: dict) -> str:
                      f"{_pm(r['decisions']):>12} | {_pm(r['thesis']['distance']):>12} {_pm(r['thesis']['time']):>12}")
     lines.append(f'Command: "{KITCHEN_COMMAND}". Th.* = published in the thesis, Table 7.5 (reference only; its time '
                  f"is simulated seconds, ours counts decisions). {result['runs']} runs per condition.")
+    lines += crash_notes(result["rows"])
     return "\n".join(lines)
 
 

@@ -28,15 +28,21 @@ def test_a_trial_is_scored_against_the_intended_hydrant():
 
 
 def test_summaries_and_the_table_put_ours_beside_the_thesis(tmp_path):
-    runs = [{"success": True, "distance": 10.0, "decisions": 4}, {"success": False, "distance": 20.0, "decisions": 8}]
+    runs = [{"success": True, "distance": 10.0, "decisions": 4, "end": "arrived"},
+            {"success": False, "distance": 20.0, "decisions": 8, "end": "gave_up"}]
     s = summarize(runs)
-    assert s == {"runs": 2, "success": 50.0, "distance": [15.0, 5.0], "decisions": [6.0, 2.0]}
+    assert s == {"runs": 2, "success": 50.0, "distance": [15.0, 5.0], "decisions": [6.0, 2.0], "crashed": []}
     row = THESIS_TABLE_7_4[-1]
     result = {"runs": 2, "rows": [{"world": row.world, "range": row.range, "relation": row.relation, "ours": s,
                                    "known": s, "thesis": {"success_known": 100.0, "success_ours": 46.2,
                                                           "distance_known": [9.2, 1.5], "distance_ours": [12.1, 5.8]}}]}
     table = format_7_4(result)
     assert "2H1C" in table and "nearest" in table and "46.2" in table and "15.0 ± 5.0" in table
+    crashed = summarize(runs + [{"success": False, "distance": None, "decisions": None, "end": "crashed",
+                                 "crash": "ValueError: boom", "trial": "w run seed 3"}])
+    assert crashed["success"] == 33.3 and crashed["distance"] == [15.0, 5.0]  # a crash fails, and has no distance
+    result["rows"][0]["ours"] = crashed
+    assert "1 run(s) raised an error" in format_7_4(result) and "w run seed 3: ValueError: boom" in format_7_4(result)
     points = [{"world": w, "relation": r, "range": rng, "ours": s, "known": s}
               for w, r in (("1H1C", "behind"), ("2H1C", "nearest")) for rng in (2.0, 5.0)]
     plot_sweep(points, tmp_path / "sweep.png")
