@@ -132,13 +132,19 @@ class Peer:
         return report
 
     # -- input
-    def subscribe(self, key: str, handle: Callable[[str, bytes], None], depth: int = QUEUE_DEPTH) -> "queue.Queue":
+    def subscribe(self, key: str, handle: Optional[Callable[[str, bytes], None]], depth: int = QUEUE_DEPTH,
+                  inbox=None):
         """Run `handle(key, payload)` on a worker thread for each sample on `key`.
 
         The Zenoh callback only enqueues. A handler that raises has its error reported
-        on `errors` and the worker keeps serving.
+        on `errors` and the worker keeps serving. `inbox` replaces the bounded queue with the
+        caller's own (anything with `put_nowait((key, payload))` raising queue.Full); with
+        `handle=None` no worker starts and the caller serves the inbox, which several
+        subscriptions may share so one worker sees their samples in arrival order.
         """
-        inbox: queue.Queue = queue.Queue(maxsize=depth)
+        if handle is None and inbox is None:
+            raise ValueError("subscribe needs a handle or an inbox the caller serves")
+        inbox = queue.Queue(maxsize=depth) if inbox is None else inbox
 
         def on_sample(sample):
             try:
@@ -158,7 +164,8 @@ class Peer:
                     self.report_error(k, exc, payload)
 
         self._subscribers.append(self.session.declare_subscriber(key, on_sample))
-        self._spawn(work, f"{self.component}:{key}")
+        if handle is not None:
+            self._spawn(work, f"{self.component}:{key}")
         return inbox
 
     def queryable(self, key: str, answer: Callable[[str, dict], Message | str]) -> None:

@@ -33,6 +33,16 @@ placement:
     object: {mean: [5.0, 0.0], cov: [[6.0, 0.0], [0.0, 9.0]]}
     region: {mean: [8.0, 0.0], cov: [[12.0, 0.0], [0.0, 16.0]]}
 
+persistence:                    # langmap mapper --state-dir DIR (crash safety, mapper/persist.py)
+  snapshot_every: 500           # journal records between snapshots: a restart replays at most this many
+  fsync_every: 64               # a power cut loses at most this many accepted inputs,
+  fsync_interval: 0.2           # or those of the last this-many seconds (plus 0.1 s when input pauses)
+
+load:                           # when input outruns the filter (mapper/inbox.py)
+  queue_depth: 10000            # raw samples waiting before the queue compacts itself (coalesces odometry)
+  coalesce_backlog: 16          # samples waiting at once that make a backlog: consecutive observations merge
+  overloaded_after: 1.0         # seconds the oldest input may wait before status says "overloaded"
+
 limits:                         # sane sizes for one message (bad input is rejected, not clipped)
   detections: 500
   entities: 64

@@ -70,12 +70,23 @@ class Mapper:
             self.rng.bit_generator.state = rng_state
             raise
 
+    def checked(self, message: Observation | Annotations) -> Observation | Annotations:
+        """The input after the wire's full validation (nested fields included) and the mapper's limits."""
+        if isinstance(message, Observation):
+            message = Observation.from_dict(message.to_dict())
+            check_observation(message, self.config["limits"], self.config["association"]["min_range"])
+        elif isinstance(message, Annotations):
+            message = Annotations.from_dict(message.to_dict())
+            check_annotations(message, self.config["limits"])
+        else:
+            raise TypeError(f"the mapper folds an Observation or Annotations, got {type(message).__name__}")
+        return message
+
     def fold_observation(self, obs: Observation) -> MapDistribution:
         """Eq. 5.10–5.13 for a robot observation. A seq already folded is ignored; an older one is refused."""
         if not isinstance(obs, Observation):
             raise TypeError(f"fold_observation needs an Observation, got {type(obs).__name__}")
-        obs = Observation.from_dict(obs.to_dict())   # the wire's full validation, nested fields included
-        check_observation(obs, self.config["limits"], self.config["association"]["min_range"])
+        obs = self.checked(obs)
         if obs.seq == self.observation_seq:
             return self.distribution()
         if obs.seq < self.observation_seq:
@@ -98,8 +109,7 @@ class Mapper:
         """Eq. 5.11 for language: ground each annotation per particle (skipped without a language prior)."""
         if not isinstance(annotations, Annotations):
             raise TypeError(f"fold_annotations needs Annotations, got {type(annotations).__name__}")
-        annotations = Annotations.from_dict(annotations.to_dict())
-        check_annotations(annotations, self.config["limits"])
+        annotations = self.checked(annotations)
         if self.config["language_prior"]:
             def step():
                 particles = pf.annotate(self.particles, annotations, self._context())

@@ -79,8 +79,10 @@ class Track:
     """The ISAM2 over the observed structure plus what the filter needs to read from it."""
 
     def __init__(self, isam: gtsam.ISAM2, poses: int, landmarks: int, objects: dict[int, str],
-                 regions: dict[int, tuple[str, Optional[np.ndarray]]], current_region: Optional[int]):
+                 regions: dict[int, tuple[str, Optional[np.ndarray]]], current_region: Optional[int],
+                 relinearize: float):
         self.isam = isam
+        self.relinearize = relinearize      # ISAM2 relinearization threshold (to rebuild the solver)
         self.poses = poses                  # X(0) .. X(poses-1)
         self.landmarks = landmarks          # next landmark index (L and R share the counter)
         self.objects = objects              # L key → label tag
@@ -98,18 +100,33 @@ class Track:
         prior = gtsam.noiseModel.Diagonal.Sigmas(np.asarray(noise["prior_pose_sigma"], dtype=float))
         graph.add(gtsam.PriorFactorPose2(X(0), gtsam.Pose2(0, 0, 0), prior))  # the start pose defines the map frame
         values.insert(X(0), gtsam.Pose2(0, 0, 0))
-        params = gtsam.ISAM2Params()
-        params.setRelinearizeThreshold(noise["isam_relinearize_threshold"])
-        isam = gtsam.ISAM2(params)
+        isam = _solver(noise["isam_relinearize_threshold"])
         isam.update(graph, values)
-        return cls(isam, 1, 0, {}, {}, None)
+        return cls(isam, 1, 0, {}, {}, None, noise["isam_relinearize_threshold"])
 
     def extended(self, graph: gtsam.NonlinearFactorGraph, values: gtsam.Values, poses: int, landmarks: int,
                  objects: dict, regions: dict, current_region: Optional[int]) -> "Track":
         """A new Track: a copy of this ISAM2 with the factors added (this one is left as it was)."""
         isam = gtsam.ISAM2(self.isam)
         isam.update(graph, values)
-        return Track(isam, poses, landmarks, objects, regions, current_region)
+        return Track(isam, poses, landmarks, objects, regions, current_region, self.relinearize)
+
+    def __getstate__(self) -> dict:
+        """Pickle the factors and the estimate: an ISAM2 does not pickle (DESIGN.md GTSAM facts)."""
+        state = dict(self.__dict__)
+        state["isam"] = self.isam.getFactorsUnsafe()
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        """Rebuild the solver from the factors, linearized at the pickled estimate.
+
+        The estimate and cached covariances are the pickled ones, so the views are bit-identical;
+        the rebuilt ISAM2 agrees with the original to round-off, which is why the daemon continues
+        from the restored copy of each snapshot it writes (mapper/persist.py)."""
+        graph = state.pop("isam")
+        self.__dict__.update(state)
+        self.isam = _solver(self.relinearize)
+        self.isam.update(graph, self.estimate)
 
     def inherit_covariances(self, parent: "Track", measured: set) -> None:
         """Take the parent's landmark covariances for landmarks not measured in this update.
@@ -139,6 +156,12 @@ class Track:
         if key not in self._cov:
             self._cov[key] = self.isam.marginalCovariance(key)
         return self._cov[key]
+
+
+def _solver(relinearize: float) -> gtsam.ISAM2:
+    params = gtsam.ISAM2Params()
+    params.setRelinearizeThreshold(relinearize)
+    return gtsam.ISAM2(params)
 
 
 def landmark_key(kind: str, index: int) -> int:
