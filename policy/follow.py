@@ -31,6 +31,7 @@ log = logging.getLogger(__name__)
 # the peers a follow needs, named as their liveliness tokens (keys.alive)
 COMPONENTS = ("mapper", "language", "policy", "robot-sim")
 PEERS_NOT_ROBOT = ("mapper", "language", "policy")  # a robot bridge may have any other name
+STOP_ACK_S = 2.0  # how long to wait after the verdict for the robot's last reports
 
 
 def default_max_steps() -> int:
@@ -161,15 +162,30 @@ def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps
         except queue.Empty:
             continue
         watcher.handle(run, key, payload)
-        if (run.decisions >= max_steps and run.end_event == "timeout" and watcher.last_done
+        if (run.decisions >= max_steps and run.end_event == "timeout" and watcher.last_done(run)
                 and run.steps[-1].action.kind != "stop"):
             run.end_event = "max_steps"
     run.wall_time = time.monotonic() - started
+    _settle(watcher, run, events, STOP_ACK_S)
     run.final_distribution = watcher.latest
     run.end_pose, run.pose_source = watcher.pose(), watcher.pose_source()
     if run.steps and run.steps[-1].pose is None:
         run.steps[-1].pose = run.end_pose  # the final stop, before the robot's acknowledgement came
     return run
+
+
+def _settle(watcher: "_Watcher", run: Run, events: queue.Queue, grace: float) -> None:
+    """Take in what is still on its way when the verdict comes, for at most `grace` s.
+
+    Each key has its own worker thread and the peers their own links, so the policy's
+    "arrived" can overtake its final stop action and the robot's last reports.
+    """
+    deadline = time.monotonic() + grace
+    while not watcher.settled(run) and time.monotonic() < deadline:
+        try:
+            watcher.handle(run, *events.get(timeout=max(0.0, deadline - time.monotonic())))
+        except queue.Empty:
+            return
 
 
 class _Watcher:
@@ -183,7 +199,16 @@ class _Watcher:
         self.robot_pose = robot_pose
         self.latest: Optional[MapDistribution] = None
         self.reported_pose: Optional[tuple] = None
-        self.last_done = False  # the last action has been executed (or acknowledged)
+        self.early: list[tuple[Optional[str], tuple]] = []  # robot reports that overtook their action
+
+    @staticmethod
+    def last_done(run: Run) -> bool:
+        """The robot has reported the last action done (or acknowledged the stop)."""
+        return bool(run.steps) and run.steps[-1].pose is not None
+
+    def settled(self, run: Run) -> bool:
+        stop_seen = run.end_event != "arrived" or (run.steps and run.steps[-1].action.kind == "stop")
+        return bool(stop_seen) and self.last_done(run)
 
     def wait_for_map(self, peer: Peer, timeout: float) -> None:
         """Ready when the mapper answers a map query with a distribution that folded an observation.
@@ -227,7 +252,11 @@ class _Watcher:
         action = Action.from_json(payload)
         if action.command_id == self.command_id:
             run.steps.append(Step(action=action, distribution=self.latest))
-            self.last_done = False
+            for i, (target, pose) in enumerate(self.early):
+                if target == action.target:
+                    run.steps[-1].pose = pose
+                    del self.early[i]
+                    break
 
     def _status(self, run, payload) -> None:
         status = Status.from_json(payload)
@@ -237,13 +266,21 @@ class _Watcher:
         pose = _pose_in(detail)
         if pose is not None:
             self.reported_pose = pose
-        if status.event in ("action_done", "stopped") and status.component not in PEERS_NOT_ROBOT and run.steps:
-            self.last_done = True
-            run.steps[-1].pose = self.pose()
+        if status.event in ("action_done", "stopped") and status.component not in PEERS_NOT_ROBOT:
+            # the robot's own report is of that moment; the simulator may have moved on since
+            self._done(run, detail.get("target"), pose or self.pose())
             if "distance" in detail:
                 run.distance, run.distance_source = float(detail["distance"]), "robot odometer"
         elif status.event in ("arrived", "gave_up") and status.component == "policy":
             run.end_event = status.event
+
+    def _done(self, run: Run, target: Optional[str], pose) -> None:
+        """Give the robot's report to the pending action it is about, or keep it for that action."""
+        for step in reversed(run.steps):
+            if step.pose is None and step.action.target == target:
+                step.pose = pose
+                return
+        self.early.append((target, pose))
 
     def pose(self) -> Optional[tuple]:
         """The best pose at hand: the simulator's truth, the robot's own report, the mapper's estimate."""
@@ -289,7 +326,7 @@ def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int
         with Peer("follow", robot, config=config, connect=[endpoint]) as observer:
             run = follow(observer, text, max_steps=max_steps, timeout=timeout,
                          robot_pose=lambda: sim.robot.pose)
-        run.distance = float(sim.robot.distance)
+        run.distance, run.distance_source = float(sim.robot.distance), "simulator"
         return score_against(run, world), sim
 
 
