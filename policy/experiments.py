@@ -73,7 +73,8 @@ def configure(parser, command: str) -> None:
                             help="runs per point of the Fig 7.9 range sweep (default: --runs / 5, at least 5; 0 skips it)")
         parser.add_argument("--plot", default="fig7_9.png", help="where to write the Fig 7.9 sweep (PNG)")
     parser.add_argument("--jobs", type=int, default=2, help="worker processes (default %(default)s)")
-    parser.add_argument("--seed", type=int, default=0, help="first seed; run i uses seed + i")
+    parser.add_argument("--seed", type=int, default=0,
+                        help="first seed: the environments are seeds SEED..SEED+9, run i's noise seed is SEED+i")
     parser.add_argument("--model", default=None, help="policy model file (default: the packaged model)")
     parser.add_argument("--max-steps", type=int, default=None,
                         help="decision bound per run (default: episode.max_steps of configs/policy.yaml)")
