@@ -4,7 +4,7 @@ The only policy module that touches the wire. Subscriptions decode and enqueue; 
 thread runs the loop: on a parse, wait for a distribution carrying its command id, decide,
 put the action; after a move wait for the robot's `action_done` and a distribution that
 has folded that observation; a stop advances the SDC, a stop on the last one is "arrived".
-A new parse preempts the current command. A silent mapper gives a "waiting" status, not a crash.
+A new parse preempts the current command. A silent mapper is asked through its queryable; if that fails too, a "waiting" status, not a crash.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from typing import Optional
 
 from bridge import keys
 from bridge.messages import MapDistribution, Parse, Status
+from bridge.schema import WireError
 from bridge.session import Peer
 
 from .decision import Policy
@@ -73,6 +74,8 @@ class PolicyPeer:
 
     def _handle(self, kind: str, message) -> None:
         if kind == "parse":
+            if self.parse is not None and message.command_id == self.parse.command_id:
+                return                                  # the same command again: keep following it
             self.parse, self.sdc, self.decisions = message, 0, 0
             self.policy.reset()
             self._wait("map")
@@ -127,7 +130,22 @@ class PolicyPeer:
     def _wait(self, what: str) -> None:
         self.waiting_for, self.since = what, time.monotonic()
 
+    def _ask_mapper(self) -> bool:
+        """Retry a silent stream with the mapper's queryable; True when it answered."""
+        answered = False
+        for reply in self.peer.session.get(keys.map_query(self.peer.robot), timeout=1.0):
+            if reply.ok:
+                try:
+                    self.events.put(("map", MapDistribution.from_json(reply.ok.payload.to_bytes())))
+                    answered = True
+                except WireError as exc:
+                    self.peer.report_error(keys.map_query(self.peer.robot), exc, reply.ok.payload.to_bytes())
+        return answered
+
     def _report_waiting(self, timeout: float) -> None:
+        if self.waiting_for in ("map", "observation") and self._ask_mapper():
+            self.since = time.monotonic()
+            return
         cid = self.parse.command_id if self.parse else None
         reason = {"map": f"no map distribution for command {cid} after {timeout:g} s: is the mapper running?",
                   "action_done": f"the robot has not reported action_done after {timeout:g} s: is it running?",

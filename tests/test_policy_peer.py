@@ -20,6 +20,16 @@ def go_to_landmark_model():
     return model
 
 
+def send_parse(language, served, parse):
+    """Put the parse until the policy has taken it (a fresh subscription takes a moment to reach peers)."""
+    def taken():
+        if served.parse is not None and served.parse.command_id == parse.command_id:
+            return True
+        language.put(keys.language_parse(), parse)
+        return False
+    wait_until(taken, 5, interval=0.2)
+
+
 def test_peer_publishes_actions_then_stop_and_arrives(make_peer):
     policy_peer = make_peer("policy")
     mapper, robot, language, user = (make_peer(n) for n in ("mapper", "robot", "language", "user"))
@@ -38,8 +48,8 @@ def test_peer_publishes_actions_then_stop_and_arrives(make_peer):
 
         publish_map()                                   # a map for no command yet: ignored until the parse
         sdcs = [SDC(verb="go", relation="to", landmark="chair")]
-        language.put(keys.language_parse(), Parse(command_id="tiny", text="go to the chair", sdcs=sdcs,
-                                                  annotations=Annotations(command_id="tiny")))
+        send_parse(language, served, Parse(command_id="tiny", text="go to the chair", sdcs=sdcs,
+                                           annotations=Annotations(command_id="tiny")))
         wait_until(lambda: any(s.event == "command" for s in statuses), 5)
         publish_map()
         seen = []
@@ -72,9 +82,9 @@ def test_peer_reports_a_missing_mapper_and_keeps_serving(make_peer):
     served = serve(policy_peer, policy=Policy(go_to_landmark_model(), similarity=EXACT))
     served.config = dict(served.config, map_timeout=0.3)
     try:
-        language.put(keys.language_parse(), Parse(command_id="lonely", text="go to the chair",
-                                                  sdcs=[SDC(verb="go", landmark="chair")],
-                                                  annotations=Annotations(command_id="lonely")))
+        send_parse(language, served, Parse(command_id="lonely", text="go to the chair",
+                                           sdcs=[SDC(verb="go", landmark="chair")],
+                                           annotations=Annotations(command_id="lonely")))
         waiting = wait_until(lambda: [s for s in statuses if s.event == "waiting"], 5)
         assert "mapper" in waiting[0].detail["reason"] and waiting[0].detail["command_id"] == "lonely"
         assert served._thread.is_alive()
@@ -91,15 +101,34 @@ def test_a_new_command_preempts_the_current_one(make_peer):
     try:
         world = KnownMap({"chair": "right", "lamp": "left"})
         for command, landmark in (("first", "chair"), ("second", "lamp")):
-            language.put(keys.language_parse(), Parse(command_id=command, text=f"go to the {landmark}",
-                                                      sdcs=[SDC(verb="go", relation="to", landmark=landmark)],
-                                                      annotations=Annotations(command_id=command)))
+            send_parse(language, served, Parse(command_id=command, text=f"go to the {landmark}",
+                                               sdcs=[SDC(verb="go", relation="to", landmark=landmark)],
+                                               annotations=Annotations(command_id=command)))
             d = world.distribution()
             d.command_id = command
-            wait_until(lambda: served.parse is not None and served.parse.command_id == command, 5)
             mapper.put(keys.map_distribution(), d)
             action = actions.get(timeout=5)
             assert (action.command_id, action.landmark) == (command, landmark)
         assert served.parse.command_id == "second" and served.decisions == 1
+    finally:
+        served.close()
+
+
+def test_peer_asks_the_mapper_queryable_when_the_stream_is_silent(make_peer):
+    """The distribution never comes on the stream; the policy gets it from langmap/<robot>/map."""
+    policy_peer = make_peer("policy")
+    mapper, language, user = make_peer("mapper"), make_peer("language"), make_peer("user")
+    world = KnownMap({"chair": "right"})
+    mapper.queryable(keys.map_query(), lambda key, params: world.distribution())
+    actions = queue.Queue()
+    user.subscribe(keys.policy_action(), lambda k, p: actions.put(Action.from_json(p)))
+    served = serve(policy_peer, policy=Policy(go_to_landmark_model(), similarity=EXACT))
+    served.config = dict(served.config, map_timeout=0.3)
+    try:
+        send_parse(language, served, Parse(command_id="tiny", text="go to the chair",
+                                           sdcs=[SDC(verb="go", relation="to", landmark="chair")],
+                                           annotations=Annotations(command_id="tiny")))
+        action = actions.get(timeout=5)
+        assert action.command_id == "tiny" and action.landmark == "chair" and action.kind != "stop"
     finally:
         served.close()
