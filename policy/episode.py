@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Optional
 
 from bridge.messages import Action, MapDistribution, Parse
+from bridge.schema import WireError
 
 from .decision import Decision, Policy
 from .settings import settings
@@ -41,6 +42,7 @@ class EpisodeResult:
     steps: list[Step] = field(default_factory=list)     # distributions kept at the first/stop/last steps
     goal_distance: Optional[float] = None
     reached: Optional[bool] = None
+    rejected: list[str] = field(default_factory=list)   # inputs the mapper refused (as on the wire: skipped)
 
 
 def with_start(world, pose: Pose):
@@ -71,14 +73,26 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     mapper = Mapper(mapper_config, seed=seed)
     mapper.config["language_prior"] = bool(language_prior)   # without it annotations only set command_id
     robot = SimRobot(world, seed=seed, noise=noise, known_map=known_map)
-    mapper.fold_observation(robot.initial_observation())
-    mapper.fold_annotations(parse.annotations)
+    rejected: list[str] = []
+
+    def fold(fold_input, message, what):
+        """The mapper refuses bad input and keeps its state (contracts.md); so does the loop."""
+        try:
+            fold_input(message)
+        except WireError as exc:
+            rejected.append(f"{what}: {exc}")
+
+    fold(mapper.fold_observation, robot.initial_observation(), "observation 0")
+    fold(mapper.fold_annotations, parse.annotations, "annotations")
 
     actions: list[Action] = []
     steps: list[Step] = []
     k, end_event = first, "gave_up"
     distribution = mapper.distribution()
     while k < last and len(actions) < max_steps:
+        if distribution.places.visited is None:
+            rejected.append("the mapper has no current place to decide from")
+            break
         decision = policy.evaluate(parse.sdcs, k, distribution)
         if observer is not None:
             override = observer(decision, distribution, k, robot)
@@ -92,7 +106,7 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
             k += 1
             continue
         for observation in robot.execute(action):
-            mapper.fold_observation(observation)
+            fold(mapper.fold_observation, observation, f"observation {observation.seq}")
         distribution = mapper.distribution()
         steps[-1].pose = tuple(robot.pose)
     if k >= last and last > first:
@@ -105,4 +119,5 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     return EpisodeResult(
         text=text, command_id=command_id, parse=parse, end_event=end_event, end_pose=tuple(robot.pose),
         distance=robot.distance, decisions=len(actions), sdcs_completed=k - first, actions=actions, steps=steps,
-        goal_distance=error, reached=None if error is None else (end_event == "arrived" and error <= success_radius))
+        goal_distance=error, reached=None if error is None else (end_event == "arrived" and error <= success_radius),
+        rejected=rejected)

@@ -73,3 +73,26 @@ def test_without_the_language_prior_nothing_is_hypothesized(policy, corpus):
 
     assert plain.steps[0].distribution.command_id == plain.command_id
     assert hypothesized(plain) == 0 < hypothesized(prior)
+
+
+def test_an_observation_the_mapper_refuses_is_skipped_not_fatal(policy):
+    """A robot standing on an object reports a detection with no bearing; the mapper refuses
+    it (contracts.md: bad input raises and changes nothing) and the episode carries on."""
+    from bridge.sim.world import load_world
+
+    world = load_world({"name": "on-the-cone", "robot": {"x": 1.0, "y": 1.0, "theta": 0.0},
+                        "sensor": {"range": 6.0, "fov_deg": 120},
+                        "walls": [[[0.5, 0.5], [6.5, 0.5], [6.5, 3.5], [0.5, 3.5], [0.5, 0.5]]],
+                        "objects": [{"id": "cone1", "label": "cone", "x": 3.0, "y": 1.0}],
+                        "regions": [], "places": {"grid": 1.0}})
+    on_cone = world.places.nearest(3.0, 1.0)
+
+    def drive_onto_the_cone(decision, distribution, k, robot):
+        if robot.place != on_cone:
+            return next(i for i, c in enumerate(decision.candidates) if c.target == on_cone)
+        return None
+
+    result = run_episode(world, "go to the cone", policy, seed=0, max_steps=3, noise=False,
+                         observer=drive_onto_the_cone)
+    assert result.rejected and "detection" in result.rejected[0]
+    assert result.decisions >= 2                      # it decided again after the refused observation
