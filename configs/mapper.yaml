@@ -15,6 +15,11 @@ noise:
   covariance_refresh: 10                    # every N poses all landmark marginals are recomputed; in
                                             # between, only those measured (a marginal's cost grows with the chain)
 
+keyframes:                      # bounded growth on long runs (§3.2 places; mapper/filter.py _keyframe)
+  radius: 1.0                   # metres; > 0: the robot stays on an existing keyframe this close (0: a pose per observation)
+  angle: 0.8                    # radians: ... whose heading is this close
+  max_views: 3                  # detection factors per (keyframe, landmark); more add no factor
+
 association:
   gate_chi2: 9.21               # Mahalanobis gate, 2 dof, 99 %
   new_object_density: 0.01      # per m^2: likelihood of a detection that is a new, unmapped object

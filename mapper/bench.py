@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 import resource
+import sys
 import time
 
 import gtsam
@@ -30,6 +31,8 @@ def configure(parser, command: str) -> None:
     if command == "soak":
         parser.add_argument("--observations", type=int, default=20_000, help="observations to fold (default %(default)s)")
         parser.add_argument("--particles", type=int, default=100, help="particles (default %(default)s)")
+        parser.add_argument("--keyframe-radius", type=float, default=1.0,
+                            help="keyframes.radius in metres, 0 for a pose per observation (default %(default)s)")
     else:
         parser.add_argument("--particles", type=int, nargs="+", default=[10, 50, 100, 200],
                             help="particle counts (default %(default)s)")
@@ -151,15 +154,21 @@ def bench_mapper(args) -> int:
     return 0
 
 
+CHECKPOINTS = (1000, 5000, 10_000, 20_000)
+
+
 def bench_soak(args) -> int:
+    """Back and forth along a 51 m corridor of 200 objects; latency (p50/p95 of the 500 updates
+    before each checkpoint) and resident memory at 1k, 5k, 10k, 20k observations."""
     rng = np.random.default_rng(args.seed)
     world = corridor_world(200, rng)
     robot = ScriptedRobot(world, sensor_range=5.0)
-    mapper = Mapper({"particles": args.particles}, seed=args.seed)
+    mapper = Mapper({"particles": args.particles, "keyframes": {"radius": args.keyframe_radius}}, seed=args.seed)
     length = 1.0 + 200 * 0.25
-    latencies, rss = [], []
+    latencies, rows = [], []
+    checkpoints = sorted({c for c in CHECKPOINTS if c <= args.observations} | {args.observations})
     x, direction = 0.0, 1.0
-    for i in range(args.observations):
+    for i in range(1, args.observations + 1):
         if not 0.0 <= x + direction * 0.5 <= length:
             direction = -direction
         x += direction * 0.5
@@ -168,17 +177,28 @@ def bench_soak(args) -> int:
         mapper.fold_observation(obs)
         mapper.distribution()
         latencies.append(time.perf_counter() - t)
-        if i % 1000 == 0:
-            rss.append(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
-            print(f"  {i:>6} observations  p50 {percentiles(latencies[-1000:])[0]:.1f} ms  max RSS {rss[-1]:.0f} MB",
-                  flush=True)
-    p50, p95 = percentiles(latencies)
-    result = {"observations": args.observations, "particles": args.particles, "p50_ms": p50, "p95_ms": p95,
-              "max_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}
-    print(json.dumps(result) if args.json else
-          f"soak: {args.observations} observations, {args.particles} particles: p50 {p50:.1f} ms, p95 {p95:.1f} ms, "
-          f"max RSS {result['max_rss_mb']:.0f} MB")
+        if i % 1000 == 0 and not args.json:
+            print(f"  {i:>6} observations  p50 {percentiles(latencies[-1000:])[0]:.1f} ms  RSS {rss_mb():.0f} MB",
+                  file=sys.stderr, flush=True)
+        if i in checkpoints:
+            p50, p95 = percentiles(latencies[-500:])
+            rows.append({"observations": i, "p50_ms": p50, "p95_ms": p95, "rss_mb": rss_mb(),
+                         "poses": max(p.track.poses for p in mapper.particles)})
+    if args.json:
+        print(json.dumps({"particles": args.particles, "keyframe_radius": args.keyframe_radius, "rows": rows}))
+        return 0
+    print(f"soak: {args.particles} particles, keyframe radius {args.keyframe_radius:g} m; "
+          f"latency of the 500 updates before each point")
+    print(f"{'observations':>12} {'p50':>9} {'p95':>9} {'RSS':>8} {'poses':>6}")
+    for r in rows:
+        print(f"{r['observations']:>12} {r['p50_ms']:>7.1f}ms {r['p95_ms']:>7.1f}ms {r['rss_mb']:>6.0f}MB {r['poses']:>6}")
     return 0
+
+
+def rss_mb() -> float:
+    """Resident memory now (Linux /proc), in MB."""
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * resource.getpagesize() / 2 ** 20
 
 
 def run(args) -> int:

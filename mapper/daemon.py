@@ -135,7 +135,7 @@ class MapperService:
     def lag(self) -> float:
         """Seconds the oldest input not yet folded has waited."""
         since = self._batch_since
-        return max(self.inbox.waited(), 0.0 if since is None else time.monotonic() - since)
+        return max(self.inbox.waited(), 0.0 if since is None or not self.in_flight else time.monotonic() - since)
 
     def health(self) -> dict:
         """Load and persistence figures for the summary (`langmap status` prints them)."""

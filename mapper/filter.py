@@ -72,13 +72,16 @@ def _merge_extent(old: Optional[np.ndarray], new: np.ndarray) -> np.ndarray:
 def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, list[Optional[int]], list[tuple[int, int]]]:
     """Extend a copy of `track` with this step's factors; returns it, the new detection keys and the new (region index, key)s."""
     noise = config["noise"]
-    k = track.poses
     graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
     odo = obs.odometry
     pose, _ = predict_pose(track, odo)
-    graph.add(gtsam.BetweenFactorPose2(X(k - 1), X(k), gtsam.Pose2(odo.dx, odo.dy, odo.dtheta),
-                                       gtsam.noiseModel.Diagonal.Sigmas(np.asarray(odo.sigma))))  # odometry
-    values.insert(X(k), pose)
+    k, stay, measured = _keyframe(track, pose, obs, config)
+    if stay is None:   # a new keyframe X(k), reached from the robot's keyframe by the offset and this step
+        step = track.offset.compose(gtsam.Pose2(odo.dx, odo.dy, odo.dtheta))
+        graph.add(gtsam.BetweenFactorPose2(X(track.base), X(k), step, gtsam.noiseModel.Diagonal.Sigmas(
+            _step_sigma(track, odo))))  # odometry since the keyframe
+        values.insert(X(k), pose)
+    offset = gtsam.Pose2() if stay is None else stay[1]
     landmarks, objects = track.landmarks, dict(track.objects)
     det_keys: list[Optional[int]] = []
     for det, a in zip(obs.detections, proposal.assignments):
@@ -90,8 +93,12 @@ def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, 
             objects[key] = tag(det.label)
             values.insert(key, pose.transformFrom(np.array([det.x, det.y])))
         det_keys.append(None if a.kind == OBSERVED else key)
-        graph.add(gtsam.BearingRangeFactor2D(X(k), key, gtsam.Rot2(math.atan2(det.y, det.x)), math.hypot(det.x, det.y),
-                                             bearing_range_noise(det.x, det.y, det.sigma)))  # detection of an object
+        if measured.get((k, key), 0) >= config["keyframes"]["max_views"]:
+            continue   # this keyframe has measured this landmark often enough (bounded growth)
+        measured[(k, key)] = measured.get((k, key), 0) + 1
+        x, y, sigma = _from_keyframe(det, offset, None if stay is None else stay[2])
+        graph.add(gtsam.BearingRangeFactor2D(X(k), key, gtsam.Rot2(math.atan2(y, x)), math.hypot(x, y),
+                                             bearing_range_noise(x, y, sigma)))  # detection of an object
     regions, current, seen, new_regions = dict(track.regions), track.current_region, [], []
     for index, case in proposal.regions:
         region = _region(obs, index)
@@ -110,8 +117,9 @@ def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, 
         seen.append((region, key))
         if index == CURRENT:
             current = key
-    new = track.extended(graph, values, k + 1, landmarks, objects, regions, current)
-    if k % noise["covariance_refresh"]:
+    new = track.extended(graph, values, track.poses + (stay is None), landmarks, objects, regions, current,
+                         measured, stay)
+    if (track.updates + 1) % noise["covariance_refresh"]:
         new.inherit_covariances(track, {key for key in det_keys if key is not None} |
                                 {a.key for a in proposal.assignments if a.kind == OBSERVED})
     for region, key in seen:
@@ -119,6 +127,43 @@ def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, 
             label, old = new.regions[key]
             new.regions[key] = (label, _merge_extent(old, extent_in_map(new.pose(), region.extent)))
     return new, det_keys, new_regions
+
+
+def _keyframe(track: Track, pose: gtsam.Pose2, obs, config: dict) -> tuple[int, Optional[tuple], dict]:
+    """Where this step's measurements hang: (keyframe index, `at` for Track.extended or None, factor counts).
+
+    With `keyframes.radius` > 0 the robot stays on an existing keyframe within the radius and
+    heading `angle` of its new pose, so poses grow with the places visited, not with time; its
+    pose relative to the keyframe is taken from the estimate, with this step's odometry noise.
+    A region observation, or a detection too close to the keyframe to have a bearing from it,
+    makes a new keyframe."""
+    kf = config["keyframes"]
+    measured = dict(track.measured)
+    near = (track.nearest_keyframe(pose, kf["radius"], kf["angle"])
+            if kf["radius"] > 0 and obs.region is None and not obs.regions else None)
+    if near is not None:
+        offset = track.pose(near).between(pose)
+        cov = np.diag(np.square(obs.odometry.sigma))
+        if all(math.hypot(*_from_keyframe(d, offset, cov)[:2]) >= config["association"]["min_range"]
+               for d in obs.detections):
+            return near, (near, offset, cov), measured
+    return track.poses, None, measured
+
+
+def _step_sigma(track: Track, odo) -> np.ndarray:
+    """Sigmas of the odometry from the keyframe: the offset's covariance carried through this step."""
+    adj = gtsam.Pose2(odo.dx, odo.dy, odo.dtheta).inverse().AdjointMap()
+    return np.sqrt(np.diag(adj @ track.offset_cov @ adj.T) + np.square(odo.sigma))
+
+
+def _from_keyframe(det, offset: gtsam.Pose2, offset_cov: Optional[np.ndarray]) -> tuple[float, float, list]:
+    """A robot-frame detection as measured from the keyframe, its sigma grown by the offset's."""
+    if offset_cov is None:
+        return det.x, det.y, det.sigma
+    x, y = offset.transformFrom(np.array([det.x, det.y]))
+    sd = np.sqrt(np.diag(offset_cov))
+    grow = math.hypot(max(sd[0], sd[1]), math.hypot(det.x, det.y) * sd[2])
+    return float(x), float(y), [math.hypot(s, grow) for s in det.sigma]
 
 
 def _region(obs, index: int):
@@ -188,7 +233,7 @@ def observe(particles: list[Particle], space: ObservedSpace, obs, ctx: grounding
     updated = update_metric(propose(particles, obs, config, ctx.rng), obs, config)
     best = max(updated, key=lambda u: u[0].log_weight + u[2])[0]
     footprint = footprint_of(best.track, obs)
-    if footprint is not None:
+    if footprint is not None and best.track.keyframed:   # on a keyframe the robot sees what it saw there
         space = space.with_footprint(footprint)
     region_extent = None
     for region in ([obs.region] if obs.region else []) + list(obs.regions or []):

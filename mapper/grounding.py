@@ -44,7 +44,7 @@ class Context:
 def speaker_of(particle: Particle) -> tuple[tuple[float, float, float], str]:
     """The robot pose at utterance time and the anchor id of that pose."""
     pose = particle.track.pose()
-    return (pose.x(), pose.y(), pose.theta()), f"X{particle.track.poses - 1}"
+    return (pose.x(), pose.y(), pose.theta()), f"X{particle.track.base}"   # its keyframe (§3.2 places)
 
 
 def relation_likelihood(particle: Particle, model: RelationModel, figure: str, ground: str,

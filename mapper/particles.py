@@ -89,6 +89,12 @@ class Track:
         self.regions = regions              # R key → (label, extent polygon in map frame or None)
         self.current_region = current_region
         self.estimate = isam.calculateEstimate()
+        # where the robot is: keyframe X(base) composed with `offset` (identity when it is X(base));
+        # `measured[(k, key)]` counts the detection factors from keyframe k on landmark `key`
+        self.base, self.offset, self.offset_cov = poses - 1, gtsam.Pose2(), np.zeros((3, 3))
+        self.measured: dict[tuple[int, int], int] = {}
+        self.updates = 0
+        self.keyframed = True               # this update made a new keyframe (so a new footprint)
         self._cov: dict[int, np.ndarray] = {}
         self.views: dict = {}               # cache for read-only views of observed nodes (core.Mapper)
 
@@ -105,11 +111,29 @@ class Track:
         return cls(isam, 1, 0, {}, {}, None, noise["isam_relinearize_threshold"])
 
     def extended(self, graph: gtsam.NonlinearFactorGraph, values: gtsam.Values, poses: int, landmarks: int,
-                 objects: dict, regions: dict, current_region: Optional[int]) -> "Track":
-        """A new Track: a copy of this ISAM2 with the factors added (this one is left as it was)."""
+                 objects: dict, regions: dict, current_region: Optional[int], measured: dict,
+                 at: Optional[tuple[int, gtsam.Pose2, np.ndarray]] = None) -> "Track":
+        """A new Track: a copy of this ISAM2 with the factors added (this one is left as it was).
+
+        `at` = (keyframe, offset, offset covariance) when the robot stays on an existing keyframe."""
         isam = gtsam.ISAM2(self.isam)
         isam.update(graph, values)
-        return Track(isam, poses, landmarks, objects, regions, current_region, self.relinearize)
+        new = Track(isam, poses, landmarks, objects, regions, current_region, self.relinearize)
+        new.measured, new.updates, new.keyframed = measured, self.updates + 1, at is None
+        if at is not None:
+            new.base, new.offset, new.offset_cov = at
+        return new
+
+    def nearest_keyframe(self, pose: gtsam.Pose2, radius: float, angle: float) -> Optional[int]:
+        """The keyframe closest to `pose` within `radius` metres and `angle` radians, if any (§3.2 places)."""
+        best, best_d = None, radius
+        for k in range(self.poses):
+            other = self.estimate.atPose2(X(k))
+            d = math.hypot(other.x() - pose.x(), other.y() - pose.y())
+            turn = abs((other.theta() - pose.theta() + math.pi) % (2 * math.pi) - math.pi)
+            if d <= best_d and turn <= angle:
+                best, best_d = k, d
+        return best
 
     def __getstate__(self) -> dict:
         """Pickle the factors and the estimate: an ISAM2 does not pickle (DESIGN.md GTSAM facts)."""
@@ -140,14 +164,20 @@ class Track:
                 self._cov[key] = cov
 
     def pose(self, k: Optional[int] = None) -> gtsam.Pose2:
-        return self.estimate.atPose2(X(self.poses - 1 if k is None else k))
+        """X(k), or the robot now (its keyframe composed with the offset) when k is None."""
+        if k is None:
+            return self.estimate.atPose2(X(self.base)).compose(self.offset)
+        return self.estimate.atPose2(X(k))
 
     def pose_cov(self, k: Optional[int] = None) -> np.ndarray:
-        """3x3 marginal of X(k) in its tangent space (body-frame x, y, theta)."""
-        key = X(self.poses - 1 if k is None else k)
+        """3x3 marginal of X(k), or of the robot now, in its tangent space (body-frame x, y, theta)."""
+        key = X(self.base if k is None else k)
         if key not in self._cov:
             self._cov[key] = self.isam.marginalCovariance(key)
-        return self._cov[key]
+        if k is not None or self.base == self.poses - 1 and not self.offset_cov.any():
+            return self._cov[key]
+        adj = self.offset.inverse().AdjointMap()
+        return adj @ self._cov[key] @ adj.T + self.offset_cov
 
     def point(self, key: int) -> np.ndarray:
         return np.asarray(self.estimate.atPoint2(key), dtype=float)

@@ -63,12 +63,12 @@ def flood(service, client):
         replies = [r for r in client.session.get(keys.map_query() + "?summary", timeout=5.0) if r.ok]
         return json.loads(replies[0].ok.payload.to_bytes()) if replies else None
 
-    done = wait_until(lambda: (s := summary()) and s["observation_seq"] == 4999 and s, timeout=60)
+    done = wait_until(lambda: (s := summary()) and s["observation_seq"] == 4999 and s["queue"] == 0 and s, timeout=60)
     assert done["folded_detections"] == sent and done["dropped"] == 0
     assert done["received"] == 5001 and done["folded_annotations"] == 1 and done["command_id"] == "mid"
     assert done["coalesced"] > 0                 # it degraded by coalescing, and said so
     assert done["folded_observations"] + done["coalesced"] == 5000
-    assert done["queue"] == 0 and done["lag"] == 0.0
+    assert done["lag"] == 0.0
     best = max(service.mapper.particles, key=lambda p: p.log_weight)
     mapped = [n for n in best.nodes.values() if n.status == "observed" and n.kind == "object"]
     seen = {label for label, x, y in world if x <= 31.0 + 3.0}
