@@ -175,7 +175,7 @@ def tell(run: Run) -> list[str]:
             hyps = most_probable_hypotheses(dist, top=2)
             if hyps:
                 lines.append("  believed " + ", ".join(
-                    f"a {label} exists with p={p:.2f}, around {_xy(here(x, y))}" for label, p, (x, y) in hyps))
+                    f"{_a(label)} exists with p={p:.2f}, around {_xy(here(x, y))}" for label, p, (x, y) in hyps))
         lines.append(f"Step {i}: {_decision(step, run.places, here)}")
     if run.final_distribution is not None:
         lines += _saw(run.final_distribution, seen, here)
@@ -186,6 +186,10 @@ def tell(run: Run) -> list[str]:
 def _to_world(run: Run):
     origin = run.map_origin
     return (lambda x, y: from_frame(origin, x, y)) if origin is not None else (lambda x, y: (x, y))
+
+
+def _a(label: str) -> str:
+    return f"{'an' if label[:1].lower() in 'aeiou' else 'a'} {label}"
 
 
 def _xy(point) -> str:
@@ -235,8 +239,8 @@ def _saw(dist: MapDistribution, seen: list, here, radius: float = SUCCESS_RADIUS
         if any(label == node.label and math.hypot(x - sx, y - sy) < radius for label, sx, sy in seen):
             continue
         seen.append((node.label, x, y))
-        new.append(f"a {node.label} region around {_xy((x, y))}" if node.kind == "region"
-                   else f"a {node.label} at {_xy((x, y))}")
+        new.append(f"{_a(node.label)} region around {_xy((x, y))}" if node.kind == "region"
+                   else f"{_a(node.label)} at {_xy((x, y))}")
     return ["  saw " + ", ".join(new)] if new else []
 
 
