@@ -297,7 +297,7 @@ def draw_run(world, run: Run, path: str, panels: int = 3) -> None:
 
     points, breaks = path_by_sdc(run, world)
     chosen = chosen_steps(run, panels) or [None]
-    fig, axes = plt.subplots(1, len(chosen), figsize=(max(6.0, 4.6 * len(chosen)), 4.8), squeeze=False)
+    fig, axes = plt.subplots(1, len(chosen), figsize=(max(6.0, 4.6 * len(chosen)), 5.3), squeeze=False)
     for ax, index in zip(axes[0], chosen):
         draw_world(ax, world, places=False, truth_alpha=0.3)
         if index is None:
@@ -310,11 +310,11 @@ def draw_run(world, run: Run, path: str, panels: int = 3) -> None:
         draw_path(ax, points[:upto], [b for b in breaks if b < upto])
         ax.set_title(f"step {index + 1} of {run.decisions}: {step.action.kind}", fontsize=9)
     handles, names = axes[0][-1].get_legend_handles_labels()
-    if handles:
-        axes[0][-1].legend(handles, names, loc="upper right", fontsize=7)
+    if handles:  # below the panels, where it hides nothing
+        fig.legend(handles, names, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)
     verdict = {True: "reached", False: "not reached", None: "no goal"}[reached(run)]
     fig.suptitle(f'"{run.text}": {verdict}, {run.distance or 0:.1f} m, {run.decisions} decisions', fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.1, 1, 0.95))
     fig.savefig(path, dpi=100)
     plt.close(fig)
 
