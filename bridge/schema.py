@@ -28,6 +28,9 @@ class WireError(ValueError):
         self.reason = reason
         super().__init__(f"{self.field}: {reason}")
 
+    def __reduce__(self):  # picklable, so a worker process can hand it back (bench pools)
+        return (type(self), (self.field, self.reason))
+
 
 def parse_json(payload: bytes | str) -> Any:
     """Bytes → JSON value, refusing oversized, non-UTF-8 and non-JSON input."""

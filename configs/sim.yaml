@@ -5,6 +5,7 @@ sensor:                # used for any field a world's `sensor` leaves out
   range: 5.0           # object detection range (thesis §7.4 varies it 2-20 m)
   fov_deg: 120.0       # camera field of view (wheelchair: three cameras, 120°, thesis §7.3)
   place_range: null    # range for free-space places (LIDAR, all around); null: same as range
+  min_range: 0.3       # nothing nearer than this is detected: a camera does not see under its own nose
 
 noise:                 # sigma = base + per_m * metres (+ per_rad * radians turned, for dtheta)
   odometry:

@@ -107,3 +107,10 @@ def test_encoding_refuses_non_finite_numbers():
 
 def test_parse_json_keeps_nan_for_the_decoder_to_name():
     assert math.isnan(parse_json('{"a": NaN}')["a"])
+
+
+def test_wire_errors_survive_pickling_for_worker_pools():
+    import pickle
+
+    error = pickle.loads(pickle.dumps(WireError("detections[0].x", "must be a number")))
+    assert (error.field, error.reason, str(error)) == ("detections[0].x", "must be a number", "detections[0].x: must be a number")

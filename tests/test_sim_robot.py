@@ -44,6 +44,14 @@ def test_range_is_respected():
     assert labels(obs) == ["near"]
 
 
+def test_nothing_under_the_robots_own_nose_is_detected():
+    """The mapper refuses bearing-less detections, so the camera must not report them."""
+    obs = SimRobot(world([("under", 0.0, 0.0), ("close", 0.5, 0.0)], fov_deg=90)).initial_observation()
+    assert labels(obs) == ["close"]
+    known = SimRobot(world([("under", 0.0, 0.0), ("close", 0.5, 0.0)]), known_map=True).initial_observation()
+    assert labels(known) == ["close"]
+
+
 def test_field_of_view_is_respected():
     inside = (3 * math.cos(math.radians(40)), 3 * math.sin(math.radians(40)))
     outside = (3 * math.cos(math.radians(-50)), 3 * math.sin(math.radians(-50)))

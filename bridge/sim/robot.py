@@ -173,7 +173,8 @@ class SimRobot:
         self._visited.add(self._place)
         odometry = self._odometry(previous)
         pose = self._pose
-        objects = self.world.objects if reveal else sensing.visible_objects(self.world, pose)
+        objects = [o for o in (self.world.objects if reveal else sensing.visible_objects(self.world, pose))
+                   if math.hypot(o.x - pose[0], o.y - pose[1]) >= self._config["sensor"]["min_range"]]
         detections = [self._detection(o.label, o.x, o.y, noisy=not reveal) for o in objects]
         places = self.world.places.nodes if reveal else sensing.visible_places(self.world, pose)
         for pid in places:
