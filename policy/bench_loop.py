@@ -1,0 +1,396 @@
+"""`langmap bench loop`: the decision loop's stages timed against their floors (issue 9, thesis §7.2-7.3).
+
+Real follows on generated office floors (bridge.sim.office_floor, sized to about N places):
+the simulated robot senses, the mapper core folds, the policy fetches the distribution over
+a real Zenoh query (the mapper's answer serialized, sent, decoded and validated, as
+`policy.peer` does on a silent stream) and decides on what it decoded. Each stage is timed
+around calls the bench makes itself, in the order `Policy.evaluate` makes them, so the
+numbers are those of the code that runs; the test checks the decisions match `Policy.decide`.
+
+A step is what the robot waits for between its last observation of a move and the next
+action: the fold of that observation (the published distribution refreshed), the query
+round trip, enumeration (place graph + Eq. 6.1), features (Eq. 6.3-6.8) and cost (Eq. 6.9).
+After a stop on a non-final SDC the policy decides again on the same distribution (no fold,
+no query), as on the wire. Floors, measured in the same run: the bare-GTSAM update of
+`mapper.bench` on the run's own graph and observations, the round trip of an empty query,
+and one matrix product of the step's precomputed features with the model's weights.
+"""
+
+from __future__ import annotations
+
+import copy
+import ctypes
+import dataclasses
+import gc
+import itertools
+import json
+import resource
+import sys
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from bridge import keys
+from bridge.messages import MapDistribution
+from bridge.session import Peer, free_tcp_endpoint, open_session, wait_for_peer
+
+STAGES = ("mapper_update", "map_query", "enumeration", "features", "cost", "step")
+FLOOR_OF = {"mapper_update": "bare_gtsam", "map_query": "empty_query", "cost": "matmul"}
+# (places, exponents) are fitted against the place count the policy saw, not the target
+EMPTY_KEY_SUFFIX = "bench/empty"
+QUERY_TIMEOUT_S = 10.0
+_COMMANDS = itertools.count()   # every followed direction its own command id (the policy keys SDC starts by it)
+
+
+def configure(parser, command: str) -> None:
+    parser.add_argument("--particles", default="10,50,100,200", help="map particle counts, comma-separated (default %(default)s)")
+    parser.add_argument("--places", default="50,200,800", help="world sizes in places, comma-separated (default %(default)s)")
+    parser.add_argument("--steps", type=int, default=6, help="measured decisions per (world, particles) row (default %(default)s)")
+    parser.add_argument("--floor-updates", type=int, default=6,
+                        help="observations replayed into bare ISAM2s for the mapper floor (default %(default)s)")
+    parser.add_argument("--unknown-map", action="store_true",
+                        help="start with an unknown map (default: the world is revealed at the start, so the policy's "
+                             "place graph and the particles hold the whole world)")
+    parser.add_argument("--seed", type=int, default=0, help="world, mapper and simulator seed (default %(default)s)")
+    parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
+
+
+def int_list(text: str, what: str) -> list[int]:
+    try:
+        values = [int(v) for v in str(text).split(",") if v.strip()]
+    except ValueError:
+        raise ValueError(f"--{what}: expected comma-separated integers, got {text!r}") from None
+    if not values or min(values) < 1:
+        raise ValueError(f"--{what}: expected positive integers, got {text!r}")
+    return values
+
+
+def progress(message: str) -> None:
+    print(message, file=sys.stderr, flush=True)
+
+
+# ---------------------------------------------------------------- worlds
+
+def floor_world(places: int, seed: int):
+    """An office floor of about `places` 1 m places (cells ≈ places; aspect 3:2, at least the
+    12 × 5 cells a floor's rooms need) with directions composed on it."""
+    from bridge.sim import floor_directions, office_floor
+    from bridge.sim.config import load_config
+
+    params = copy.deepcopy(load_config()["generators"]["office-floor"])
+    width = max(int(round((places * 1.5) ** 0.5)), 12)
+    height = max(int(round(places / width)), 5)
+    params["size"] = [[width, width], [height, height]]
+    try:
+        world = office_floor.generate(seed=seed, params=params)
+        directions = [d["text"] for d in floor_directions.compose(world, 3, seed=seed)]
+    except ValueError as exc:
+        raise ValueError(f"no {width} x {height} m office floor for {places} places (seed {seed}): {exc}") from None
+    return world, directions
+
+
+# ---------------------------------------------------------------- the wire
+
+class Wire:
+    """A private hub, a mapper-side peer answering the map query from the bench's mapper, and a
+    policy-side peer asking it: the same query `policy.peer` makes, in one process."""
+
+    def __init__(self, robot: str = keys.DEFAULT_ROBOT):
+        endpoint = free_tcp_endpoint()
+        self.hub = open_session(listen=[endpoint], connect=[])
+        self.mapper_peer = Peer("mapper", robot, listen=["tcp/127.0.0.1:0"], connect=[endpoint])
+        self.policy_peer = Peer("policy", robot, listen=["tcp/127.0.0.1:0"], connect=[endpoint])
+        for peer in (self.mapper_peer, self.policy_peer):
+            if not wait_for_peer(peer.session, 5.0):
+                raise RuntimeError("bench loop: a peer did not connect to the private hub")
+        self.mapper = None
+        self.map_key = keys.map_query(robot)
+        self.empty_key = f"{keys.PREFIX}/{robot}/{EMPTY_KEY_SUFFIX}"
+        self.mapper_peer.queryable(self.map_key, lambda key, params: self.mapper.distribution())
+        self.mapper_peer.queryable(self.empty_key, lambda key, params: "")
+
+    def ask(self, key: str) -> bytes:
+        for reply in self.policy_peer.session.get(key, timeout=QUERY_TIMEOUT_S):
+            if reply.ok:
+                return reply.ok.payload.to_bytes()
+            raise RuntimeError(f"bench loop: query {key} failed: {reply.err.payload.to_string()}")
+        raise RuntimeError(f"bench loop: query {key} got no reply within {QUERY_TIMEOUT_S:g} s")
+
+    def distribution(self) -> MapDistribution:
+        return MapDistribution.from_json(self.ask(self.map_key))
+
+    def close(self) -> None:
+        self.policy_peer.close()
+        self.mapper_peer.close()
+        self.hub.close()
+
+
+# ---------------------------------------------------------------- measuring
+
+def timed(call, *args):
+    t = time.perf_counter()
+    out = call(*args)
+    return out, time.perf_counter() - t
+
+
+def rss_bytes() -> int:
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * resource.getpagesize()
+
+
+def trimmed_rss() -> int:
+    """Resident memory after returning freed heap to the OS, so a run's growth is its own."""
+    gc.collect()
+    try:
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except OSError:
+        pass
+    return rss_bytes()
+
+
+@dataclass
+class Row:
+    places_target: int
+    particles: int
+    samples: dict = field(default_factory=lambda: {s: [] for s in STAGES})
+    floors: dict = field(default_factory=lambda: {"bare_gtsam": [], "empty_query": [], "matmul": []})
+    places_seen: list = field(default_factory=list)
+    actions_seen: list = field(default_factory=list)
+    wire_bytes: list = field(default_factory=list)
+    keep: bool = False                                 # keep each decision's inputs (tests check them)
+    decisions: list = field(default_factory=list)      # (sdcs, sdc_index, distribution, action)
+    memory_bytes: int = 0
+
+
+def decide_timed(policy, sdcs, k, dist, row: Row, matmul_repeats: int = 5):
+    """Policy.evaluate's calls, each timed; also the matmul floor on the same features."""
+    from .actions import PlaceGraph, enumerate_actions
+    from .decision import Decision
+
+    t0 = time.perf_counter()
+    graph = PlaceGraph(dist.places)
+    candidates = enumerate_actions(dist, graph)
+    t1 = time.perf_counter()
+    start = policy.sdc_start(dist, k)
+    F = policy.featurizer(candidates, dist, graph, sdcs[k], start, policy.model.moments)
+    t2 = time.perf_counter()
+    blocks = policy.model.active_blocks(sdcs[k])
+    costs = policy.model.costs(F, blocks)
+    chosen = int(np.argmin(costs))
+    t3 = time.perf_counter()
+    weights = policy.model.effective(blocks) * policy.model.mask
+    best = float("inf")
+    for _ in range(matmul_repeats):
+        t = time.perf_counter()
+        F @ weights
+        best = min(best, time.perf_counter() - t)
+    row.floors["matmul"].append(best)
+    row.samples["enumeration"].append(t1 - t0)
+    row.samples["features"].append(t2 - t1)
+    row.samples["cost"].append(t3 - t2)
+    row.actions_seen.append(len(candidates))
+    row.places_seen.append(len(dist.places.nodes))
+    return Decision(candidates, F, blocks, costs, chosen, start), t3 - t0
+
+
+def follow_row(world, directions, particles: int, steps: int, wire: Wire, policy, args, row: Row) -> list:
+    """Follow directions (the next one when a run ends) until `steps` decisions are measured;
+    returns every observation folded (the mapper floor replays them)."""
+    import language
+    from bridge.sim.robot import SimRobot
+    from mapper import Mapper
+
+    folded = []
+    for n, text in enumerate(directions * steps):
+        if len(row.samples["step"]) >= steps:
+            break
+        parse = language.read(text, f"bench-{next(_COMMANDS)}")
+        policy.reset()
+        mapper = Mapper({"particles": particles}, seed=args.seed + n)
+        wire.mapper = mapper
+        robot = SimRobot(world, seed=args.seed + n, noise=True, known_map=not args.unknown_map)
+        first = robot.initial_observation()
+        mapper.fold_observation(first)
+        mapper.fold_annotations(parse.annotations)
+        folded.append(first)
+        dist, k, last_fold = None, 0, None
+        while k < len(parse.sdcs) and len(row.samples["step"]) < steps:
+            if dist is None:
+                payload, query_s = timed(wire.ask, wire.map_key)
+                dist, decode_s = timed(MapDistribution.from_json, payload)
+                query_s += decode_s
+                row.samples["map_query"].append(query_s)
+                row.wire_bytes.append(len(payload) / max(len(dist.particles), 1))
+            else:
+                query_s = 0.0
+            if dist.places.visited is None:
+                break
+            decision, decide_s = decide_timed(policy, parse.sdcs, k, dist, row)
+            action = decision.action(dist.command_id, k)
+            if row.keep:
+                row.decisions.append((parse.sdcs, k, dist, action))
+            row.samples["step"].append((last_fold or 0.0) + query_s + decide_s)
+            if action.kind == "stop":
+                k, last_fold = k + 1, None
+                continue
+            for obs in robot.execute(action):
+                _, last_fold = timed(mapper.fold_observation, obs)
+                row.samples["mapper_update"].append(last_fold)
+                folded.append(obs)
+            dist = None
+        row.memory_bytes = max(row.memory_bytes, trimmed_rss())
+    return folded
+
+
+def mapper_floor(mapper_particles: int, observations, args, seed: int) -> list[float]:
+    """mapper.bench's bare-GTSAM update (N independent ISAM2s, no mapper logic) on this run's
+    graph: a mapper refolded with the run's first observations, then the next ones replayed."""
+    from mapper import Mapper
+    from mapper.bench import bare_latency
+
+    mapper = Mapper({"particles": 1}, seed=seed)
+    head = max(len(observations) - args.floor_updates, 1)
+    for obs in observations[:head]:
+        mapper.fold_observation(obs)
+    has_keys = any(n.key is not None and n.kind == "object" for n in mapper.particles[0].nodes.values())
+    replay = [o if has_keys else dataclasses.replace(o, detections=[]) for o in observations[head:]]
+    return bare_latency(mapper, replay, mapper_particles) if replay else []
+
+
+def empty_query_floor(wire: Wire, repeats: int) -> list[float]:
+    return [timed(wire.ask, wire.empty_key)[1] for _ in range(repeats)]
+
+
+# ---------------------------------------------------------------- summary
+
+def percentile_ms(samples, q: float):
+    return None if not len(samples) else float(np.percentile(np.asarray(samples) * 1000.0, q))
+
+
+def fit_exponent(xs, ys):
+    """Slope of log y on log x (None with fewer than two distinct x)."""
+    pts = [(x, y) for x, y in zip(xs, ys) if x and y and x > 0 and y > 0]
+    if len({x for x, _ in pts}) < 2:
+        return None
+    lx, ly = np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
+    return float(np.polyfit(lx, ly, 1)[0])
+
+
+def summarize(row: Row) -> dict:
+    stages = {s: {"p50_ms": percentile_ms(v, 50), "p95_ms": percentile_ms(v, 95), "n": len(v)}
+              for s, v in row.samples.items()}
+    floors = {f: {"p50_ms": percentile_ms(v, 50), "p95_ms": percentile_ms(v, 95), "n": len(v)}
+              for f, v in row.floors.items()}
+    ratios = {}
+    for stage, floor in {**FLOOR_OF, "features": "matmul", "enumeration": "matmul"}.items():
+        a, b = stages[stage]["p50_ms"], floors[floor]["p50_ms"]
+        ratios[stage] = None if a is None or not b else a / b
+    return {"places_target": row.places_target, "particles": row.particles,
+            "places": float(np.mean(row.places_seen)) if row.places_seen else 0.0,
+            "actions": float(np.mean(row.actions_seen)) if row.actions_seen else 0.0,
+            "stages": stages, "floors": floors, "ratio_to_floor_p50": ratios,
+            "wire_bytes_per_particle": float(np.mean(row.wire_bytes)) if row.wire_bytes else 0.0,
+            "rss_mb": row.memory_bytes / 2 ** 20}
+
+
+def scaling(rows: list[dict]) -> dict:
+    """Exponents of step p50 in particles (per world) and in places (per particle count)."""
+    in_particles, in_places, memory = {}, {}, {}
+    for target in sorted({r["places_target"] for r in rows}):
+        sel = [r for r in rows if r["places_target"] == target]
+        in_particles[str(target)] = fit_exponent([r["particles"] for r in sel], [r["stages"]["step"]["p50_ms"] for r in sel])
+        if len(sel) > 1:
+            memory[str(target)] = float(np.polyfit([r["particles"] for r in sel], [r["rss_mb"] * 1024 for r in sel], 1)[0])
+    for n in sorted({r["particles"] for r in rows}):
+        sel = [r for r in rows if r["particles"] == n]
+        in_places[str(n)] = fit_exponent([r["places"] for r in sel], [r["stages"]["step"]["p50_ms"] for r in sel])
+    return {"step_exponent_in_particles": in_particles, "step_exponent_in_places": in_places,
+            "rss_kb_per_particle": memory}
+
+
+# ---------------------------------------------------------------- run
+
+def measure(args, keep_decisions: bool = False) -> dict:
+    from .decision import Policy
+
+    particle_counts = int_list(args.particles, "particles")
+    place_targets = int_list(args.places, "places")
+    if args.steps < 1:
+        raise ValueError("--steps: need at least one measured decision")
+    policy = Policy()
+    wire = Wire()
+    rows, raw = [], []
+    try:
+        for i, target in enumerate(place_targets):
+            world, directions = floor_world(target, args.seed)
+            progress(f"world {world.name} sized for {target} places: {len(world.places.nodes)} places, "
+                     f"{len(world.objects)} objects")
+            if i == 0:   # load what loads lazily (WordNet, caches) before memory and time are measured
+                follow_row(world, directions, 1, 1, wire, policy, args, Row(target, 1))
+            for n in particle_counts:
+                row = Row(target, n, keep=keep_decisions)
+                base = trimmed_rss()
+                t = time.perf_counter()
+                observations = follow_row(world, directions, n, args.steps, wire, policy, args, row)
+                row.memory_bytes -= base
+                row.floors["bare_gtsam"] = mapper_floor(n, observations, args, args.seed)
+                row.floors["empty_query"] = empty_query_floor(wire, max(args.steps, 10))
+                rows.append(summarize(row))
+                raw.append(row)
+                s = rows[-1]["stages"]["step"]
+                progress(f"  {n:>4} particles: {s['n']} steps, step p50 {s['p50_ms']:.1f} ms p95 {s['p95_ms']:.1f} ms "
+                         f"({time.perf_counter() - t:.1f} s)")
+    finally:
+        wire.close()
+    return {"schema": "langmap.bench.loop/1", "known_map": not args.unknown_map, "steps": args.steps,
+            "seed": args.seed, "rows": rows, "scaling": scaling(rows), "_raw": raw}
+
+
+def fmt(v, unit="") -> str:
+    return "-" if v is None else f"{v:.1f}{unit}"
+
+
+def print_table(result: dict) -> None:
+    print(f"decision loop per step, p50/p95 ms ({result['steps']} decisions per row, "
+          f"{'known' if result['known_map'] else 'unknown'} map at start); ×floor = p50 / floor p50")
+    head = f"{'places':>6} {'parts':>5} {'acts':>5}"
+    for s in STAGES:
+        head += f" {s[:12]:>13}"
+    print(head + f" {'KB/part wire':>12}")
+    for r in result["rows"]:
+        line = f"{r['places']:>6.0f} {r['particles']:>5} {r['actions']:>5.0f}"
+        for s in STAGES:
+            st = r["stages"][s]
+            line += f" {fmt(st['p50_ms']):>6}/{fmt(st['p95_ms']):<6}"
+        print(line + f" {r['wire_bytes_per_particle'] / 1024:>12.1f}")
+    print("\nfloors p50 ms and stage multiples of them (p50 / floor p50)")
+    print(f"{'places':>6} {'parts':>5} {'bareGTSAM':>9} {'×':>6} {'emptyQ':>7} {'×':>6} {'matmul':>8} "
+          f"{'enum×':>8} {'feat×':>8} {'cost×':>8} {'RSS MB':>7}")
+    for r in result["rows"]:
+        f, x = r["floors"], r["ratio_to_floor_p50"]
+        print(f"{r['places']:>6.0f} {r['particles']:>5} {fmt(f['bare_gtsam']['p50_ms']):>9} {fmt(x['mapper_update']):>6} "
+              f"{f['empty_query']['p50_ms']:>7.2f} {fmt(x['map_query']):>6} {f['matmul']['p50_ms']:>8.3f} "
+              f"{fmt(x['enumeration']):>8} {fmt(x['features']):>8} {fmt(x['cost']):>8} {r['rss_mb']:>7.1f}")
+    sc = result["scaling"]
+    print("\nstep-time exponent (log-log fit of step p50)")
+    print("  in particles, per world: " + ", ".join(f"{k} places: {fmt(v)}" if v is None else f"{k} places: {v:.2f}"
+                                                    for k, v in sc["step_exponent_in_particles"].items()))
+    print("  in places, per particle count: " + ", ".join(f"{k}: {'-' if v is None else f'{v:.2f}'}"
+                                                        for k, v in sc["step_exponent_in_places"].items()))
+    if sc["rss_kb_per_particle"]:
+        print("  memory: " + ", ".join(f"{v:.0f} KB RSS per particle ({k} places)" for k, v in sc["rss_kb_per_particle"].items()))
+
+
+def run(args) -> int:
+    try:
+        result = measure(args)
+    except ValueError as exc:
+        print(f"langmap bench loop: {exc}", file=sys.stderr)
+        return 2
+    result.pop("_raw")
+    if args.json:
+        print(json.dumps(result))
+    else:
+        print_table(result)
+    return 0
