@@ -75,10 +75,19 @@ def test_without_the_language_prior_nothing_is_hypothesized(policy, corpus):
     assert hypothesized(plain) == 0 < hypothesized(prior)
 
 
-def test_an_observation_the_mapper_refuses_is_skipped_not_fatal(policy):
+def test_an_observation_the_mapper_refuses_is_skipped_not_fatal(policy, monkeypatch):
     """A robot standing on an object reports a detection with no bearing; the mapper refuses
-    it (contracts.md: bad input raises and changes nothing) and the episode carries on."""
+    it (contracts.md: bad input raises and changes nothing) and the episode carries on.
+    (The shipped simulator never reports one, sensor.min_range; a robot whose camera does is
+    simulated here by setting it to 0.)"""
+    import copy
+
+    from bridge.sim import robot as sim_robot
     from bridge.sim.world import load_world
+
+    careless = copy.deepcopy(sim_robot.load_config())
+    careless["sensor"]["min_range"] = 0.0
+    monkeypatch.setattr(sim_robot, "load_config", lambda: careless)
 
     world = load_world({"name": "on-the-cone", "robot": {"x": 1.0, "y": 1.0, "theta": 0.0},
                         "sensor": {"range": 6.0, "fov_deg": 120},
