@@ -19,14 +19,13 @@ and one matrix product of the step's precomputed features with the model's weigh
 from __future__ import annotations
 
 import copy
-import ctypes
 import dataclasses
 import gc
 import itertools
 import json
-import resource
 import sys
 import time
+import tracemalloc
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -40,6 +39,7 @@ FLOOR_OF = {"mapper_update": "bare_gtsam", "map_query": "empty_query", "cost": "
 # (places, exponents) are fitted against the place count the policy saw, not the target
 EMPTY_KEY_SUFFIX = "bench/empty"
 QUERY_TIMEOUT_S = 10.0
+MIN_STEPS = 2                   # a row over its --budget still measures this many decisions
 _COMMANDS = itertools.count()   # every followed direction its own command id (the policy keys SDC starts by it)
 
 
@@ -47,6 +47,8 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--particles", default="10,50,100,200", help="map particle counts, comma-separated (default %(default)s)")
     parser.add_argument("--places", default="50,200,800", help="world sizes in places, comma-separated (default %(default)s)")
     parser.add_argument("--steps", type=int, default=6, help="measured decisions per (world, particles) row (default %(default)s)")
+    parser.add_argument("--budget", type=float, default=30.0,
+                        help="seconds per row after which it stops at MIN_STEPS decisions or more (default %(default)s)")
     parser.add_argument("--floor-updates", type=int, default=6,
                         help="observations replayed into bare ISAM2s for the mapper floor (default %(default)s)")
     parser.add_argument("--unknown-map", action="store_true",
@@ -134,19 +136,27 @@ def timed(call, *args):
     return out, time.perf_counter() - t
 
 
-def rss_bytes() -> int:
-    with open("/proc/self/statm") as f:
-        return int(f.read().split()[1]) * resource.getpagesize()
+def heap_bytes(world, text: str, particles: int, args) -> int:
+    """Python heap (tracemalloc) held by a mapper of `particles` that has folded the start
+    observation and the direction, plus its distribution decoded as the policy holds it.
+    GTSAM's C++ memory is not counted; the fit over particle counts removes what is fixed."""
+    import language
+    from bridge.sim.robot import SimRobot
+    from mapper import Mapper
 
-
-def trimmed_rss() -> int:
-    """Resident memory after returning freed heap to the OS, so a run's growth is its own."""
     gc.collect()
+    tracemalloc.start()
     try:
-        ctypes.CDLL("libc.so.6").malloc_trim(0)
-    except OSError:
-        pass
-    return rss_bytes()
+        mapper = Mapper({"particles": particles}, seed=args.seed)
+        mapper.fold_observation(SimRobot(world, seed=args.seed, known_map=not args.unknown_map).initial_observation())
+        mapper.fold_annotations(language.read(text, "bench-memory").annotations)
+        held = (mapper, MapDistribution.from_json(mapper.distribution().to_json()))
+        gc.collect()
+        current, _ = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    del held
+    return current
 
 
 @dataclass
@@ -160,7 +170,7 @@ class Row:
     wire_bytes: list = field(default_factory=list)
     keep: bool = False                                 # keep each decision's inputs (tests check them)
     decisions: list = field(default_factory=list)      # (sdcs, sdc_index, distribution, action)
-    memory_bytes: int = 0
+    heap_bytes: int = 0
 
 
 def decide_timed(policy, sdcs, k, dist, row: Row, matmul_repeats: int = 5):
@@ -195,15 +205,21 @@ def decide_timed(policy, sdcs, k, dist, row: Row, matmul_repeats: int = 5):
 
 
 def follow_row(world, directions, particles: int, steps: int, wire: Wire, policy, args, row: Row) -> list:
-    """Follow directions (the next one when a run ends) until `steps` decisions are measured;
-    returns every observation folded (the mapper floor replays them)."""
+    """Follow directions (the next one when a run ends) until `steps` decisions are measured, or
+    MIN_STEPS once the row's --budget is spent; returns every observation folded (the mapper
+    floor replays them)."""
     import language
     from bridge.sim.robot import SimRobot
     from mapper import Mapper
 
-    folded = []
+    folded, began = [], time.perf_counter()
+
+    def enough() -> bool:
+        done = len(row.samples["step"])
+        return done >= steps or (done >= MIN_STEPS and time.perf_counter() - began > args.budget)
+
     for n, text in enumerate(directions * steps):
-        if len(row.samples["step"]) >= steps:
+        if enough():
             break
         parse = language.read(text, f"bench-{next(_COMMANDS)}")
         policy.reset()
@@ -215,7 +231,7 @@ def follow_row(world, directions, particles: int, steps: int, wire: Wire, policy
         mapper.fold_annotations(parse.annotations)
         folded.append(first)
         dist, k, last_fold = None, 0, None
-        while k < len(parse.sdcs) and len(row.samples["step"]) < steps:
+        while k < len(parse.sdcs) and not enough():
             if dist is None:
                 payload, query_s = timed(wire.ask, wire.map_key)
                 dist, decode_s = timed(MapDistribution.from_json, payload)
@@ -239,7 +255,6 @@ def follow_row(world, directions, particles: int, steps: int, wire: Wire, policy
                 row.samples["mapper_update"].append(last_fold)
                 folded.append(obs)
             dist = None
-        row.memory_bytes = max(row.memory_bytes, trimmed_rss())
     return folded
 
 
@@ -291,7 +306,7 @@ def summarize(row: Row) -> dict:
             "actions": float(np.mean(row.actions_seen)) if row.actions_seen else 0.0,
             "stages": stages, "floors": floors, "ratio_to_floor_p50": ratios,
             "wire_bytes_per_particle": float(np.mean(row.wire_bytes)) if row.wire_bytes else 0.0,
-            "rss_mb": row.memory_bytes / 2 ** 20}
+            "heap_mb": row.heap_bytes / 2 ** 20}
 
 
 def scaling(rows: list[dict]) -> dict:
@@ -301,23 +316,25 @@ def scaling(rows: list[dict]) -> dict:
         sel = [r for r in rows if r["places_target"] == target]
         in_particles[str(target)] = fit_exponent([r["particles"] for r in sel], [r["stages"]["step"]["p50_ms"] for r in sel])
         if len(sel) > 1:
-            memory[str(target)] = float(np.polyfit([r["particles"] for r in sel], [r["rss_mb"] * 1024 for r in sel], 1)[0])
+            memory[str(target)] = float(np.polyfit([r["particles"] for r in sel], [r["heap_mb"] * 1024 for r in sel], 1)[0])
     for n in sorted({r["particles"] for r in rows}):
         sel = [r for r in rows if r["particles"] == n]
         in_places[str(n)] = fit_exponent([r["places"] for r in sel], [r["stages"]["step"]["p50_ms"] for r in sel])
     return {"step_exponent_in_particles": in_particles, "step_exponent_in_places": in_places,
-            "rss_kb_per_particle": memory}
+            "heap_kb_per_particle": memory}
 
 
 # ---------------------------------------------------------------- run
 
 def measure(args, keep_decisions: bool = False) -> dict:
+    import language
+
     from .decision import Policy
 
     particle_counts = int_list(args.particles, "particles")
     place_targets = int_list(args.places, "places")
-    if args.steps < 1:
-        raise ValueError("--steps: need at least one measured decision")
+    if args.steps < 1 or args.budget <= 0:
+        raise ValueError("--steps and --budget: need at least one measured decision and a positive budget")
     policy = Policy()
     wire = Wire()
     rows, raw = [], []
@@ -326,14 +343,16 @@ def measure(args, keep_decisions: bool = False) -> dict:
             world, directions = floor_world(target, args.seed)
             progress(f"world {world.name} sized for {target} places: {len(world.places.nodes)} places, "
                      f"{len(world.objects)} objects")
-            if i == 0:   # load what loads lazily (WordNet, caches) before memory and time are measured
+            # load what loads lazily (WordNet synsets, similarity caches) before memory and time are measured
+            for text in directions:
+                language.read(text, "bench-warm-up")
+            if i == 0:
                 follow_row(world, directions, 1, 1, wire, policy, args, Row(target, 1))
             for n in particle_counts:
                 row = Row(target, n, keep=keep_decisions)
-                base = trimmed_rss()
                 t = time.perf_counter()
                 observations = follow_row(world, directions, n, args.steps, wire, policy, args, row)
-                row.memory_bytes -= base
+                row.heap_bytes = heap_bytes(world, directions[0], n, args)
                 row.floors["bare_gtsam"] = mapper_floor(n, observations, args, args.seed)
                 row.floors["empty_query"] = empty_query_floor(wire, max(args.steps, 10))
                 rows.append(summarize(row))
@@ -352,34 +371,35 @@ def fmt(v, unit="") -> str:
 
 
 def print_table(result: dict) -> None:
-    print(f"decision loop per step, p50/p95 ms ({result['steps']} decisions per row, "
-          f"{'known' if result['known_map'] else 'unknown'} map at start); ×floor = p50 / floor p50")
-    head = f"{'places':>6} {'parts':>5} {'acts':>5}"
+    print(f"decision loop per step, p50/p95 ms (up to {result['steps']} decisions per row, 'steps' measured; "
+          f"{'known' if result['known_map'] else 'unknown'} map at start)")
+    head = f"{'places':>6} {'parts':>5} {'acts':>5} {'steps':>5}"
     for s in STAGES:
         head += f" {s[:12]:>13}"
     print(head + f" {'KB/part wire':>12}")
     for r in result["rows"]:
-        line = f"{r['places']:>6.0f} {r['particles']:>5} {r['actions']:>5.0f}"
+        line = f"{r['places']:>6.0f} {r['particles']:>5} {r['actions']:>5.0f} {r['stages']['step']['n']:>5}"
         for s in STAGES:
             st = r["stages"][s]
             line += f" {fmt(st['p50_ms']):>6}/{fmt(st['p95_ms']):<6}"
         print(line + f" {r['wire_bytes_per_particle'] / 1024:>12.1f}")
     print("\nfloors p50 ms and stage multiples of them (p50 / floor p50)")
     print(f"{'places':>6} {'parts':>5} {'bareGTSAM':>9} {'×':>6} {'emptyQ':>7} {'×':>6} {'matmul':>8} "
-          f"{'enum×':>8} {'feat×':>8} {'cost×':>8} {'RSS MB':>7}")
+          f"{'enum×':>8} {'feat×':>8} {'cost×':>8} {'heap MB':>7}")
     for r in result["rows"]:
         f, x = r["floors"], r["ratio_to_floor_p50"]
         print(f"{r['places']:>6.0f} {r['particles']:>5} {fmt(f['bare_gtsam']['p50_ms']):>9} {fmt(x['mapper_update']):>6} "
               f"{f['empty_query']['p50_ms']:>7.2f} {fmt(x['map_query']):>6} {f['matmul']['p50_ms']:>8.3f} "
-              f"{fmt(x['enumeration']):>8} {fmt(x['features']):>8} {fmt(x['cost']):>8} {r['rss_mb']:>7.1f}")
+              f"{fmt(x['enumeration']):>8} {fmt(x['features']):>8} {fmt(x['cost']):>8} {r['heap_mb']:>7.1f}")
     sc = result["scaling"]
     print("\nstep-time exponent (log-log fit of step p50)")
     print("  in particles, per world: " + ", ".join(f"{k} places: {fmt(v)}" if v is None else f"{k} places: {v:.2f}"
                                                     for k, v in sc["step_exponent_in_particles"].items()))
     print("  in places, per particle count: " + ", ".join(f"{k}: {'-' if v is None else f'{v:.2f}'}"
                                                         for k, v in sc["step_exponent_in_places"].items()))
-    if sc["rss_kb_per_particle"]:
-        print("  memory: " + ", ".join(f"{v:.0f} KB RSS per particle ({k} places)" for k, v in sc["rss_kb_per_particle"].items()))
+    if sc["heap_kb_per_particle"]:
+        print("  memory (slope of Python heap in particles): " +
+              ", ".join(f"{v:.0f} KB per particle ({k} places)" for k, v in sc["heap_kb_per_particle"].items()))
 
 
 def run(args) -> int:

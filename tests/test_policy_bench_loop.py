@@ -35,7 +35,7 @@ def test_json_has_every_stage_floor_ratio_and_exponent(capsys):
     scaling = out["scaling"]
     assert isinstance(scaling["step_exponent_in_particles"]["50"], float)
     assert scaling["step_exponent_in_places"]["2"] is None     # one world: no fit in places
-    assert "50" in scaling["rss_kb_per_particle"]
+    assert scaling["heap_kb_per_particle"]["50"] > 0
 
 
 def test_timed_decisions_are_the_policys():
