@@ -12,7 +12,7 @@ noise:
   region_centroid_sigma: [1.0, 1.0]         # a region's centroid as measured from its extent (robot frame)
   hypothesis_sigma: 0.5                     # sd of the one sampled constraint that hangs a hypothesized node
   isam_relinearize_threshold: 0.01
-  covariance_refresh: 10                    # every N poses all landmark marginals are recomputed; in
+  covariance_refresh: 10                    # every N updates all landmark marginals are recomputed; in
                                             # between, only those measured (a marginal's cost grows with the chain)
 
 keyframes:                      # bounded growth on long runs (§3.2 places; mapper/filter.py _keyframe)

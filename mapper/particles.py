@@ -157,7 +157,7 @@ class Track:
 
         An approximation (information elsewhere changes them, if little): a marginal costs more
         as the pose chain grows, and the mapper recomputes all of them every
-        `noise.covariance_refresh` poses and the measured ones every time.
+        `noise.covariance_refresh` updates and the measured ones every time.
         """
         for key, cov in parent._cov.items():
             if key not in measured and gtsam.Symbol(key).chr() != POSE_CHR:
