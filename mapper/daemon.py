@@ -55,7 +55,7 @@ class MapperService:
         self._summary = self.mapper.summary()
         robot = peer.robot
         self.out_key = keys.map_distribution(robot)
-        self.inbox = Inbox(load["queue_depth"], load["coalesce_backlog"], self.mapper.checked, config["limits"],
+        self.inbox = Inbox(load["queue_depth"], load["coalesce_backlog"], self._checked, config["limits"],
                            config["association"]["gate_chi2"])
         peer.subscribe(keys.observations(robot), None, inbox=self.inbox)
         peer.subscribe(keys.annotations(robot), None, inbox=self.inbox)
@@ -69,6 +69,10 @@ class MapperService:
     @property
     def mapper(self) -> Mapper:
         return self.store.mapper if self.store else self._mapper
+
+    def _checked(self, message):
+        """Validation by the current mapper (a snapshot replaces the object; keep no old one alive)."""
+        return self.mapper.checked(message)
 
     def _report_recovery(self) -> None:
         if self.store is None:
