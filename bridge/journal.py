@@ -106,6 +106,13 @@ class Journal:
                 os.fsync(self._file.fileno())
                 self._unsynced, self._last_sync = 0, now
 
+    def sync(self) -> None:
+        """Force what was appended to disk now (a daemon calls this when its input pauses)."""
+        with self._lock:
+            if self._file is not None and self._unsynced:
+                os.fsync(self._file.fileno())
+                self._unsynced, self._last_sync = 0, time.monotonic()
+
     def reset(self) -> None:
         """Empty the journal (after a snapshot has captured everything in it)."""
         with self._lock:

@@ -114,9 +114,9 @@ class Persistent:
         self.mapper, self.epoch, self.since_snapshot = pickle.loads(blob)["mapper"], epoch, 0
 
     def sync(self) -> None:
-        """Input paused: fsync what the journal holds (closing it does; the next append reopens)."""
+        """Input paused: fsync what the journal holds."""
         if self._dirty:
-            self.journal.close()
+            self.journal.sync()
             self._dirty = False
 
     def close(self) -> None:

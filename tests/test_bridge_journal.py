@@ -66,3 +66,13 @@ def test_atomic_write_replaces_the_file(tmp_path):
     write_atomically(target, b"one")
     write_atomically(target, b"two")
     assert target.read_bytes() == b"two" and not list(tmp_path.glob("*.tmp"))
+
+
+def test_sync_keeps_the_file_open_for_more_appends(tmp_path):
+    path = tmp_path / "journal.log"
+    journal = Journal(path, fsync_every=1000, fsync_interval=1000)
+    journal.append("observation", b"one")
+    journal.sync()
+    journal.append("observation", b"two")
+    journal.close()
+    assert [p for _, p in scan(path)[0]] == [b"one", b"two"]
