@@ -39,6 +39,7 @@ FLOOR_OF = {"mapper_update": "bare_gtsam", "map_query": "empty_query", "cost": "
 # (places, exponents) are fitted against the place count the policy saw, not the target
 EMPTY_KEY_SUFFIX = "bench/empty"
 QUERY_TIMEOUT_S = 10.0
+TARGET = {"particles": 100, "places": 200, "step_p95_ms": 150.0}   # issue 9's target on a 2-core machine
 MIN_STEPS = 2                   # a row over its --budget still measures this many decisions
 _COMMANDS = itertools.count()   # every followed direction its own command id (the policy keys SDC starts by it)
 
@@ -397,6 +398,12 @@ def print_table(result: dict) -> None:
                                                     for k, v in sc["step_exponent_in_particles"].items()))
     print("  in places, per particle count: " + ", ".join(f"{k}: {'-' if v is None else f'{v:.2f}'}"
                                                         for k, v in sc["step_exponent_in_places"].items()))
+    for r in result["rows"]:
+        if r["particles"] == TARGET["particles"] and r["places_target"] == TARGET["places"]:
+            p95 = r["stages"]["step"]["p95_ms"]
+            print(f"  target: {TARGET['particles']} particles x {TARGET['places']} places, step p95 "
+                  f"<= {TARGET['step_p95_ms']:g} ms: measured {p95:.0f} ms "
+                  f"({'met' if p95 <= TARGET['step_p95_ms'] else 'not met'})")
     if sc["heap_kb_per_particle"]:
         print("  memory (slope of Python heap in particles): " +
               ", ".join(f"{v:.0f} KB per particle ({k} places)" for k, v in sc["heap_kb_per_particle"].items()))
