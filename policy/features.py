@@ -99,7 +99,7 @@ class _Nodes:
 
     def __init__(self, distribution: MapDistribution, labels: list[str]):
         label_index = {label: i for i, label in enumerate(labels)}
-        rows = []
+        rows, areas = [], {}     # one area per distinct extent: particles share their observed nodes
         for p, particle in enumerate(distribution.particles):
             status = {n.id: n.status for n in particle.nodes}
             ground_observed, related = set(), set()
@@ -108,26 +108,30 @@ class _Nodes:
                 if status.get(ground) == "observed":
                     ground_observed.add(figure)
             for n in particle.nodes:
-                area = _polygon_area(n.extent) if n.extent else 0.0
+                extent = tuple(map(tuple, n.extent)) if n.extent else ()
+                if extent not in areas:
+                    areas[extent] = _polygon_area(extent) if extent else 0.0
+                area = areas[extent]
                 rows.append((p, label_index[n.label], n.mean[0], n.mean[1], n.status == "observed",
                              np.sqrt(area), np.sqrt(max(n.cov[0][0] + n.cov[1][1], 0.0)),
                              n.id in related, n.id in ground_observed))
         arr = np.array(rows, dtype=float).reshape(-1, 9)
         self.particle = arr[:, 0].astype(int)
         self.label = arr[:, 1].astype(int)
-        self.xy = arr[:, 2:4]
-        self.observed, self.size, self.uncertainty = arr[:, 4], arr[:, 5], arr[:, 6]
-        self.related, self.ground_observed = arr[:, 7], arr[:, 8]
+        # particles share most of their map (a Track's node views, copies made by resampling): the
+        # geometry is computed once per distinct node, and `shared` maps every node to its row
+        distinct, shared = np.unique(arr[:, 2:], axis=0, return_inverse=True)
+        self.shared = shared.reshape(-1)
+        self.xy = distinct[:, :2]
+        self.observed, self.size, self.uncertainty, self.related, self.ground_observed = distinct[:, 2:].T
         n_p, n_l = len(distribution.particles), len(labels)
-        counts = np.zeros((n_p, n_l), dtype=int)
-        for p, l in zip(self.particle, self.label):
-            counts[p, l] += 1
-        width = max(int(counts.max(initial=0)), 1)
+        key = self.particle * n_l + self.label                  # instances in node order per (particle, label)
+        order = np.argsort(key, kind="stable")
+        ordered = key[order]
+        slot = np.arange(len(order)) - np.searchsorted(ordered, ordered, side="left")
+        width = max(int(slot.max(initial=-1)) + 1, 1)
         self.table = -np.ones((n_p, n_l, width), dtype=int)    # node index per instance, -1 = none
-        fill = np.zeros((n_p, n_l), dtype=int)
-        for i, (p, l) in enumerate(zip(self.particle, self.label)):
-            self.table[p, l, fill[p, l]] = i
-            fill[p, l] += 1
+        self.table[self.particle[order], self.label[order], slot] = order
 
 
 def _polygon_area(poly) -> float:
@@ -208,7 +212,8 @@ class Featurizer:
                          for lab in labels]).reshape(n_l, 2 * n_sim)
 
         end_of = np.array([end_index[c.target or robot] for c in candidates])
-        label_of = np.array([labels.index(c.landmark) if c.landmark is not None else -1 for c in candidates])
+        label_index = {label: i for i, label in enumerate(labels)}
+        label_of = np.array([label_index[c.landmark] if c.landmark is not None else -1 for c in candidates])
         stop = np.array([c.kind == "stop" for c in candidates])
         step_dist, _ = graph.tree(robot)
         nb = self.n_base
@@ -278,9 +283,9 @@ class Featurizer:
             (end_d < self.near) * all_observed], axis=1)
         # the grounding in each particle: the label's instance nearest the path end
         table = nodes.table
-        d = np.where(table >= 0, end_d[np.maximum(table, 0)], np.inf)
+        d = np.where(table >= 0, end_d[nodes.shared[np.maximum(table, 0)]], np.inf)
         choice = table[np.arange(n_p)[:, None], np.arange(n_l)[None, :], d.argmin(axis=2)]
         present = choice >= 0
-        block[present] = per_node[choice[present]]
+        block[present] = per_node[nodes.shared[choice[present]]]
         block[~present, 1] = 1.0
         return path_vec, block, canon_vec
