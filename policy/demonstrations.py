@@ -19,21 +19,24 @@ from .training import world_graph
 def parse_spec(spec: str) -> tuple[str, dict, int]:
     parts = spec.split(":")
     try:
-        if parts[0] == "hydrant-cone" and len(parts) == 4:
-            return parts[0], {"config": parts[1], "relation": None if parts[2] == "null" else parts[2]}, int(parts[3])
+        if parts[0] == "hydrant-cone" and len(parts) in (4, 5):
+            sensor_range = float(parts[4]) if len(parts) == 5 else None
+            return parts[0], {"config": parts[1], "relation": None if parts[2] == "null" else parts[2],
+                              "sensor_range": sensor_range}, int(parts[3])
         if parts[0] == "office-kitchen" and len(parts) == 2:
             return parts[0], {}, int(parts[1])
     except ValueError:
         pass
-    raise ValueError(f"bad corpus spec {spec!r}: use hydrant-cone:LAYOUT:RELATION:COUNT "
-                     "(e.g. hydrant-cone:2H1C:behind:12) or office-kitchen:COUNT")
+    raise ValueError(f"bad corpus spec {spec!r}: use hydrant-cone:LAYOUT:RELATION:COUNT[:RANGE_M] "
+                     "(e.g. hydrant-cone:2H1C:behind:12:3) or office-kitchen:COUNT")
 
 
 def generate_world(generator: str, options: dict, seed: int):
     from bridge.sim import hydrant_cone, office_kitchen
 
     if generator == "hydrant-cone":
-        return hydrant_cone.generate(options["config"], seed=seed, relation=options["relation"])
+        return hydrant_cone.generate(options["config"], seed=seed, relation=options["relation"],
+                                     sensor_range=options.get("sensor_range"))
     return office_kitchen.generate(seed=seed)
 
 
