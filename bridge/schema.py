@@ -9,6 +9,7 @@ failure raises one error type naming the offending field ("detections[3].x").
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 import math
 import types
@@ -121,20 +122,25 @@ def decode(tp: Any, value: Any, path: str = "") -> Any:
     raise TypeError(f"schema type {tp!r} at {path} is not supported")
 
 
+@functools.cache
+def _schema_of(cls: type) -> tuple[tuple[str, Any, bool], ...]:
+    """(name, type hint, required) per init field; resolving hints is costly, so once per class."""
+    hints = typing.get_type_hints(cls)
+    return tuple((f.name, hints[f.name], f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING)
+                 for f in dataclasses.fields(cls) if f.init)
+
+
 def _decode_dataclass(cls: type, value: Any, path: str) -> Any:
     if not isinstance(value, dict):
         raise WireError(path, f"must be an object ({_type_name(cls)}), got {type(value).__name__}")
-    hints = typing.get_type_hints(cls)
     kwargs = {}
-    for f in dataclasses.fields(cls):
-        if not f.init:
-            continue
-        sub = f"{path}.{f.name}" if path else f.name
-        if f.name not in value:
-            if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
+    for name, hint, required in _schema_of(cls):
+        sub = f"{path}.{name}" if path else name
+        if name not in value:
+            if required:
                 raise WireError(sub, "is required")
             continue
-        kwargs[f.name] = decode(hints[f.name], value[f.name], sub)
+        kwargs[name] = decode(hint, value[name], sub)
     obj = cls(**kwargs)
     check = getattr(obj, "validate", None)
     if check is not None:
