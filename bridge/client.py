@@ -45,6 +45,25 @@ def _session(args):
     return open_session(args.config, args.listen, args.connect, credentials_from_args(args))
 
 
+def put_when_read(session: zenoh.Session, key: str, payload: str, wait: float) -> bool:
+    """Put once a reader of `key` is linked to us; False if none appears within `wait` s.
+
+    Zenoh peers do not forward for each other, so a put made before gossip has linked us to
+    the reader (the language peer, say) would be lost.
+    """
+    publisher = session.declare_publisher(key, encoding=zenoh.Encoding.APPLICATION_JSON)
+    try:
+        deadline = time.monotonic() + wait
+        while not publisher.matching_status.matching:
+            if time.monotonic() >= deadline:
+                return False
+            time.sleep(0.05)
+        publisher.put(payload)
+        return True
+    finally:
+        publisher.undeclare()
+
+
 def say(args) -> int:
     try:
         command = Command.from_dict({"schema": Command.SCHEMA, "text": args.text, "id": args.id or uuid.uuid4().hex[:12]})
@@ -53,18 +72,10 @@ def say(args) -> int:
         return 2
     key = keys.command(args.robot)
     with _session(args) as session:
-        # Zenoh peers do not forward for each other: wait until a reader of the command key
-        # (the language peer) is linked to us, or the put would be lost.
-        publisher = session.declare_publisher(key, encoding=zenoh.Encoding.APPLICATION_JSON)
-        deadline = time.monotonic() + args.wait
-        while not publisher.matching_status.matching and time.monotonic() < deadline:
-            time.sleep(0.05)
-        if not publisher.matching_status.matching:
+        if not put_when_read(session, key, command.to_json(), args.wait):
             print(f"langmap say: nobody reads {key} within {args.wait:g} s "
                   f"(is the language peer running? try --connect)", file=sys.stderr)
             return 1
-        publisher.put(command.to_json())
-        publisher.undeclare()
     print(f"sent command {command.id} to {keys.command(args.robot)}: {command.text}")
     return 0
 
@@ -75,9 +86,8 @@ def request_parse(session: zenoh.Session, robot: str, text: str, timeout: float 
     replies: queue.Queue = queue.Queue()
     subscriber = session.declare_subscriber(keys.language_parse(robot), lambda s: replies.put(s.payload.to_bytes()))
     try:
-        if not wait_for_peer(session, timeout):
-            raise TimeoutError(f"no langmap peer reachable within {timeout:g} s")
-        session.put(keys.command(robot), command.to_json(), encoding=zenoh.Encoding.APPLICATION_JSON)
+        if not put_when_read(session, keys.command(robot), command.to_json(), timeout):
+            raise TimeoutError(f"nobody reads {keys.command(robot)} within {timeout:g} s (is the language peer running?)")
         deadline = time.monotonic() + timeout
         while (left := deadline - time.monotonic()) > 0:
             try:
