@@ -367,7 +367,7 @@ def _attach(args) -> Run:
                           "starts; with --connect, pass them to the running daemons instead")
     if args.render and not args.world:
         raise FollowError("--render with --connect needs --world FILE to draw the run on")
-    with Peer("follow", args.robot, config=args.config, listen=args.listen, connect=args.connect) as observer:
+    with Peer.from_args("follow", args) as observer:
         # a real robot's bridge may go by any name: its observations reaching the mapper show it is there
         result = follow(observer, args.text, max_steps=args.max_steps, timeout=args.timeout,
                         components=PEERS_NOT_ROBOT)

@@ -173,7 +173,7 @@ def configure(parser, command: str) -> None:
 
 
 def run(args) -> int:
-    with Peer("policy", args.robot, config=args.config, listen=args.listen, connect=args.connect) as peer:
+    with Peer.from_args("policy", args) as peer:
         served = serve(peer, args.model, args.seed, max_steps=args.max_steps)
         print(f"policy peer for {args.robot} ready (Ctrl-C to stop)", flush=True)
         try:

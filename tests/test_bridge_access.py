@@ -79,3 +79,16 @@ def test_only_the_robot_user_may_put_observations(endpoint, credentials_file):
     finally:
         for p in (impostor, visitor, robot, mapper):
             p.close()
+
+
+@pytest.mark.parametrize("command", [["mapper"], ["language"], ["policy"],
+                                     ["robot-sim", "--world", "configs/worlds/hydrant_cone_2H1C_behind.yaml"]])
+def test_every_daemon_takes_the_access_control_flags(command):
+    """A daemon that ignored --user would start unauthenticated; each must read the flags."""
+    import subprocess
+    import sys
+
+    result = subprocess.run([sys.executable, "-m", "bridge.cli", *command, "--user", "robot"],
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode != 0
+    assert "--user needs --password-file and --credentials" in result.stderr

@@ -114,7 +114,7 @@ def run(args) -> int:
         return 2
     done = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: done.set())
-    with Peer("robot-sim", args.robot, config=args.config, listen=args.listen, connect=args.connect) as peer:
+    with Peer.from_args("robot-sim", args) as peer:
         server = serve(peer, world, seed=args.seed, known_map=args.known_map, noise=not args.no_noise)
         print(f"robot-sim: world {world.name!r} ({len(world.places.nodes)} places, {len(world.objects)} objects); "
               f"observations on {keys.observations(args.robot)}, actions from {keys.policy_action(args.robot)}",

@@ -225,7 +225,7 @@ def _live_distribution(args) -> MapDistribution:
     from bridge.session import Peer
 
     inbox: queue.Queue = queue.Queue()
-    with Peer("render", args.robot, config=args.config, listen=args.listen, connect=args.connect) as peer:
+    with Peer.from_args("render", args) as peer:
         peer.subscribe(keys.map_distribution(args.robot), lambda k, payload: inbox.put(payload))
         try:
             payload = inbox.get(timeout=args.timeout)
