@@ -3,9 +3,8 @@
 Real follows on generated office floors (bridge.sim.office_floor, sized to about N places):
 the simulated robot senses, the mapper core folds, the policy fetches the distribution over
 a real Zenoh query (the mapper's answer serialized, sent, decoded and validated, as
-`policy.peer` does on a silent stream) and decides on what it decoded. Each stage is timed
-around calls the bench makes itself, in the order `Policy.evaluate` makes them, so the
-numbers are those of the code that runs; the test checks the decisions match `Policy.decide`.
+`policy.peer` does on a silent stream) and decides on what it decoded with `Policy.evaluate`,
+which times its own stages, so the numbers are those of the code that runs.
 
 A step is what the robot waits for between its last observation of a move and the next
 action: the fold of that observation (the published distribution refreshed), the query
@@ -175,34 +174,20 @@ class Row:
 
 
 def decide_timed(policy, sdcs, k, dist, row: Row, matmul_repeats: int = 5):
-    """Policy.evaluate's calls, each timed; also the matmul floor on the same features."""
-    from .actions import PlaceGraph, enumerate_actions
-    from .decision import Decision
-
-    t0 = time.perf_counter()
-    graph = PlaceGraph(dist.places)
-    candidates = enumerate_actions(dist, graph)
-    t1 = time.perf_counter()
-    start = policy.sdc_start(dist, k)
-    F = policy.featurizer(candidates, dist, graph, sdcs[k], start, policy.model.moments)
-    t2 = time.perf_counter()
-    blocks = policy.model.active_blocks(sdcs[k])
-    costs = policy.model.costs(F, blocks)
-    chosen = int(np.argmin(costs))
-    t3 = time.perf_counter()
-    weights = policy.model.effective(blocks) * policy.model.mask
+    """Policy.evaluate with its stage times recorded; also the matmul floor on the same features."""
+    decision = policy.evaluate(sdcs, k, dist)
+    weights = policy.model.effective(decision.blocks) * policy.model.mask
     best = float("inf")
     for _ in range(matmul_repeats):
         t = time.perf_counter()
-        F @ weights
+        decision.features @ weights
         best = min(best, time.perf_counter() - t)
     row.floors["matmul"].append(best)
-    row.samples["enumeration"].append(t1 - t0)
-    row.samples["features"].append(t2 - t1)
-    row.samples["cost"].append(t3 - t2)
-    row.actions_seen.append(len(candidates))
+    for stage, seconds in decision.seconds.items():
+        row.samples[stage].append(seconds)
+    row.actions_seen.append(len(decision.candidates))
     row.places_seen.append(len(dist.places.nodes))
-    return Decision(candidates, F, blocks, costs, chosen, start), t3 - t0
+    return decision, sum(decision.seconds.values())
 
 
 def follow_row(world, directions, particles: int, steps: int, wire: Wire, policy, args, row: Row) -> list:

@@ -7,7 +7,8 @@ model's weights for the SDC's words, return the cheapest as a wire `Action`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import time
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional, Sequence
 
@@ -31,6 +32,7 @@ class Decision:
     costs: np.ndarray
     chosen: int
     start: SdcStart
+    seconds: dict = field(default_factory=dict)   # stage → wall time (enumeration, features, cost): `bench loop` reads it
 
     def action(self, command_id: Optional[str], sdc_index: int) -> Action:
         c = self.candidates[self.chosen]
@@ -77,15 +79,20 @@ class Policy:
     def evaluate(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution) -> Decision:
         if not 0 <= sdc_index < len(sdcs):
             raise ValueError(f"sdc_index {sdc_index} is outside the {len(sdcs)} SDCs of the command")
+        t0 = time.perf_counter()
         graph = PlaceGraph(distribution.places)
         candidates = enumerate_actions(distribution, graph)
+        t1 = time.perf_counter()
         start = self.sdc_start(distribution, sdc_index)
         sdc = sdcs[sdc_index]
         F = self.featurizer(candidates, distribution, graph, sdc, start, self.model.moments)
+        t2 = time.perf_counter()
         blocks = self.model.active_blocks(sdc)
         costs = self.model.costs(F, blocks)
         chosen = int(np.argmin(costs))
-        return Decision(candidates, F, blocks, costs, chosen, start)
+        t3 = time.perf_counter()
+        return Decision(candidates, F, blocks, costs, chosen, start,
+                        {"enumeration": t1 - t0, "features": t2 - t1, "cost": t3 - t2})
 
     def decide(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution) -> Action:
         """The lowest-cost action for SDC `sdc_index`; the robot is at `distribution.places.visited`."""
