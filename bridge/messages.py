@@ -8,6 +8,7 @@ that peers may add fields without breaking older readers.
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, field
 from typing import Any, Literal, Optional
@@ -270,6 +271,34 @@ class MapNode:
 
     def validate(self) -> None:
         _covariance(self.cov, "cov")
+
+    @staticmethod
+    def wire_key(value: Any) -> Optional[tuple]:
+        """The interning key of a node's JSON object (bridge.schema): its fields when each has
+        exactly the JSON type it needs, so that equal keys decode to equal nodes; else None
+        (decoded on its own, naming any fault). Unknown fields do not count: they are ignored."""
+        if type(value) is not dict:
+            return None
+        g = value.get
+        mean, cov, extent = g("mean"), g("cov"), g("extent")
+        if not (type(mean) is list and len(mean) == 2 and type(cov) is list and len(cov) == 2
+                and type(cov[0]) is list and len(cov[0]) == 2 and type(cov[1]) is list and len(cov[1]) == 2):
+            return None
+        key = (g("id"), g("kind"), g("label"), g("status"), *mean, *cov[0], *cov[1])
+        if set(map(type, key)) - _KEY_TYPES:
+            return None
+        if extent is None:
+            return key + (None,)
+        if type(extent) is not list or any(type(p) is not list or len(p) != 2 for p in extent):
+            return None
+        points = tuple(map(tuple, extent))
+        if set(map(type, itertools.chain.from_iterable(points))) - _NUMBER_TYPES:
+            return None
+        return key + (points,)
+
+
+_NUMBER_TYPES = {int, float}          # never bool: True == 1 would merge a bad node into a good one
+_KEY_TYPES = _NUMBER_TYPES | {str}
 
 
 @dataclass

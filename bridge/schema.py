@@ -1,9 +1,14 @@
 """Typed, validated decoding of JSON payloads into dataclasses.
 
 Every receiver validates what it reads (DESIGN.md: types, required fields, finite
-numbers, sane sizes). Messages are declared once as dataclasses; this module walks
-their type hints so that each message needs no hand-written validator, and every
-failure raises one error type naming the offending field ("detections[3].x").
+numbers, sane sizes). Messages are declared once as dataclasses; this module turns
+their type hints into checking constructors (built once per hint, so a payload's values
+are not walked through `typing` one by one), and every failure raises one error type
+naming the offending field ("detections[3].x").
+
+A dataclass with a `wire_key(value)` static method is interned: within one message, JSON
+objects with equal keys (or the very same object) decode once and share the result (a map
+distribution's particles mostly hold the same observed nodes).
 """
 
 from __future__ import annotations
@@ -14,11 +19,13 @@ import json
 import math
 import types
 import typing
-from typing import Any, Union
+from typing import Any, Callable, Iterable, Optional, Union
 
 MAX_PAYLOAD_BYTES = 8 * 1024 * 1024  # a 100-particle, 800-place distribution fits well inside
 MAX_LIST = 100_000
 MAX_STRING = 4096
+
+Decoder = Callable[[Any, str, dict], Any]   # (JSON value, field path, intern memo) -> value
 
 
 class WireError(ValueError):
@@ -50,76 +57,142 @@ def parse_json(payload: bytes | str) -> Any:
         raise WireError("", f"payload is not JSON ({exc.msg} at line {exc.lineno} column {exc.colno})") from None
     except RecursionError:
         raise WireError("", "payload is nested too deeply") from None
+    except ValueError as exc:   # an integer of more digits than Python converts
+        raise WireError("", f"payload is not acceptable JSON ({exc})") from None
 
 
 def _type_name(tp: Any) -> str:
     return getattr(tp, "__name__", str(tp))
 
 
-def decode(tp: Any, value: Any, path: str = "") -> Any:
-    """Check `value` against the type hint `tp` and build it (dataclasses recursively)."""
+def decode(tp: Any, value: Any, path: str = "", memo: Optional[dict] = None) -> Any:
+    """Check `value` against the type hint `tp` and build it (dataclasses recursively).
+
+    `memo` holds the interned objects of one message (a fresh one when None)."""
+    return decoder(tp)(value, path, {} if memo is None else memo)
+
+
+@functools.cache
+def decoder(tp: Any) -> Decoder:
+    """The checking constructor for the type hint `tp`, built once per hint."""
     origin = typing.get_origin(tp)
     if origin in (Union, types.UnionType):
-        args = typing.get_args(tp)
+        return _union(typing.get_args(tp))
+    if origin is typing.Literal:
+        return _literal(typing.get_args(tp))
+    if origin is list:
+        (item_tp,) = typing.get_args(tp) or (Any,)
+        return _list(item_tp)
+    if origin is tuple:
+        return _tuple(typing.get_args(tp))
+    if origin is dict:
+        _, val_tp = typing.get_args(tp) or (str, Any)
+        return _dict(val_tp)
+    if tp in _SCALARS:
+        return _SCALARS[tp]
+    if dataclasses.is_dataclass(tp):
+        return _dataclass(tp)
+    raise TypeError(f"schema type {tp!r} is not supported")
+
+
+def _union(args: tuple) -> Decoder:
+    nullable = type(None) in args
+    options = [a for a in args if a is not type(None)]
+
+    options = [decoder(a) for a in options]
+
+    def dec(value, path, memo):
         if value is None:
-            if type(None) in args:
+            if nullable:
                 return None
             raise WireError(path, "is required and may not be null")
-        non_null = [a for a in args if a is not type(None)]
-        errors = []
-        for arg in non_null:
+        first = None
+        for option in options:
             try:
-                return decode(arg, value, path)
+                return option(value, path, memo)
             except WireError as exc:
-                errors.append(exc)
-        raise errors[0]
-    if origin is typing.Literal:
-        allowed = typing.get_args(tp)
+                first = first or exc
+        raise first
+    return dec
+
+
+def _literal(allowed: tuple) -> Decoder:
+    def dec(value, path, memo):
         if value not in allowed:
             raise WireError(path, f"must be one of {', '.join(map(repr, allowed))}, got {value!r}")
         return value
-    if origin is list:
+    return dec
+
+
+def _list(item_tp: Any) -> Decoder:
+    item = decoder(item_tp)
+
+    def dec(value, path, memo):
         if not isinstance(value, list):
             raise WireError(path, f"must be a list, got {type(value).__name__}")
         if len(value) > MAX_LIST:
             raise WireError(path, f"has {len(value)} items, more than the {MAX_LIST} allowed")
-        (item_tp,) = typing.get_args(tp) or (Any,)
-        return [decode(item_tp, v, f"{path}[{i}]") for i, v in enumerate(value)]
-    if origin is tuple:
-        args = typing.get_args(tp)
-        if not isinstance(value, list) or len(value) != len(args):
-            raise WireError(path, f"must be a list of {len(args)} items")
-        return tuple(decode(a, v, f"{path}[{i}]") for i, (a, v) in enumerate(zip(args, value)))
-    if origin is dict:
+        return [item(v, f"{path}[{i}]", memo) for i, v in enumerate(value)]
+    return dec
+
+
+def _tuple(args: tuple) -> Decoder:
+    items = [decoder(a) for a in args]
+
+    def dec(value, path, memo):
+        if not isinstance(value, list) or len(value) != len(items):
+            raise WireError(path, f"must be a list of {len(items)} items")
+        return tuple(item(v, f"{path}[{i}]", memo) for i, (item, v) in enumerate(zip(items, value)))
+    return dec
+
+
+def _dict(val_tp: Any) -> Decoder:
+    item = decoder(val_tp)
+
+    def dec(value, path, memo):
         if not isinstance(value, dict):
             raise WireError(path, f"must be an object, got {type(value).__name__}")
-        _, val_tp = typing.get_args(tp) or (str, Any)
-        return {str(k): decode(val_tp, v, f"{path}.{k}") for k, v in value.items()}
-    if tp is Any:
-        return value
-    if tp is bool:
-        if not isinstance(value, bool):
-            raise WireError(path, f"must be true or false, got {value!r}")
-        return value
-    if tp is int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise WireError(path, f"must be an integer, got {value!r}")
-        return value
-    if tp is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise WireError(path, f"must be a number, got {value!r}")
-        if not math.isfinite(value):
-            raise WireError(path, f"must be a finite number, got {value!r}")
-        return float(value)
-    if tp is str:
-        if not isinstance(value, str):
-            raise WireError(path, f"must be a string, got {type(value).__name__}")
-        if len(value) > MAX_STRING:
-            raise WireError(path, f"is {len(value)} characters, more than the {MAX_STRING} allowed")
-        return value
-    if dataclasses.is_dataclass(tp):
-        return _decode_dataclass(tp, value, path)
-    raise TypeError(f"schema type {tp!r} at {path} is not supported")
+        return {str(k): item(v, f"{path}.{k}", memo) for k, v in value.items()}
+    return dec
+
+
+def _any(value, path, memo):
+    return value
+
+
+def _bool(value, path, memo):
+    if not isinstance(value, bool):
+        raise WireError(path, f"must be true or false, got {value!r}")
+    return value
+
+
+def _int(value, path, memo):
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise WireError(path, f"must be an integer, got {value!r}")
+    return value
+
+
+def _float(value, path, memo):
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise WireError(path, f"must be a number, got {value!r}")
+    try:
+        finite = math.isfinite(value)
+    except OverflowError:   # an integer too large for a float
+        raise WireError(path, "is too large a number") from None
+    if not finite:
+        raise WireError(path, f"must be a finite number, got {value!r}")
+    return float(value)
+
+
+def _str(value, path, memo):
+    if not isinstance(value, str):
+        raise WireError(path, f"must be a string, got {type(value).__name__}")
+    if len(value) > MAX_STRING:
+        raise WireError(path, f"is {len(value)} characters, more than the {MAX_STRING} allowed")
+    return value
+
+
+_SCALARS: dict[Any, Decoder] = {Any: _any, bool: _bool, int: _int, float: _float, str: _str}
 
 
 @functools.cache
@@ -130,31 +203,61 @@ def _schema_of(cls: type) -> tuple[tuple[str, Any, bool], ...]:
                  for f in dataclasses.fields(cls) if f.init)
 
 
-def _decode_dataclass(cls: type, value: Any, path: str) -> Any:
-    if not isinstance(value, dict):
-        raise WireError(path, f"must be an object ({_type_name(cls)}), got {type(value).__name__}")
-    kwargs = {}
-    for name, hint, required in _schema_of(cls):
-        sub = f"{path}.{name}" if path else name
-        if name not in value:
-            if required:
-                raise WireError(sub, "is required")
-            continue
-        kwargs[name] = decode(hint, value[name], sub)
-    obj = cls(**kwargs)
-    check = getattr(obj, "validate", None)
-    if check is not None:
-        try:
-            check()
-        except WireError as exc:
-            raise WireError(f"{path}.{exc.field}" if path else exc.field, exc.reason) from None
-    return obj
+def _dataclass(cls: type) -> Decoder:
+    key_of = getattr(cls, "wire_key", None)
+    fields: list = []   # (name, decoder, required), resolved at the first use (a hint may name this class)
+
+    def build(value, path, memo):
+        if not isinstance(value, dict):
+            raise WireError(path, f"must be an object ({_type_name(cls)}), got {type(value).__name__}")
+        if not fields:
+            fields.extend((name, decoder(hint), required) for name, hint, required in _schema_of(cls))
+        kwargs = {}
+        for name, dec, required in fields:
+            sub = f"{path}.{name}" if path else name
+            if name not in value:
+                if required:
+                    raise WireError(sub, "is required")
+                continue
+            kwargs[name] = dec(value[name], sub, memo)
+        obj = cls(**kwargs)
+        check = getattr(obj, "validate", None)
+        if check is not None:
+            try:
+                check()
+            except WireError as exc:
+                raise WireError(f"{path}.{exc.field}" if path else exc.field, exc.reason) from None
+        return obj
+
+    if key_of is None:
+        return build
+
+    def interned(value, path, memo):
+        """The same JSON object, or one with an equal `wire_key`, decodes once per message."""
+        shared = memo.setdefault(cls, {})
+        obj = shared.get(id(value))
+        if obj is not None:
+            return obj
+        key = key_of(value)
+        obj = None if key is None else shared.get(key)
+        if obj is None:
+            obj = build(value, path, memo)
+            if key is not None:
+                shared[key] = obj
+        shared[id(value)] = obj   # `value` lives in the message being decoded, so its id stays unique
+        return obj
+    return interned
+
+
+@functools.cache
+def _field_names(cls: type) -> tuple[str, ...]:
+    return tuple(f.name for f in dataclasses.fields(cls))
 
 
 def encode(obj: Any) -> Any:
     """Dataclass → plain JSON value (tuples as lists)."""
     if dataclasses.is_dataclass(obj):
-        return {f.name: encode(getattr(obj, f.name)) for f in dataclasses.fields(obj)}
+        return {name: encode(getattr(obj, name)) for name in _field_names(type(obj))}
     if isinstance(obj, (list, tuple)):
         return [encode(v) for v in obj]
     if isinstance(obj, dict):
@@ -162,6 +265,19 @@ def encode(obj: Any) -> Any:
     if isinstance(obj, float) and not math.isfinite(obj):
         raise WireError("", f"refusing to encode the non-finite number {obj!r}")
     return obj
+
+
+def dumps(value: Any) -> str:
+    """A JSON value as the wire writes it: compact separators, no NaN."""
+    return json.dumps(value, separators=(",", ":"), allow_nan=False)
+
+
+def dumps_fields(head: Iterable[tuple[str, str]], obj: Any, texts: dict[str, str]) -> str:
+    """JSON text of the object `head` + `obj`'s fields, a field's text taken from `texts` when
+    there (ready-made, e.g. cached), else encoded; byte-identical to `dumps` of the whole."""
+    items = list(head) + [(name, texts[name] if name in texts else dumps(encode(getattr(obj, name))))
+                          for name in _field_names(type(obj))]
+    return "{" + ",".join(f"{dumps(name)}:{text}" for name, text in items) + "}"
 
 
 class Message:
@@ -173,7 +289,7 @@ class Message:
         return {"schema": self.SCHEMA, **encode(self)}
 
     def to_json(self) -> str:
-        return json.dumps(self.to_dict(), separators=(",", ":"), allow_nan=False)
+        return dumps(self.to_dict())
 
     @classmethod
     def from_dict(cls, data: Any):
