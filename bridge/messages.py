@@ -11,9 +11,9 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass, field
-from typing import Any, Literal, Optional
+from typing import Any, Callable, Literal, Optional
 
-from .schema import Message, WireError, parse_json
+from .schema import MAX_LIST, Message, WireError, decode, dumps, dumps_fields, encode, parse_json
 
 MAX_DIRECTION_CHARS = 2000
 
@@ -342,6 +342,77 @@ class MapDistribution(Message):
         total = sum(p.weight for p in self.particles)
         _need(not self.particles or abs(total - 1.0) < 1e-6, "particles",
               f"weights must sum to 1, got {total}")
+
+    # The JSON is assembled from one text per node, so a node shared by many particles (the
+    # mapper shares a Track's views; a decoded distribution shares interned nodes) is encoded
+    # once, and the mapper can hand in the texts it keeps with its views (`node_json`).
+
+    def to_json(self, node_json: Optional[Callable[[MapNode], str]] = None) -> str:
+        """`langmap.map/1`: every particle lists its nodes in full (the stream's shape)."""
+        node_json = node_json or _encoded_once()
+        particles = [dumps_fields((), p, {"nodes": "[" + ",".join(map(node_json, p.nodes)) + "]"})
+                     for p in self.particles]
+        return dumps_fields([("schema", dumps(self.SCHEMA))], self, {"particles": "[" + ",".join(particles) + "]"})
+
+    def to_compact_json(self, node_json: Optional[Callable[[MapNode], str]] = None) -> str:
+        """`langmap.map.compact/1`: each distinct node once in `nodes`; a particle's `nodes` are
+        indices into it. Decodes (`from_json`) to a distribution equal to the v1 one."""
+        node_json = node_json or _encoded_once()
+        index: dict[str, int] = {}
+        particles = [dumps_fields((), p, {"nodes": dumps([index.setdefault(t, len(index))
+                                                          for t in map(node_json, p.nodes)])})
+                     for p in self.particles]
+        return dumps_fields([("schema", dumps(COMPACT_MAP_SCHEMA)), ("nodes", "[" + ",".join(index) + "]")], self,
+                            {"particles": "[" + ",".join(particles) + "]"})
+
+    @classmethod
+    def from_dict(cls, data: Any) -> "MapDistribution":
+        """Either encoding; a compact one is checked (`nodes[j]...`, `particles[i].nodes[k]`) then
+        read as v1 with each table node decoded once."""
+        if not isinstance(data, dict) or data.get("schema") != COMPACT_MAP_SCHEMA:
+            return super().from_dict(data)
+        memo: dict = {}
+        return decode(cls, _expanded(data, memo), "", memo)
+
+
+COMPACT_MAP_SCHEMA = "langmap.map.compact/1"
+
+
+def _encoded_once() -> Callable[[MapNode], str]:
+    """A node's JSON text, encoded once per node object for the lifetime of the returned function."""
+    texts: dict[int, tuple[MapNode, str]] = {}
+
+    def text(node: MapNode) -> str:
+        hit = texts.get(id(node))
+        if hit is None:
+            hit = texts[id(node)] = (node, dumps(encode(node)))   # holding the node keeps its id unique
+        return hit[1]
+    return text
+
+
+def _expanded(data: dict, memo: dict) -> dict:
+    """A compact distribution as the v1 object: each particle's indices replaced by the table's
+    node objects (decoded into `memo` first, so the v1 decoding finds them there)."""
+    if "nodes" not in data:
+        raise WireError("nodes", "is required")
+    table = data["nodes"]
+    decode(list[MapNode], table, "nodes", memo)
+    particles = data.get("particles", [])
+    out = {k: v for k, v in data.items() if k not in ("schema", "nodes")}
+    if not isinstance(particles, list) or len(particles) > MAX_LIST:
+        return out                                    # the v1 decoding names what is wrong
+    expanded = []
+    for i, particle in enumerate(particles):
+        refs = particle.get("nodes") if isinstance(particle, dict) else None
+        if isinstance(refs, list) and len(refs) <= MAX_LIST:
+            for k, ref in enumerate(refs):
+                if type(ref) is not int or not 0 <= ref < len(table):
+                    raise WireError(f"particles[{i}].nodes[{k}]",
+                                    f"must be an index into nodes (0 to {len(table) - 1}), got {ref!r}")
+            particle = {**particle, "nodes": [table[ref] for ref in refs]}
+        expanded.append(particle)
+    out["particles"] = expanded
+    return out
 
 
 # ---------------------------------------------------------------- policy

@@ -142,7 +142,7 @@ def _tuple(args: tuple) -> Decoder:
     def dec(value, path, memo):
         if not isinstance(value, list) or len(value) != len(items):
             raise WireError(path, f"must be a list of {len(items)} items")
-        return tuple(item(v, f"{path}[{i}]", memo) for i, (item, v) in enumerate(zip(items, value)))
+        return tuple([item(v, f"{path}[{i}]", memo) for i, (item, v) in enumerate(zip(items, value))])
     return dec
 
 
@@ -256,15 +256,25 @@ def _field_names(cls: type) -> tuple[str, ...]:
 
 def encode(obj: Any) -> Any:
     """Dataclass → plain JSON value (tuples as lists)."""
-    if dataclasses.is_dataclass(obj):
-        return {name: encode(getattr(obj, name)) for name in _field_names(type(obj))}
+    kind = type(obj)
+    if kind is float:
+        if not math.isfinite(obj):
+            raise WireError("", f"refusing to encode the non-finite number {obj!r}")
+        return obj
+    if kind in _PLAIN:
+        return obj
     if isinstance(obj, (list, tuple)):
         return [encode(v) for v in obj]
     if isinstance(obj, dict):
         return {k: encode(v) for k, v in obj.items()}
+    if dataclasses.is_dataclass(obj):
+        return {name: encode(getattr(obj, name)) for name in _field_names(kind)}
     if isinstance(obj, float) and not math.isfinite(obj):
         raise WireError("", f"refusing to encode the non-finite number {obj!r}")
     return obj
+
+
+_PLAIN = (str, int, bool, type(None))
 
 
 def dumps(value: Any) -> str:
