@@ -34,6 +34,7 @@ class Proposal:
     assignments: list[Assignment]
     regions: tuple            # ((index, case), ...) from observe.region_cases
     log_lik: float
+    pose: gtsam.Pose2         # the motion step's predicted pose (Eq. 5.10), computed once per Track
 
     def signature(self) -> tuple:
         """Equal for particles whose observed structure gets the same factors (they share a solve)."""
@@ -51,10 +52,10 @@ def propose(particles: list[Particle], obs, config: dict, rng: np.random.Generat
             pose, cov = predict_pose(p.track, obs.odometry)
             dets = [(d.label, *detection_in_map(pose, cov, d)) for d in obs.detections]
             observed = [observed_candidates(p.track, z, z_cov, label, gate) for label, z, z_cov in dets]
-            per_track[id(p.track)] = (dets, observed, region_cases(p.track, pose, obs))
-        dets, observed, regions = per_track[id(p.track)]
+            per_track[id(p.track)] = (pose, dets, observed, region_cases(p.track, pose, obs))
+        pose, dets, observed, regions = per_track[id(p.track)]
         assignments, log_lik = associate(p, dets, observed, config, rng)
-        out.append(Proposal(p, assignments, regions, log_lik))
+        out.append(Proposal(p, assignments, regions, log_lik, pose))
     return out
 
 
@@ -73,8 +74,7 @@ def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, 
     """Extend a copy of `track` with this step's factors; returns it, the new detection keys and the new (region index, key)s."""
     noise = config["noise"]
     graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
-    odo = obs.odometry
-    pose, _ = predict_pose(track, odo)
+    odo, pose = obs.odometry, proposal.pose
     k, stay, measured = _keyframe(track, pose, obs, config)
     if stay is None:   # a new keyframe X(k), reached from the robot's keyframe by the offset and this step
         step = track.offset.compose(gtsam.Pose2(odo.dx, odo.dy, odo.dtheta))

@@ -56,25 +56,27 @@ def bearing_range_noise(x: float, y: float, sigma) -> gtsam.noiseModel.Base:
     return gtsam.noiseModel.Gaussian.Covariance(jac @ np.diag(np.square(sigma)) @ jac.T)
 
 
-def _density(mean: np.ndarray, cov: np.ndarray, z: np.ndarray, z_cov: np.ndarray, gate: float) -> Optional[float]:
-    """Gaussian density of a detection at a node, None outside the Mahalanobis gate."""
-    s = cov + z_cov
-    d = z - mean
-    d2 = float(d @ np.linalg.solve(s, d))
-    return math.exp(-0.5 * d2) / (2 * math.pi * math.sqrt(np.linalg.det(s))) if d2 <= gate else None
+def _densities(means: np.ndarray, covs: np.ndarray, z: np.ndarray, z_cov: np.ndarray, gate: float
+               ) -> list[Optional[float]]:
+    """Gaussian density of a detection at each of n nodes ((n, 2) means, (n, 2, 2) covariances),
+    None outside the Mahalanobis gate. One stacked solve and determinant: the same LAPACK calls
+    per node as one at a time, so the same numbers."""
+    if not len(means):
+        return []
+    s = covs + z_cov
+    d = z - means
+    d2 = np.vecdot(d, np.linalg.solve(s, d[..., None])[..., 0])
+    dets = np.linalg.det(s)
+    return [math.exp(-0.5 * float(q)) / (2 * math.pi * math.sqrt(float(det))) if q <= gate else None
+            for q, det in zip(d2, dets)]
 
 
 def observed_candidates(track: Track, z: np.ndarray, z_cov: np.ndarray, label: str, gate: float
                         ) -> list[tuple[int, float]]:
     """(key, density) of the observed objects of `label` gating a detection: shared by a Track's particles."""
-    t = tag(label)
-    out = []
-    for key, other in track.objects.items():
-        if other == t:
-            density = _density(track.point(key), track.point_cov(key), z, z_cov, gate)
-            if density is not None:
-                out.append((key, density))
-    return out
+    keys, means, covs = track.objects_of(tag(label))
+    return [(key, density) for key, density in zip(keys, _densities(means, covs, z, z_cov, gate))
+            if density is not None]
 
 
 def associate(particle: Particle, detections: list[tuple], observed: list[list[tuple[int, float]]],
@@ -93,12 +95,14 @@ def associate(particle: Particle, detections: list[tuple], observed: list[list[t
         options = [(Assignment(OBSERVED, key=key), d) for key, d in candidates if key not in taken]
         if not options:
             t = tag(label)
-            for node in particle.nodes.values():
-                if node.key is None and node.kind == "object" and node.tag == t and node.id not in taken:
-                    mean, cov = particle.marginal(node.id, sigma)
-                    density = _density(mean, cov, z, z_cov, gate)
-                    if density is not None:
-                        options.append((Assignment(HYPOTHESIZED, node_id=node.id), node.existence * density))
+            hyps = [node for node in particle.nodes.values()
+                    if node.key is None and node.kind == "object" and node.tag == t and node.id not in taken]
+            if hyps:
+                marginals = [particle.marginal(node.id, sigma) for node in hyps]
+                densities = _densities(np.array([m for m, _ in marginals]), np.array([c for _, c in marginals]),
+                                       z, z_cov, gate)
+                options = [(Assignment(HYPOTHESIZED, node_id=node.id), node.existence * density)
+                           for node, density in zip(hyps, densities) if density is not None]
         if options:
             dens = np.array([d for _, d in options])
             chosen = options[int(rng.choice(len(options), p=dens / dens.sum()))][0]

@@ -24,6 +24,7 @@ from gtsam.symbol_shorthand import L, R, X
 
 OBSERVED, HYPOTHESIZED = "observed", "hypothesized"
 POSE_CHR = gtsam.Symbol(X(0)).chr()
+SYMBOL_INDEX_BITS = 56                # a gtsam Symbol key is chr << 56 | index
 
 
 def tag(label: str) -> str:
@@ -96,6 +97,7 @@ class Track:
         self.updates = 0
         self.keyframed = True               # this update made a new keyframe (so a new footprint)
         self._cov: dict[int, np.ndarray] = {}
+        self._of_tag: dict[str, tuple] = {}
         self.views: dict = {}               # cache for read-only views of observed nodes (core.Mapper)
 
     @classmethod
@@ -160,7 +162,7 @@ class Track:
         `noise.covariance_refresh` updates and the measured ones every time.
         """
         for key, cov in parent._cov.items():
-            if key not in measured and gtsam.Symbol(key).chr() != POSE_CHR:
+            if key not in measured and key >> SYMBOL_INDEX_BITS != POSE_CHR:   # gtsam.Symbol(key).chr()
                 self._cov[key] = cov
 
     def pose(self, k: Optional[int] = None) -> gtsam.Pose2:
@@ -186,6 +188,15 @@ class Track:
         if key not in self._cov:
             self._cov[key] = self.isam.marginalCovariance(key)
         return self._cov[key]
+
+    def objects_of(self, label_tag: str) -> tuple[list[int], np.ndarray, np.ndarray]:
+        """The observed objects of a label: keys, (n, 2) means, (n, 2, 2) covariances, stacked
+        once per Track for association (its particles' detections all gate against them)."""
+        if label_tag not in self._of_tag:
+            keys = [key for key, other in self.objects.items() if other == label_tag]
+            self._of_tag[label_tag] = (keys, np.array([self.point(k) for k in keys]).reshape(-1, 2),
+                                       np.array([self.point_cov(k) for k in keys]).reshape(-1, 2, 2))
+        return self._of_tag[label_tag]
 
 
 def _solver(relinearize: float) -> gtsam.ISAM2:
