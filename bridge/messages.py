@@ -8,12 +8,16 @@ that peers may add fields without breaking older readers.
 
 from __future__ import annotations
 
+import base64
 import itertools
 import math
+import typing
 from dataclasses import dataclass, field
 from typing import Any, Callable, Literal, Optional
 
-from .schema import MAX_LIST, Message, WireError, decode, dumps, dumps_fields, encode, parse_json
+import numpy as np
+
+from .schema import MAX_LIST, MAX_STRING, Message, WireError, decode, dumps, dumps_fields, parse_json, schema_of
 
 MAX_DIRECTION_CHARS = 2000
 
@@ -349,70 +353,186 @@ class MapDistribution(Message):
 
     def to_json(self, node_json: Optional[Callable[[MapNode], str]] = None) -> str:
         """`langmap.map/1`: every particle lists its nodes in full (the stream's shape)."""
-        node_json = node_json or _encoded_once()
+        node_json = node_json or NodeTexts()
         particles = [dumps_fields((), p, {"nodes": "[" + ",".join(map(node_json, p.nodes)) + "]"})
                      for p in self.particles]
         return dumps_fields([("schema", dumps(self.SCHEMA))], self, {"particles": "[" + ",".join(particles) + "]"})
 
-    def to_compact_json(self, node_json: Optional[Callable[[MapNode], str]] = None) -> str:
-        """`langmap.map.compact/1`: each distinct node once in `nodes`; a particle's `nodes` are
-        indices into it. Decodes (`from_json`) to a distribution equal to the v1 one."""
-        node_json = node_json or _encoded_once()
-        index: dict[str, int] = {}
-        particles = [dumps_fields((), p, {"nodes": dumps([index.setdefault(t, len(index))
-                                                          for t in map(node_json, p.nodes)])})
-                     for p in self.particles]
-        return dumps_fields([("schema", dumps(COMPACT_MAP_SCHEMA)), ("nodes", "[" + ",".join(index) + "]")], self,
+    def to_compact_json(self) -> str:
+        """`langmap.map.compact/1` (docs/contracts.md): each distinct node object once, as columns
+        of a node table; a particle's `nodes` are indices into it. Decodes to an equal distribution."""
+        index: dict[int, int] = {}
+        table: list[MapNode] = []      # holds the nodes, so their ids stay theirs during the call
+
+        def ref(node: MapNode) -> int:
+            i = index.get(id(node))
+            if i is None:
+                i = index[id(node)] = len(table)
+                table.append(node)
+            return i
+        particles = [dumps_fields((), p, {"nodes": dumps([ref(n) for n in p.nodes])}) for p in self.particles]
+        return dumps_fields([("schema", dumps(COMPACT_MAP_SCHEMA)), ("nodes", dumps(_node_columns(table)))], self,
                             {"particles": "[" + ",".join(particles) + "]"})
 
     @classmethod
     def from_dict(cls, data: Any) -> "MapDistribution":
-        """Either encoding; a compact one is checked (`nodes[j]...`, `particles[i].nodes[k]`) then
-        read as v1 with each table node decoded once."""
+        """Either encoding: v1, or compact (checked as v1 is, faults named `nodes[j].<field>`,
+        `particles[i].nodes[k]`)."""
         if not isinstance(data, dict) or data.get("schema") != COMPACT_MAP_SCHEMA:
             return super().from_dict(data)
-        memo: dict = {}
-        return decode(cls, _expanded(data, memo), "", memo)
+        if "nodes" not in data:
+            raise WireError("nodes", "is required")
+        table = _node_table(data["nodes"])
+        particles = data.get("particles", [])
+        if not isinstance(particles, list) or len(particles) > MAX_LIST:
+            decode(list[Particle], particles, "particles")     # names the fault
+        particles = [_particle_of(p, f"particles[{i}]", table) for i, p in enumerate(particles)]
+        dist = decode(cls, {k: v for k, v in data.items() if k not in ("schema", "nodes", "particles")})
+        dist.particles = particles
+        dist.validate()
+        return dist
 
+
+class NodeTexts:
+    """A node's JSON text, encoded once per node object (`texts(node)`). `renewed()` starts the
+    next round keeping only the texts asked for in this one, so a holder (the mapper, across its
+    updates) reuses texts without keeping dead nodes. Entries hold their node, so an id stays its."""
+
+    def __init__(self, previous: Optional[dict] = None):
+        self._previous = previous or {}
+        self._texts: dict[int, tuple[MapNode, str]] = {}
+
+    def __call__(self, node: MapNode) -> str:
+        hit = self._texts.get(id(node))
+        if hit is None:
+            hit = self._texts[id(node)] = self._previous.get(id(node)) or (node, dumps(node))
+        return hit[1]
+
+    def renewed(self) -> "NodeTexts":
+        return NodeTexts(self._texts)
+
+    def __reduce__(self):   # ids mean nothing in another process: unpickle empty
+        return (NodeTexts, ())
+
+
+# ---------------------------------------------------------------- the compact map encoding
+# JSON parsing and per-field checks cost microseconds per node, and a distribution holds a few
+# thousand: the compact form carries the node table as columns, its numbers as base64 float64,
+# checked at once with numpy; a node those checks doubt is decoded alone by the v1 decoder, so
+# a fault is named exactly as v1 names it (`nodes[j].mean[0]: must be a finite number`).
 
 COMPACT_MAP_SCHEMA = "langmap.map.compact/1"
+_TEXT_COLUMNS = ("id", "kind", "label", "status")
+_FLOAT_COLUMNS = {"mean": 2, "cov": 4}           # float64 values per node
 
 
-def _encoded_once() -> Callable[[MapNode], str]:
-    """A node's JSON text, encoded once per node object for the lifetime of the returned function."""
-    texts: dict[int, tuple[MapNode, str]] = {}
-
-    def text(node: MapNode) -> str:
-        hit = texts.get(id(node))
-        if hit is None:
-            hit = texts[id(node)] = (node, dumps(encode(node)))   # holding the node keeps its id unique
-        return hit[1]
-    return text
+def _float_column(values: list, name: str) -> str:
+    arr = np.asarray(values, dtype="<f8")
+    if not np.isfinite(arr).all():
+        raise WireError("", f"refusing to encode a non-finite number in the nodes' {name}")
+    return base64.b64encode(arr.tobytes()).decode("ascii")
 
 
-def _expanded(data: dict, memo: dict) -> dict:
-    """A compact distribution as the v1 object: each particle's indices replaced by the table's
-    node objects (decoded into `memo` first, so the v1 decoding finds them there)."""
-    if "nodes" not in data:
-        raise WireError("nodes", "is required")
-    table = data["nodes"]
-    decode(list[MapNode], table, "nodes", memo)
-    particles = data.get("particles", [])
-    out = {k: v for k, v in data.items() if k not in ("schema", "nodes")}
-    if not isinstance(particles, list) or len(particles) > MAX_LIST:
-        return out                                    # the v1 decoding names what is wrong
-    expanded = []
-    for i, particle in enumerate(particles):
-        refs = particle.get("nodes") if isinstance(particle, dict) else None
-        if isinstance(refs, list) and len(refs) <= MAX_LIST:
-            for k, ref in enumerate(refs):
-                if type(ref) is not int or not 0 <= ref < len(table):
-                    raise WireError(f"particles[{i}].nodes[{k}]",
-                                    f"must be an index into nodes (0 to {len(table) - 1}), got {ref!r}")
-            particle = {**particle, "nodes": [table[ref] for ref in refs]}
-        expanded.append(particle)
-    out["particles"] = expanded
-    return out
+def _node_columns(table: list[MapNode]) -> dict:
+    extents = [n.extent for n in table]
+    columns = {name: [getattr(n, name) for n in table] for name in _TEXT_COLUMNS}
+    columns.update({name: _float_column([getattr(n, name) for n in table], name) for name in _FLOAT_COLUMNS})
+    columns["extent"] = [-1 if e is None else len(e) for e in extents]         # points per node, -1: none
+    columns["extent_points"] = _float_column([p for e in extents if e for p in e], "extent")
+    return columns
+
+
+def _floats_of(columns: dict, name: str, count: int) -> np.ndarray:
+    raw = columns.get(name)
+    if not isinstance(raw, str):
+        raise WireError(f"nodes.{name}", "must be a base64 string of float64 values")
+    try:
+        data = base64.b64decode(raw, validate=True)
+    except ValueError:
+        raise WireError(f"nodes.{name}", "is not valid base64") from None
+    if len(data) != 8 * count:
+        raise WireError(f"nodes.{name}", f"must hold {count} float64 values, got {len(data)} bytes")
+    return np.frombuffer(data, dtype="<f8")
+
+
+def _column_doubts(values: list, ok: Callable[[Any], bool], whole: Callable[[list], bool]) -> np.ndarray:
+    """Per entry, whether it may be invalid: none when `whole(values)` vouches for the column."""
+    if whole(values):
+        return np.zeros(len(values), dtype=bool)
+    return np.array([not ok(v) for v in values], dtype=bool)
+
+
+def _node_table(columns: Any) -> list[MapNode]:
+    """The compact node table as MapNodes, checked as `decode(MapNode)` checks each."""
+    if not isinstance(columns, dict):
+        raise WireError("nodes", f"must be an object of columns, got {type(columns).__name__}")
+    text = {}
+    for name in _TEXT_COLUMNS + ("extent",):
+        if not isinstance(columns.get(name), list):
+            raise WireError(f"nodes.{name}", "must be a list, one entry per node")
+        text[name] = columns[name]
+    n = len(text["id"])
+    if n > MAX_LIST:
+        raise WireError("nodes.id", f"has {n} items, more than the {MAX_LIST} allowed")
+    for name, values in text.items():
+        if len(values) != n:
+            raise WireError(f"nodes.{name}", f"has {len(values)} entries for {n} nodes")
+    counts = text.pop("extent")
+    if counts and not (set(map(type, counts)) == {int} and min(counts) >= -1 and max(counts) <= MAX_LIST):
+        j = next(j for j, c in enumerate(counts) if type(c) is not int or not -1 <= c <= MAX_LIST)
+        raise WireError(f"nodes.extent[{j}]", f"must be a point count or -1 (no extent), got {counts[j]!r}")
+    sizes = np.maximum(np.array(counts, dtype=np.int64), 0)
+    mean = _floats_of(columns, "mean", 2 * n).reshape(n, 2)
+    cov = _floats_of(columns, "cov", 4 * n).reshape(n, 2, 2)
+    points = _floats_of(columns, "extent_points", 2 * int(sizes.sum())).reshape(-1, 2)
+
+    hints = {name: hint for name, hint, _ in schema_of(MapNode)}
+    doubt = np.zeros(n, dtype=bool)
+    for name, values in text.items():
+        allowed = typing.get_args(hints[name])
+        if allowed:
+            doubt |= _column_doubts(values, lambda v: type(v) is str and v in allowed,
+                                    lambda vs: set(map(type, vs)) <= {str} and set(vs) <= set(allowed))
+        else:
+            doubt |= _column_doubts(values, lambda v: type(v) is str and len(v) <= MAX_STRING,
+                                    lambda vs: set(map(type, vs)) <= {str} and max(map(len, vs), default=0) <= MAX_STRING)
+    a, b = cov[:, 1, 0], cov[:, 0, 1]
+    diff = np.abs(a - b)   # math.isclose(a, b, rel_tol=1e-6, abs_tol=1e-9), as MapNode.validate asks
+    doubt |= ~(np.isfinite(mean).all(axis=1) & np.isfinite(cov).reshape(n, 4).all(axis=1)
+               & (cov[:, 0, 0] >= 0) & (cov[:, 1, 1] >= 0)
+               & ((diff <= np.abs(1e-6 * a)) | (diff <= np.abs(1e-6 * b)) | (diff <= 1e-9)))
+    bad_points = ~np.isfinite(points).all(axis=1)
+    if bad_points.any():
+        doubt[np.repeat(np.arange(n), sizes)[bad_points]] = True
+
+    pts, ends = list(map(tuple, points.tolist())), np.cumsum(sizes).tolist()
+    extents: list = [None] * n
+    for j in np.flatnonzero(np.array(counts, dtype=np.int64) >= 0).tolist():
+        extents[j] = pts[ends[j] - counts[j]:ends[j]]
+    nodes = list(map(MapNode, text["id"], text["kind"], text["label"], text["status"],
+                     map(tuple, mean.tolist()),
+                     zip(map(tuple, cov[:, 0, :].tolist()), map(tuple, cov[:, 1, :].tolist())), extents))
+    for j in np.flatnonzero(doubt).tolist():   # the v1 decoder names the fault, or finds none
+        row = {name: values[j] for name, values in text.items()}
+        row.update(mean=mean[j].tolist(), cov=cov[j].tolist(),
+                   extent=None if extents[j] is None else [list(p) for p in extents[j]])
+        nodes[j] = decode(MapNode, row, f"nodes[{j}]")
+    return nodes
+
+
+def _particle_of(value: Any, path: str, table: list[MapNode]) -> Particle:
+    """A compact particle: decoded as v1 without its nodes, which are indices into `table`."""
+    if not isinstance(value, dict):
+        return decode(Particle, value, path)                 # names the fault
+    refs = value.get("nodes", [])
+    particle = decode(Particle, {k: v for k, v in value.items() if k != "nodes"}, path)
+    if not isinstance(refs, list) or len(refs) > MAX_LIST:
+        decode(list[int], refs, f"{path}.nodes")             # names the fault
+    if refs and not (set(map(type, refs)) == {int} and min(refs) >= 0 and max(refs) < len(table)):
+        k = next(k for k, r in enumerate(refs) if type(r) is not int or not 0 <= r < len(table))
+        raise WireError(f"{path}.nodes[{k}]", f"must be an index into nodes (0 to {len(table) - 1}), got {refs[k]!r}")
+    particle.nodes = list(map(table.__getitem__, refs))
+    return particle
 
 
 # ---------------------------------------------------------------- policy

@@ -196,7 +196,7 @@ _SCALARS: dict[Any, Decoder] = {Any: _any, bool: _bool, int: _int, float: _float
 
 
 @functools.cache
-def _schema_of(cls: type) -> tuple[tuple[str, Any, bool], ...]:
+def schema_of(cls: type) -> tuple[tuple[str, Any, bool], ...]:
     """(name, type hint, required) per init field; resolving hints is costly, so once per class."""
     hints = typing.get_type_hints(cls)
     return tuple((f.name, hints[f.name], f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING)
@@ -211,7 +211,7 @@ def _dataclass(cls: type) -> Decoder:
         if not isinstance(value, dict):
             raise WireError(path, f"must be an object ({_type_name(cls)}), got {type(value).__name__}")
         if not fields:
-            fields.extend((name, decoder(hint), required) for name, hint, required in _schema_of(cls))
+            fields.extend((name, decoder(hint), required) for name, hint, required in schema_of(cls))
         kwargs = {}
         for name, dec, required in fields:
             sub = f"{path}.{name}" if path else name
@@ -277,15 +277,27 @@ def encode(obj: Any) -> Any:
 _PLAIN = (str, int, bool, type(None))
 
 
+def _fields(obj: Any) -> dict:
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        return {name: getattr(obj, name) for name in _field_names(type(obj))}
+    raise TypeError(f"{type(obj).__name__} is not JSON serializable")
+
+
 def dumps(value: Any) -> str:
-    """A JSON value as the wire writes it: compact separators, no NaN."""
-    return json.dumps(value, separators=(",", ":"), allow_nan=False)
+    """A value (dataclasses included) as the wire writes it: compact separators, no NaN; the
+    text of `dumps(encode(value))`, written by json's C encoder in one pass."""
+    try:
+        return json.dumps(value, separators=(",", ":"), allow_nan=False, default=_fields)
+    except ValueError as exc:
+        if "Out of range float" not in str(exc):
+            raise
+        raise WireError("", f"refusing to encode a non-finite number ({exc})") from None
 
 
 def dumps_fields(head: Iterable[tuple[str, str]], obj: Any, texts: dict[str, str]) -> str:
     """JSON text of the object `head` + `obj`'s fields, a field's text taken from `texts` when
     there (ready-made, e.g. cached), else encoded; byte-identical to `dumps` of the whole."""
-    items = list(head) + [(name, texts[name] if name in texts else dumps(encode(getattr(obj, name))))
+    items = list(head) + [(name, texts[name] if name in texts else dumps(getattr(obj, name)))
                           for name in _field_names(type(obj))]
     return "{" + ",".join(f"{dumps(name)}:{text}" for name, text in items) + "}"
 
@@ -299,7 +311,7 @@ class Message:
         return {"schema": self.SCHEMA, **encode(self)}
 
     def to_json(self) -> str:
-        return dumps(self.to_dict())
+        return dumps({"schema": self.SCHEMA, **_fields(self)})
 
     @classmethod
     def from_dict(cls, data: Any):

@@ -15,17 +15,37 @@ import gtsam
 import numpy as np
 
 from bridge.schema import encode
-from bridge.messages import (Annotations, MapDistribution, MapNode, Observation, Particle as WireParticle,
-                             RobotEstimate)
+from bridge.messages import (Annotations, MapDistribution, MapNode, NodeTexts, Observation,
+                             Particle as WireParticle, RobotEstimate)
 
 from . import filter as pf
 from .checks import check_annotations, check_observation
 from .config import load_config
 from .footprint import ObservedSpace
 from .grounding import Context
-from .particles import Particle, Track, rotation, same_label
+from .particles import Node, Particle, Track, rotation, same_label
 from .places import PlaceGraph
 from .relations import RelationModel, RelationModels
+
+
+PAYLOAD_FORMS = ("v1", "compact")
+
+
+def _hypothesis_key(p: Particle, node: Node, sigma: float) -> tuple:
+    """What a hypothesized node's marginal depends on within its Track (Particle.marginal, §5.3):
+    the offsets along its anchor chain and the observed node or pose the chain ends at."""
+    chain: list = ["hypothesized", sigma, node.id, node.kind, node.label]
+    for _ in range(len(p.nodes)):
+        chain.append(np.asarray(node.offset).tobytes())
+        anchor = node.anchor
+        if anchor.startswith("X") and anchor not in p.nodes:
+            chain.append(anchor)
+            return tuple(chain)
+        node = p.nodes[anchor]
+        if node.key is not None:
+            chain.append(node.key)
+            return tuple(chain)
+    raise ValueError(f"node {chain[2]!r}: its anchors form a cycle")
 
 
 def _cov2(cov: np.ndarray) -> tuple:
@@ -55,6 +75,15 @@ class Mapper:
         self.stamp = 0.0
         self.command_id: Optional[str] = None
         self._latest: Optional[MapDistribution] = None
+        self._payloads: dict[str, str] = {}     # JSON of _latest per form, built on demand
+        self._texts = NodeTexts()              # node JSON texts, reused across updates
+
+    def __getstate__(self) -> dict:
+        """A snapshot leaves out the JSON caches (rebuilt on demand from the distribution)."""
+        return {k: v for k, v in self.__dict__.items() if k not in ("_payloads", "_texts")}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update({"_payloads": {}, "_texts": NodeTexts(), **state})
 
     # ---------------------------------------------------------------- folds
 
@@ -121,7 +150,7 @@ class Mapper:
 
     def _updated(self) -> MapDistribution:
         self.seq += 1
-        self._latest = None
+        self._latest, self._payloads = None, {}
         return self.distribution()
 
     # ---------------------------------------------------------------- views
@@ -131,20 +160,21 @@ class Mapper:
         return w / w.sum()
 
     def _nodes(self, p: Particle) -> list[MapNode]:
-        """A particle's nodes for the wire; an observed node's view is built once per Track and shared."""
+        """A particle's nodes for the wire. Views are kept per Track and shared by the particles
+        holding it: an observed node's by its key, a hypothesized node's by what its marginal
+        depends on (`_hypothesis_key`), so a view is built once per distinct node."""
         sigma = self.config["noise"]["hypothesis_sigma"]
         out, views = [], p.track.views
         for node in p.nodes.values():
-            cache_key = (node.key, node.id, node.label)
-            view = views.get(cache_key) if node.key is not None else None
+            cache_key = (node.key, node.id, node.label) if node.key is not None else _hypothesis_key(p, node, sigma)
+            view = views.get(cache_key)
             if view is None:
                 mean, cov = p.marginal(node.id, sigma)
                 extent = p.extent(node.id)
-                view = MapNode(id=node.id, kind=node.kind, label=node.label, status=node.status,
-                               mean=(float(mean[0]), float(mean[1])), cov=_cov2(cov),
-                               extent=None if extent is None else [(float(x), float(y)) for x, y in extent])
-                if node.key is not None:
-                    views[cache_key] = view
+                view = views[cache_key] = MapNode(
+                    id=node.id, kind=node.kind, label=node.label, status=node.status,
+                    mean=(float(mean[0]), float(mean[1])), cov=_cov2(cov),
+                    extent=None if extent is None else [(float(x), float(y)) for x, y in extent])
             out.append(view)
         return out
 
@@ -168,6 +198,18 @@ class Mapper:
                                            ess=self.ess, robot=self.robot(), places=self.places.message(),
                                            particles=particles, command_id=self.command_id)
         return self._latest
+
+    def payload(self, form: str = "v1") -> str:
+        """The distribution's JSON, `v1` (`MapDistribution.to_json`, the stream's) or `compact`
+        (`to_compact_json`), built once per update from node texts kept across updates."""
+        if form not in PAYLOAD_FORMS:
+            raise ValueError(f"format: must be one of {', '.join(PAYLOAD_FORMS)}, got {form!r}")
+        if form not in self._payloads:
+            if not self._payloads:
+                self._texts = self._texts.renewed()
+            dist = self.distribution()
+            self._payloads[form] = dist.to_compact_json(self._texts) if form == "compact" else dist.to_json(self._texts)
+        return self._payloads[form]
 
     def label_view(self, label: str) -> dict:
         """That label's nodes per particle with the particle's weight (the `label=<l>` query)."""

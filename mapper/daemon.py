@@ -125,14 +125,15 @@ class MapperService:
                 return   # the robot republishes its latest observation while idle
             fresh = entry.kind == "annotations" or message.seq > mapper.observation_seq
             if self.store is not None and fresh:
-                dist = self.store.fold(entry.kind, message)
+                self.store.fold(entry.kind, message)
             else:
-                dist = fold(mapper, entry.kind, message)   # refuses an out-of-order seq, journals nothing
+                fold(mapper, entry.kind, message)   # refuses an out-of-order seq, journals nothing
             self.folded[entry.kind] += 1
             self.folded["detections"] += entry.detections
             self.folded["coalesced"] += max(entry.observations - 1, 0)
             self._summary = self.mapper.summary()
-        self.peer.put(self.out_key, dist)
+            payload = self.mapper.payload()        # built once; the map query answers the same text
+        self.peer.put(self.out_key, payload)
 
     # ---------------------------------------------------------------- health
 
@@ -165,16 +166,20 @@ class MapperService:
                              queue=len(self.inbox) + self.in_flight, coalesced=self.folded["coalesced"])
 
     def answer(self, key: str, parameters: dict):
-        """`langmap/<robot>/map`: the whole distribution, `label=<l>`, or `summary`."""
-        unknown = set(parameters) - {"label", "summary"}
+        """`langmap/<robot>/map`: the whole distribution (`format=v1`, the default, or `compact`),
+        `label=<l>`, or `summary`."""
+        unknown = set(parameters) - {"label", "summary", "format"}
         if unknown:
-            raise ValueError(f"parameters: unknown {', '.join(sorted(unknown))} (use label=<label> or summary)")
+            raise ValueError(f"parameters: unknown {', '.join(sorted(unknown))} "
+                             "(use format=v1|compact, label=<label> or summary)")
+        if "format" in parameters and len(parameters) > 1:
+            raise ValueError("parameters: format applies to the whole distribution, not to label or summary")
         if "summary" in parameters:
             return json.dumps({**self._summary, **self.health()})
         with self.lock:
             if "label" in parameters:
                 return json.dumps(self.mapper.label_view(parameters["label"]))
-            return self.mapper.distribution()
+            return self.mapper.payload(parameters.get("format", "v1"))
 
     def close(self) -> None:
         """Stop folding and close the journal (the Peer owns and later undeclares the subscriptions)."""

@@ -95,8 +95,9 @@ def floor_world(places: int, seed: int):
 # ---------------------------------------------------------------- the wire
 
 class Wire:
-    """A private hub, a mapper-side peer answering the map query from the bench's mapper, and a
-    policy-side peer asking it: the same query `policy.peer` makes, in one process."""
+    """A private hub, a mapper-side peer answering the map query from the bench's mapper as the
+    daemon does (`Mapper.payload`, built once per update), and a policy-side peer asking it: the
+    same query `policy.peer` makes (the compact encoding, `?format=compact`), in one process."""
 
     def __init__(self, robot: str = keys.DEFAULT_ROBOT):
         endpoint = free_tcp_endpoint()
@@ -107,9 +108,10 @@ class Wire:
             if not wait_for_peer(peer.session, 5.0):
                 raise RuntimeError("bench loop: a peer did not connect to the private hub")
         self.mapper = None
-        self.map_key = keys.map_query(robot)
+        self.map_key = f"{keys.map_query(robot)}?format=compact"
         self.empty_key = f"{keys.PREFIX}/{robot}/{EMPTY_KEY_SUFFIX}"
-        self.mapper_peer.queryable(self.map_key, lambda key, params: self.mapper.distribution())
+        self.mapper_peer.queryable(keys.map_query(robot),
+                                   lambda key, params: self.mapper.payload(params.get("format", "v1")))
         self.mapper_peer.queryable(self.empty_key, lambda key, params: "")
 
     def ask(self, key: str) -> bytes:
