@@ -7,7 +7,8 @@ with the relation wins over one that does not, and the ground (a landmark the sp
 the listener to find) is new only "if necessary" (its own, smaller α). The particle's weight
 is multiplied by Σ prior·likelihood / Σ prior, the annotation's likelihood under the map
 (Eq. 5.13). A new node is placed by sampling the relation model relative to its ground and the
-robot's pose at utterance time; samples in observed space are rejected.
+robot's pose at utterance time; samples in observed space are rejected, and a new node with
+no sample in unobserved space (the whole map known) is no option while an existing node is.
 """
 
 from __future__ import annotations
@@ -163,6 +164,10 @@ def ground_relation(particle: Particle, relation, figure, ground, assigned: dict
             weights.append(prior * max(lik, MIN_LIKELIHOOD))   # every weight stays positive: no underflow
     if not pairs:   # figure and ground were both grounded to the same node earlier: nothing to add
         return 0.0
+    # a new node needs unobserved space to be in (§5.3): with the whole map known, only existing nodes
+    possible = [samples is None or samples[1].any() for _, _, _, samples in pairs]
+    if any(possible) and not all(possible):
+        pairs, weights = ([x for x, ok in zip(xs, possible) if ok] for xs in (pairs, weights))
     index, log_lik = _choose(weights, priors, ctx)
     f, g, placement, samples = pairs[index]
     if g is NEW:
@@ -186,14 +191,17 @@ def ground_relation(particle: Particle, relation, figure, ground, assigned: dict
 def ground_entity(particle: Particle, entity, ctx: Context) -> tuple[str, float]:
     """A standalone entity (or the figure of a goal-only relation): CRP over existing L-nodes and new."""
     existing = [n.id for n in particle.of_label(entity.label, entity.kind)]
+    speaker, pose_id = speaker_of(particle)
+    placement = Placement("unanchored", pose_id, speaker)
+    samples = draw(particle, entity.kind, placement, ctx.unanchored[entity.kind], ctx)
+    # a new node needs unobserved space to be in (§5.3): with the whole map known, only existing nodes
     priors = [1.0] * len(existing) + [ctx.config["alpha"]]
-    index, log_lik = _choose(priors, priors, ctx)
+    weights = priors[:-1] + [priors[-1] if samples[1].any() or not existing else 0.0]
+    index, log_lik = _choose(weights, priors, ctx)
     if index < len(existing):
         return existing[index], log_lik
     node = _new_node(particle, entity)
-    speaker, pose_id = speaker_of(particle)
-    return node.id, log_lik + place(particle, node, Placement("unanchored", pose_id, speaker),
-                                    ctx.unanchored[node.kind], ctx)
+    return node.id, log_lik + commit(node, placement, *samples, ctx)
 
 
 def ground_annotations(particle: Particle, annotations, ctx: Context) -> float:

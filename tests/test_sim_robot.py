@@ -7,7 +7,7 @@ import pytest
 from bridge.messages import Action, Observation
 from bridge.sim import geometry as geo
 from bridge.sim.config import load_config
-from bridge.sim.robot import SimRobot
+from bridge.sim.robot import REVEALED_RANGE_M, SimRobot
 from bridge.sim.world import load_world
 
 
@@ -130,7 +130,9 @@ def test_known_map_reveals_everything():
     assert {n.id for n in obs.places.nodes} == set(w.places.nodes)
     assert len(obs.places.edges) == len(w.places.edges)
     assert sum(not n.frontier for n in obs.places.nodes) == 1
-    assert len(obs.occluders) == len(w.segments)
+    # observed everywhere: a footprint with no range, field-of-view or line-of-sight limit
+    assert obs.occluders == [] and obs.sensor.range == REVEALED_RANGE_M and obs.sensor.fov == pytest.approx(2 * math.pi)
+    assert all(math.hypot(x, y) < REVEALED_RANGE_M / 10 for s in w.segments for x, y in (s[:2], s[2:]))
     assert sorted(r.label for r in obs.regions) == ["kitchen", "office"]
     kitchen = next(r for r in obs.regions if r.label == "kitchen")
     assert kitchen.extent[0] == pytest.approx(geo.to_frame(w.robot, *w.regions[1].polygon[0]))

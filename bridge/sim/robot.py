@@ -28,6 +28,10 @@ from . import sensing
 from .config import load_config
 from .world import Region, World
 
+# The sensing range a revealed (known-map) observation reports: every point of any world is
+# within it (world coordinates stay far below the wire's 1e5 m limit). A definition, not a tunable.
+REVEALED_RANGE_M = 1.0e4
+
 
 class SimRobot:
     """A robot in a `World`. Seeded: the same seed and actions give the same observations."""
@@ -180,13 +184,15 @@ class SimRobot:
         for pid in places:
             self._learn_place(pid)
         self._known[self._place] = (self._odom[0], self._odom[1])  # where odometry says it stands
-        walls = (list(map(tuple, self.world.segments)) if reveal
-                 else sensing.seen_wall_portions(self.world, pose, self._config["occluders"]["sample"]))
+        # a revealed world is observed everywhere: its footprint has no range, field-of-view or
+        # line-of-sight limit, so the mapper hypothesizes nothing new in it (§7.4's known map)
+        walls = [] if reveal else sensing.seen_wall_portions(self.world, pose, self._config["occluders"]["sample"])
         occluders = [(*geo.to_frame(pose, s[0], s[1]), *geo.to_frame(pose, s[2], s[3])) for s in walls]
+        sensor = Sensor(range=REVEALED_RANGE_M, fov=2 * math.pi) if reveal else \
+            Sensor(range=self.world.sensor.range, fov=self.world.sensor.fov)
         observation = Observation(
             seq=self._seq, stamp=self._time, odometry=odometry, detections=detections,
-            region=self._region(pose), sensor=Sensor(range=self.world.sensor.range, fov=self.world.sensor.fov),
-            occluders=occluders, places=self._places(),
+            region=self._region(pose), sensor=sensor, occluders=occluders, places=self._places(),
             regions=[self._region_extent(r, pose) for r in self.world.regions] if reveal else None)
         self._trajectory.append(pose)
         self.latest = observation
