@@ -11,13 +11,15 @@ from __future__ import annotations
 import base64
 import itertools
 import math
+import operator
 import typing
 from dataclasses import dataclass, field
-from typing import Any, Callable, Literal, Optional
+from typing import Any, Callable, Iterable, Literal, Optional
 
 import numpy as np
 
-from .schema import MAX_LIST, MAX_STRING, Message, WireError, decode, dumps, dumps_fields, parse_json, schema_of
+from .schema import (MAX_LIST, MAX_STRING, Message, WireError, decode, dumps, dumps_fields, gc_paused, parse_json,
+                     schema_of)
 
 MAX_DIRECTION_CHARS = 2000
 
@@ -354,32 +356,40 @@ class MapDistribution(Message):
     def to_json(self, node_json: Optional[Callable[[MapNode], str]] = None) -> str:
         """`langmap.map/1`: every particle lists its nodes in full (the stream's shape)."""
         node_json = node_json or NodeTexts()
-        particles = [dumps_fields((), p, {"nodes": "[" + ",".join(map(node_json, p.nodes)) + "]"})
-                     for p in self.particles]
-        return dumps_fields([("schema", dumps(self.SCHEMA))], self, {"particles": "[" + ",".join(particles) + "]"})
+        with gc_paused:
+            particles = [dumps_fields((), p, {"nodes": "[" + ",".join(map(node_json, p.nodes)) + "]"})
+                         for p in self.particles]
+            return dumps_fields([("schema", dumps(self.SCHEMA))], self, {"particles": "[" + ",".join(particles) + "]"})
 
     def to_compact_json(self) -> str:
         """`langmap.map.compact/1` (docs/contracts.md): each distinct node object once, as columns
         of a node table; a particle's `nodes` are indices into it. Decodes to an equal distribution."""
-        index: dict[int, int] = {}
-        table: list[MapNode] = []      # holds the nodes, so their ids stay theirs during the call
-
-        def ref(node: MapNode) -> int:
-            i = index.get(id(node))
-            if i is None:
-                i = index[id(node)] = len(table)
-                table.append(node)
-            return i
-        particles = [dumps_fields((), p, {"nodes": dumps([ref(n) for n in p.nodes])}) for p in self.particles]
-        return dumps_fields([("schema", dumps(COMPACT_MAP_SCHEMA)), ("nodes", dumps(_node_columns(table)))], self,
-                            {"particles": "[" + ",".join(particles) + "]"})
+        nodes = [n for p in self.particles for n in p.nodes]     # alive through the call: ids stay theirs
+        by_id = dict(zip(map(id, nodes), nodes))
+        index = {key: i for i, key in enumerate(by_id)}
+        with gc_paused:
+            particles = [dumps_fields((), p, {"nodes": dumps(list(map(index.__getitem__, map(id, p.nodes))))})
+                         for p in self.particles]
+            return dumps_fields([("schema", dumps(COMPACT_MAP_SCHEMA)),
+                                 ("nodes", dumps(_node_columns(list(by_id.values()))))],
+                                self, {"particles": "[" + ",".join(particles) + "]"})
 
     @classmethod
     def from_dict(cls, data: Any) -> "MapDistribution":
         """Either encoding: v1, or compact (checked as v1 is, faults named `nodes[j].<field>`,
         `particles[i].nodes[k]`)."""
-        if not isinstance(data, dict) or data.get("schema") != COMPACT_MAP_SCHEMA:
-            return super().from_dict(data)
+        with gc_paused:
+            if not isinstance(data, dict) or data.get("schema") != COMPACT_MAP_SCHEMA:
+                return super().from_dict(data)
+            return cls._from_compact(data)
+
+    @classmethod
+    def from_json(cls, payload: bytes | str) -> "MapDistribution":
+        with gc_paused:
+            return cls.from_dict(parse_json(payload))
+
+    @classmethod
+    def _from_compact(cls, data: dict) -> "MapDistribution":
         if "nodes" not in data:
             raise WireError("nodes", "is required")
         table = _node_table(data["nodes"])
@@ -423,22 +433,23 @@ class NodeTexts:
 
 COMPACT_MAP_SCHEMA = "langmap.map.compact/1"
 _TEXT_COLUMNS = ("id", "kind", "label", "status")
-_FLOAT_COLUMNS = {"mean": 2, "cov": 4}           # float64 values per node
 
 
-def _float_column(values: list, name: str) -> str:
-    arr = np.asarray(values, dtype="<f8")
+def _float_column(values: Iterable[float], name: str) -> str:
+    arr = np.fromiter(values, dtype="<f8")
     if not np.isfinite(arr).all():
         raise WireError("", f"refusing to encode a non-finite number in the nodes' {name}")
     return base64.b64encode(arr.tobytes()).decode("ascii")
 
 
 def _node_columns(table: list[MapNode]) -> dict:
-    extents = [n.extent for n in table]
-    columns = {name: [getattr(n, name) for n in table] for name in _TEXT_COLUMNS}
-    columns.update({name: _float_column([getattr(n, name) for n in table], name) for name in _FLOAT_COLUMNS})
+    flat = itertools.chain.from_iterable
+    extents = list(map(operator.attrgetter("extent"), table))
+    columns = {name: list(map(operator.attrgetter(name), table)) for name in _TEXT_COLUMNS}
+    columns["mean"] = _float_column(flat(map(operator.attrgetter("mean"), table)), "mean")
+    columns["cov"] = _float_column(flat(flat(map(operator.attrgetter("cov"), table))), "cov")
     columns["extent"] = [-1 if e is None else len(e) for e in extents]         # points per node, -1: none
-    columns["extent_points"] = _float_column([p for e in extents if e for p in e], "extent")
+    columns["extent_points"] = _float_column(flat(flat(filter(None, extents))), "extent")
     return columns
 
 

@@ -15,8 +15,10 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import gc
 import json
 import math
+import threading
 import types
 import typing
 from typing import Any, Callable, Iterable, Optional, Union
@@ -59,6 +61,34 @@ def parse_json(payload: bytes | str) -> Any:
         raise WireError("", "payload is nested too deeply") from None
     except ValueError as exc:   # an integer of more digits than Python converts
         raise WireError("", f"payload is not acceptable JSON ({exc})") from None
+
+
+class _GcPause:
+    """Cyclic GC held off while a large message is built or read (nested and threads share it).
+
+    Decoding a map distribution allocates tens of thousands of tuples and dataclasses, none in a
+    cycle; each allocation burst triggers collections that traverse the whole heap, which made a
+    decode take 12-60 ms instead of 12 (bench loop). Collection resumes when the last one leaves."""
+
+    def __init__(self):
+        self._lock = threading.Lock()
+        self._depth, self._was_enabled = 0, False
+
+    def __enter__(self):
+        with self._lock:
+            if self._depth == 0:
+                self._was_enabled = gc.isenabled()
+                gc.disable()
+            self._depth += 1
+
+    def __exit__(self, *exc):
+        with self._lock:
+            self._depth -= 1
+            if self._depth == 0 and self._was_enabled:
+                gc.enable()
+
+
+gc_paused = _GcPause()
 
 
 def _type_name(tp: Any) -> str:

@@ -14,7 +14,7 @@ from typing import Any, Mapping, Optional
 import gtsam
 import numpy as np
 
-from bridge.schema import encode
+from bridge.schema import encode, gc_paused
 from bridge.messages import (Annotations, MapDistribution, MapNode, NodeTexts, Observation,
                              Particle as WireParticle, RobotEstimate)
 
@@ -191,24 +191,29 @@ class Mapper:
     def distribution(self) -> MapDistribution:
         """The wire view of the distribution (DESIGN.md map distribution), cached until the next fold."""
         if self._latest is None:
-            weights = self.weights()
-            particles = [WireParticle(weight=float(w), nodes=self._nodes(p), edges=list(p.edges))
-                         for p, w in zip(self.particles, weights)]
-            self._latest = MapDistribution(seq=self.seq, observation_seq=self.observation_seq, stamp=self.stamp,
-                                           ess=self.ess, robot=self.robot(), places=self.places.message(),
-                                           particles=particles, command_id=self.command_id)
+            with gc_paused:     # thousands of views, none in a cycle (bridge.schema.gc_paused)
+                self._latest = self._build_distribution()
         return self._latest
 
+    def _build_distribution(self) -> MapDistribution:
+        particles = [WireParticle(weight=float(w), nodes=self._nodes(p), edges=list(p.edges))
+                     for p, w in zip(self.particles, self.weights())]
+        return MapDistribution(seq=self.seq, observation_seq=self.observation_seq, stamp=self.stamp, ess=self.ess,
+                               robot=self.robot(), places=self.places.message(), particles=particles,
+                               command_id=self.command_id)
+
     def payload(self, form: str = "v1") -> str:
-        """The distribution's JSON, `v1` (`MapDistribution.to_json`, the stream's) or `compact`
-        (`to_compact_json`), built once per update from node texts kept across updates."""
+        """The distribution's JSON, `v1` (`MapDistribution.to_json`, the stream's; from node texts
+        kept across updates) or `compact` (`to_compact_json`), each built once per update."""
         if form not in PAYLOAD_FORMS:
             raise ValueError(f"format: must be one of {', '.join(PAYLOAD_FORMS)}, got {form!r}")
         if form not in self._payloads:
-            if not self._payloads:
-                self._texts = self._texts.renewed()
             dist = self.distribution()
-            self._payloads[form] = dist.to_compact_json(self._texts) if form == "compact" else dist.to_json(self._texts)
+            if form == "compact":
+                self._payloads[form] = dist.to_compact_json()
+            else:
+                self._texts = self._texts.renewed()     # keeps the texts of nodes still in use
+                self._payloads[form] = dist.to_json(self._texts)
         return self._payloads[form]
 
     def label_view(self, label: str) -> dict:
