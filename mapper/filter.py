@@ -70,8 +70,10 @@ def _merge_extent(old: Optional[np.ndarray], new: np.ndarray) -> np.ndarray:
         return new
 
 
-def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, list[Optional[int]], list[tuple[int, int]]]:
-    """Extend a copy of `track` with this step's factors; returns it, the new detection keys and the new (region index, key)s."""
+def _solve(track: Track, proposal: Proposal, obs, config: dict, hand_over: bool
+           ) -> tuple[Track, list[Optional[int]], list[tuple[int, int]]]:
+    """Extend `track` with this step's factors (`hand_over`: the last solve from it, see Track.extended);
+    returns the new Track, the new detection keys and the new (region index, key)s."""
     noise = config["noise"]
     graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
     odo, pose = obs.odometry, proposal.pose
@@ -118,7 +120,7 @@ def _solve(track: Track, proposal: Proposal, obs, config: dict) -> tuple[Track, 
         if index == CURRENT:
             current = key
     new = track.extended(graph, values, track.poses + (stay is None), landmarks, objects, regions, current,
-                         measured, stay)
+                         measured, stay, hand_over)
     if (track.updates + 1) % noise["covariance_refresh"]:
         new.inherit_covariances(track, {key for key in det_keys if key is not None} |
                                 {a.key for a in proposal.assignments if a.kind == OBSERVED})
@@ -201,13 +203,15 @@ def _apply(proposal: Proposal, track: Track, det_keys, new_regions, obs) -> tupl
 
 
 def update_metric(proposals: list[Proposal], obs, config: dict) -> list[tuple[Particle, list[str], float]]:
-    """Bayesian update of the Gaussian metric map: one ISAM2 solve per distinct signature."""
+    """Bayesian update of the Gaussian metric map: one ISAM2 solve per distinct signature, in
+    order of first appearance; the last solve from a Track takes its ISAM2 instead of a copy."""
+    signatures = [prop.signature() for prop in proposals]
+    last = {sig[0]: sig for sig in dict.fromkeys(signatures)}   # id(track) → its last distinct signature
     solved: dict[tuple, tuple] = {}
     out = []
-    for prop in proposals:
-        sig = prop.signature()
+    for prop, sig in zip(proposals, signatures):
         if sig not in solved:
-            solved[sig] = _solve(prop.particle.track, prop, obs, config)
+            solved[sig] = _solve(prop.particle.track, prop, obs, config, last[sig[0]] == sig)
         q, observed_now = _apply(prop, *solved[sig], obs)
         out.append((q, observed_now, prop.log_lik))
     return out

@@ -82,7 +82,8 @@ class Track:
     def __init__(self, isam: gtsam.ISAM2, poses: int, landmarks: int, objects: dict[int, str],
                  regions: dict[int, tuple[str, Optional[np.ndarray]]], current_region: Optional[int],
                  relinearize: float):
-        self.isam = isam
+        self._isam: Optional[gtsam.ISAM2] = isam
+        self._handed: Optional[tuple[gtsam.ISAM2, int]] = None   # (the ISAM2 given away, our factor count)
         self.relinearize = relinearize      # ISAM2 relinearization threshold (to rebuild the solver)
         self.poses = poses                  # X(0) .. X(poses-1)
         self.landmarks = landmarks          # next landmark index (L and R share the counter)
@@ -112,13 +113,39 @@ class Track:
         isam.update(graph, values)
         return cls(isam, 1, 0, {}, {}, None, noise["isam_relinearize_threshold"])
 
+    @property
+    def isam(self) -> gtsam.ISAM2:
+        """The solver; rebuilt from this Track's factors if it was handed to a child (`extended`)."""
+        if self._isam is None:
+            self._isam = _rebuilt(self._factors(), self.estimate, self.relinearize)
+            self._handed = None
+        return self._isam
+
+    def _factors(self) -> gtsam.NonlinearFactorGraph:
+        if self._isam is not None:
+            return self._isam.getFactorsUnsafe()
+        isam, count = self._handed   # a solver only appends: our factors are its first `count`
+        factors, ours = isam.getFactorsUnsafe(), gtsam.NonlinearFactorGraph()
+        for i in range(count):
+            ours.push_back(factors.at(i))
+        return ours
+
     def extended(self, graph: gtsam.NonlinearFactorGraph, values: gtsam.Values, poses: int, landmarks: int,
                  objects: dict, regions: dict, current_region: Optional[int], measured: dict,
-                 at: Optional[tuple[int, gtsam.Pose2, np.ndarray]] = None) -> "Track":
+                 at: Optional[tuple[int, gtsam.Pose2, np.ndarray]] = None, hand_over: bool = False) -> "Track":
         """A new Track: a copy of this ISAM2 with the factors added (this one is left as it was).
 
-        `at` = (keyframe, offset, offset covariance) when the robot stays on an existing keyframe."""
-        isam = gtsam.ISAM2(self.isam)
+        `at` = (keyframe, offset, offset covariance) when the robot stays on an existing keyframe.
+        `hand_over`: the last Track built from this one in a fold takes the ISAM2 itself, not a
+        copy (copying and freeing it cost more than the update; the result is the same). This
+        Track keeps its estimate and cached marginals, so what it shows is unchanged; only if it
+        is extended or queried for a new marginal again (a fold that failed after its solves) is
+        its solver rebuilt from its factors, equal to the original to round-off (as on restore)."""
+        if hand_over:
+            isam = self.isam
+            self._handed, self._isam = (isam, isam.getFactorsUnsafe().size()), None
+        else:
+            isam = gtsam.ISAM2(self.isam)
         isam.update(graph, values)
         new = Track(isam, poses, landmarks, objects, regions, current_region, self.relinearize)
         new.measured, new.updates, new.keyframed = measured, self.updates + 1, at is None
@@ -139,8 +166,8 @@ class Track:
 
     def __getstate__(self) -> dict:
         """Pickle the factors and the estimate: an ISAM2 does not pickle (DESIGN.md GTSAM facts)."""
-        state = dict(self.__dict__)
-        state["isam"] = self.isam.getFactorsUnsafe()
+        state = {k: v for k, v in self.__dict__.items() if k not in ("_isam", "_handed")}
+        state["isam"] = self._factors()
         return state
 
     def __setstate__(self, state: dict) -> None:
@@ -150,9 +177,8 @@ class Track:
         the rebuilt ISAM2 agrees with the original to round-off, which is why the daemon continues
         from the restored copy of each snapshot it writes (mapper/persist.py)."""
         graph = state.pop("isam")
-        self.__dict__.update(state)
-        self.isam = _solver(self.relinearize)
-        self.isam.update(graph, self.estimate)
+        self.__dict__.update({"_of_tag": {}, **state})
+        self._isam, self._handed = _rebuilt(graph, self.estimate, self.relinearize), None
 
     def inherit_covariances(self, parent: "Track", measured: set) -> None:
         """Take the parent's landmark covariances for landmarks not measured in this update.
@@ -203,6 +229,12 @@ def _solver(relinearize: float) -> gtsam.ISAM2:
     params = gtsam.ISAM2Params()
     params.setRelinearizeThreshold(relinearize)
     return gtsam.ISAM2(params)
+
+
+def _rebuilt(factors: gtsam.NonlinearFactorGraph, estimate: gtsam.Values, relinearize: float) -> gtsam.ISAM2:
+    isam = _solver(relinearize)
+    isam.update(factors, estimate)
+    return isam
 
 
 def landmark_key(kind: str, index: int) -> int:

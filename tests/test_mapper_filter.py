@@ -3,6 +3,7 @@ determinism per seed, and bad input that changes nothing (thesis §5.3, Eq. 5.11
 
 import math
 
+import gtsam
 import numpy as np
 import pytest
 
@@ -243,3 +244,48 @@ def test_region_cases_same_revisit_transition():
         assert (ids["hallway"], ids["office"], "connected") in p.edges
     assert mapper.particles[0].track.current_region == next(
         n.key for n in mapper.particles[0].nodes.values() if n.label == "office")
+
+
+def test_a_fold_failing_after_its_solves_changes_nothing_and_the_handed_over_solvers_rebuild():
+    """The last solve from a Track takes its ISAM2 (no copy); if the fold then fails, the old
+    particles still show the same, and continue (solver rebuilt from their factors) as a clean run."""
+    clean, dirty = Mapper({"particles": 8}, seed=5), Mapper({"particles": 8}, seed=5)
+    robot = ScriptedRobot(CONES)
+    first = [robot.move(pose) for pose in [(0, 0, 0), (1.0, 0.5, 0.2), (2.0, 1.0, 0.0)]]
+    for m in (clean, dirty):
+        for obs in first:
+            m.fold_observation(obs)
+        m.fold_annotations(HYDRANT_BEHIND_CONE)
+    sigma = dirty.config["noise"]["hypothesis_sigma"]
+
+    def shown(m):
+        return [(p.log_weight, [(i, *map(np.ndarray.tolist, p.marginal(i, sigma))) for i in sorted(p.nodes)])
+                for p in m.particles]
+
+    before = shown(dirty)
+    factors = [p.track.isam.getFactorsUnsafe().size() for p in dirty.particles]
+    original = pf.negative_information
+
+    def failing(*args, **kwargs):
+        raise RuntimeError("failed after the solves")
+
+    nxt = robot.move((3.0, 0.0, -0.3))
+    pf.negative_information = failing
+    try:
+        with pytest.raises(RuntimeError):
+            dirty.fold_observation(nxt)
+    finally:
+        pf.negative_information = original
+    assert any(p.track._isam is None for p in dirty.particles)          # handed over, not copied
+    assert shown(dirty) == before
+    assert [p.track.isam.getFactorsUnsafe().size() for p in dirty.particles] == factors
+    track = dirty.particles[0].track
+    rebuilt = track.isam.calculateEstimate()
+    assert all(np.allclose(rebuilt.atPose2(k).matrix(), track.estimate.atPose2(k).matrix(), atol=1e-6)
+               for k in rebuilt.keys() if gtsam.Symbol(k).chr() == ord("x"))
+    for m in (clean, dirty):
+        m.fold_observation(nxt)
+    for a, b in zip(clean.distribution().particles, dirty.distribution().particles):
+        assert a.weight == pytest.approx(b.weight, rel=1e-6)
+        assert [n.id for n in a.nodes] == [n.id for n in b.nodes]
+        assert np.allclose([n.mean for n in a.nodes], [n.mean for n in b.nodes], atol=1e-6)
