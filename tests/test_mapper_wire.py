@@ -5,6 +5,7 @@ import math
 import queue
 import random
 
+import numpy as np
 import pytest
 import zenoh
 
@@ -208,3 +209,82 @@ def test_langmap_mapper_serves_until_interrupted():
         out, err = proc.communicate(timeout=20)
     assert proc.returncode in (0, 130), err
     assert "7 particles" in out
+
+
+# ---------------------------------------------------------------- the wire view and its encodings
+
+def _folded_mapper(steps):
+    from mapper import Mapper
+
+    mapper = Mapper({"particles": 24}, seed=3)
+    robot = ScriptedRobot([("cone", *CONE_A), ("cone", *CONE_B), ("hydrant", *HYDRANT)])
+    poses = [(0.0, 0.0, 0.0), (1.0, 0.5, 0.2), (2.0, 1.5, 0.3), (3.0, 2.5, -0.3), (4.5, 1.5, -1.2), (5.0, -0.5, -1.57)]
+    mapper.fold_observation(robot.move(poses[0]))
+    mapper.fold_annotations(ANNOTATIONS)
+    yield mapper
+    for pose in poses[1:steps]:
+        mapper.fold_observation(robot.move(pose))
+        yield mapper
+
+
+def test_cached_views_equal_fresh_marginals_and_are_reused():
+    """A view (observed or hypothesized) is what Particle.marginal gives now, and is built once."""
+    hypothesized = 0
+    for mapper in _folded_mapper(6):
+        sigma = mapper.config["noise"]["hypothesis_sigma"]
+        dist = mapper.distribution()
+        for p, wire in zip(mapper.particles, dist.particles):
+            for node, view in zip(p.nodes.values(), wire.nodes):
+                mean, cov = p.marginal(node.id, sigma)
+                assert (view.id, view.status) == (node.id, node.status)
+                assert view.mean == (float(mean[0]), float(mean[1]))
+                assert np.allclose(view.cov, 0.5 * (cov + cov.T), rtol=0, atol=0)
+                hypothesized += node.key is None
+        mapper._latest = None                       # rebuilt: every view comes from the caches
+        again = mapper.distribution()
+        assert all(a is b for p, q in zip(dist.particles, again.particles) for a, b in zip(p.nodes, q.nodes))
+    assert hypothesized > 0
+
+
+def test_a_moved_hypothesis_gets_a_new_view():
+    mapper = next(_folded_mapper(1))
+    p = next(p for p in mapper.particles if any(n.key is None for n in p.nodes.values()))
+    node = next(n for n in p.nodes.values() if n.key is None)
+    before = next(v for v in mapper._nodes(p) if v.id == node.id)
+    node.offset = node.offset + 1.0                # the filter moves hypotheses in place (Particle.remove)
+    after = next(v for v in mapper._nodes(p) if v.id == node.id)
+    assert after.mean == pytest.approx((before.mean[0] + 1.0, before.mean[1] + 1.0))
+
+
+def test_payloads_are_the_distribution_in_either_form_built_once_per_update():
+    import pickle
+
+    from bridge.schema import dumps
+
+    for mapper in _folded_mapper(3):
+        dist = mapper.distribution()
+        v1, compact = mapper.payload(), mapper.payload("compact")
+        assert v1 == dumps(dist.to_dict()) and mapper.payload() is v1
+        assert MapDistribution.from_json(v1) == dist == MapDistribution.from_json(compact)
+        restored = pickle.loads(pickle.dumps(mapper))
+        assert restored.payload() == v1 and restored.payload("compact") == compact
+    with pytest.raises(ValueError, match="format"):
+        mapper.payload("xml")
+
+
+def test_compact_query_decodes_to_the_v1_one_and_bad_formats_change_nothing(wire):
+    service, client, stream, errors = wire
+    robot = ScriptedRobot([("cone", *CONE_A), ("cone", *CONE_B)])
+    client.put(keys.observations(), robot.move((0.0, 0.0, 0.0)))
+    client.put(keys.annotations(), ANNOTATIONS)
+    wait_until(lambda: service.mapper.command_id == "c7" and service.mapper.observation_seq == 0, timeout=10)
+    ok, v1 = query(client, keys.map_query())
+    ok_c, compact = query(client, keys.map_query() + "?format=compact")
+    assert ok and ok_c and len(compact) < len(v1)
+    assert MapDistribution.from_json(compact) == MapDistribution.from_json(v1)
+    assert query(client, keys.map_query() + "?format=v1") == (True, v1)
+    for selector, words in [("?format=xml", "format"), ("?format=compact;summary", "format applies"),
+                            ("?format=compact;label=cone", "format applies")]:
+        ok, payload = query(client, keys.map_query() + selector)
+        assert not ok and words in ErrorReport.from_json(payload).reason
+    assert query(client, keys.map_query()) == (True, v1)
