@@ -9,6 +9,7 @@ that peers may add fields without breaking older readers.
 from __future__ import annotations
 
 import base64
+import functools
 import itertools
 import math
 import operator
@@ -44,14 +45,18 @@ def _positive(values, field_name: str, count: int) -> None:
 
 
 def _covariance(cov, field_name: str) -> None:
+    """Square, non-negative variances, symmetric (field names formatted only for a fault: a
+    distribution checks thousands)."""
     n = len(cov)
     for i, row in enumerate(cov):
-        _need(len(row) == n, f"{field_name}[{i}]", f"must have {n} entries")
+        if len(row) != n:
+            raise WireError(f"{field_name}[{i}]", f"must have {n} entries")
     for i in range(n):
-        _need(cov[i][i] >= 0, f"{field_name}[{i}][{i}]", "a variance must not be negative")
+        if not cov[i][i] >= 0:
+            raise WireError(f"{field_name}[{i}][{i}]", "a variance must not be negative")
         for j in range(i):
-            _need(math.isclose(cov[i][j], cov[j][i], rel_tol=1e-6, abs_tol=1e-9),
-                  f"{field_name}[{i}][{j}]", "covariance must be symmetric")
+            if not math.isclose(cov[i][j], cov[j][i], rel_tol=1e-6, abs_tol=1e-9):
+                raise WireError(f"{field_name}[{i}][{j}]", "covariance must be symmetric")
 
 
 # ---------------------------------------------------------------- command
@@ -302,6 +307,36 @@ class MapNode:
             return None
         return key + (points,)
 
+    @classmethod
+    def from_wire_key(cls, key: tuple) -> Optional["MapNode"]:
+        """The node a `wire_key` stands for when it is plainly valid; None when any field needs
+        the generic decoder's look (which then names the fault)."""
+        id_, kind, label, status, *numbers, points = key
+        literals = _node_literals()
+        if not (type(id_) is str and type(label) is str and len(id_) <= MAX_STRING and len(label) <= MAX_STRING
+                and kind in literals["kind"] and status in literals["status"]
+                and not set(map(type, numbers)) - _NUMBER_TYPES
+                and (points is None or len(points) <= MAX_LIST)):
+            return None
+        try:
+            if not math.isfinite(sum(numbers) + (0.0 if points is None else sum(itertools.chain.from_iterable(points)))):
+                return None
+        except OverflowError:
+            return None
+        m0, m1, c00, c01, c10, c11 = map(float, numbers)
+        node = cls(id_, kind, label, status, (m0, m1), ((c00, c01), (c10, c11)),
+                   None if points is None else [(float(x), float(y)) for x, y in points])
+        try:
+            node.validate()
+        except WireError:
+            return None
+        return node
+
+
+@functools.cache
+def _node_literals() -> dict[str, tuple]:
+    return {name: typing.get_args(hint) for name, hint, _ in schema_of(MapNode)}
+
 
 _NUMBER_TYPES = {int, float}          # never bool: True == 1 would merge a bad node into a good one
 _KEY_TYPES = _NUMBER_TYPES | {str}
@@ -497,10 +532,9 @@ def _node_table(columns: Any) -> list[MapNode]:
     cov = _floats_of(columns, "cov", 4 * n).reshape(n, 2, 2)
     points = _floats_of(columns, "extent_points", 2 * int(sizes.sum())).reshape(-1, 2)
 
-    hints = {name: hint for name, hint, _ in schema_of(MapNode)}
     doubt = np.zeros(n, dtype=bool)
     for name, values in text.items():
-        allowed = typing.get_args(hints[name])
+        allowed = _node_literals()[name]
         if allowed:
             doubt |= _column_doubts(values, lambda v: type(v) is str and v in allowed,
                                     lambda vs: set(map(type, vs)) <= {str} and set(vs) <= set(allowed))

@@ -8,7 +8,8 @@ naming the offending field ("detections[3].x").
 
 A dataclass with a `wire_key(value)` static method is interned: within one message, JSON
 objects with equal keys (or the very same object) decode once and share the result (a map
-distribution's particles mostly hold the same observed nodes).
+distribution's particles mostly hold the same observed nodes); its `from_wire_key(key)` may
+build a plainly valid one without the generic walk.
 """
 
 from __future__ import annotations
@@ -262,8 +263,11 @@ def _dataclass(cls: type) -> Decoder:
     if key_of is None:
         return build
 
+    made_of = getattr(cls, "from_wire_key", None)
+
     def interned(value, path, memo):
-        """The same JSON object, or one with an equal `wire_key`, decodes once per message."""
+        """The same JSON object, or one with an equal `wire_key`, decodes once per message.
+        `from_wire_key(key)` may build it straight from the key (None: it cannot vouch for it)."""
         shared = memo.setdefault(cls, {})
         obj = shared.get(id(value))
         if obj is not None:
@@ -271,7 +275,9 @@ def _dataclass(cls: type) -> Decoder:
         key = key_of(value)
         obj = None if key is None else shared.get(key)
         if obj is None:
-            obj = build(value, path, memo)
+            obj = made_of(key) if key is not None and made_of is not None else None
+            if obj is None:
+                obj = build(value, path, memo)
             if key is not None:
                 shared[key] = obj
         shared[id(value)] = obj   # `value` lives in the message being decoded, so its id stays unique
