@@ -184,6 +184,7 @@ def test_fuzz_of_bad_payloads_changes_nothing_and_the_daemon_keeps_answering(wir
 
 
 def test_langmap_mapper_serves_until_interrupted():
+    import select
     import signal
     import subprocess
     import sys
@@ -204,11 +205,14 @@ def test_langmap_mapper_serves_until_interrupted():
 
             answer = wait_until(summary, timeout=20.0)
             assert answer["particles"] == 7 and answer["observation_seq"] == -1
+            # the banner follows serve(), which already answers: read it before interrupting
+            assert select.select([proc.stdout], [], [], 20.0)[0], "no banner on stdout"
+            banner = proc.stdout.readline()
     finally:
         proc.send_signal(signal.SIGINT)
         out, err = proc.communicate(timeout=20)
     assert proc.returncode in (0, 130), err
-    assert "7 particles" in out
+    assert "7 particles" in banner
 
 
 # ---------------------------------------------------------------- the wire view and its encodings
