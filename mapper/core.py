@@ -91,10 +91,14 @@ class Mapper:
         return Context(self.models, self.unanchored, self.space, self.rng, self.config)
 
     def _transaction(self, step):
-        """Run `step` on the current state; on any error restore the random state and re-raise."""
+        """Run `step` on the current state; on any error restore the random state and re-raise.
+
+        Cyclic GC is held off meanwhile: a fold allocates tens of thousands of short-lived
+        arrays and tuples (none in a cycle) whose collections otherwise traverse the heap."""
         rng_state = copy.deepcopy(self.rng.bit_generator.state)
         try:
-            return step()
+            with gc_paused:
+                return step()
         except Exception:
             self.rng.bit_generator.state = rng_state
             raise

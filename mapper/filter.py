@@ -21,8 +21,8 @@ from scipy.spatial import ConvexHull, QhullError
 from . import grounding
 from .footprint import Footprint, ObservedSpace
 from .observe import (HYPOTHESIZED, NEW, OBSERVED, Assignment, associate, bearing_range_noise,
-                      CURRENT, detection_in_map, extent_in_map, negative_information, observed_candidates,
-                      predict_pose, region_cases)
+                      CURRENT, Motion, detections_in_map, extent_in_map, negative_information,
+                      observed_candidates, predict_pose, region_cases)
 from .particles import Node, Particle, Track, landmark_key, tag
 
 
@@ -45,12 +45,13 @@ class Proposal:
 def propose(particles: list[Particle], obs, config: dict, rng: np.random.Generator) -> list[Proposal]:
     """Eq. 5.10/5.12: the motion node, then a sampled association per detection and the region case."""
     gate = config["association"]["gate_chi2"]
+    motion = Motion.of(obs)
     per_track: dict[int, tuple] = {}
     out = []
     for p in particles:
         if id(p.track) not in per_track:   # what depends on the observed structure only: once per Track
-            pose, cov = predict_pose(p.track, obs.odometry)
-            dets = [(d.label, *detection_in_map(pose, cov, d)) for d in obs.detections]
+            pose, cov = predict_pose(p.track, motion)
+            dets = detections_in_map(pose, cov, motion)
             observed = [observed_candidates(p.track, z, z_cov, label, gate) for label, z, z_cov in dets]
             per_track[id(p.track)] = (pose, dets, observed, region_cases(p.track, pose, obs))
         pose, dets, observed, regions = per_track[id(p.track)]
@@ -70,18 +71,18 @@ def _merge_extent(old: Optional[np.ndarray], new: np.ndarray) -> np.ndarray:
         return new
 
 
-def _solve(track: Track, proposal: Proposal, obs, config: dict, hand_over: bool
+def _solve(track: Track, proposal: Proposal, obs, motion: Motion, config: dict, hand_over: bool
            ) -> tuple[Track, list[Optional[int]], list[tuple[int, int]]]:
     """Extend `track` with this step's factors (`hand_over`: the last solve from it, see Track.extended);
     returns the new Track, the new detection keys and the new (region index, key)s."""
     noise = config["noise"]
     graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
-    odo, pose = obs.odometry, proposal.pose
+    pose = proposal.pose
     k, stay, measured = _keyframe(track, pose, obs, config)
     if stay is None:   # a new keyframe X(k), reached from the robot's keyframe by the offset and this step
-        step = track.offset.compose(gtsam.Pose2(odo.dx, odo.dy, odo.dtheta))
+        step = track.offset.compose(motion.step)
         graph.add(gtsam.BetweenFactorPose2(X(track.base), X(k), step, gtsam.noiseModel.Diagonal.Sigmas(
-            _step_sigma(track, odo))))  # odometry since the keyframe
+            _step_sigma(track, motion))))  # odometry since the keyframe
         values.insert(X(k), pose)
     offset = gtsam.Pose2() if stay is None else stay[1]
     landmarks, objects = track.landmarks, dict(track.objects)
@@ -152,10 +153,10 @@ def _keyframe(track: Track, pose: gtsam.Pose2, obs, config: dict) -> tuple[int, 
     return track.poses, None, measured
 
 
-def _step_sigma(track: Track, odo) -> np.ndarray:
+def _step_sigma(track: Track, motion: Motion) -> np.ndarray:
     """Sigmas of the odometry from the keyframe: the offset's covariance carried through this step."""
-    adj = gtsam.Pose2(odo.dx, odo.dy, odo.dtheta).inverse().AdjointMap()
-    return np.sqrt(np.diag(adj @ track.offset_cov @ adj.T) + np.square(odo.sigma))
+    adj = motion.adjoint
+    return np.sqrt(np.diag(adj @ track.offset_cov @ adj.T) + np.diag(motion.noise))
 
 
 def _from_keyframe(det, offset: gtsam.Pose2, offset_cov: Optional[np.ndarray]) -> tuple[float, float, list]:
@@ -207,11 +208,12 @@ def update_metric(proposals: list[Proposal], obs, config: dict) -> list[tuple[Pa
     order of first appearance; the last solve from a Track takes its ISAM2 instead of a copy."""
     signatures = [prop.signature() for prop in proposals]
     last = {sig[0]: sig for sig in dict.fromkeys(signatures)}   # id(track) → its last distinct signature
+    motion = Motion.of(obs)
     solved: dict[tuple, tuple] = {}
     out = []
     for prop, sig in zip(proposals, signatures):
         if sig not in solved:
-            solved[sig] = _solve(prop.particle.track, prop, obs, config, last[sig[0]] == sig)
+            solved[sig] = _solve(prop.particle.track, prop, obs, motion, config, last[sig[0]] == sig)
         q, observed_now = _apply(prop, *solved[sig], obs)
         out.append((q, observed_now, prop.log_lik))
     return out

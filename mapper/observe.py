@@ -32,20 +32,41 @@ class Assignment:
     key: Optional[int] = None
 
 
-def predict_pose(track: Track, odometry) -> tuple[gtsam.Pose2, np.ndarray]:
+@dataclass(frozen=True)
+class Motion:
+    """A step's odometry and detections in the form the motion and sensor models use: the same
+    for every Track, so built once per observation. `detections` are (label, (x, y), (-y, x),
+    sensor covariance) in the robot frame."""
+
+    step: gtsam.Pose2
+    adjoint: np.ndarray        # of the inverse step: carries a covariance through the step
+    noise: np.ndarray          # odometry covariance
+    detections: tuple
+
+    @classmethod
+    def of(cls, obs) -> "Motion":
+        odo = obs.odometry
+        step = gtsam.Pose2(odo.dx, odo.dy, odo.dtheta)
+        dets = tuple((d.label, np.array([d.x, d.y]), np.array([-d.y, d.x]), np.diag(np.square(d.sigma)))
+                     for d in obs.detections)
+        return cls(step, step.inverse().AdjointMap(), np.diag(np.square(odo.sigma)), dets)
+
+
+def predict_pose(track: Track, motion: Motion) -> tuple[gtsam.Pose2, np.ndarray]:
     """The motion step of Eq. 5.10: X(k+1) = X(k) ⊕ u with its propagated 3x3 covariance."""
-    step = gtsam.Pose2(odometry.dx, odometry.dy, odometry.dtheta)
-    adj = step.inverse().AdjointMap()
-    cov = adj @ track.pose_cov() @ adj.T + np.diag(np.square(odometry.sigma))
-    return track.pose().compose(step), cov
+    cov = motion.adjoint @ track.pose_cov() @ motion.adjoint.T + motion.noise
+    return track.pose().compose(motion.step), cov
 
 
-def detection_in_map(pose: gtsam.Pose2, pose_cov: np.ndarray, det) -> tuple[np.ndarray, np.ndarray]:
-    """A robot-frame detection as a map-frame point with covariance (sensor + pose uncertainty)."""
+def detections_in_map(pose: gtsam.Pose2, pose_cov: np.ndarray, motion: Motion) -> list[tuple]:
+    """The step's robot-frame detections as (label, map-frame point, covariance): sensor + pose uncertainty."""
     rot = rotation(pose.theta())
-    point = np.asarray(pose.transformFrom(np.array([det.x, det.y])), dtype=float)
-    jac = np.hstack([rot, (rot @ np.array([-det.y, det.x]))[:, None]])
-    return point, rot @ np.diag(np.square(det.sigma)) @ rot.T + jac @ pose_cov @ jac.T
+    out = []
+    for label, xy, perp, sensor_cov in motion.detections:
+        point = np.asarray(pose.transformFrom(xy), dtype=float)
+        jac = np.hstack([rot, (rot @ perp)[:, None]])
+        out.append((label, point, rot @ sensor_cov @ rot.T + jac @ pose_cov @ jac.T))
+    return out
 
 
 def bearing_range_noise(x: float, y: float, sigma) -> gtsam.noiseModel.Base:
