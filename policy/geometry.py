@@ -1,12 +1,19 @@
-"""Path geometry for the §3.4 features: shape of a place-graph path and its relation to points.
+"""Path geometry for the §3.4 features: the shapes of shortest paths and their relation to points.
 
-Pure numpy over one polyline and many landmark points, so the features of every action
-in every particle are computed without Python loops over particles.
+Every action's path is measured from the same place (the SDC's start, Fig. 3.8), so all of
+them are branches of one shortest-path tree. `PathTree` walks that tree once, level by
+level, and gives every place's path shape and the projection of every landmark point onto
+every place's path (places × points) without a Python loop over paths or points: a path's
+closest segment to a point is its parent path's, unless its own last segment is strictly
+closer (the first closest segment wins, as along a single polyline).
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+MOVING = 1e-9           # m; a path step shorter than this does not change the heading
+MIN_SEGMENT2 = 1e-12    # m²; floor of a segment's squared length in the projection
 
 
 def wrap(angle):
@@ -14,45 +21,81 @@ def wrap(angle):
     return (np.asarray(angle) + np.pi) % (2 * np.pi) - np.pi
 
 
-def path_shape(points: np.ndarray, start_heading: float) -> dict:
-    """Length, total and net heading change relative to the start heading, displacement in the
-    start frame (forward, left), and the final heading (the start heading for an empty path)."""
-    steps = np.diff(points, axis=0)
-    lengths = np.hypot(steps[:, 0], steps[:, 1])
-    moving = lengths > 1e-9
-    headings = np.arctan2(steps[moving, 1], steps[moving, 0])
-    if headings.size:
-        turns = wrap(np.diff(np.concatenate([[start_heading], headings])))
-        final = float(headings[-1])
-    else:
-        turns = np.zeros(0)
-        final = float(start_heading)
-    d = points[-1] - points[0]
-    c, s = np.cos(start_heading), np.sin(start_heading)
-    return {
-        "length": float(lengths.sum()),
-        "total_turn": float(np.abs(turns).sum()),
-        "net_turn": float(wrap(final - start_heading)),
-        "forward": float(c * d[0] + s * d[1]),
-        "left": float(-s * d[0] + c * d[1]),
-        "final_heading": final,
-    }
+def tree_levels(parent: np.ndarray, root: int) -> list[np.ndarray]:
+    """The places at depth 1, 2, ... below `root` (parents are at the previous level);
+    places whose parent chain does not reach the root belong to no level."""
+    levels, current = [], np.array([root])
+    while current.size:
+        current = np.flatnonzero(np.isin(parent, current))
+        if current.size:
+            levels.append(current)
+    return levels
 
 
-def project(points: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """For each point in q (n×2): arc length along the polyline of its closest point, and the
-    distance to it. A single-point polyline projects everything to arc length 0."""
-    if len(points) < 2:
-        return np.zeros(len(q)), np.hypot(*(q - points[0]).T)
-    a, b = points[:-1], points[1:]
-    ab = b - a
-    seg_len2 = np.maximum((ab ** 2).sum(axis=1), 1e-12)
-    rel = q[:, None, :] - a[None, :, :]                                  # n × segments × 2
-    t = np.clip((rel * ab[None]).sum(axis=2) / seg_len2[None], 0.0, 1.0)
-    closest = a[None] + t[..., None] * ab[None]
-    dist = np.hypot(*(q[:, None, :] - closest).transpose(2, 0, 1))
-    best = dist.argmin(axis=1)
-    rows = np.arange(len(q))
-    cum = np.concatenate([[0.0], np.cumsum(np.sqrt(seg_len2))])
-    arc = cum[best] + t[rows, best] * np.sqrt(seg_len2[best])
-    return arc, dist[rows, best]
+class PathTree:
+    """The shortest paths from `root` to every place, as polylines through `xy` (places × 2).
+
+    `parent` is Dijkstra's predecessor array (negative for the root and for unreachable
+    places). A place off the tree has the one-point path made of itself, as has the root.
+    Per place: `origin` (the path's first place), `length`, `total_turn`, `net_turn`,
+    `forward` and `left` (displacement in the start frame) and `final_heading` (the last
+    heading of a moving step, else `heading`).
+    """
+
+    def __init__(self, xy: np.ndarray, parent: np.ndarray, root: int, heading: float):
+        self.xy = np.asarray(xy, float).reshape(-1, 2)
+        n = len(self.xy)
+        self.parent = np.asarray(parent).astype(int)
+        self.root = int(root)
+        self.heading = float(heading)
+        self.levels = tree_levels(self.parent, self.root)
+        on_tree = np.zeros(n, dtype=bool)
+        on_tree[self.root] = True
+        for level in self.levels:
+            on_tree[level] = True
+        self.origin = np.where(on_tree, self.root, np.arange(n))
+        self.length = np.zeros(n)
+        self.total_turn = np.zeros(n)
+        self.final_heading = np.full(n, self.heading)
+        for c in self.levels:
+            p = self.parent[c]
+            step = self.xy[c] - self.xy[p]
+            seg = np.hypot(step[:, 0], step[:, 1])
+            moving = seg > MOVING
+            h = np.arctan2(step[:, 1], step[:, 0])
+            self.length[c] = self.length[p] + seg
+            self.total_turn[c] = self.total_turn[p] + np.where(moving, np.abs(wrap(h - self.final_heading[p])), 0.0)
+            self.final_heading[c] = np.where(moving, h, self.final_heading[p])
+        self.net_turn = wrap(self.final_heading - self.heading)
+        d = self.xy - self.xy[self.origin]
+        cos, sin = np.cos(self.heading), np.sin(self.heading)
+        self.forward = cos * d[:, 0] + sin * d[:, 1]
+        self.left = -sin * d[:, 0] + cos * d[:, 1]
+
+    def project(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """For every place's path and every point of q (m×2): the arc length along the path of
+        the point's closest point on it, and the distance to it (places × m). A one-point path
+        projects everything to arc length 0."""
+        q = np.asarray(q, float).reshape(-1, 2)
+        n = len(self.xy)
+        arc = np.zeros((n, len(q)))
+        lateral = np.full((n, len(q)), np.inf)      # the root's children start their own polyline
+        cum = np.zeros(n)                           # arc length at each place along its path
+        for c in self.levels:
+            p = self.parent[c]
+            a = self.xy[p]
+            ab = self.xy[c] - a
+            seg_len2 = np.maximum(ab[:, 0] * ab[:, 0] + ab[:, 1] * ab[:, 1], MIN_SEGMENT2)
+            seg_len = np.sqrt(seg_len2)
+            rx = q[None, :, 0] - a[:, 0, None]                                       # level × m
+            ry = q[None, :, 1] - a[:, 1, None]
+            t = np.clip((rx * ab[:, 0, None] + ry * ab[:, 1, None]) / seg_len2[:, None], 0.0, 1.0)
+            dist = np.hypot(q[None, :, 0] - (a[:, 0, None] + t * ab[:, 0, None]),
+                            q[None, :, 1] - (a[:, 1, None] + t * ab[:, 1, None]))
+            closer = dist < lateral[p]
+            lateral[c] = np.where(closer, dist, lateral[p])
+            arc[c] = np.where(closer, cum[p][:, None] + t * seg_len[:, None], arc[p])
+            cum[c] = cum[p] + seg_len
+        alone = self.origin == np.arange(n)
+        lateral[alone] = np.hypot(q[None, :, 0] - self.xy[alone, 0, None], q[None, :, 1] - self.xy[alone, 1, None])
+        return arc, lateral
