@@ -49,8 +49,10 @@ def _hypothesis_key(p: Particle, node: Node, sigma: float) -> tuple:
 
 
 def _cov2(cov: np.ndarray) -> tuple:
-    c = 0.5 * (cov + cov.T)
-    return ((float(c[0, 0]), float(c[0, 1])), (float(c[1, 0]), float(c[1, 1])))
+    """The symmetric part, 0.5 (C + Cᵀ), as nested tuples (in Python floats: the same IEEE sums as numpy's)."""
+    (a, b), (c, d) = cov.tolist()
+    off = 0.5 * (b + c)
+    return ((0.5 * (a + a), off), (off, 0.5 * (d + d)))
 
 
 class Mapper:
@@ -176,9 +178,8 @@ class Mapper:
                 mean, cov = p.marginal(node.id, sigma)
                 extent = p.extent(node.id)
                 view = views[cache_key] = MapNode(
-                    id=node.id, kind=node.kind, label=node.label, status=node.status,
-                    mean=(float(mean[0]), float(mean[1])), cov=_cov2(cov),
-                    extent=None if extent is None else [(float(x), float(y)) for x, y in extent])
+                    node.id, node.kind, node.label, node.status, tuple(np.asarray(mean, dtype=float).tolist()),
+                    _cov2(cov), None if extent is None else list(map(tuple, np.asarray(extent, dtype=float).tolist())))
             out.append(view)
         return out
 
