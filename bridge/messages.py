@@ -550,19 +550,23 @@ def _node_table(columns: Any) -> list[MapNode]:
     if bad_points.any():
         doubt[np.repeat(np.arange(n), sizes)[bad_points]] = True
 
-    pts, ends = list(map(tuple, points.tolist())), np.cumsum(sizes).tolist()
+    pts, ends = _pairs(points.ravel().tolist()), np.cumsum(sizes).tolist()
     extents: list = [None] * n
     for j in np.flatnonzero(np.array(counts, dtype=np.int64) >= 0).tolist():
         extents[j] = pts[ends[j] - counts[j]:ends[j]]
     nodes = list(map(MapNode, text["id"], text["kind"], text["label"], text["status"],
-                     map(tuple, mean.tolist()),
-                     zip(map(tuple, cov[:, 0, :].tolist()), map(tuple, cov[:, 1, :].tolist())), extents))
+                     _pairs(mean.ravel().tolist()), _pairs(_pairs(cov.ravel().tolist())), extents))
     for j in np.flatnonzero(doubt).tolist():   # the v1 decoder names the fault, or finds none
         row = {name: values[j] for name, values in text.items()}
         row.update(mean=mean[j].tolist(), cov=cov[j].tolist(),
                    extent=None if extents[j] is None else [list(p) for p in extents[j]])
         nodes[j] = decode(MapNode, row, f"nodes[{j}]")
     return nodes
+
+
+def _pairs(values: list) -> list[tuple]:
+    """[a, b, c, d, ...] → [(a, b), (c, d), ...]"""
+    return list(zip(values[0::2], values[1::2]))
 
 
 def _particle_of(value: Any, path: str, table: list[MapNode]) -> Particle:
