@@ -4,7 +4,8 @@ Each fold reads as the thesis' three steps: `propose` topology modifications per
 (association / grounding, Eq. 5.10–5.12), `update_metric` (one ISAM2 solve per distinct
 observed structure, shared by the particles that have it), `reweight` (Eq. 5.13, in log
 space) and `resample` (systematic, when the ESS falls below a fraction). Functions take and
-return new particles; the inputs are never modified, so a failed fold changes nothing.
+return new particles; the inputs are never modified (a Track may hand its ISAM2 to the last
+Track built from it, keeping all it shows: Track.extended), so a failed fold changes nothing.
 """
 
 from __future__ import annotations

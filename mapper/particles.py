@@ -3,8 +3,9 @@
 The metric map of the observed structure (robot Pose2 chain X(k), observed objects L(j) and
 region centroids R(j)) is a GTSAM ISAM2 held in a `Track`. Particles whose observed structure
 is identical hold the same Track; a Track is never modified once built — an update copies it
-(`gtsam.ISAM2(other)`, ~0.1 ms) and extends the copy — so a resampled copy of a particle is
-independent of its original (copy on write).
+(`gtsam.ISAM2(other)`, ~0.1 ms) and extends the copy, or, for the last update from it in a fold,
+extends its ISAM2 itself and keeps its own estimate and caches — so a resampled copy of a
+particle is independent of its original (copy on write).
 
 A hypothesized node is not in the ISAM2: it hangs from one anchor (a node or a robot pose) by
 one sampled constraint, a linear Point2 offset with isotropic noise. For such a leaf the
