@@ -68,8 +68,10 @@ class _GcPause:
     """Cyclic GC held off while a large message is built or read (nested and threads share it).
 
     Decoding a map distribution allocates tens of thousands of tuples and dataclasses, none in a
-    cycle; each allocation burst triggers collections that traverse the whole heap, which made a
-    decode take 12-60 ms instead of 12 (bench loop). Collection resumes when the last one leaves."""
+    cycle; every 700 allocations trigger a collection, and every 100th of them traverses the
+    whole heap, which made a decode take 12-60 ms instead of 12 (bench loop). Collections are
+    deferred, not skipped: the first allocation after the last pause ends runs one collection of
+    what the burst allocated (about 1 ms for a 3300-node distribution) instead of dozens."""
 
     def __init__(self):
         self._lock = threading.Lock()
