@@ -13,11 +13,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
+from math import comb
+from operator import attrgetter
 from typing import Callable, Optional, Sequence
 
 import numpy as np
+from scipy.sparse import csr_matrix
 
 from bridge.messages import SDC, MapDistribution
+from bridge.schema import gc_paused
 
 from .actions import Candidate, PlaceGraph, landmark_labels
 from .geometry import PathTree, wrap
@@ -25,6 +29,7 @@ from .geometry import PathTree, wrap
 PATH_FEATURES = ("length", "total_turn", "net_turn", "abs_net_turn", "sin_net_turn", "cos_net_turn",
                  "forward", "left", "displacement")
 KIND_FEATURES = ("explore", "backtrack", "step_length")
+KIND_CODE = {"explore": 0, "backtrack": 1, "stop": 2}     # Candidate.kind as an integer column
 LANDMARK_FEATURES = ("has_landmark", "missing_landmark", "observed", "start_distance", "end_distance",
                      "approach", "closeness", "passes", "through", "ends_facing", "ends_near", "size",
                      "uncertainty", "relation_exists", "relation_ground_observed", "all_observed",
@@ -37,6 +42,9 @@ COMBINED = ("has_landmark", "observed", "closeness", "approach", "passes", "thro
 STOP_LANDMARK = ("all_observed", "closeness_all_observed", "near_all_observed")
 # the landmark features of a particle with no instance of the action's label
 MISSING = np.eye(len(LANDMARK_FEATURES))[LANDMARK_FEATURES.index("missing_landmark")]
+# the landmark features that are 0 or 1 (their powers are themselves)
+BINARY = ("has_landmark", "missing_landmark", "observed", "passes", "through", "ends_near", "relation_exists",
+          "relation_ground_observed", "all_observed", "near_all_observed")
 
 
 @dataclass(frozen=True)
@@ -102,25 +110,20 @@ class _Nodes:
 
     def __init__(self, distribution: MapDistribution, labels: list[str]):
         label_index = {label: i for i, label in enumerate(labels)}
-        seen: dict[int, int] = {}           # id(MapNode) → its row in `own`
-        own: list[tuple] = []               # (label, x, y, observed, size, uncertainty) per node object
-        areas: dict[tuple, float] = {}      # one area per distinct extent
-        objects: list[int] = []
-        flags: list[int] = []
-        counts: list[int] = []
-        for particle in distribution.particles:
-            for n in particle.nodes:
-                row = seen.get(id(n))
-                if row is None:
-                    row = seen[id(n)] = len(own)
-                    own.append(_own_values(n, label_index, areas))
-                objects.append(row)
-            flags.extend(_relation_flags(particle) if particle.edges else [0] * len(particle.nodes))
-            counts.append(len(particle.nodes))
+        particles = distribution.particles
+        held = [n for particle in particles for n in particle.nodes]
+        counts = [len(particle.nodes) for particle in particles]
+        identity = list(map(id, held))
+        by_id = dict(zip(identity, held))                    # each node object once
+        row = {key: r for r, key in enumerate(by_id)}
+        objects = list(map(row.__getitem__, identity))
+        areas: dict[tuple, float] = {}                       # one area per distinct extent
+        own = [_own_values(n, label_index, areas) for n in by_id.values()]
+        flags = _relation_flags(particles, held, counts, np.array([own[r][3] for r in objects], dtype=bool))
         n_p, n_l = len(distribution.particles), len(labels)
         if objects:
             values, value_of = np.unique(np.array(own, float), axis=0, return_inverse=True)
-            keys, unit = np.unique(value_of.reshape(-1)[objects] * 4 + np.array(flags), return_inverse=True)
+            keys, unit = np.unique(value_of.reshape(-1)[objects] * 4 + flags, return_inverse=True)
             v = values[keys // 4]
         else:
             keys, unit, v = np.zeros(0, int), np.zeros(0, int), np.zeros((0, 6))
@@ -166,12 +169,23 @@ def _own_values(n, label_index: dict, areas: dict) -> tuple:
             np.sqrt(max(n.cov[0][0] + n.cov[1][1], 0.0)))
 
 
-def _relation_flags(particle) -> list[int]:
-    """Per node of the particle: 1 if it is the figure of a relation, + 2 if that relation's ground is observed."""
-    status = {n.id: n.status for n in particle.nodes}
-    related = {figure for figure, _ground, _relation in particle.edges}
-    grounded = {figure for figure, ground, _relation in particle.edges if status.get(ground) == "observed"}
-    return [(n.id in related) + 2 * (n.id in grounded) for n in particle.nodes]
+def _relation_flags(particles, held: list, counts: list[int], observed: np.ndarray) -> np.ndarray:
+    """Per held node: 1 if it is the figure of a relation in its particle, + 2 if that relation's
+    ground (the particle's last node of that id) is observed."""
+    edges = [(p, figure, ground) for p, particle in enumerate(particles) for figure, ground, _ in particle.edges]
+    if not edges:
+        return np.zeros(len(held), dtype=int)
+    ids = list(map(attrgetter("id"), held))
+    code = {name: i for i, name in enumerate(dict.fromkeys(ids))}
+    n_codes = len(code) + 1                                   # unknown edge ends get the spare code
+    node_key = np.repeat(np.arange(len(particles)), counts) * n_codes + np.array(list(map(code.__getitem__, ids)), int)
+    edge_p, figure, ground = np.array([(p, code.get(f, n_codes - 1), code.get(g, n_codes - 1))
+                                       for p, f, g in edges], dtype=int).T
+    status = dict(zip(node_key.tolist(), observed.tolist()))
+    ground_key = (edge_p * n_codes + ground).tolist()
+    figure_key = edge_p * n_codes + figure
+    grounded = figure_key[[status.get(g, False) for g in ground_key]]
+    return np.isin(node_key, figure_key).astype(int) + 2 * np.isin(node_key, grounded)
 
 
 def _polygon_area(poly) -> float:
@@ -220,8 +234,10 @@ class Featurizer:
         """The landmark features of the path ending at `end` in every particle: labels, particles × labels × f."""
         labels, nodes = self._nodes(distribution)
         tree, at = self.tree(graph, start), np.array([graph.index[end]])
-        per_unit = self._unit_features(tree, at, self._path_vectors(tree, at), nodes, sdc.nav_landmark is not None)
-        return labels, self._grounded(per_unit, nodes)[0][nodes.group_of]
+        choice = self._grounding(tree, at, nodes)
+        per_group = self._pair_features(tree, at, self._path_vectors(tree, at), nodes, choice,
+                                        sdc.nav_landmark is not None)
+        return labels, np.stack([v[:, 0] for v in per_group], axis=1)[nodes.group_of]
 
     def _nodes(self, distribution):
         labels = landmark_labels(distribution)
@@ -234,10 +250,15 @@ class Featurizer:
         Only the landmark features differ between particles, so their K moments are taken per
         (path end, label), over groups of particles that ground the label alike, for all path
         ends at once (one shortest-path tree from the SDC's start), and the rest is assembled
-        around them; the moments
-        of a combination (landmark feature × similarity, the similarity fixed per label) are the
-        landmark feature's moments times the similarity's power.
+        around them; the moments of a combination (landmark feature × similarity, the similarity
+        fixed per label) are the landmark feature's moments times the similarity's power. Cyclic
+        GC is held off meanwhile: thousands of small temporaries, none in a cycle, would otherwise
+        set off collections over the whole heap (bridge.schema.gc_paused).
         """
+        with gc_paused:
+            return self._matrix(candidates, distribution, graph, sdc, start, k)
+
+    def _matrix(self, candidates, distribution, graph, sdc, start, k) -> np.ndarray:
         robot = distribution.places.visited
         if start.place not in graph.index:
             start = SdcStart(robot, start.heading)
@@ -253,60 +274,65 @@ class Featurizer:
         if canon is not None:
             diff = np.abs(paths - canon)
             canons = np.concatenate([diff, np.linalg.norm(diff, axis=1)[:, None]], axis=1)
-        landmark_moments = np.zeros((len(ends), n_l, k, n_lm))
-        stop_moments = np.zeros((n_l, k, n_lm))
+        # per label slot, slot 0 being "no landmark" (all zero)
+        landmark_moments = np.zeros((len(ends), n_l + 1, k, n_lm))
+        stop_moments = np.zeros((n_l + 1, k, n_lm))
         if n_l:
             weights = nodes.group_weights(np.array([p.weight for p in distribution.particles], float))
-            grounded = self._grounded(self._unit_features(tree, at, paths, nodes, sdc.nav_landmark is not None), nodes)
+            choice = self._grounding(tree, at, nodes)
             here = end_index.get(robot)
+            rows, row_paths = at, paths
+            if here is not None:                                # the stop's gated copy of its end, last
+                rows, row_paths = np.append(at, at[here]), np.concatenate([paths, paths[[here]]])
+                choice = np.concatenate([choice, choice[:, here, None]], axis=1)
+            per_pair = self._pair_features(tree, rows, row_paths, nodes, choice, sdc.nav_landmark is not None)
             if here is not None:
                 # stopping grounds the landmark only in particles where it and its relation ground
                 # are observed (§7.3): elsewhere the stop looks like a stop with no landmark
-                observed_all = LANDMARK_FEATURES.index("all_observed")
-                gated = grounded[here] * grounded[here, :, observed_all:observed_all + 1]
-                grounded = np.concatenate([grounded, gated[None]])
-            m = _label_moments(grounded, weights, nodes.group_label, n_l, k)
-            landmark_moments = m[:len(ends)]
+                gate = per_pair[LANDMARK_FEATURES.index("all_observed")][:, -1].copy()
+                for v in per_pair:
+                    v[:, -1] *= gate
+            m = _label_moments(per_pair, weights, nodes.group_label, n_l, k)
+            landmark_moments[:, 1:] = m[:len(ends)]
             if here is not None:
-                stop_moments = m[len(ends)]
-        sims = np.array([np.concatenate([self.similarity(sdc.landmark, lab), self.similarity(sdc.nav_landmark, lab)])
-                         for lab in labels]).reshape(n_l, 2 * n_sim)
+                stop_moments[1:] = m[len(ends)]
+        sims = np.zeros((n_l + 1, 2 * n_sim))
+        for i, lab in enumerate(labels, 1):
+            sims[i] = np.concatenate([self.similarity(sdc.landmark, lab), self.similarity(sdc.nav_landmark, lab)])
 
-        end_of = np.array([end_index[c.target or robot] for c in candidates])
-        label_index = {label: i for i, label in enumerate(labels)}
-        label_of = np.array([label_index[c.landmark] if c.landmark is not None else -1 for c in candidates])
-        stop = np.array([c.kind == "stop" for c in candidates])
+        label_index = {None: 0, **{label: i for i, label in enumerate(labels, 1)}}
+        end_of, slot, kind, moves = np.array(
+            [(end_index[c.target or robot], label_index[c.landmark], KIND_CODE[c.kind], c.target is not None)
+             for c in candidates], dtype=int).reshape(-1, 4).T
+        stop = kind == KIND_CODE["stop"]
         step_dist, _ = graph.tree(robot)
         nb = self.n_base
-        base = np.zeros((len(candidates), k, nb))
+        F = np.zeros((len(candidates), k, len(self.layout)))
         col = len(PATH_FEATURES)
-        base[:, 0, :col] = paths[end_of]
-        base[:, 0, col] = [c.kind == "explore" for c in candidates]
-        base[:, 0, col + 1] = [c.kind == "backtrack" for c in candidates]
-        base[:, 0, col + 2] = [step_dist[graph.index[c.target]] / self.scale if c.target else 0.0 for c in candidates]
+        F[:, 0, :col] = paths[end_of]
+        F[:, 0, col] = kind == KIND_CODE["explore"]
+        F[:, 0, col + 1] = kind == KIND_CODE["backtrack"]
+        F[:, 0, col + 2] = np.where(moves.astype(bool), step_dist[at][end_of] / self.scale, 0.0)
         col += len(KIND_FEATURES)
-        has = label_of >= 0
-        lm = landmark_moments[end_of[has], label_of[has]]                          # n × K × f
-        lm[stop[has]] = stop_moments[label_of[has & stop]]
-        s = sims[label_of[has]]                                                      # n × 2S
-        base[has, :, col:col + n_lm] = lm
+        lm = landmark_moments[end_of, slot]                                          # n × K × f
+        lm[stop] = stop_moments[slot[stop]]
+        s = sims[slot]                                                               # n × 2S
+        F[:, :, col:col + n_lm] = lm
         col += n_lm
-        base[has, 0, col:col + 2 * n_sim] = s
+        F[:, 0, col:col + 2 * n_sim] = s
         col += 2 * n_sim
         combined = lm[:, :, [LANDMARK_FEATURES.index(g) for g in COMBINED]]         # n × K × g
         for j in range(k):
-            base[has, j, col:] = (combined[:, j, :, None] * s[:, None, :n_sim] ** (j + 1)).reshape(
-                len(lm), len(COMBINED) * n_sim)
+            np.multiply(combined[:, j, :, None], s[:, None, :n_sim] ** (j + 1),
+                        out=F[:, j, col:nb].reshape(len(candidates), len(COMBINED), n_sim))
 
-        F = np.zeros((len(candidates), k, len(self.layout)))
-        F[:, :, :nb] = base
         F[stop, 0, nb] = 1.0
         col = nb + 1 + len(PATH_FEATURES) + 1
         F[stop, 0, nb + 1:col] = canons[end_of[stop]]
-        stop_has = stop & has
-        lm_stop = landmark_moments[end_of[stop_has], label_of[stop_has]][:, :, [LANDMARK_FEATURES.index(g)
-                                                                                 for g in STOP_LANDMARK]]
-        s_stop = sims[label_of[stop_has], :n_sim]
+        stop_has = stop & (slot > 0)
+        lm_stop = landmark_moments[end_of[stop_has], slot[stop_has]][:, :, [LANDMARK_FEATURES.index(g)
+                                                                             for g in STOP_LANDMARK]]
+        s_stop = sims[slot[stop_has], :n_sim]
         F[stop_has, :, col:col + len(STOP_LANDMARK)] = lm_stop
         col += len(STOP_LANDMARK)
         for j in range(k):
@@ -314,59 +340,68 @@ class Featurizer:
                 len(lm_stop), len(STOP_LANDMARK) * n_sim)
         return F.reshape(len(candidates), -1)
 
-    def _unit_features(self, tree: PathTree, at: np.ndarray, paths: np.ndarray, nodes: _Nodes,
-                       needs_ground: bool) -> np.ndarray:
-        """LANDMARK_FEATURES of every distinct landmark unit for the paths to the places `at`: ends × units × f."""
-        q = nodes.xy
-        arc, lateral = (v[at] for v in tree.project(q))
-        start_pt, end_pt = tree.xy[tree.origin[at]], tree.xy[at]
-        start_d = np.hypot(q[None, :, 0] - start_pt[:, 0, None], q[None, :, 1] - start_pt[:, 1, None])
-        dx, dy = q[None, :, 0] - end_pt[:, 0, None], q[None, :, 1] - end_pt[:, 1, None]
-        end_d = np.hypot(dx, dy)
-        length = (paths[:, 0] * self.scale)[:, None]
-        inside = (arc > 1e-6) & (arc < length - 1e-6)
-        facing = np.where(end_d > 1e-6, np.cos(wrap(np.arctan2(dy, dx) - tree.final_heading[at][:, None])), 1.0)
+    @staticmethod
+    def _grounding(tree: PathTree, at: np.ndarray, nodes: _Nodes) -> np.ndarray:
+        """The unit in which each group grounds its label at the end of each path (groups × ends):
+        its instance nearest the path end, the first of equally near ones; -1 for no instance."""
+        qx, qy = nodes.xy[:, 0], nodes.xy[:, 1]
+        d2 = np.full((len(at), len(qx) + 1), np.inf)                                # last column: "no instance"
+        d2[:, :-1] = (qx - tree.xy[at, 0, None]) ** 2 + (qy - tree.xy[at, 1, None]) ** 2
+        units = nodes.groups
+        pick = d2[:, units].argmin(axis=2)                                            # ends × groups
+        return units[np.arange(len(units))[None, :], pick].T
+
+    def _pair_features(self, tree: PathTree, at: np.ndarray, paths: np.ndarray, nodes: _Nodes,
+                       choice: np.ndarray, needs_ground: bool) -> list[np.ndarray]:
+        """LANDMARK_FEATURES (one groups × ends array each) of each group's grounding `choice` for
+        the paths to the places `at`; MISSING for a group with no instance."""
+        absent = choice[:, 0] < 0
+        u = np.maximum(choice, 0)
+        qx, qy = nodes.xy[u, 0], nodes.xy[u, 1]
+        dx, dy = qx - tree.xy[at, 0], qy - tree.xy[at, 1]
+        end_d = np.sqrt(dx * dx + dy * dy)
+        origin = tree.xy[tree.origin[at]]
+        start_d = np.sqrt((qx - origin[:, 0]) ** 2 + (qy - origin[:, 1]) ** 2)
+        arc, lateral = (v[at[None, :], u] for v in tree.project(nodes.xy))
+        length = paths[:, 0] * self.scale
+        heading = tree.final_heading[at]
+        facing = np.where(end_d > 1e-6, (dx * np.cos(heading) + dy * np.sin(heading)) / np.maximum(end_d, 1e-6), 1.0)
         # §7.3's failure closed: a landmark whose relation ground is only hypothesized is not "all observed"
-        all_observed = nodes.observed * (nodes.ground_observed if needs_ground else 1.0)
+        all_observed = (nodes.observed * (nodes.ground_observed if needs_ground else 1.0))[u]
         closeness = np.exp(-end_d / self.near)
         ends_near = (end_d < self.near).astype(float)
-        out = np.empty((len(at), len(q), len(LANDMARK_FEATURES)))
-        for name, value in (("has_landmark", 1.0), ("missing_landmark", 0.0), ("observed", nodes.observed),
-                            ("start_distance", start_d / self.scale), ("end_distance", end_d / self.scale),
-                            ("approach", (start_d - end_d) / self.scale), ("closeness", closeness),
-                            ("passes", inside & (lateral < self.pass_radius)),
-                            ("through", (lateral < self.through_radius) & (arc < length - 1e-6)),
-                            ("ends_facing", facing), ("ends_near", ends_near), ("size", nodes.size / self.scale),
-                            ("uncertainty", nodes.uncertainty / self.scale), ("relation_exists", nodes.related),
-                            ("relation_ground_observed", nodes.ground_observed), ("all_observed", all_observed),
-                            ("closeness_all_observed", closeness * all_observed),
-                            ("near_all_observed", ends_near * all_observed)):
-            out[:, :, LANDMARK_FEATURES.index(name)] = value
-        return out
-
-    @staticmethod
-    def _grounded(per_unit: np.ndarray, nodes: _Nodes) -> np.ndarray:
-        """Each group's landmark features (ends × groups × f): its instance nearest the path end,
-        or "missing landmark" when the particles have no instance of the label."""
-        end_d = per_unit[:, :, LANDMARK_FEATURES.index("end_distance")]
-        units = nodes.groups
-        d = np.where(units >= 0, end_d[:, np.maximum(units, 0)], np.inf)           # ends × groups × width
-        choice = units[np.arange(len(units))[None, :], d.argmin(axis=2)]
-        out = per_unit[np.arange(len(per_unit))[:, None], np.maximum(choice, 0)]
-        out[choice < 0] = MISSING
+        values = {"has_landmark": np.ones(u.shape), "missing_landmark": np.zeros(u.shape), "observed": nodes.observed[u],
+                  "start_distance": start_d / self.scale, "end_distance": end_d / self.scale,
+                  "approach": (start_d - end_d) / self.scale, "closeness": closeness,
+                  "passes": ((arc > 1e-6) & (arc < length - 1e-6) & (lateral < self.pass_radius)).astype(float),
+                  "through": ((lateral < self.through_radius) & (arc < length - 1e-6)).astype(float),
+                  "ends_facing": facing, "ends_near": ends_near, "size": nodes.size[u] / self.scale,
+                  "uncertainty": nodes.uncertainty[u] / self.scale, "relation_exists": nodes.related[u],
+                  "relation_ground_observed": nodes.ground_observed[u], "all_observed": all_observed,
+                  "closeness_all_observed": closeness * all_observed, "near_all_observed": ends_near * all_observed}
+        out = [values[name] for name in LANDMARK_FEATURES]
+        if absent.any():
+            for v, missing in zip(out, MISSING):
+                v[absent] = missing
         return out
 
 
-
-def _label_moments(features: np.ndarray, weights: np.ndarray, group_label: np.ndarray, n_l: int, k: int) -> np.ndarray:
-    """`belief.moments` (Eq. 6.3-6.5) per (row, label) over groups of particles instead of particles:
-    features rows × groups × f, `weights` each group's total particle weight (groups sorted by
-    label, every label's weights summing to 1). Returns rows × labels × K × f."""
+def _label_moments(features: list[np.ndarray], weights: np.ndarray, group_label: np.ndarray, n_l: int,
+                   k: int) -> np.ndarray:
+    """`belief.moments` (Eq. 6.3-6.5) per (path end, label) over groups of particles instead of
+    particles: `features` one groups × rows array per feature, `weights` each group's share of
+    the particle weight (per label they sum to 1). The central moments come from the weighted
+    raw moments, one sparse product each (a 0/1 feature is its own power). Returns rows × labels × K × f."""
     if k < 1:
         raise ValueError(f"need at least one moment, got K={k}")
-    starts = np.searchsorted(group_label, np.arange(n_l))
-    w = weights[None, :, None]
-    mean = np.add.reduceat(w * features, starts, axis=1)
-    spread = features - mean[:, group_label]
-    parts = [mean] + [np.add.reduceat(w * spread ** j, starts, axis=1) for j in range(2, k + 1)]
-    return np.stack(parts, axis=2)
+    total = csr_matrix((weights, (group_label, np.arange(len(weights)))), shape=(n_l, len(weights)))
+    out = np.empty((features[0].shape[1], n_l, k, len(features)))
+    for f, v in enumerate(features):
+        binary = LANDMARK_FEATURES[f] in BINARY
+        raw = [None, (total @ v).T]
+        raw += [raw[1] if binary else (total @ v ** i).T for i in range(2, k + 1)]
+        mean = raw[1]
+        out[:, :, 0, f] = mean
+        for j in range(2, k + 1):
+            out[:, :, j - 1, f] = sum(comb(j, i) * raw[i] * (-mean) ** (j - i) for i in range(1, j + 1)) + (-mean) ** j
+    return out

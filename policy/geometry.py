@@ -77,25 +77,33 @@ class PathTree:
         the point's closest point on it, and the distance to it (places × m). A one-point path
         projects everything to arc length 0."""
         q = np.asarray(q, float).reshape(-1, 2)
-        n = len(self.xy)
-        arc = np.zeros((n, len(q)))
-        lateral = np.full((n, len(q)), np.inf)      # the root's children start their own polyline
+        n, m = len(self.xy), len(q)
+        qx, qy = q[:, 0], q[:, 1]
+        arc = np.zeros((n, m))
+        lateral2 = np.full((n, m), np.inf)          # squared; the root's children start their own polyline
         cum = np.zeros(n)                           # arc length at each place along its path
         for c in self.levels:
             p = self.parent[c]
-            a = self.xy[p]
-            ab = self.xy[c] - a
-            seg_len2 = np.maximum(ab[:, 0] * ab[:, 0] + ab[:, 1] * ab[:, 1], MIN_SEGMENT2)
+            ax, ay = self.xy[p, 0, None], self.xy[p, 1, None]
+            abx, aby = self.xy[c, 0, None] - ax, self.xy[c, 1, None] - ay
+            seg_len2 = np.maximum(abx * abx + aby * aby, MIN_SEGMENT2)
             seg_len = np.sqrt(seg_len2)
-            rx = q[None, :, 0] - a[:, 0, None]                                       # level × m
-            ry = q[None, :, 1] - a[:, 1, None]
-            t = np.clip((rx * ab[:, 0, None] + ry * ab[:, 1, None]) / seg_len2[:, None], 0.0, 1.0)
-            dist = np.hypot(q[None, :, 0] - (a[:, 0, None] + t * ab[:, 0, None]),
-                            q[None, :, 1] - (a[:, 1, None] + t * ab[:, 1, None]))
-            closer = dist < lateral[p]
-            lateral[c] = np.where(closer, dist, lateral[p])
-            arc[c] = np.where(closer, cum[p][:, None] + t * seg_len[:, None], arc[p])
-            cum[c] = cum[p] + seg_len
+            rx, ry = qx - ax, qy - ay                                                 # level × m
+            t = rx * abx
+            t += ry * aby
+            t /= seg_len2
+            np.clip(t, 0.0, 1.0, out=t)
+            rx -= t * abx
+            ry -= t * aby
+            rx *= rx
+            ry *= ry
+            rx += ry                                                                  # squared distance
+            closer = rx < lateral2[p]
+            lateral2[c] = np.where(closer, rx, lateral2[p])
+            t *= seg_len
+            t += cum[p, None]
+            arc[c] = np.where(closer, t, arc[p])
+            cum[c] = cum[p] + seg_len[:, 0]
         alone = self.origin == np.arange(n)
-        lateral[alone] = np.hypot(q[None, :, 0] - self.xy[alone, 0, None], q[None, :, 1] - self.xy[alone, 1, None])
-        return arc, lateral
+        lateral2[alone] = (qx - self.xy[alone, 0, None]) ** 2 + (qy - self.xy[alone, 1, None]) ** 2
+        return arc, np.sqrt(lateral2)
