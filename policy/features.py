@@ -43,6 +43,7 @@ STOP_LANDMARK = ("all_observed", "closeness_all_observed", "near_all_observed")
 # the landmark features of a particle with no instance of the action's label
 MISSING = np.eye(len(LANDMARK_FEATURES))[LANDMARK_FEATURES.index("missing_landmark")]
 # the landmark features that are 0 or 1 (their powers are themselves)
+BLOCK_PAIRS = 32768      # (group, end) pairs per block of the landmark moments: their arrays stay in cache
 BINARY = ("has_landmark", "missing_landmark", "observed", "passes", "through", "ends_near", "relation_exists",
           "relation_ground_observed", "all_observed", "near_all_observed")
 
@@ -117,12 +118,11 @@ class _Nodes:
         by_id = dict(zip(identity, held))                    # each node object once
         row = {key: r for r, key in enumerate(by_id)}
         objects = list(map(row.__getitem__, identity))
-        areas: dict[tuple, float] = {}                       # one area per distinct extent
-        own = [_own_values(n, label_index, areas) for n in by_id.values()]
-        flags = _relation_flags(particles, held, counts, np.array([own[r][3] for r in objects], dtype=bool))
+        own = _own_values(list(by_id.values()), label_index)
+        flags = _relation_flags(particles, held, counts, own[objects, 3].astype(bool))
         n_p, n_l = len(distribution.particles), len(labels)
         if objects:
-            values, value_of = np.unique(np.array(own, float), axis=0, return_inverse=True)
+            values, value_of = np.unique(own, axis=0, return_inverse=True)
             keys, unit = np.unique(value_of.reshape(-1)[objects] * 4 + flags, return_inverse=True)
             v = values[keys // 4]
         else:
@@ -160,13 +160,17 @@ class _Nodes:
                            minlength=len(self.groups))
 
 
-def _own_values(n, label_index: dict, areas: dict) -> tuple:
-    """What a node contributes by itself, whichever particle holds it."""
-    extent = tuple(map(tuple, n.extent)) if n.extent else ()
-    if extent not in areas:
-        areas[extent] = _polygon_area(extent) if extent else 0.0
-    return (label_index[n.label], n.mean[0], n.mean[1], n.status == "observed", np.sqrt(areas[extent]),
-            np.sqrt(max(n.cov[0][0] + n.cov[1][1], 0.0)))
+def _own_values(nodes: list, label_index: dict) -> np.ndarray:
+    """What each node object contributes by itself, whichever particles hold it: nodes × (label,
+    x, y, observed, size, uncertainty), size being √area of its extent and uncertainty √trace Σ."""
+    n = len(nodes)
+    mean = np.array(list(map(attrgetter("mean"), nodes)), float).reshape(n, 2)
+    cov = np.array(list(map(attrgetter("cov"), nodes)), float).reshape(n, 2, 2)
+    return np.column_stack([
+        np.array(list(map(label_index.__getitem__, map(attrgetter("label"), nodes))), float).reshape(n), mean,
+        np.array(list(map(attrgetter("status"), nodes))) == "observed",
+        np.sqrt(np.array([_polygon_area(node.extent) if node.extent else 0.0 for node in nodes]).reshape(n)),
+        np.sqrt(np.maximum(cov[:, 0, 0] + cov[:, 1, 1], 0.0))])
 
 
 def _relation_flags(particles, held: list, counts: list[int], observed: np.ndarray) -> np.ndarray:
@@ -189,8 +193,9 @@ def _relation_flags(particles, held: list, counts: list[int], observed: np.ndarr
 
 
 def _polygon_area(poly) -> float:
-    x, y = np.asarray(poly, float).T
-    return 0.5 * abs(float(np.dot(x, np.roll(y, 1)) - np.dot(y, np.roll(x, 1))))
+    """The shoelace formula."""
+    return 0.5 * abs(sum(poly[i][0] * poly[i - 1][1] for i in range(len(poly)))
+                     - sum(poly[i][1] * poly[i - 1][0] for i in range(len(poly))))
 
 
 class Featurizer:
@@ -234,9 +239,9 @@ class Featurizer:
         """The landmark features of the path ending at `end` in every particle: labels, particles × labels × f."""
         labels, nodes = self._nodes(distribution)
         tree, at = self.tree(graph, start), np.array([graph.index[end]])
-        choice = self._grounding(tree, at, nodes)
-        per_group = self._pair_features(tree, at, self._path_vectors(tree, at), nodes, choice,
-                                        sdc.nav_landmark is not None)
+        choice, end_d2 = _nearest(_end_distances2(tree, at, nodes), nodes.groups)
+        per_group = self._pair_features(tree, at, self._path_vectors(tree, at), nodes, tree.project(nodes.xy),
+                                        choice, end_d2, sdc.nav_landmark is not None)
         return labels, np.stack([v[:, 0] for v in per_group], axis=1)[nodes.group_of]
 
     def _nodes(self, distribution):
@@ -259,6 +264,8 @@ class Featurizer:
             return self._matrix(candidates, distribution, graph, sdc, start, k)
 
     def _matrix(self, candidates, distribution, graph, sdc, start, k) -> np.ndarray:
+        if k < 1:
+            raise ValueError(f"need at least one moment, got K={k}")
         robot = distribution.places.visited
         if start.place not in graph.index:
             start = SdcStart(robot, start.heading)
@@ -279,20 +286,8 @@ class Featurizer:
         stop_moments = np.zeros((n_l + 1, k, n_lm))
         if n_l:
             weights = nodes.group_weights(np.array([p.weight for p in distribution.particles], float))
-            choice = self._grounding(tree, at, nodes)
             here = end_index.get(robot)
-            rows, row_paths = at, paths
-            if here is not None:                                # the stop's gated copy of its end, last
-                rows, row_paths = np.append(at, at[here]), np.concatenate([paths, paths[[here]]])
-                choice = np.concatenate([choice, choice[:, here, None]], axis=1)
-            per_pair = self._pair_features(tree, rows, row_paths, nodes, choice, sdc.nav_landmark is not None)
-            if here is not None:
-                # stopping grounds the landmark only in particles where it and its relation ground
-                # are observed (§7.3): elsewhere the stop looks like a stop with no landmark
-                gate = per_pair[LANDMARK_FEATURES.index("all_observed")][:, -1].copy()
-                for v in per_pair:
-                    v[:, -1] *= gate
-            m = _label_moments(per_pair, weights, nodes.group_label, n_l, k)
+            m = self._landmark_moments(tree, at, paths, nodes, weights, here, sdc.nav_landmark is not None, k)
             landmark_moments[:, 1:] = m[:len(ends)]
             if here is not None:
                 stop_moments[1:] = m[len(ends)]
@@ -340,41 +335,66 @@ class Featurizer:
                 len(lm_stop), len(STOP_LANDMARK) * n_sim)
         return F.reshape(len(candidates), -1)
 
-    @staticmethod
-    def _grounding(tree: PathTree, at: np.ndarray, nodes: _Nodes) -> np.ndarray:
-        """The unit in which each group grounds its label at the end of each path (groups × ends):
-        its instance nearest the path end, the first of equally near ones; -1 for no instance."""
-        qx, qy = nodes.xy[:, 0], nodes.xy[:, 1]
-        d2 = np.full((len(at), len(qx) + 1), np.inf)                                # last column: "no instance"
-        d2[:, :-1] = (qx - tree.xy[at, 0, None]) ** 2 + (qy - tree.xy[at, 1, None]) ** 2
-        units = nodes.groups
-        pick = d2[:, units].argmin(axis=2)                                            # ends × groups
-        return units[np.arange(len(units))[None, :], pick].T
+    def _landmark_moments(self, tree: PathTree, at: np.ndarray, paths: np.ndarray, nodes: _Nodes,
+                          weights: np.ndarray, here: Optional[int], needs_ground: bool, k: int) -> np.ndarray:
+        """The K moments of the landmark features per (path end, label) over the particles (Eq.
+        6.3-6.5): ends (+ the stop's gated copy of end `here`, last) × labels × K × f.
 
-    def _pair_features(self, tree: PathTree, at: np.ndarray, paths: np.ndarray, nodes: _Nodes,
-                       choice: np.ndarray, needs_ground: bool) -> list[np.ndarray]:
+        Each group of alike particles grounds a label in its instance nearest the path end; the
+        groups are taken a block at a time, so that the (group, end) arrays stay in cache."""
+        rows, row_paths = at, paths
+        if here is not None:
+            rows, row_paths = np.append(at, at[here]), np.concatenate([paths, paths[[here]]])
+        d2 = _end_distances2(tree, at, nodes)
+        projection = tree.project(nodes.xy)
+        raw = np.zeros((k, len(LANDMARK_FEATURES), nodes.group_of.shape[1], len(rows)))
+        block = max(1, BLOCK_PAIRS // len(rows))
+        for g in range(0, len(nodes.groups), block):
+            choice, end_d2 = _nearest(d2, nodes.groups[g:g + block])
+            if here is not None:
+                choice = np.concatenate([choice, choice[:, here, None]], axis=1)
+                end_d2 = np.concatenate([end_d2, end_d2[:, here, None]], axis=1)
+            per_pair = self._pair_features(tree, rows, row_paths, nodes, projection, choice, end_d2, needs_ground)
+            if here is not None:
+                # stopping grounds the landmark only in particles where it and its relation ground
+                # are observed (§7.3): elsewhere the stop looks like a stop with no landmark
+                gate = per_pair[LANDMARK_FEATURES.index("all_observed")][:, -1].copy()
+                for v in per_pair:
+                    v[:, -1] *= gate
+            _add_raw_moments(raw, per_pair, weights[g:g + block], nodes.group_label[g:g + block])
+        return _central_moments(raw)
+
+    def _pair_features(self, tree: PathTree, at: np.ndarray, paths: np.ndarray, nodes: _Nodes, projection,
+                       choice: np.ndarray, end_d2: np.ndarray, needs_ground: bool) -> list[np.ndarray]:
         """LANDMARK_FEATURES (one groups × ends array each) of each group's grounding `choice` for
-        the paths to the places `at`; MISSING for a group with no instance."""
+        the paths to the places `at` (`end_d2` its squared distance to the end, `projection` the
+        tree's of every unit); MISSING for a group with no instance."""
         absent = choice[:, 0] < 0
         u = np.maximum(choice, 0)
         qx, qy = nodes.xy[u, 0], nodes.xy[u, 1]
         dx, dy = qx - tree.xy[at, 0], qy - tree.xy[at, 1]
-        end_d = np.sqrt(dx * dx + dy * dy)
+        end_d = np.sqrt(end_d2)
         origin = tree.xy[tree.origin[at]]
-        start_d = np.sqrt((qx - origin[:, 0]) ** 2 + (qy - origin[:, 1]) ** 2)
-        arc, lateral = (v[at[None, :], u] for v in tree.project(nodes.xy))
-        length = paths[:, 0] * self.scale
+        qx -= origin[:, 0]
+        qy -= origin[:, 1]
+        start_d = np.sqrt(qx * qx + qy * qy)
+        pair = at * len(nodes.xy) + u                          # index into places × units
+        arc, lateral = (v.reshape(-1)[pair] for v in projection)
+        before_end = arc < (paths[:, 0] * self.scale - 1e-6)
         heading = tree.final_heading[at]
-        facing = np.where(end_d > 1e-6, (dx * np.cos(heading) + dy * np.sin(heading)) / np.maximum(end_d, 1e-6), 1.0)
+        dx *= np.cos(heading)
+        dx += dy * np.sin(heading)
+        facing = np.where(end_d > 1e-6, dx / np.maximum(end_d, 1e-6), 1.0)        # cos of the bearing off the heading
         # §7.3's failure closed: a landmark whose relation ground is only hypothesized is not "all observed"
-        all_observed = (nodes.observed * (nodes.ground_observed if needs_ground else 1.0))[u]
-        closeness = np.exp(-end_d / self.near)
+        observed_all = nodes.observed * nodes.ground_observed if needs_ground else nodes.observed
+        all_observed = observed_all[u]
+        closeness = np.exp(end_d / -self.near)
         ends_near = (end_d < self.near).astype(float)
         values = {"has_landmark": np.ones(u.shape), "missing_landmark": np.zeros(u.shape), "observed": nodes.observed[u],
                   "start_distance": start_d / self.scale, "end_distance": end_d / self.scale,
                   "approach": (start_d - end_d) / self.scale, "closeness": closeness,
-                  "passes": ((arc > 1e-6) & (arc < length - 1e-6) & (lateral < self.pass_radius)).astype(float),
-                  "through": ((lateral < self.through_radius) & (arc < length - 1e-6)).astype(float),
+                  "passes": ((arc > 1e-6) & before_end & (lateral < self.pass_radius)).astype(float),
+                  "through": ((lateral < self.through_radius) & before_end).astype(float),
                   "ends_facing": facing, "ends_near": ends_near, "size": nodes.size[u] / self.scale,
                   "uncertainty": nodes.uncertainty[u] / self.scale, "relation_exists": nodes.related[u],
                   "relation_ground_observed": nodes.ground_observed[u], "all_observed": all_observed,
@@ -386,22 +406,42 @@ class Featurizer:
         return out
 
 
-def _label_moments(features: list[np.ndarray], weights: np.ndarray, group_label: np.ndarray, n_l: int,
-                   k: int) -> np.ndarray:
-    """`belief.moments` (Eq. 6.3-6.5) per (path end, label) over groups of particles instead of
-    particles: `features` one groups × rows array per feature, `weights` each group's share of
-    the particle weight (per label they sum to 1). The central moments come from the weighted
-    raw moments, one sparse product each (a 0/1 feature is its own power). Returns rows × labels × K × f."""
-    if k < 1:
-        raise ValueError(f"need at least one moment, got K={k}")
-    total = csr_matrix((weights, (group_label, np.arange(len(weights)))), shape=(n_l, len(weights)))
-    out = np.empty((features[0].shape[1], n_l, k, len(features)))
+def _end_distances2(tree: PathTree, at: np.ndarray, nodes: _Nodes) -> np.ndarray:
+    """Squared distances of every unit to the places `at` (units × ends), and a last row of ∞
+    that a group's empty instance slot (-1) points at."""
+    d2 = np.full((len(nodes.xy) + 1, len(at)), np.inf)
+    d2[:-1] = (nodes.xy[:, 0, None] - tree.xy[at, 0]) ** 2 + (nodes.xy[:, 1, None] - tree.xy[at, 1]) ** 2
+    return d2
+
+
+def _nearest(d2: np.ndarray, units: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each group's instance nearest each end (groups × ends), the first of equally near ones
+    (-1: the group has none), and its squared distance."""
+    best = d2[units[:, 0]]
+    choice = np.repeat(units[:, :1], d2.shape[1], axis=1)
+    for slot in range(1, units.shape[1]):
+        candidate = d2[units[:, slot]]
+        closer = candidate < best
+        best = np.where(closer, candidate, best)
+        choice = np.where(closer, units[:, slot, None], choice)
+    return choice, best
+
+
+def _add_raw_moments(raw: np.ndarray, features: list[np.ndarray], weights: np.ndarray, labels: np.ndarray) -> None:
+    """raw[i-1, f, label, end] += Σ over the groups of that label of weight × feature^i."""
+    by_label = csr_matrix((weights, (labels, np.arange(len(weights)))), shape=(raw.shape[2], len(weights)))
     for f, v in enumerate(features):
-        binary = LANDMARK_FEATURES[f] in BINARY
-        raw = [None, (total @ v).T]
-        raw += [raw[1] if binary else (total @ v ** i).T for i in range(2, k + 1)]
-        mean = raw[1]
-        out[:, :, 0, f] = mean
-        for j in range(2, k + 1):
-            out[:, :, j - 1, f] = sum(comb(j, i) * raw[i] * (-mean) ** (j - i) for i in range(1, j + 1)) + (-mean) ** j
-    return out
+        power = v
+        for i in range(raw.shape[0]):
+            if i and LANDMARK_FEATURES[f] not in BINARY:
+                power = power * v
+            raw[i, f] += by_label @ power
+
+
+def _central_moments(raw: np.ndarray) -> np.ndarray:
+    """Mean and central moments (Eq. 6.3-6.5) from the weighted raw moments (weights summing to
+    1): raw K × f × labels × ends → ends × labels × K × f."""
+    mean = raw[0]
+    out = [mean] + [sum(comb(j, i) * raw[i - 1] * (-mean) ** (j - i) for i in range(1, j + 1)) + (-mean) ** j
+                    for j in range(2, raw.shape[0] + 1)]
+    return np.stack(out).transpose(3, 2, 0, 1)
