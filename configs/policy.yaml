@@ -7,9 +7,10 @@ features:
   moments: 2              # K of Eq. 6.3-6.5 (mean and variance)
 learning:
   iterations: 15          # N DAgger iterations (§6.3 used 15)
-  gamma: 0.7              # learning rate alpha_t = t^-gamma (Eq. 4.9; §6.3 used 0.7)
+  gamma: 0.5              # learning rate alpha_t = t^-gamma (Eq. 4.9; §6.3 used 0.7, too fast a decay for
+                          # our ~10^4-example aggregates: training hinge 0.81 vs 0.93, held-out expert match 60% vs 52%)
   regularization: 1.0e-4  # lambda of Eq. 6.13
-  passes: 2               # subgradient sweeps over the aggregated data per DAgger iteration
+  passes: 3               # subgradient sweeps over the aggregated data per DAgger iteration
   max_actions_per_example: 48   # expert, stop, and the hardest/random rest kept per state
   seed: 0
 episode:

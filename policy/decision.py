@@ -17,7 +17,9 @@ import numpy as np
 from bridge.messages import SDC, Action, MapDistribution
 
 from .actions import Candidate, PlaceGraph, enumerate_actions
+from .confirmation import CONFIRMED_COLUMN, unconfirmed_stops
 from .features import Featurizer, SdcStart, Similarity
+from .history import VisitHistory
 from .model import DEFAULT_MODEL, Model
 from .settings import settings
 
@@ -27,7 +29,7 @@ class Decision:
     """Everything one decision computed: kept for status messages and for learning."""
 
     candidates: list[Candidate]
-    features: np.ndarray          # actions × (K·d) moments
+    features: np.ndarray          # actions × (K·d) moments, then the history and confirmation columns
     blocks: list[int]
     costs: np.ndarray
     chosen: int
@@ -63,10 +65,13 @@ class Policy:
                              f"{self.config['moments']}")
         self.featurizer = Featurizer(self.similarity, self.config, self.model.canonical)
         self._starts: dict[tuple[Optional[str], int], SdcStart] = {}
+        self.history = VisitHistory()
+        self._confirmed = self.model.layout.index(CONFIRMED_COLUMN)
 
     def reset(self) -> None:
-        """Forget where SDCs started (a new episode begins)."""
+        """Forget where SDCs started and where the robot has been (a new episode begins)."""
         self._starts = {}
+        self.history.reset()
 
     def sdc_start(self, distribution: MapDistribution, sdc_index: int) -> SdcStart:
         """Where SDC `sdc_index` of this command began: the place of the first decision on it."""
@@ -86,6 +91,10 @@ class Policy:
         start = self.sdc_start(distribution, sdc_index)
         sdc = sdcs[sdc_index]
         F = self.featurizer(candidates, distribution, graph, sdc, start, self.model.moments)
+        self.history.observe(distribution)
+        F = np.hstack([F, self.history.features(candidates, graph, distribution.places.visited,
+                                                float(self.config["length_scale"])),
+                       unconfirmed_stops(candidates, F, self._confirmed, sdc)])
         t2 = time.perf_counter()
         blocks = self.model.active_blocks(sdc)
         costs = self.model.costs(F, blocks)

@@ -19,6 +19,8 @@ from bridge.messages import SDC
 
 from .belief import moment_layout
 from .features import PATH_FEATURES, feature_layout
+from .confirmation import CONFIRMATION_FEATURES
+from .history import HISTORY_FEATURES
 
 MODEL_VERSION = 1
 MODEL_SCHEMA = "langmap.policy-model/1"
@@ -42,7 +44,8 @@ class Model:
                  provenance: Optional[dict] = None, ablate: Sequence[str] = ()):
         self.similarity_names = tuple(similarity_names)
         self.moments = int(moments)
-        self.layout = moment_layout(feature_layout(self.similarity_names), self.moments)
+        self.layout = (moment_layout(feature_layout(self.similarity_names), self.moments) + list(HISTORY_FEATURES)
+                       + list(CONFIRMATION_FEATURES))   # appended columns: policy/history.py, policy/confirmation.py
         self.vocabulary = [SHARED, *[w for w in vocabulary if w != SHARED]]
         self.block = {w: i for i, w in enumerate(self.vocabulary)}
         shape = (len(self.vocabulary), len(self.layout))
@@ -58,9 +61,10 @@ class Model:
         """1 for kept features, 0 for a named ablated group (thesis Table 4.2)."""
         groups = {
             "similarity": lambda n: "sim_" in n,
-            "geometric": lambda n: "sim_" not in n and "stop" != n.split(":", 1)[1],
+            "geometric": lambda n: "sim_" not in n and "stop" != n.split(":", 1)[1] and n not in HISTORY_FEATURES,
             "combinations": lambda n: "*sim_" in n,
             "stop": lambda n: n.split(":", 1)[1].startswith("stop"),
+            "history": lambda n: n in HISTORY_FEATURES,
         }
         unknown = [a for a in ablate if a not in groups and a not in ("verbs", "relations")]
         if unknown:
@@ -124,9 +128,13 @@ class Model:
         model = cls(data["similarity_features"], data["vocabulary"], data["moments"],
                     canonical=data.get("canonical"), provenance=data.get("provenance"),
                     ablate=data.get("ablate", ()))
-        if data.get("feature_layout") != model.layout:
-            raise ModelError(f"{path} has a feature layout of {len(data.get('feature_layout') or [])} entries "
-                             f"that differs from the code's {len(model.layout)}; retrain it")
+        stored = data.get("feature_layout") or []
+        if stored != model.layout:
+            missing = [n for n in model.layout if n not in stored]
+            extra = [n for n in stored if n not in model.layout]
+            raise ModelError(f"{path} has a feature layout of {len(stored)} entries that differs from the code's "
+                             f"{len(model.layout)} (missing {missing[:4] or 'none'}, unknown {extra[:4] or 'none'}); "
+                             "retrain it")
         weights = data.get("weights", {})
         if sorted(weights) != sorted(model.vocabulary):
             raise ModelError(f"{path}: weights do not cover the vocabulary")

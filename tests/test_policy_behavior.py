@@ -72,3 +72,19 @@ def test_does_not_stop_at_a_hydrant_whose_cone_is_only_hypothesized(policy, sdcs
     policy.sdc_start(belief((0, 0), parts), 0)
     action = policy.decide(sdcs, 0, belief((6, 0), parts))
     assert action.kind != "stop"
+
+
+@pytest.mark.parametrize("run_seed", [1, 2])
+def test_follows_a_two_hydrant_world_to_the_hydrant_behind_the_cone(policy, run_seed):
+    """Thesis §7.3's failure, on a fixed seeded 2H1C world at 3 m: the other hydrant is seen first
+    beside the cone (the old model stopped there); the policy must go on to the one behind it."""
+    import math
+
+    from bridge.sim import hydrant_cone
+    from policy.episode import run_episode
+
+    world = hydrant_cone.generate("2H1C", seed=0, sensor_range=3.0, relation="behind")
+    result = run_episode(world, "go to the hydrant behind the cone", policy, seed=run_seed)
+    other = next(o for o in world.objects if o.label == "hydrant" and o.id != world.goal.object)
+    assert result.end_event == "arrived" and result.reached, (result.end_pose, result.goal_distance)
+    assert math.dist(result.end_pose[:2], (other.x, other.y)) > 1.5

@@ -197,3 +197,25 @@ def test_word_blocks_fall_back_to_shared_weights_for_unseen_words():
     assert model.active_blocks(SDC(verb="go")) == [0, 1]
     assert model.active_blocks(SDC(verb="saunter")) == [0]
     assert math.isclose(model.costs(np.ones((1, len(model.layout))), [0])[0], 0.0)
+
+
+def test_a_stop_is_unconfirmed_until_the_landmark_and_its_ground_are_observed_near():
+    """policy/confirmation.py: 1 − P(landmark observed near) on stops of an SDC with a landmark."""
+    model = Model(EXACT.names)
+    col = model.layout.index("evidence:stop_unconfirmed")
+    policy = Policy(model, similarity=EXACT)
+    places = line_places(3, visited="p2")
+    sdc = SDC(verb="go", relation="to", landmark="hydrant", nav_relation="behind", nav_landmark="cone")
+    hyp_cone = Particle(0.5, [node("h", "hydrant", 2, 0.5), node("c", "cone", 4, 0, "hypothesized")],
+                        edges=[("h", "c", "behind")])
+    seen_cone = Particle(0.5, [node("h", "hydrant", 2, 0.5), node("c", "cone", 1, 0)], edges=[("h", "c", "behind")])
+    for particles, expected in (([hyp_cone], 1.0), ([seen_cone], 0.0), ([hyp_cone, seen_cone], 0.5)):
+        policy.reset()
+        decision = policy.evaluate([sdc], 0, distribution(places, particles))
+        values = {(c.kind, c.landmark): decision.features[i, col] for i, c in enumerate(decision.candidates)}
+        assert values[("stop", "hydrant")] == pytest.approx(expected)
+        assert values[("stop", None)] == 1.0                     # a stop grounding nothing confirms nothing
+        assert all(v == 0.0 for (kind, _), v in values.items() if kind != "stop")
+    policy.reset()
+    plain = policy.evaluate([SDC(verb="go")], 0, distribution(places, [hyp_cone]))
+    assert not plain.features[:, col].any()                    # no landmark named: nothing to confirm

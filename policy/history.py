@@ -1,0 +1,82 @@
+"""The robot's own history within one command: where it has already decided (thesis §3.4, Fig. 3.8).
+
+The path features (policy/features.py) measure the path from the SDC's start to the
+action's end, so they carry no memory of where the robot has been: a memoryless policy
+whose two best actions point at each other oscillates between two places until its
+decision bound. These columns give the cost a memory it can learn to use (DAgger labels
+such states with the expert's way out, §4.3): how often the action's end place was
+already a decision place in this command, and whether it is the place the robot just
+came from; and how far a move turns back on the robot's last move (1 straight back, 0 straight
+on), alone and times the move's length, since zig-zagging between far frontiers on opposite
+sides is the other way a memoryless policy wanders. They are the same in every particle, so they are appended once (not as K
+moments) after the belief-space features.
+"""
+
+from __future__ import annotations
+
+from typing import Optional, Sequence
+
+import numpy as np
+
+from bridge.messages import MapDistribution
+
+from .actions import Candidate, PlaceGraph
+
+HISTORY_FEATURES = ("history:end_visits", "history:end_is_previous", "history:here_visits_if_stop",
+                    "history:reversal", "history:reversed_distance")
+
+
+class VisitHistory:
+    """The decision places of the current command, in order.
+
+    `observe` records the robot's place once per distinct (command, observation) state, so
+    evaluating the same distribution twice does not count as a second visit; a new command
+    id (or `reset`) starts a fresh history.
+    """
+
+    def __init__(self):
+        self.reset()
+
+    def reset(self) -> None:
+        self.command_id: Optional[str] = None
+        self.places: list[str] = []
+        self._last_state: Optional[tuple] = None
+
+    def observe(self, distribution: MapDistribution) -> None:
+        place = distribution.places.visited
+        if distribution.command_id != self.command_id:
+            self.reset()
+            self.command_id = distribution.command_id
+        state = (distribution.observation_seq, place)
+        if place is not None and state != self._last_state:
+            self.places.append(place)
+            self._last_state = state
+
+    def features(self, candidates: Sequence[Candidate], graph: PlaceGraph, robot: str,
+                 length_scale: float) -> np.ndarray:
+        """actions × len(HISTORY_FEATURES): for a move, the decisions made at its end place before
+        now, whether that is the previous decision place, and how much (and how far) it turns back
+        on the last move; for the stop, the decisions already made where the robot is."""
+        before = self.places[:-1] if self.places and self.places[-1] == robot else self.places
+        counts: dict[str, int] = {}
+        for p in before:
+            counts[p] = counts.get(p, 0) + 1
+        previous = before[-1] if before else None
+        last_move = None
+        if previous is not None and previous in graph.index and robot in graph.index:
+            last_move = graph.xy[graph.index[robot]] - graph.xy[graph.index[previous]]
+            last_move = last_move / np.hypot(*last_move) if np.hypot(*last_move) > 1e-9 else None
+        here = graph.xy[graph.index[robot]]
+        out = np.zeros((len(candidates), len(HISTORY_FEATURES)))
+        for i, c in enumerate(candidates):
+            if c.target is None:                       # the stop: it ends where the robot is
+                out[i, 2] = counts.get(robot, 0)
+                continue
+            out[i, 0] = counts.get(c.target, 0)
+            out[i, 1] = float(c.target == previous)
+            move = graph.xy[graph.index[c.target]] - here
+            step = float(np.hypot(*move))
+            if last_move is not None and step > 1e-9:
+                out[i, 3] = (1.0 - float(np.dot(move, last_move)) / step) / 2.0
+                out[i, 4] = out[i, 3] * step / length_scale
+        return out

@@ -1,0 +1,105 @@
+"""The visit-history columns (policy/history.py): what they count, and that they break an A-B oscillation."""
+
+import json
+
+import numpy as np
+import pytest
+
+from bridge.messages import MapDistribution, MapNode, Particle, PlaceNode, Places, RobotEstimate, SDC
+from policy import Policy
+from policy.actions import Candidate, PlaceGraph
+from policy.features import Similarity
+from policy.history import HISTORY_FEATURES, VisitHistory
+from policy.model import DEFAULT_MODEL, Model, ModelError
+
+LINE = [f"p{i}" for i in range(8)]          # places p0 - p1 - ... - p7, 1 m apart on a line
+
+
+def line_belief(robot: str, seq: int, command_id: str = "h1") -> MapDistribution:
+    nodes = [PlaceNode(p, float(i), 0.0, frontier=False) for i, p in enumerate(LINE)]
+    edges = [(a, b) for a, b in zip(LINE, LINE[1:])]
+    cone = MapNode("c", "object", "cone", "observed", (3.5, 5.0), ((0.05, 0.0), (0.0, 0.05)))
+    x = float(LINE.index(robot))
+    return MapDistribution(seq=seq, observation_seq=seq, stamp=0.0, ess=1.0, robot=RobotEstimate(x, 0.0, 0.0),
+                           places=Places(visited=robot, nodes=nodes, edges=edges),
+                           particles=[Particle(1.0, [cone])], command_id=command_id)
+
+
+def test_history_counts_earlier_decision_places_once_per_state():
+    h = VisitHistory()
+    moves = [Candidate("backtrack", "p1", ("p2", "p1"), None), Candidate("backtrack", "p3", ("p2", "p3"), None),
+             Candidate("stop", None, (), None)]
+    for seq, place in enumerate(["p1", "p2", "p1", "p2"]):
+        h.observe(line_belief(place, seq))
+    h.observe(line_belief("p2", 3))               # the same state evaluated again is not a new visit
+    graph = PlaceGraph(line_belief("p2", 0).places)
+    F = h.features(moves, graph, "p2", 10.0)
+    assert F.shape == (3, len(HISTORY_FEATURES))
+    # p1: decided there twice, it is where the robot came from (p1 -> p2), and going there turns straight back
+    assert F[0].tolist() == pytest.approx([2.0, 1.0, 0.0, 1.0, 0.1])
+    assert F[1].tolist() == [0.0, 0.0, 0.0, 0.0, 0.0]      # p3: never been there, straight on
+    assert F[2].tolist() == [0.0, 0.0, 1.0, 0.0, 0.0]      # stop at p2, where the robot had decided once before
+    h.observe(line_belief("p5", 0, command_id="h2"))   # a new command starts a fresh history
+    assert not h.features(moves, PlaceGraph(line_belief("p5", 0).places), "p5", 10.0).any()
+
+
+def short_step_model(similarity: Similarity, history_weight: float) -> Model:
+    """Likes short moves, never stops: memoryless, it shuttles between two neighbouring places."""
+    model = Model(similarity.names, moments=2)
+    model.weights[0, model.layout.index("m1:step_length")] = 1.0
+    model.weights[0, model.layout.index("m1:stop")] = 10.0
+    model.weights[0, model.layout.index("history:end_visits")] = history_weight
+    return model
+
+
+def walk(policy: Policy, steps: int) -> list[str]:
+    sdc = SDC(verb="go")
+    policy.reset()
+    robot, visited = "p3", ["p3"]
+    for seq in range(steps):
+        action = policy.decide([sdc], 0, line_belief(robot, seq))
+        assert action.kind != "stop"
+        robot = action.target
+        visited.append(robot)
+    return visited
+
+
+@pytest.fixture(scope="module")
+def similarity():
+    return Similarity()
+
+
+def test_the_history_feature_breaks_an_a_b_oscillation(similarity):
+    memoryless = Policy(short_step_model(similarity, 0.0), similarity=similarity)
+    shuttle = walk(memoryless, 8)
+    assert len(set(shuttle[-6:])) == 2, shuttle                  # ends shuttling A, B, A, B, ...
+    remembering = Policy(short_step_model(similarity, 2.0), similarity=similarity)
+    route = walk(remembering, 8)
+    assert len(set(route)) >= 5, route                           # it moves on to places it has not been
+
+
+def test_the_appended_columns_follow_the_layout_and_time_inside_features(similarity):
+    policy = Policy(short_step_model(similarity, 1.0), similarity=similarity)
+    decision = policy.evaluate([SDC(verb="go")], 0, line_belief("p3", 0))
+    assert set(decision.seconds) == {"enumeration", "features", "cost"}
+    assert decision.features.shape[1] == len(policy.model.layout)
+    start = policy.model.layout.index(HISTORY_FEATURES[0])
+    assert policy.model.layout[start:start + len(HISTORY_FEATURES)] == list(HISTORY_FEATURES)
+
+
+def test_a_model_file_without_the_history_columns_is_refused_naming_them(tmp_path):
+    data = json.loads(DEFAULT_MODEL.read_text(encoding="utf-8"))
+    keep = [i for i, n in enumerate(data["feature_layout"]) if n not in HISTORY_FEATURES]   # a file from before
+    data["feature_layout"] = [data["feature_layout"][i] for i in keep]
+    data["weights"] = {w: [row[i] for i in keep] for w, row in data["weights"].items()}
+    old = tmp_path / "old.json"
+    old.write_text(json.dumps(data), encoding="utf-8")
+    with pytest.raises(ModelError, match="history:end_visits"):
+        Model.load(old)
+
+
+def test_ablating_history_masks_exactly_its_columns(similarity):
+    model = Model(similarity.names, ablate=["history"])
+    assert [n for n, m in zip(model.layout, model.mask) if m == 0] == list(HISTORY_FEATURES)
+    stop_ablated = Model(similarity.names, ablate=["stop"])
+    assert all(stop_ablated.mask[model.layout.index(n)] == 1 for n in HISTORY_FEATURES)
