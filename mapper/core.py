@@ -29,6 +29,7 @@ from .relations import RelationModel, RelationModels
 
 
 PAYLOAD_FORMS = ("v1", "compact")
+_VIEW_CACHES = ("_payloads", "_texts", "_values_before", "_values_now")
 
 
 def _hypothesis_key(p: Particle, node: Node, sigma: float) -> tuple:
@@ -79,13 +80,20 @@ class Mapper:
         self._latest: Optional[MapDistribution] = None
         self._payloads: dict[str, str] = {}     # JSON of _latest per form, built on demand
         self._texts = NodeTexts()              # node JSON texts, reused across updates
+        self._values_before: dict = {}         # the last update's views by their values (Mapper._view)
+        self._values_now: dict = {}
 
     def __getstate__(self) -> dict:
-        """A snapshot leaves out the JSON caches (rebuilt on demand from the distribution)."""
-        return {k: v for k, v in self.__dict__.items() if k not in ("_payloads", "_texts")}
+        """A snapshot leaves out the caches of the wire view (rebuilt on demand)."""
+        return {k: v for k, v in self.__dict__.items() if k not in _VIEW_CACHES}
 
     def __setstate__(self, state: dict) -> None:
-        self.__dict__.update({"_payloads": {}, "_texts": NodeTexts(), **state})
+        """Restore a snapshot; the Tracks' views are rebuilt (a snapshot of older code cached them
+        in another form)."""
+        self.__dict__.update({"_payloads": {}, "_texts": NodeTexts(), "_values_before": {}, "_values_now": {},
+                              **{k: v for k, v in state.items() if k not in _VIEW_CACHES}})
+        for p in self.particles:
+            p.track.views.clear()
 
     # ---------------------------------------------------------------- folds
 
@@ -170,18 +178,31 @@ class Mapper:
         holding it: an observed node's by its key, a hypothesized node's by what its marginal
         depends on (`_hypothesis_key`), so a view is built once per distinct node."""
         sigma = self.config["noise"]["hypothesis_sigma"]
-        out, views = [], p.track.views
+        out, views, seen = [], p.track.views, self._values_now
         for node in p.nodes.values():
             cache_key = (node.key, node.id, node.label) if node.key is not None else _hypothesis_key(p, node, sigma)
-            view = views.get(cache_key)
-            if view is None:
-                mean, cov = p.marginal(node.id, sigma)
-                extent = p.extent(node.id)
-                view = views[cache_key] = MapNode(
-                    node.id, node.kind, node.label, node.status, tuple(np.asarray(mean, dtype=float).tolist()),
-                    _cov2(cov), None if extent is None else list(map(tuple, np.asarray(extent, dtype=float).tolist())))
+            entry = views.get(cache_key)
+            if entry is None:
+                entry = views[cache_key] = self._view(p, node, sigma)
+            view, values = entry
+            seen[values] = view
             out.append(view)
         return out
+
+    def _view(self, p: Particle, node: Node, sigma: float) -> tuple[MapNode, tuple]:
+        """A node's view and the values it is made of. A view of the same values in this update or
+        the last (another Track: ISAM2 leaves most estimates bit for bit as they were) is reused,
+        so particles share it and its JSON text is not written again."""
+        mean, cov = p.marginal(node.id, sigma)
+        mean, cov, extent = np.asarray(mean, dtype=float), np.asarray(cov, dtype=float), p.extent(node.id)
+        extent = None if extent is None else np.asarray(extent, dtype=float)
+        values = (node.id, node.kind, node.label, node.status, mean.tobytes(), cov.tobytes(),
+                  None if extent is None else (extent.shape, extent.tobytes()))
+        view = self._values_now.get(values) or self._values_before.get(values)
+        if view is None:
+            view = MapNode(node.id, node.kind, node.label, node.status, tuple(mean.tolist()), _cov2(cov),
+                           None if extent is None else list(map(tuple, extent.tolist())))
+        return view, values
 
     def robot(self) -> RobotEstimate:
         """The robot pose of the heaviest particle's metric map, covariance in the map frame."""
@@ -201,8 +222,10 @@ class Mapper:
         return self._latest
 
     def _build_distribution(self) -> MapDistribution:
+        self._values_now = {}
         particles = [WireParticle(weight=float(w), nodes=self._nodes(p), edges=list(p.edges))
                      for p, w in zip(self.particles, self.weights())]
+        self._values_before, self._values_now = self._values_now, {}   # this update's views, for the next
         return MapDistribution(seq=self.seq, observation_seq=self.observation_seq, stamp=self.stamp, ess=self.ess,
                                robot=self.robot(), places=self.places.message(), particles=particles,
                                command_id=self.command_id)

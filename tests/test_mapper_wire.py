@@ -292,3 +292,30 @@ def test_compact_query_decodes_to_the_v1_one_and_bad_formats_change_nothing(wire
         ok, payload = query(client, keys.map_query() + selector)
         assert not ok and words in ErrorReport.from_json(payload).reason
     assert query(client, keys.map_query()) == (True, v1)
+
+
+def test_views_of_equal_values_are_shared_across_tracks():
+    """Another Track holding bit-identical estimates (a restored copy here; ISAM2 updates leave most
+    estimates as they were) gets the same view objects, so their JSON texts are reused too."""
+    import pickle
+
+    mapper = list(_folded_mapper(3))[-1]
+    first = mapper.particles[0]
+    twin = first.copy()
+    twin.track = pickle.loads(pickle.dumps(first.track))
+    twin.track.views.clear()
+    assert twin.track is not first.track
+    mapper.particles[1] = twin
+    mapper._latest = None
+    dist = mapper.distribution()
+    assert [id(n) for n in dist.particles[1].nodes] == [id(n) for n in dist.particles[0].nodes]
+    moved = twin.copy()
+    moved.track = pickle.loads(pickle.dumps(first.track))
+    moved.track.views.clear()
+    hypothesis = next((n for n in moved.nodes.values() if n.key is None), None)
+    if hypothesis is not None:                    # a different value is a different view
+        hypothesis.offset = hypothesis.offset + 0.5
+        mapper.particles[2] = moved
+        mapper._latest = None
+        views = {n.id: n for n in mapper.distribution().particles[2].nodes}
+        assert views[hypothesis.id] is not next(n for n in dist.particles[0].nodes if n.id == hypothesis.id)
