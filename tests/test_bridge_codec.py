@@ -247,3 +247,8 @@ def test_node_texts_are_reused_while_their_node_lives_and_unpickle_empty():
     assert '"cone"' in renewed(node)
     assert '"hydrant"' in pickle.loads(pickle.dumps(renewed))(node)
     assert parse_json(renewed(node))["id"] == "o1"
+
+
+def test_the_compact_columns_cover_every_node_field():
+    """A field added to MapNode must get a column, or compact would drop it silently."""
+    assert {f.name for f in dataclasses.fields(m.MapNode)} == set(m._TEXT_COLUMNS) | {"mean", "cov", "extent"}
