@@ -130,9 +130,7 @@ def decoder(tp: Any) -> Decoder:
 
 def _union(args: tuple) -> Decoder:
     nullable = type(None) in args
-    options = [a for a in args if a is not type(None)]
-
-    options = [decoder(a) for a in options]
+    options = [decoder(a) for a in args if a is not type(None)]
 
     def dec(value, path, memo):
         if value is None:
