@@ -13,12 +13,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
+from itertools import chain
 from math import comb
 from operator import attrgetter
 from typing import Callable, Optional, Sequence
 
 import numpy as np
-from scipy.sparse import csr_matrix
 
 from bridge.messages import SDC, MapDistribution
 from bridge.schema import gc_paused
@@ -129,6 +129,7 @@ class _Nodes:
             keys, unit, v = np.zeros(0, int), np.zeros(0, int), np.zeros((0, 6))
         self.label = v[:, 0].astype(int)
         self.xy = v[:, 1:3]
+        self.x, self.y = v[:, 1].copy(), v[:, 2].copy()
         self.observed, self.size, self.uncertainty = v[:, 3:6].T
         self.related = (keys & 1).astype(float)
         self.ground_observed = ((keys >> 1) & 1).astype(float)
@@ -164,12 +165,13 @@ def _own_values(nodes: list, label_index: dict) -> np.ndarray:
     """What each node object contributes by itself, whichever particles hold it: nodes × (label,
     x, y, observed, size, uncertainty), size being √area of its extent and uncertainty √trace Σ."""
     n = len(nodes)
-    mean = np.array(list(map(attrgetter("mean"), nodes)), float).reshape(n, 2)
-    cov = np.array(list(map(attrgetter("cov"), nodes)), float).reshape(n, 2, 2)
+    flat = chain.from_iterable
+    mean = np.fromiter(flat(map(attrgetter("mean"), nodes)), float, 2 * n).reshape(n, 2)
+    cov = np.fromiter(flat(flat(map(attrgetter("cov"), nodes))), float, 4 * n).reshape(n, 2, 2)
     return np.column_stack([
-        np.array(list(map(label_index.__getitem__, map(attrgetter("label"), nodes))), float).reshape(n), mean,
-        np.array(list(map(attrgetter("status"), nodes))) == "observed",
-        np.sqrt(np.array([_polygon_area(node.extent) if node.extent else 0.0 for node in nodes]).reshape(n)),
+        np.fromiter(map(label_index.__getitem__, map(attrgetter("label"), nodes)), float, n), mean,
+        np.fromiter((status == "observed" for status in map(attrgetter("status"), nodes)), float, n),
+        np.sqrt(_polygon_areas(list(map(attrgetter("extent"), nodes)))),
         np.sqrt(np.maximum(cov[:, 0, 0] + cov[:, 1, 1], 0.0))])
 
 
@@ -192,10 +194,15 @@ def _relation_flags(particles, held: list, counts: list[int], observed: np.ndarr
     return np.isin(node_key, figure_key).astype(int) + 2 * np.isin(node_key, grounded)
 
 
-def _polygon_area(poly) -> float:
-    """The shoelace formula."""
-    return 0.5 * abs(sum(poly[i][0] * poly[i - 1][1] for i in range(len(poly)))
-                     - sum(poly[i][1] * poly[i - 1][0] for i in range(len(poly))))
+def _polygon_areas(extents: list) -> np.ndarray:
+    """Area of each extent polygon (0 for none) by the shoelace formula, polygons of one vertex count at a time."""
+    areas = np.zeros(len(extents))
+    sizes = np.fromiter(map(len, (e or () for e in extents)), int, len(extents))
+    for n_vertices in np.unique(sizes[sizes > 0]):
+        which = np.flatnonzero(sizes == n_vertices)
+        x, y = np.array([extents[i] for i in which], float).reshape(len(which), n_vertices, 2).transpose(2, 0, 1)
+        areas[which] = 0.5 * np.abs((x * np.roll(y, 1, axis=1)).sum(axis=1) - (y * np.roll(x, 1, axis=1)).sum(axis=1))
+    return areas
 
 
 class Featurizer:
@@ -371,7 +378,7 @@ class Featurizer:
         tree's of every unit); MISSING for a group with no instance."""
         absent = choice[:, 0] < 0
         u = np.maximum(choice, 0)
-        qx, qy = nodes.xy[u, 0], nodes.xy[u, 1]
+        qx, qy = nodes.x[u], nodes.y[u]
         dx, dy = qx - tree.xy[at, 0], qy - tree.xy[at, 1]
         end_d = np.sqrt(end_d2)
         origin = tree.xy[tree.origin[at]]
@@ -395,8 +402,8 @@ class Featurizer:
                   "approach": (start_d - end_d) / self.scale, "closeness": closeness,
                   "passes": ((arc > 1e-6) & before_end & (lateral < self.pass_radius)).astype(float),
                   "through": ((lateral < self.through_radius) & before_end).astype(float),
-                  "ends_facing": facing, "ends_near": ends_near, "size": nodes.size[u] / self.scale,
-                  "uncertainty": nodes.uncertainty[u] / self.scale, "relation_exists": nodes.related[u],
+                  "ends_facing": facing, "ends_near": ends_near, "size": (nodes.size / self.scale)[u],
+                  "uncertainty": (nodes.uncertainty / self.scale)[u], "relation_exists": nodes.related[u],
                   "relation_ground_observed": nodes.ground_observed[u], "all_observed": all_observed,
                   "closeness_all_observed": closeness * all_observed, "near_all_observed": ends_near * all_observed}
         out = [values[name] for name in LANDMARK_FEATURES]
@@ -428,14 +435,17 @@ def _nearest(d2: np.ndarray, units: np.ndarray) -> tuple[np.ndarray, np.ndarray]
 
 
 def _add_raw_moments(raw: np.ndarray, features: list[np.ndarray], weights: np.ndarray, labels: np.ndarray) -> None:
-    """raw[i-1, f, label, end] += Σ over the groups of that label of weight × feature^i."""
-    by_label = csr_matrix((weights, (labels, np.arange(len(weights)))), shape=(raw.shape[2], len(weights)))
+    """raw[i-1, f, label, end] += Σ over the groups of that label of weight × feature^i (the
+    groups are sorted by label, so a block's labels are one run lo..hi)."""
+    lo, hi = int(labels[0]), int(labels[-1]) + 1
+    by_label = np.zeros((hi - lo, len(weights)))
+    by_label[labels - lo, np.arange(len(weights))] = weights
     for f, v in enumerate(features):
         power = v
         for i in range(raw.shape[0]):
             if i and LANDMARK_FEATURES[f] not in BINARY:
                 power = power * v
-            raw[i, f] += by_label @ power
+            raw[i, f, lo:hi] += by_label @ power
 
 
 def _central_moments(raw: np.ndarray) -> np.ndarray:
