@@ -247,8 +247,9 @@ class Featurizer:
         labels, nodes = self._nodes(distribution)
         tree, at = self.tree(graph, start), np.array([graph.index[end]])
         choice, end_d2 = _nearest(_end_distances2(tree, at, nodes), nodes.groups)
-        per_group = self._pair_features(tree, at, self._path_vectors(tree, at), nodes, tree.project(nodes.xy),
-                                        choice, end_d2, sdc.nav_landmark is not None)
+        per_group = self._pair_features(tree, at, self._path_vectors(tree, at), nodes,
+                                        self._unit_constants(nodes, sdc.nav_landmark is not None),
+                                        tree.project(nodes.xy), choice, end_d2)
         return labels, np.stack([v[:, 0] for v in per_group], axis=1)[nodes.group_of]
 
     def _nodes(self, distribution):
@@ -348,34 +349,70 @@ class Featurizer:
         6.3-6.5): ends (+ the stop's gated copy of end `here`, last) × labels × K × f.
 
         Each group of alike particles grounds a label in its instance nearest the path end; the
-        groups are taken a block at a time, so that the (group, end) arrays stay in cache."""
+        groups are taken a block at a time, so that the (group, end) arrays stay in cache. A
+        feature of the unit alone that all of a group's instances share is the same at every
+        end, and is summed once."""
         rows, row_paths = at, paths
         if here is not None:
             rows, row_paths = np.append(at, at[here]), np.concatenate([paths, paths[[here]]])
         d2 = _end_distances2(tree, at, nodes)
+        consts = self._unit_constants(nodes, needs_ground)
+        units, labels = nodes.groups, nodes.group_label
+        fixed = {}                                             # feature → its value per group, at every end
+        for name, c in consts.items():
+            slots = c[units]
+            if np.all((slots == slots[:, :1]) | (units < 0)):
+                fixed[name] = np.where(units[:, 0] >= 0, slots[:, 0], MISSING[LANDMARK_FEATURES.index(name)])
+        same = {}                                              # × all_observed is the feature itself when all is
+        if consts["all_observed"].all():
+            same = {"closeness_all_observed": "closeness", "near_all_observed": "ends_near"}
+        gate = np.ones(len(units))
+        if here is not None:
+            # stopping grounds the landmark only in particles where it and its relation ground
+            # are observed (§7.3): elsewhere the stop looks like a stop with no landmark
+            choice, _ = _nearest(d2[:, here, None], units)
+            gate = np.where(choice[:, 0] >= 0, consts["all_observed"][np.maximum(choice[:, 0], 0)], 0.0)
         projection = tree.project(nodes.xy)
         raw = np.zeros((k, len(LANDMARK_FEATURES), nodes.group_of.shape[1], len(rows)))
         block = max(1, BLOCK_PAIRS // len(rows))
-        for g in range(0, len(nodes.groups), block):
-            choice, end_d2 = _nearest(d2, nodes.groups[g:g + block])
+        for g in range(0, len(units), block):
+            choice, end_d2 = _nearest(d2, units[g:g + block])
             if here is not None:
                 choice = np.concatenate([choice, choice[:, here, None]], axis=1)
                 end_d2 = np.concatenate([end_d2, end_d2[:, here, None]], axis=1)
-            per_pair = self._pair_features(tree, rows, row_paths, nodes, projection, choice, end_d2, needs_ground)
+            per_pair = self._pair_features(tree, rows, row_paths, nodes, consts, projection, choice, end_d2,
+                                           skip=set(fixed) | set(same))
             if here is not None:
-                # stopping grounds the landmark only in particles where it and its relation ground
-                # are observed (§7.3): elsewhere the stop looks like a stop with no landmark
-                gate = per_pair[LANDMARK_FEATURES.index("all_observed")][:, -1].copy()
                 for v in per_pair:
-                    v[:, -1] *= gate
-            _add_raw_moments(raw, per_pair, weights[g:g + block], nodes.group_label[g:g + block])
+                    if v is not None:
+                        v[:, -1] *= gate[g:g + block]
+            _add_raw_moments(raw, per_pair, weights[g:g + block], labels[g:g + block])
+        n_l = raw.shape[2]
+        for name, value in fixed.items():
+            f = LANDMARK_FEATURES.index(name)
+            for i in range(k):
+                w = weights * value ** (i + 1)
+                raw[i, f, :, :len(at)] = np.bincount(labels, w, minlength=n_l)[:, None]
+                raw[i, f, :, len(at):] = np.bincount(labels, w * gate, minlength=n_l)[:, None]
+        for name, like in same.items():
+            raw[:, LANDMARK_FEATURES.index(name)] = raw[:, LANDMARK_FEATURES.index(like)]
         return _central_moments(raw)
 
-    def _pair_features(self, tree: PathTree, at: np.ndarray, paths: np.ndarray, nodes: _Nodes, projection,
-                       choice: np.ndarray, end_d2: np.ndarray, needs_ground: bool) -> list[np.ndarray]:
-        """LANDMARK_FEATURES (one groups × ends array each) of each group's grounding `choice` for
-        the paths to the places `at` (`end_d2` its squared distance to the end, `projection` the
-        tree's of every unit); MISSING for a group with no instance."""
+    def _unit_constants(self, nodes: _Nodes, needs_ground: bool) -> dict[str, np.ndarray]:
+        """The landmark features that depend on the grounded unit alone, per unit."""
+        # §7.3's failure closed: a landmark whose relation ground is only hypothesized is not "all observed"
+        return {"has_landmark": np.ones(len(nodes.xy)), "missing_landmark": np.zeros(len(nodes.xy)),
+                "observed": nodes.observed, "size": nodes.size / self.scale,
+                "uncertainty": nodes.uncertainty / self.scale, "relation_exists": nodes.related,
+                "relation_ground_observed": nodes.ground_observed,
+                "all_observed": nodes.observed * nodes.ground_observed if needs_ground else nodes.observed}
+
+    def _pair_features(self, tree: PathTree, at: np.ndarray, paths: np.ndarray, nodes: _Nodes, consts: dict,
+                       projection, choice: np.ndarray, end_d2: np.ndarray, skip=()) -> list[Optional[np.ndarray]]:
+        """LANDMARK_FEATURES (one groups × ends array each, None for those in `skip`) of each
+        group's grounding `choice` for the paths to the places `at` (`end_d2` its squared
+        distance to the end, `projection` the tree's of every unit, `consts` the features of the
+        unit alone); MISSING for a group with no instance."""
         absent = choice[:, 0] < 0
         u = np.maximum(choice, 0)
         qx, qy = nodes.x[u], nodes.y[u]
@@ -391,25 +428,23 @@ class Featurizer:
         heading = tree.final_heading[at]
         dx *= np.cos(heading)
         dx += dy * np.sin(heading)
-        facing = np.where(end_d > 1e-6, dx / np.maximum(end_d, 1e-6), 1.0)        # cos of the bearing off the heading
-        # §7.3's failure closed: a landmark whose relation ground is only hypothesized is not "all observed"
-        observed_all = nodes.observed * nodes.ground_observed if needs_ground else nodes.observed
-        all_observed = observed_all[u]
         closeness = np.exp(end_d / -self.near)
         ends_near = (end_d < self.near).astype(float)
-        values = {"has_landmark": np.ones(u.shape), "missing_landmark": np.zeros(u.shape), "observed": nodes.observed[u],
-                  "start_distance": start_d / self.scale, "end_distance": end_d / self.scale,
+        values = {"start_distance": start_d / self.scale, "end_distance": end_d / self.scale,
                   "approach": (start_d - end_d) / self.scale, "closeness": closeness,
                   "passes": ((arc > 1e-6) & before_end & (lateral < self.pass_radius)).astype(float),
                   "through": ((lateral < self.through_radius) & before_end).astype(float),
-                  "ends_facing": facing, "ends_near": ends_near, "size": (nodes.size / self.scale)[u],
-                  "uncertainty": (nodes.uncertainty / self.scale)[u], "relation_exists": nodes.related[u],
-                  "relation_ground_observed": nodes.ground_observed[u], "all_observed": all_observed,
-                  "closeness_all_observed": closeness * all_observed, "near_all_observed": ends_near * all_observed}
-        out = [values[name] for name in LANDMARK_FEATURES]
+                  "ends_facing": np.where(end_d > 1e-6, dx / np.maximum(end_d, 1e-6), 1.0),   # cos of the bearing
+                  "ends_near": ends_near}
+        if not {"closeness_all_observed", "near_all_observed"} <= set(skip):
+            all_observed = consts["all_observed"][u]
+            values.update(closeness_all_observed=closeness * all_observed, near_all_observed=ends_near * all_observed)
+        out = [None if name in skip else values[name] if name in values else consts[name][u]
+               for name in LANDMARK_FEATURES]
         if absent.any():
             for v, missing in zip(out, MISSING):
-                v[absent] = missing
+                if v is not None:
+                    v[absent] = missing
         return out
 
 
@@ -441,6 +476,8 @@ def _add_raw_moments(raw: np.ndarray, features: list[np.ndarray], weights: np.nd
     by_label = np.zeros((hi - lo, len(weights)))
     by_label[labels - lo, np.arange(len(weights))] = weights
     for f, v in enumerate(features):
+        if v is None:
+            continue
         power = v
         for i in range(raw.shape[0]):
             if i and LANDMARK_FEATURES[f] not in BINARY:
