@@ -38,6 +38,12 @@ def map_distribution(robot: str = DEFAULT_ROBOT) -> str:
     return _key(robot, "map", "distribution")
 
 
+def map_compact(robot: str = DEFAULT_ROBOT) -> str:
+    """The same stream in the compact encoding (langmap.map.compact/1, docs/contracts.md): each
+    distinct node once, so the policy decodes an update in milliseconds."""
+    return _key(robot, "map", "compact")
+
+
 def map_query(robot: str = DEFAULT_ROBOT) -> str:
     return _key(robot, "map")
 

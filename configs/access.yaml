@@ -9,6 +9,7 @@ writers:
   annotations: [language]
   observations: [robot]
   map/distribution: [mapper]
+  map/compact: [mapper]
   policy/action: [policy]
   status: [operator, follow, language, mapper, policy, robot]
   errors: [language, mapper, policy, robot]

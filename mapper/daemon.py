@@ -55,6 +55,7 @@ class MapperService:
         self._summary = self.mapper.summary()
         robot = peer.robot
         self.out_key = keys.map_distribution(robot)
+        self.compact_key = keys.map_compact(robot)
         self.inbox = Inbox(load["queue_depth"], load["coalesce_backlog"], self._checked, config["limits"],
                            config["association"]["gate_chi2"])
         peer.subscribe(keys.observations(robot), None, inbox=self.inbox)
@@ -132,7 +133,9 @@ class MapperService:
             self.folded["detections"] += entry.detections
             self.folded["coalesced"] += max(entry.observations - 1, 0)
             self._summary = self.mapper.summary()
-            payload = self.mapper.payload()        # built once; the map query answers the same text
+            # built once per update; the map query answers the same texts. Compact first: the policy reads it
+            compact, payload = self.mapper.payload("compact"), self.mapper.payload()
+        self.peer.put(self.compact_key, compact)
         self.peer.put(self.out_key, payload)
 
     # ---------------------------------------------------------------- health

@@ -45,11 +45,22 @@ class PolicyPeer:
         self._stop = threading.Event()
         robot = peer.robot
         peer.subscribe(keys.language_parse(robot), lambda k, p: self.events.put(("parse", Parse.from_json(p))))
-        peer.subscribe(keys.map_distribution(robot),
-                       lambda k, p: self.events.put(("map", MapDistribution.from_json(p))))
+        self._compact_seen = False
+        peer.subscribe(keys.map_compact(robot), self._on_compact)
+        peer.subscribe(keys.map_distribution(robot), self._on_v1)
         peer.subscribe(keys.status(robot), lambda k, p: self.events.put(("status", Status.from_json(p))))
         self._thread = threading.Thread(target=self._loop, name="policy-loop", daemon=True)
         self._thread.start()
+
+    def _on_compact(self, key, payload) -> None:
+        self._compact_seen = True
+        self.events.put(("map", MapDistribution.from_json(payload)))
+
+    def _on_v1(self, key, payload) -> None:
+        """The v1 stream only until the mapper's compact stream shows up (a mapper that publishes
+        only v1 still drives the policy); then decoding it would only repeat the compact one."""
+        if not self._compact_seen:
+            self.events.put(("map", MapDistribution.from_json(payload)))
 
     def close(self) -> None:
         self._stop.set()

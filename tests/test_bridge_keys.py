@@ -9,6 +9,7 @@ def test_keys_follow_the_design_table():
     assert keys.annotations("r2") == "langmap/r2/annotations"
     assert keys.observations("r2") == "langmap/r2/observations"
     assert keys.map_distribution("r2") == "langmap/r2/map/distribution"
+    assert keys.map_compact("r2") == "langmap/r2/map/compact"
     assert keys.map_query("r2") == "langmap/r2/map"
     assert keys.policy_action("r2") == "langmap/r2/policy/action"
     assert keys.status("r2") == "langmap/r2/status"

@@ -319,3 +319,16 @@ def test_views_of_equal_values_are_shared_across_tracks():
         mapper._latest = None
         views = {n.id: n for n in mapper.distribution().particles[2].nodes}
         assert views[hypothesis.id] is not next(n for n in dist.particles[0].nodes if n.id == hypothesis.id)
+
+
+def test_every_update_is_published_compact_too_and_decodes_equal(wire):
+    service, client, stream, errors = wire
+    compact = queue.Queue()
+    client.subscribe(keys.map_compact(), lambda k, p: compact.put(p))   # declared before the put, on the same link
+    robot = ScriptedRobot([("cone", *CONE_A), ("hydrant", *HYDRANT)])
+    client.put(keys.observations(), robot.move((0.0, 0.0, 0.0)))
+    client.put(keys.annotations(), ANNOTATIONS)
+    v1 = [next_distribution(stream), next_distribution(stream)]
+    packed = [compact.get(timeout=10.0), compact.get(timeout=10.0)]
+    assert all(json.loads(p)["schema"] == "langmap.map.compact/1" for p in packed)
+    assert [MapDistribution.from_json(p) for p in packed] == v1 and errors.empty()
