@@ -194,13 +194,13 @@ def decide_timed(policy, sdcs, k, dist, row: Row, matmul_repeats: int = 5):
 
 def follow_row(world, directions, particles: int, steps: int, wire: Wire, policy, args, row: Row) -> list:
     """Follow directions (the next one when a run ends) until `steps` decisions are measured, or
-    MIN_STEPS once the row's --budget is spent; returns every observation folded (the mapper
-    floor replays them)."""
+    MIN_STEPS once the row's --budget is spent; returns the observations of the longest follow
+    (the mapper floor replays them: each follow starts a new mapper, its seq from 0)."""
     import language
     from bridge.sim.robot import SimRobot
     from mapper import Mapper
 
-    folded, began = [], time.perf_counter()
+    runs, began = [], time.perf_counter()
 
     def enough() -> bool:
         done = len(row.samples["step"])
@@ -217,7 +217,8 @@ def follow_row(world, directions, particles: int, steps: int, wire: Wire, policy
         first = robot.initial_observation()
         mapper.fold_observation(first)
         mapper.fold_annotations(parse.annotations)
-        folded.append(first)
+        folded = [first]
+        runs.append(folded)
         dist, k, last_fold = None, 0, None
         while k < len(parse.sdcs) and not enough():
             if dist is None:
@@ -243,7 +244,7 @@ def follow_row(world, directions, particles: int, steps: int, wire: Wire, policy
                 row.samples["mapper_update"].append(last_fold)
                 folded.append(obs)
             dist = None
-    return folded
+    return max(runs, key=len, default=[])
 
 
 def mapper_floor(mapper_particles: int, observations, args, seed: int) -> list[float]:
