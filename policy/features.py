@@ -451,8 +451,12 @@ class Featurizer:
 def _end_distances2(tree: PathTree, at: np.ndarray, nodes: _Nodes) -> np.ndarray:
     """Squared distances of every unit to the places `at` (units × ends), and a last row of ∞
     that a group's empty instance slot (-1) points at."""
-    d2 = np.full((len(nodes.xy) + 1, len(at)), np.inf)
-    d2[:-1] = (nodes.xy[:, 0, None] - tree.xy[at, 0]) ** 2 + (nodes.xy[:, 1, None] - tree.xy[at, 1]) ** 2
+    d2 = np.empty((len(nodes.xy) + 1, len(at)))
+    d2[-1] = np.inf
+    dx, dy = np.subtract(nodes.x[:, None], tree.xy[at, 0], out=d2[:-1]), nodes.y[:, None] - tree.xy[at, 1]
+    dx *= dx
+    dy *= dy
+    dx += dy
     return d2
 
 

@@ -98,8 +98,9 @@ class PathTree:
             rx *= rx
             ry *= ry
             rx += ry                                                                  # squared distance
-            closer = rx < lateral2[p]
-            lateral2[c] = np.where(closer, rx, lateral2[p])
+            before = lateral2[p]
+            closer = rx < before
+            lateral2[c] = np.minimum(rx, before)
             t *= seg_len
             t += cum[p, None]
             arc[c] = np.where(closer, t, arc[p])
