@@ -24,7 +24,7 @@ from bridge.messages import SDC, MapDistribution
 from bridge.schema import gc_paused
 
 from .actions import Candidate, PlaceGraph, landmark_labels
-from .geometry import PathTree, wrap
+from .geometry import PathTree
 
 PATH_FEATURES = ("length", "total_turn", "net_turn", "abs_net_turn", "sin_net_turn", "cos_net_turn",
                  "forward", "left", "displacement")
