@@ -122,7 +122,7 @@ class _Nodes:
         flags = _relation_flags(particles, held, counts, own[objects, 3].astype(bool))
         n_p, n_l = len(distribution.particles), len(labels)
         if objects:
-            values, value_of = np.unique(own, axis=0, return_inverse=True)
+            values, value_of = _unique_rows(own)
             keys, unit = np.unique(value_of.reshape(-1)[objects] * 4 + flags, return_inverse=True)
             v = values[keys // 4]
         else:
@@ -143,10 +143,7 @@ class _Nodes:
         table = -np.ones((n_p, n_l, width), dtype=int)          # unit per instance, -1 = none
         table[particle[order], self.label[unit[order]], slot] = unit[order]
         rows = np.concatenate([np.tile(np.arange(n_l), n_p)[:, None], table.reshape(n_p * n_l, width)], axis=1)
-        if len(rows):
-            distinct, group_of = np.unique(rows, axis=0, return_inverse=True)   # sorted by label
-        else:
-            distinct, group_of = np.zeros((0, width + 1), int), np.zeros(0, int)
+        distinct, group_of = _unique_rows(rows)                          # sorted by label
         self.group_label = distinct[:, 0]
         self.groups = distinct[:, 1:]                                      # groups × width units, -1 = none
         self.group_of = group_of.reshape(n_p, n_l)                          # (particle, label) → group
@@ -159,6 +156,18 @@ class _Nodes:
         n_l = self.group_of.shape[1]
         return np.bincount(self.group_of.reshape(-1), weights=np.repeat(weights / total, n_l),
                            minlength=len(self.groups))
+
+
+def _unique_rows(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct rows of `a` in lexicographic order (first column first) and each row's index
+    among them: `np.unique(a, axis=0, return_inverse=True)` by one lexsort."""
+    order = np.lexsort(a.T[::-1])
+    ordered = a[order]
+    new = np.ones(len(a), dtype=bool)
+    new[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
+    inverse = np.empty(len(a), dtype=int)
+    inverse[order] = np.cumsum(new) - 1
+    return ordered[new], inverse
 
 
 def _own_values(nodes: list, label_index: dict) -> np.ndarray:

@@ -202,3 +202,15 @@ def test_path_tree_projection_prefers_the_first_closest_segment():
     assert arc[2, 0] == pytest.approx(1.0) and lateral[2, 0] == pytest.approx(1.0)
     assert tree.length[2] == pytest.approx(4.0) and tree.total_turn[2] == pytest.approx(np.pi)
     assert tree.origin[3] == 3 and lateral[3, 0] == pytest.approx(np.hypot(4, 4)) and arc[3, 0] == 0.0
+
+
+def test_unique_rows_is_numpys_unique_over_rows():
+    from policy.features import _unique_rows
+    rng = np.random.default_rng(3)
+    for shape in [(0, 3), (1, 3), (50, 2), (200, 4)]:
+        a = rng.integers(0, 3, shape).astype(float)
+        distinct, inverse = _unique_rows(a)
+        expected, expected_inverse = np.unique(a, axis=0, return_inverse=True)
+        np.testing.assert_array_equal(distinct, expected)
+        np.testing.assert_array_equal(inverse, expected_inverse.reshape(-1))
+        np.testing.assert_array_equal(distinct[inverse], a)
