@@ -1,8 +1,10 @@
 """The belief-space policy π(x, p(S_t)) = argmin_a W·F_a (thesis Eq. 6.2, 6.9).
 
 One decision: enumerate actions (Eq. 6.1), compute their features in every particle
-(§3.4), aggregate by particle weight into K moments (Eq. 6.3-6.5), cost them with the
-model's weights for the SDC's words, return the cheapest as a wire `Action`.
+(§3.4), aggregate by particle weight into K moments (Eq. 6.3-6.5), append the robot's own
+history in this command (policy/history.py) and whether a stop is confirmed by what was
+observed (policy/confirmation.py), cost them with the model's weights for the SDC's words,
+return the cheapest as a wire `Action`.
 """
 
 from __future__ import annotations
