@@ -130,7 +130,6 @@ def _solve(track: Track, proposal: Proposal, obs, motion: Motion, config: dict, 
         if region.extent:
             label, old = new.regions[key]
             new.regions[key] = (label, _merge_extent(old, extent_in_map(new.pose(), region.extent)))
-    new.inherit_views(track)
     return new, det_keys, new_regions
 
 

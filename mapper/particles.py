@@ -100,7 +100,6 @@ class Track:
         self.keyframed = True               # this update made a new keyframe (so a new footprint)
         self._cov: dict[int, np.ndarray] = {}
         self._of_tag: dict[str, tuple] = {}
-        self._points: Optional[tuple[np.ndarray, np.ndarray]] = None
         self.views: dict = {}               # cache for read-only views of observed nodes (core.Mapper)
 
     @classmethod
@@ -179,7 +178,7 @@ class Track:
         the rebuilt ISAM2 agrees with the original to round-off, which is why the daemon continues
         from the restored copy of each snapshot it writes (mapper/persist.py)."""
         graph = state.pop("isam")
-        self.__dict__.update({"_of_tag": {}, "_points": None, **state})
+        self.__dict__.update({"_of_tag": {}, **state})
         self._isam, self._handed = _rebuilt(graph, self.estimate, self.relinearize), None
 
     def inherit_covariances(self, parent: "Track", measured: set) -> None:
@@ -192,32 +191,6 @@ class Track:
         for key, cov in parent._cov.items():
             if key not in measured and key >> SYMBOL_INDEX_BITS != POSE_CHR:   # gtsam.Symbol(key).chr()
                 self._cov[key] = cov
-
-    def inherit_views(self, parent: "Track") -> None:
-        """Take the parent's views of observed nodes whose landmark this update left bit-identical:
-        the same mean (an ISAM2 update re-solves only the cliques it touches), the inherited
-        covariance and the same extent, so the view would be built the same (core.Mapper keys an
-        observed node's view by (key, id, label))."""
-        if not parent.views:
-            return
-        before, after = parent.points(), self.points()   # the child only adds keys
-        if not len(before[0]):
-            return
-        rows = np.searchsorted(after[0], before[0])
-        unmoved = before[0][(after[1][rows] == before[1]).all(axis=1)].tolist()
-        same = {k for k in unmoved if k in self._cov and self._cov[k] is parent._cov.get(k)
-                and self.regions.get(k) is parent.regions.get(k)}
-        for cache_key, view in parent.views.items():
-            if type(cache_key[0]) is int and cache_key[0] in same:
-                self.views[cache_key] = view
-
-    def points(self) -> tuple[np.ndarray, np.ndarray]:
-        """The landmark keys (sorted, as Values keeps them) and their (n, 2) means, in one call."""
-        if self._points is None:
-            keys = np.asarray(self.estimate.keys(), dtype=np.uint64)
-            self._points = keys[(keys >> np.uint64(SYMBOL_INDEX_BITS)) != POSE_CHR], \
-                gtsam.utilities.extractPoint2(self.estimate)
-        return self._points
 
     def pose(self, k: Optional[int] = None) -> gtsam.Pose2:
         """X(k), or the robot now (its keyframe composed with the offset) when k is None."""

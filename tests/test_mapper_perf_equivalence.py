@@ -15,7 +15,7 @@ from bridge.messages import Action
 from bridge.sim import office_floor
 from bridge.sim.robot import SimRobot
 from mapper import Mapper
-from mapper.particles import Node, Track
+from mapper.particles import Node
 
 # (known_map, moves) -> digest of the particles after every fold
 PINNED = {(False, 4): "a14a5ecb12438ff82b0736d16b0ecffda840216f459f01243407e61bd2821fac",
@@ -83,30 +83,3 @@ def test_seeded_follow_gives_the_pinned_particles(known_map, moves):
     if not known_map:   # a detection found its hypothesis, and misses pruned others
         assert any(n.key is not None for n in hung) and len(hung) < 10 * len(mapper.particles)
     assert hashlib.sha256("\n".join(digests).encode()).hexdigest() == PINNED[(known_map, moves)]
-
-
-def test_views_taken_from_the_parent_track_are_the_views_built_afresh(monkeypatch):
-    """Track.inherit_views reuses a parent's view of a landmark the update left unmoved; the wire
-    distribution is byte-identical to one whose every view is built from the Track."""
-    def run():
-        world = office_floor.generate(seed=0)
-        robot = SimRobot(world, seed=1, noise=True, known_map=True)
-        mapper = Mapper({"particles": 12}, seed=1)
-        out = [mapper.fold_observation(robot.initial_observation()).to_json()]
-        target = sorted(robot.known_places)[5]
-        for obs in robot.execute(Action(command_id="v", sdc_index=0, kind="explore", target=target))[:12]:
-            out.append(mapper.fold_observation(obs).to_json())
-        return mapper, out
-
-    taken, inherit = [], Track.inherit_views
-
-    def counted(self, parent):
-        inherit(self, parent)
-        taken.append(len(self.views))
-
-    monkeypatch.setattr(Track, "inherit_views", counted)
-    _, with_reuse = run()
-    assert sum(taken) > 0
-    monkeypatch.setattr(Track, "inherit_views", lambda self, parent: None)
-    _, built = run()
-    assert with_reuse == built
