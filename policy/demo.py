@@ -16,10 +16,11 @@ from .story import draw_run, outcome, reached, summary, tell
 DEMO_TEXT = "go to the hydrant behind the cone"
 DEMO_WORLD = "1H2C"    # thesis Table 7.2/7.4 row 3: two cones, one hydrant
 DEMO_RANGE = 3.0       # m, the thesis' 1H2C sensing range
-# World seed 1: the first cone the robot reaches hides no hydrant, so the run shows the
-# thesis' Fig 7.6 behaviour (hypotheses behind both cones, the wrong one ruled out, the
-# hydrant found behind the other). Success rates over many worlds: `langmap bench table7.4`.
-DEMO_SEED = 1
+# World seed 3: the first cone the robot sees hides no hydrant, so the run shows the thesis'
+# Fig 7.6 behaviour (hypotheses behind both cones, the wrong one ruled out, the hydrant found
+# behind the other), and its 35 m / 8 decisions sit near the middle of world seeds 1-10 with
+# the shipped model (6.8-249 m, median about 30 m). Over many worlds: `langmap bench table7.4`.
+DEMO_SEED = 3
 
 
 def configure(parser, command: str) -> None:
