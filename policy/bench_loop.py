@@ -217,6 +217,7 @@ def follow_row(world, directions, particles: int, steps: int, wire: Wire, policy
         first = robot.initial_observation()
         mapper.fold_observation(first)
         mapper.fold_annotations(parse.annotations)
+        policy.prepare(parse, mapper.distribution())   # as the peer does while the mapper folds the parse
         folded = [first]
         runs.append(folded)
         dist, k, last_fold = None, 0, None

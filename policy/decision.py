@@ -16,9 +16,9 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from bridge.messages import SDC, Action, MapDistribution
+from bridge.messages import SDC, Action, MapDistribution, Parse
 
-from .actions import Candidate, PlaceGraph, enumerate_actions
+from .actions import Candidate, PlaceGraph, enumerate_actions, landmark_labels
 from .confirmation import CONFIRMED_COLUMN, unconfirmed_stops
 from .features import Featurizer, SdcStart, Similarity
 from .history import VisitHistory
@@ -74,6 +74,20 @@ class Policy:
         """Forget where SDCs started and where the robot has been (a new episode begins)."""
         self._starts = {}
         self.history.reset()
+
+    def prepare(self, parse: Parse, distribution: Optional[MapDistribution] = None) -> None:
+        """Compute the words' similarity to every label in sight ahead of the first decision: the
+        parse's own entities and the labels on the map. The policy peer calls it when a parse
+        arrives, while the mapper folds the parse's annotations; a label first seen later costs
+        its own similarity at that decision. (WordNet similarity is slow the first time: 30-130 ms
+        for 19 labels, then cached.)"""
+        labels = {e.label for e in parse.annotations.entities}
+        if distribution is not None:
+            labels.update(landmark_labels(distribution))
+        for sdc in parse.sdcs:
+            for phrase in (sdc.landmark, sdc.nav_landmark):
+                for label in sorted(labels) if phrase is not None else ():
+                    self.similarity(phrase, label)
 
     def sdc_start(self, distribution: MapDistribution, sdc_index: int) -> SdcStart:
         """Where SDC `sdc_index` of this command began: the place of the first decision on it."""

@@ -89,6 +89,7 @@ class PolicyPeer:
                 return                                  # the same command again: keep following it
             self.parse, self.sdc, self.decisions = message, 0, 0
             self.policy.reset()
+            self.policy.prepare(message, self.latest)
             self._wait("map")
             self.peer.status("command", command_id=message.command_id, sdcs=len(message.sdcs))
             if not message.sdcs:

@@ -6,7 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from bridge.messages import SDC, MapDistribution, MapNode, Particle, PlaceNode, Places, RobotEstimate
+from bridge.messages import (SDC, Annotations, Entity, MapDistribution, MapNode, Parse, Particle, PlaceNode, Places,
+                             RobotEstimate)
 from policy.actions import PlaceGraph, enumerate_actions
 from policy.belief import moment_layout, moments
 from policy.decision import Policy
@@ -219,3 +220,22 @@ def test_a_stop_is_unconfirmed_until_the_landmark_and_its_ground_are_observed_ne
     policy.reset()
     plain = policy.evaluate([SDC(verb="go")], 0, distribution(places, [hyp_cone]))
     assert not plain.features[:, col].any()                    # no landmark named: nothing to confirm
+
+
+def test_prepare_computes_the_words_similarity_before_the_first_decision():
+    asked = []
+
+    def counting(phrase, label):
+        asked.append((phrase, label))
+        return [float(phrase == label), float(phrase[:3] == label[:3])]
+
+    policy = Policy(Model(EXACT.names), similarity=Similarity(counting, names=EXACT.names))
+    d = distribution(line_places(4), [Particle(1.0, [node("c", "cone", 2, 0)])])
+    sdcs = [SDC(verb="go", relation="to", landmark="hydrant", nav_relation="past", nav_landmark="cone")]
+    parse = Parse(command_id="c1", text="go past the cone to the hydrant", sdcs=sdcs,
+                  annotations=Annotations(command_id="c1", entities=[Entity("e1", "hydrant", "object")]))
+    policy.prepare(parse, d)
+    assert sorted(asked) == [("cone", "cone"), ("cone", "hydrant"), ("hydrant", "cone"), ("hydrant", "hydrant")]
+    asked.clear()
+    policy.decide(sdcs, 0, d)
+    assert asked == []                    # the decision found every pair it needed cached
