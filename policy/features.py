@@ -145,7 +145,7 @@ class _Nodes:
         rows = np.concatenate([np.tile(np.arange(n_l), n_p)[:, None], table.reshape(n_p * n_l, width)], axis=1)
         distinct, group_of = _unique_rows(rows)                          # sorted by label
         self.group_label = distinct[:, 0]
-        self.groups = distinct[:, 1:]                                      # groups × width units, -1 = none
+        self.groups = _prefer_related(distinct[:, 1:], self.related * self.observed)  # groups × width units, -1 = none
         self.group_of = group_of.reshape(n_p, n_l)                          # (particle, label) → group
 
     def group_weights(self, weights: np.ndarray) -> np.ndarray:
@@ -156,6 +156,18 @@ class _Nodes:
         n_l = self.group_of.shape[1]
         return np.bincount(self.group_of.reshape(-1), weights=np.repeat(weights / total, n_l),
                            minlength=len(self.groups))
+
+
+def _prefer_related(groups: np.ndarray, preferred: np.ndarray) -> np.ndarray:
+    """Where some of a group's instances are observed figures of the map's relation edges (the
+    command's annotations grounded in that particle, §5.3), only those ground the label: "the
+    hydrant nearest the cone", once seen, is the hydrant the particle relates to the cone, not
+    whichever hydrant is nearest the path end. Kept instances first, dropped ones -1 at the end."""
+    valid = groups >= 0
+    rel = valid & (preferred[np.maximum(groups, 0)] > 0)
+    keep = np.where(rel.any(axis=1, keepdims=True), rel, valid)
+    order = np.argsort(~keep, axis=1, kind="stable")
+    return np.take_along_axis(np.where(keep, groups, -1), order, axis=1)
 
 
 def _unique_rows(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

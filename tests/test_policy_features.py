@@ -9,7 +9,10 @@ an office floor (known map, 1 and 100 particles; unknown map, 20 particles) and 
 rooms ("behind" and "nearest" the cone, and no relation; 1 and 20 particles). Each entry
 holds the decoded distribution as JSON, the SDC, its start, the similarity values used (so
 the check does not depend on WordNet or on the shipped model), and F. Large decisions keep
-every stop and a seeded subset of the ends and groundings.
+every stop and a seeded subset of the ends and groundings. The F of the two decisions in
+which a particle relates an observed instance (floor-known-100, hc-nearest-known-20) were
+re-recorded when grounding began to prefer such instances (`features._prefer_related`); the
+per-end code grounded at the nearest instance there.
 """
 
 import dataclasses
@@ -214,3 +217,17 @@ def test_unique_rows_is_numpys_unique_over_rows():
         np.testing.assert_array_equal(distinct, expected)
         np.testing.assert_array_equal(inverse, expected_inverse.reshape(-1))
         np.testing.assert_array_equal(distinct[inverse], a)
+
+
+def test_an_observed_instance_the_map_relates_grounds_the_label_before_a_nearer_one():
+    # "the hydrant nearest the cone": the particle relates hydrant h2 to the cone; h1 is nearer the path end
+    scale = settings("features")["length_scale"]
+    sdc = SDC(verb="go", relation="to", landmark="hydrant", nav_relation="nearest", nav_landmark="cone")
+    for status, grounded_x in (("observed", 4.0), ("hypothesized", 1.0)):
+        nodes = [node("h1", "hydrant", 1, 1), node("h2", "hydrant", 4, 1, status=status), node("c", "cone", 4, 2)]
+        d = dist_of(corridor(), [Particle(1.0, nodes, edges=[("h2", "c", "nearest")])])
+        acts, F = features(d, sdc=sdc)
+        r = row_of(acts, F, "p1", "hydrant")
+        # a related hypothesis does not hide the hydrant in sight: then the nearest instance grounds it
+        assert r["m1:end_distance"] * scale == pytest.approx(np.hypot(grounded_x - 1, 1)), status
+        assert r["m1:relation_exists"] == (1.0 if status == "observed" else 0.0)
