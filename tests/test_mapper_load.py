@@ -76,7 +76,11 @@ def flood(service, client):
     # carried detections of one object mostly stay one object; how much is coalesced depends on
     # how far the worker falls behind, so the bound allows some duplicates under a slow machine
     assert len(mapped) <= 2 * len(world)
-    assert any(n.label == "hydrant" for p in service.mapper.particles for n in p.nodes.values())
+    # the annotation hypothesized a hydrant (the corridor has none); the 2,500 observations after
+    # it may rule every hypothesis out by negative information, so count what was created
+    assert all(p.next_hypothesis >= 1 for p in service.mapper.particles)
+    assert all(n.status == "hypothesized" for p in service.mapper.particles for n in p.nodes.values()
+               if n.label == "hydrant")
 
 
 def test_a_carried_detection_stays_where_it_was_in_the_map():
