@@ -2,27 +2,20 @@
 
 from __future__ import annotations
 
+from math import comb
+
 import numpy as np
 
 
-def moments(features: np.ndarray, weights: np.ndarray, k: int = 2) -> np.ndarray:
-    """F = [Φ̂_1; ...; Φ̂_K] for each action from per-particle features (actions × particles × d).
-
-    Φ̂_1 is the weighted mean (Eq. 6.3); Φ̂_j for j ≥ 2 the weighted central moment of order j
-    (Eq. 6.4, 6.5). Returns actions × (K·d).
-    """
-    weights = np.asarray(weights, float)
-    if features.ndim != 3 or features.shape[1] != weights.shape[0]:
-        raise ValueError(f"features {features.shape} do not match {weights.shape[0]} particle weights")
-    if k < 1:
-        raise ValueError(f"need at least one moment, got K={k}")
-    total = weights.sum()
-    if not total > 0:
-        raise ValueError("particle weights must have a positive sum")
-    w = (weights / total)[None, :, None]
-    mean = (w * features).sum(axis=1)
-    parts = [mean] + [(w * (features - mean[:, None, :]) ** j).sum(axis=1) for j in range(2, k + 1)]
-    return np.concatenate(parts, axis=1)
+def central_moments(raw: np.ndarray) -> np.ndarray:
+    """F = [Φ̂_1; ...; Φ̂_K] from the weighted raw moments raw[i-1] = Σ_p w_p φ_p^i (weights summing
+    to 1; K along the first axis, any shape after it): Φ̂_1 is the weighted mean (Eq. 6.3), Φ̂_j
+    for j ≥ 2 the weighted central moment E[(φ - Φ̂_1)^j] (Eq. 6.4, 6.5), expanded binomially so
+    that the caller sums over particles once, whatever K is."""
+    mean = raw[0]
+    out = [mean] + [sum(comb(j, i) * raw[i - 1] * (-mean) ** (j - i) for i in range(1, j + 1)) + (-mean) ** j
+                    for j in range(2, raw.shape[0] + 1)]
+    return np.stack(out)
 
 
 def moment_layout(names: list[str], k: int = 2) -> list[str]:

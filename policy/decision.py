@@ -84,10 +84,10 @@ class Policy:
         labels = {e.label for e in parse.annotations.entities}
         if distribution is not None:
             labels.update(landmark_labels(distribution))
-        for sdc in parse.sdcs:
-            for phrase in (sdc.landmark, sdc.nav_landmark):
-                for label in sorted(labels) if phrase is not None else ():
-                    self.similarity(phrase, label)
+        phrases = {p for sdc in parse.sdcs for p in (sdc.landmark, sdc.nav_landmark) if p is not None}
+        for phrase in sorted(phrases):
+            for label in sorted(labels):
+                self.similarity(phrase, label)
 
     def sdc_start(self, distribution: MapDistribution, sdc_index: int) -> SdcStart:
         """Where SDC `sdc_index` of this command began: the place of the first decision on it."""

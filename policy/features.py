@@ -14,7 +14,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 from itertools import chain
-from math import comb
 from operator import attrgetter
 from typing import Callable, Optional, Sequence
 
@@ -24,6 +23,7 @@ from bridge.messages import SDC, MapDistribution
 from bridge.schema import gc_paused
 
 from .actions import Candidate, PlaceGraph, landmark_labels
+from .belief import central_moments
 from .geometry import PathTree
 
 PATH_FEATURES = ("length", "total_turn", "net_turn", "abs_net_turn", "sin_net_turn", "cos_net_turn",
@@ -417,7 +417,7 @@ class Featurizer:
                 raw[i, f, :, len(at):] = np.bincount(labels, w * gate, minlength=n_l)[:, None]
         for name, like in same.items():
             raw[:, LANDMARK_FEATURES.index(name)] = raw[:, LANDMARK_FEATURES.index(like)]
-        return _central_moments(raw)
+        return central_moments(raw).transpose(3, 2, 0, 1)     # ends × labels × K × f
 
     def _unit_constants(self, nodes: _Nodes, needs_ground: bool) -> dict[str, np.ndarray]:
         """The landmark features that depend on the grounded unit alone, per unit."""
@@ -508,12 +508,3 @@ def _add_raw_moments(raw: np.ndarray, features: list[np.ndarray], weights: np.nd
             if i and LANDMARK_FEATURES[f] not in BINARY:
                 power = power * v
             raw[i, f, lo:hi] += by_label @ power
-
-
-def _central_moments(raw: np.ndarray) -> np.ndarray:
-    """Mean and central moments (Eq. 6.3-6.5) from the weighted raw moments (weights summing to
-    1): raw K × f × labels × ends → ends × labels × K × f."""
-    mean = raw[0]
-    out = [mean] + [sum(comb(j, i) * raw[i - 1] * (-mean) ** (j - i) for i in range(1, j + 1)) + (-mean) ** j
-                    for j in range(2, raw.shape[0] + 1)]
-    return np.stack(out).transpose(3, 2, 0, 1)

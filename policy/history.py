@@ -14,6 +14,7 @@ moments) after the belief-space features.
 
 from __future__ import annotations
 
+from collections import Counter
 from typing import Optional, Sequence
 
 import numpy as np
@@ -58,15 +59,14 @@ class VisitHistory:
         now, whether that is the previous decision place, and how much (and how far) it turns back
         on the last move; for the stop, the decisions already made where the robot is."""
         before = self.places[:-1] if self.places and self.places[-1] == robot else self.places
-        counts: dict[str, int] = {}
-        for p in before:
-            counts[p] = counts.get(p, 0) + 1
+        counts = Counter(before)
         previous = before[-1] if before else None
-        last_move = None
-        if previous is not None and previous in graph.index and robot in graph.index:
-            last_move = graph.xy[graph.index[robot]] - graph.xy[graph.index[previous]]
-            last_move = last_move / np.hypot(*last_move) if np.hypot(*last_move) > 1e-9 else None
         here = graph.xy[graph.index[robot]]
+        last_move = None
+        if previous is not None and previous in graph.index:
+            last_move = here - graph.xy[graph.index[previous]]
+            norm = float(np.hypot(*last_move))
+            last_move = last_move / norm if norm > 1e-9 else None
         out = np.zeros((len(candidates), len(HISTORY_FEATURES)))
         for i, c in enumerate(candidates):
             if c.target is None:                       # the stop: it ends where the robot is

@@ -143,8 +143,8 @@ class PolicyPeer:
         self.waiting_for, self.since = what, time.monotonic()
 
     def _ask_mapper(self) -> bool:
-        """Retry a silent stream with the mapper's queryable, in the compact encoding (a seventh
-        of v1's bytes, decoded to an equal distribution); True when it answered."""
+        """Retry a silent stream with the mapper's queryable, in the compact encoding (each shared
+        node once, decoded to an equal distribution); True when it answered."""
         answered = False
         for reply in self.peer.session.get(f"{keys.map_query(self.peer.robot)}?format=compact", timeout=1.0):
             if reply.ok:

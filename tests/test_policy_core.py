@@ -9,7 +9,7 @@ import pytest
 from bridge.messages import (SDC, Annotations, Entity, MapDistribution, MapNode, Parse, Particle, PlaceNode, Places,
                              RobotEstimate)
 from policy.actions import PlaceGraph, enumerate_actions
-from policy.belief import moment_layout, moments
+from policy.belief import central_moments, moment_layout
 from policy.decision import Policy
 from policy.features import LANDMARK_FEATURES, Featurizer, SdcStart, Similarity, feature_layout
 from policy.model import Model, ModelError
@@ -64,13 +64,13 @@ def test_belief_moments_match_a_hand_computed_two_particle_case():
     # two particles with weights 0.25 / 0.75 and known 2-entry features for two actions
     phi = np.array([[[2.0, 0.0], [6.0, 4.0]],
                     [[1.0, 1.0], [1.0, 1.0]]])
-    F = moments(phi, np.array([0.25, 0.75]), k=2)
+    w = np.array([0.25, 0.75])[None, :, None]
+    raw = np.stack([(w * phi).sum(axis=1), (w * phi ** 2).sum(axis=1)])      # Σ w φ, Σ w φ²
+    F = central_moments(raw)                                                 # K × actions × 2
     # action 0: mean = (0.25*2 + 0.75*6, 0.25*0 + 0.75*4) = (5, 3)
     #           var  = (0.25*9 + 0.75*1, 0.25*9 + 0.75*1) = (3, 3)
-    np.testing.assert_allclose(F[0], [5.0, 3.0, 3.0, 3.0])
-    np.testing.assert_allclose(F[1], [1.0, 1.0, 0.0, 0.0])
-    with pytest.raises(ValueError, match="particle weights"):
-        moments(phi, np.array([0.5, 0.25, 0.25]))
+    np.testing.assert_allclose(F[:, 0].ravel(), [5.0, 3.0, 3.0, 3.0])
+    np.testing.assert_allclose(F[:, 1].ravel(), [1.0, 1.0, 0.0, 0.0], atol=1e-12)
 
 
 def test_belief_features_use_each_particles_landmark_position():
