@@ -133,9 +133,10 @@ class MapperService:
             self.folded["detections"] += entry.detections
             self.folded["coalesced"] += max(entry.observations - 1, 0)
             self._summary = self.mapper.summary()
-            # built once per update; the map query answers the same texts. Compact first: the policy reads it
-            compact, payload = self.mapper.payload("compact"), self.mapper.payload()
-        self.peer.put(self.compact_key, compact)
+            compact = mapper.payload("compact")   # built once per update, as the map query answers it
+        self.peer.put(self.compact_key, compact)  # first, unhurried by v1's encoding: the policy reads this one
+        with self.lock:                           # this worker is the only one folding: still the same update
+            payload = mapper.payload()
         self.peer.put(self.out_key, payload)
 
     # ---------------------------------------------------------------- health
