@@ -19,11 +19,11 @@ from .access import DEFAULT_ACCESS
 BENCHES: dict[str, tuple[str, str]] = {
     "language": ("language.bench", "parser accuracy per field on the annotated fixtures and a held-out part"),
     "mapper": ("mapper.bench", "observation-update latency vs bare GTSAM ISAM2, 10-200 particles"),
-    "corpus": ("policy.bench_corpus", "thesis Table 4.1/4.2: direction following on office-floor corpora"),
-    "table7.4": ("policy.experiments", "thesis Table 7.4: hydrant/cone worlds, ours vs known map vs thesis"),
-    "table7.5": ("policy.experiments", "thesis Table 7.5: kitchen down the hallway, with and without language"),
+    "corpus": ("policy.experiments.table4", "thesis Table 4.1/4.2: direction following on office-floor corpora"),
+    "table7.4": ("policy.experiments.table7", "thesis Table 7.4: hydrant/cone worlds, ours vs known map vs thesis"),
+    "table7.5": ("policy.experiments.table7", "thesis Table 7.5: kitchen down the hallway, with and without language"),
     "soak": ("mapper.bench", "20,000 observations into a 100-particle mapper: latency and memory"),
-    "loop": ("policy.bench_loop", "per-stage timing of the decision loop against its floors"),
+    "loop": ("policy.experiments.loop", "per-stage timing of the decision loop against its floors"),
 }
 
 # name → (module, one-line help)
@@ -36,13 +36,13 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "watch": ("bridge.client", "print the map-distribution stream, one line per update"),
     "status": ("bridge.client", "list the live peers of a robot and the mapper's summary"),
     "parse": ("language.cli", "parse a direction into SDCs and annotations"),
-    "follow": ("policy.follow", "follow a direction through a world, every part as a Zenoh peer"),
-    "train": ("policy.train", "learn policy weights from demonstration corpora (DAgger)"),
-    "eval": ("policy.evaluate", "evaluate a policy model on corpora"),
+    "follow": ("policy.runs.follow", "follow a direction through a world, every part as a Zenoh peer"),
+    "train": ("policy.learning.train", "learn policy weights from demonstration corpora (DAgger)"),
+    "eval": ("policy.learning.evaluate", "evaluate a policy model on corpora"),
     "bench": ("", "run a named benchmark: " + ", ".join(BENCHES)),
-    "worlds": ("bridge.sim.generate", "generate world files (hydrant-cone, office-kitchen, ...)"),
+    "worlds": ("bridge.sim.worlds.generate", "generate world files (hydrant-cone, office-kitchen, ...)"),
     "render": ("bridge.sim.render", "draw a world, a map distribution or a run as a PNG"),
-    "demo": ("policy.demo", "the embedded default run: the hydrant behind the cone"),
+    "demo": ("policy.runs.demo", "the embedded default run: the hydrant behind the cone"),
 }
 PEER_FLAGS_HELP = "Zenoh: --listen/--connect override configs/zenoh.json5 (repeatable)"
 

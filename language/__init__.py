@@ -7,7 +7,7 @@ grounding features). `language.peer` is the only module that touches Zenoh.
 
 from .reading import read
 from .sdc import parse
-from .grounding import SIMILARITY_FEATURES, relatedness, similarity
+from .word_similarity import SIMILARITY_FEATURES, relatedness, similarity
 
 similarity_features = similarity  # the name the policy's linguistic features use (docs/contracts.md)
 

@@ -1,6 +1,6 @@
-"""`langmap bench language`: parser accuracy on the hand-annotated gold SDCs (issue 4).
+"""`langmap bench language`: parser accuracy on the hand-annotated gold SDCs.
 
-Per set of fixtures: how often the number of SDCs is right, per-field accuracy over SDC
+Per gold set: how often the number of SDCs is right, per-field accuracy over SDC
 slots (a missing or extra SDC counts as wrong in every field), and whole-direction exact
 match. The thesis corpus and the user development set are what the parser was tuned on;
 the held-out set was written before the parser and never tuned on; the late held-out set
@@ -17,10 +17,10 @@ from pathlib import Path
 from bridge.messages import SDC
 from bridge.schema import WireError
 
-from .fixtures import FIELDS, FIXTURE_DIR, GoldDirection, load_gold
+from .gold import FIELDS, GOLD_DIR, GoldDirection, load_gold
 from .sdc import parse
 
-# (name, fixture file, tuned on it?)
+# (name, gold file, tuned on it?)
 SETS = (("corpus", "corpus.yaml", True), ("user", "user.yaml", True), ("held-out", "heldout.yaml", False),
         ("held-out-late", "heldout_late.yaml", False))
 
@@ -75,10 +75,10 @@ def score(name: str, gold: list[GoldDirection], tuned: bool) -> Score:
                  exact=exact / total, ms_per_direction=1000 * elapsed / total, misses=misses)
 
 
-def run_bench(fixture_dir: Path = FIXTURE_DIR) -> list[Score]:
+def run_bench(gold_dir: Path = GOLD_DIR) -> list[Score]:
     parse("go to the door")  # load WordNet and the tables before timing
-    return [score(name, load_gold(fixture_dir / file), tuned) for name, file, tuned in SETS
-            if (fixture_dir / file).exists()]
+    return [score(name, load_gold(gold_dir / file), tuned) for name, file, tuned in SETS
+            if (gold_dir / file).exists()]
 
 
 def render(scores: list[Score]) -> str:
@@ -93,13 +93,13 @@ def render(scores: list[Score]) -> str:
 
 def configure(parser, command: str) -> None:
     parser.add_argument("--json", action="store_true", help="print the scores as JSON")
-    parser.add_argument("--fixtures", type=Path, default=FIXTURE_DIR,
-                        help="directory of gold fixtures (default %(default)s)")
+    parser.add_argument("--gold", type=Path, default=GOLD_DIR,
+                        help="directory of gold sets (default: the shipped language/gold)")
     parser.add_argument("--misses", action="store_true", help="also list every direction not matched exactly")
 
 
 def run(args) -> int:
-    scores = run_bench(args.fixtures)
+    scores = run_bench(args.gold)
     if args.json:
         print(json.dumps({"sets": [s.to_dict(args.misses) for s in scores]}, indent=2))
         return 0

@@ -24,7 +24,7 @@ from .config import load_config
 from .footprint import ObservedSpace
 from .grounding import Context
 from .particles import Node, Particle, Track, rotation, same_label
-from .places import PlaceGraph
+from .places import PlaceMemory
 from .relations import RelationModel, RelationModels
 
 
@@ -70,7 +70,7 @@ class Mapper:
         track = Track.start(self.config["noise"])
         self.particles = [Particle({}, track, -math.log(n)) for _ in range(n)]
         self.space = ObservedSpace()
-        self.places = PlaceGraph()
+        self.places = PlaceMemory()
         self.odom = gtsam.Pose2()           # dead-reckoned pose in the robot's odom frame
         self.ess = float(n)
         self.seq = 0                        # update counter

@@ -22,7 +22,7 @@ import pickle
 from pathlib import Path
 from typing import Callable, Optional
 
-from bridge.journal import Journal, Recovery, write_atomically
+from .journal import Journal, Recovery, write_atomically
 from bridge.messages import Annotations, MapDistribution, Observation
 
 from .core import Mapper

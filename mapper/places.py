@@ -16,13 +16,15 @@ from bridge.messages import PlaceNode, Places
 
 
 @dataclass(frozen=True)
-class PlaceGraph:
+class PlaceMemory:
+    """Every place the robot has reported, in the map frame: what the mapper serves to the policy."""
+
     nodes: dict = field(default_factory=dict)       # id → (x, y, frontier), map frame
     edges: tuple = ()                                # (a, b), each pair once
     visited: Optional[str] = None
     ever_visited: frozenset = frozenset()
 
-    def updated(self, places: Optional[Places], map_from_odom: gtsam.Pose2) -> "PlaceGraph":
+    def updated(self, places: Optional[Places], map_from_odom: gtsam.Pose2) -> "PlaceMemory":
         if places is None:
             return self
         nodes = dict(self.nodes)
@@ -36,7 +38,7 @@ class PlaceGraph:
             if a != b and (a, b) not in known and (b, a) not in known:
                 edges.append((a, b))
                 known.add((a, b))
-        return PlaceGraph(nodes, tuple(edges), places.visited or self.visited, frozenset(visited))
+        return PlaceMemory(nodes, tuple(edges), places.visited or self.visited, frozenset(visited))
 
     def message(self) -> Places:
         return Places(visited=self.visited,

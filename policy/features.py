@@ -19,6 +19,7 @@ from typing import Callable, Optional, Sequence
 
 import numpy as np
 
+import language
 from bridge.messages import SDC, MapDistribution
 from bridge.schema import gc_paused
 
@@ -62,7 +63,6 @@ class Similarity:
     def __init__(self, similarity: Optional[Callable[[str, str], Sequence[float]]] = None,
                  names: Optional[Sequence[str]] = None):
         if similarity is None:
-            import language
             similarity, names = language.similarity, language.SIMILARITY_FEATURES
         self.names = tuple(names)
         self._cached = lru_cache(maxsize=65536)(lambda phrase, label: np.asarray(similarity(phrase, label), float))

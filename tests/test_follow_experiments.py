@@ -4,7 +4,7 @@ import json
 from types import SimpleNamespace
 
 from bridge.cli import main
-from policy.experiments import (THESIS_TABLE_7_4, format_7_4, hydrant_trials, make_world, plot_sweep,
+from policy.experiments.table7 import (THESIS_TABLE_7_4, format_7_4, hydrant_trials, make_world, plot_sweep,
                                 run_trial, summarize)
 
 

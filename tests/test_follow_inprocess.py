@@ -1,9 +1,11 @@
 """`langmap follow` and `langmap demo` end to end over real in-process Zenoh: four peers on a private hub."""
 
 from bridge.cli import main
-from bridge.sim import hydrant_cone
-from policy.follow import follow_world
-from policy.story import draw_run, path_by_sdc, path_length, reached, tell
+from bridge.sim.worlds import hydrant_cone
+from policy.runs.follow import follow_world
+from policy.runs.picture import draw_run, path_by_sdc, path_length
+from policy.runs.record import reached
+from policy.runs.story import tell
 
 TEXT = "go to the hydrant behind the cone"
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"

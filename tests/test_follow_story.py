@@ -2,7 +2,8 @@
 
 from bridge.messages import (SDC, Action, Annotations, MapDistribution, MapNode, Parse, Particle,
                              PlaceNode, Places, RobotEstimate)
-from policy.story import Run, Step, outcome, reached, summary, tell
+from policy.runs.record import Run, Step, outcome, reached
+from policy.runs.story import summary, tell
 
 COV = ((0.1, 0.0), (0.0, 0.1))
 

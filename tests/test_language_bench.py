@@ -4,7 +4,7 @@ import json
 
 from bridge.cli import main
 from language.bench import score
-from language.fixtures import GoldDirection, sdc_from_gold
+from language.gold import GoldDirection, sdc_from_gold
 
 
 def _gold(text, *sdcs):

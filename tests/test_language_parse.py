@@ -7,10 +7,10 @@ from hypothesis import strategies as st
 from bridge.messages import SDC, Parse
 from bridge.schema import WireError
 from language import parse, read
-from language.fixtures import FIXTURE_DIR, load_gold
+from language.gold import GOLD_DIR, load_gold
 
-CORPUS = load_gold(FIXTURE_DIR / "corpus.yaml")
-USER = load_gold(FIXTURE_DIR / "user.yaml")  # the development set; heldout.yaml is only benchmarked
+CORPUS = load_gold(GOLD_DIR / "corpus.yaml")
+USER = load_gold(GOLD_DIR / "user.yaml")  # the development set; heldout.yaml is only benchmarked
 
 
 def test_the_gold_covers_every_corpus_direction():

@@ -77,7 +77,7 @@ def test_empty_phrases_are_refused(bad):
 
 def test_parse_and_similarity_run_on_when_the_process_has_no_wordnet(monkeypatch):
     from language import lemma
-    from language import grounding as similarity_mod
+    from language import word_similarity as similarity_mod
 
     monkeypatch.setattr(similarity_mod, "wordnet", lambda: None)
     monkeypatch.setattr(lemma, "wordnet", lambda: None)
@@ -94,12 +94,12 @@ def test_parse_and_similarity_run_on_when_the_process_has_no_wordnet(monkeypatch
 def test_threads_sharing_wordnet_get_the_same_answers_as_one_thread():
     from concurrent.futures import ThreadPoolExecutor
 
-    from language import grounding, lemma
+    from language import lemma, word_similarity
 
     words = ["sofa", "couch", "elevator", "lift", "kitchen", "microwave", "stairs", "doors", "fridge", "cones"]
     pairs = [(a, b) for a in words for b in words]
     serial = [similarity(a, b) for a, b in pairs]
-    grounding._features.cache_clear()
+    word_similarity._features.cache_clear()
     lemma.singular.cache_clear()
     with ThreadPoolExecutor(4) as pool:
         parallel = list(pool.map(lambda ab: similarity(*ab), pairs))

@@ -10,7 +10,7 @@ import sys
 import pytest
 
 from bridge import keys
-from bridge.journal import scan
+from mapper.journal import scan
 from bridge.messages import Annotations, Entity, MapDistribution, Relation
 from bridge.session import Peer, wait_for_peer
 from mapper.core import Mapper

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from bridge.messages import Action
-from bridge.sim import office_floor
+from bridge.sim.worlds import office_floor
 from bridge.sim.robot import SimRobot
 from mapper import Mapper
 from mapper.particles import Node

@@ -18,10 +18,10 @@ import pytest
 from bridge import keys
 from bridge.messages import Status
 from bridge.session import Peer, free_tcp_endpoint
-from bridge.sim import hydrant_cone
+from bridge.sim.worlds import hydrant_cone
 from bridge.sim.world import dump_world
-from policy.follow import COMPONENTS, wait_alive
-from policy.story import SUCCESS_RADIUS_M
+from policy.runs.follow import COMPONENTS, wait_alive
+from policy.runs.record import SUCCESS_RADIUS_M
 
 TEXT = "go to the hydrant behind the cone"
 STARTUP_S = 40.0

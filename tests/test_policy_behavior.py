@@ -80,8 +80,8 @@ def test_follows_a_two_hydrant_world_to_the_hydrant_behind_the_cone(policy, run_
     beside the cone (the old model stopped there); the policy must go on to the one behind it."""
     import math
 
-    from bridge.sim import hydrant_cone
-    from policy.episode import run_episode
+    from bridge.sim.worlds import hydrant_cone
+    from policy.runs.episode import run_episode
 
     world = hydrant_cone.generate("2H1C", seed=0, sensor_range=3.0, relation="behind")
     result = run_episode(world, "go to the hydrant behind the cone", policy, seed=run_seed)

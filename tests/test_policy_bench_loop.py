@@ -4,7 +4,7 @@ the decisions it timed are the ones `Policy.decide` makes on the same distributi
 import argparse
 import json
 
-from policy import bench_loop
+from policy.experiments import loop as bench_loop
 from policy.decision import Policy
 
 TINY = ["--particles", "2,4", "--places", "50", "--steps", "2", "--floor-updates", "2"]

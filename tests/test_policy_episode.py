@@ -6,10 +6,10 @@ import pytest
 import yaml
 
 from policy import Policy
-from policy.corpus import CorpusError, load_corpus
-from policy.demonstrations import write_corpora
-from policy.episode import run_episode
-from policy.evaluate import evaluate, random_destination, summary
+from policy.learning.corpus import CorpusError, load_corpus
+from policy.learning.demonstrations import write_corpora
+from policy.runs.episode import run_episode
+from policy.learning.evaluate import evaluate, random_destination, summary
 
 
 @pytest.fixture(scope="module")

@@ -5,8 +5,8 @@ import pytest
 
 from bridge.messages import SDC, MapDistribution, MapNode, Particle, PlaceNode, Places, RobotEstimate
 from policy.decision import Policy
-from policy.expert import Expert
-from policy.learning import Learner, dagger, make_example
+from policy.learning.expert import Expert
+from policy.learning.dagger import Learner, dagger, make_example
 from policy.model import Model, word_keys
 from test_policy_core import EXACT
 
@@ -98,7 +98,7 @@ def test_subgradient_step_lowers_the_hinge_loss_of_a_disagreement():
     model = Model(EXACT.names)
     F = np.zeros((3, len(model.layout)))
     F[0, 0], F[1, 1], F[2, 2] = 1.0, 1.0, 1.0
-    from policy.learning import Example
+    from policy.learning.dagger import Example
     ex = Example(F, expert=0, blocks=[0])
     learner = Learner(model, gamma=0.7, regularization=1e-4)
     assert learner.hinge(ex) == pytest.approx(1.0)

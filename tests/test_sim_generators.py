@@ -6,7 +6,7 @@ import networkx as nx
 import pytest
 
 from bridge.cli import main
-from bridge.sim import hydrant_cone, office_kitchen
+from bridge.sim.worlds import hydrant_cone, office_kitchen
 from bridge.sim.config import load_config
 from bridge.sim.world import load_world
 
@@ -117,7 +117,7 @@ def test_worlds_command_writes_a_world_file(tmp_path, capsys):
 
 
 def test_goal_distance_is_the_place_graph_shortest_path():
-    from bridge.sim.generate import goal_distance
+    from bridge.sim.worlds.generate import goal_distance
 
     world = load_world({"name": "l", "robot": {"x": 0, "y": 0}, "objects": [{"id": "h", "label": "hydrant", "x": 3, "y": 4.2}],
                         "places": {"nodes": {"a": [0, 0], "b": [3, 0], "c": [3, 4]}, "edges": [["a", "b"], ["b", "c"]]},

@@ -8,7 +8,7 @@ behind a wall or a second kitchen.
 import pytest
 
 import language
-from bridge.sim import hydrant_cone, office_kitchen
+from bridge.sim.worlds import hydrant_cone, office_kitchen
 from bridge.sim.robot import SimRobot
 from mapper import Mapper
 

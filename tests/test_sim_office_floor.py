@@ -8,8 +8,8 @@ import networkx as nx
 import pytest
 
 from bridge.cli import main
-from bridge.sim import floor_directions, office_floor
-from policy.corpus import load_corpus, sdc_segments
+from bridge.sim.worlds import floor_directions, office_floor
+from policy.learning.corpus import load_corpus, sdc_segments
 
 SEEDS = (0, 5)
 

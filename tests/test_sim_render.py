@@ -8,7 +8,7 @@ import numpy as np
 from bridge.cli import main
 from bridge.messages import MapDistribution, MapNode, Particle, RobotEstimate
 from bridge.sim import geometry as geo
-from bridge.sim import hydrant_cone, office_kitchen
+from bridge.sim.worlds import hydrant_cone, office_kitchen
 from bridge.sim.render import picture
 from bridge.sim.world import dump_world
 

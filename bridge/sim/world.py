@@ -77,7 +77,9 @@ class Goal:
 
 
 @dataclass
-class PlaceGraph:
+class WorldPlaces:
+    """The world's true place graph (world frame): what the simulated robot moves on and reveals."""
+
     nodes: dict[str, geo.Point]
     edges: list[tuple[str, str]]
     neighbors: dict[str, set[str]] = field(default_factory=dict)
@@ -101,7 +103,7 @@ class World:
     walls: list[list[geo.Point]]
     objects: list[WorldObject]
     regions: list[Region]
-    places: PlaceGraph
+    places: WorldPlaces
     goal: Optional[Goal] = None
     command: Optional[str] = None
     raw: dict = field(default_factory=dict, repr=False)
@@ -299,7 +301,7 @@ def _check_not_in_wall(obj: WorldObject, segments: np.ndarray, where: str) -> No
                                             f"{int(np.argmax(hit))}")
 
 
-def _explicit_places(raw: dict, segments: np.ndarray, params: dict) -> PlaceGraph:
+def _explicit_places(raw: dict, segments: np.ndarray, params: dict) -> WorldPlaces:
     nodes_raw = raw.get("nodes")
     if not isinstance(nodes_raw, dict) or not nodes_raw:
         _fail("places.nodes", "must be a non-empty mapping {id: [x, y]}")
@@ -317,11 +319,11 @@ def _explicit_places(raw: dict, segments: np.ndarray, params: dict) -> PlaceGrap
         if geo.segments_cross(nodes[a], nodes[b], segments).any():
             _fail(f"places.edges[{i}]", f"edge {a}-{b} passes through a wall")
         edges.append((a, b))
-    return PlaceGraph(nodes, edges)
+    return WorldPlaces(nodes, edges)
 
 
 def _grid_places(raw: dict, start: geo.Pose, segments: np.ndarray, regions: list[Region],
-                 objects: list[WorldObject], walls: list, params: dict) -> PlaceGraph:
+                 objects: list[WorldObject], walls: list, params: dict) -> WorldPlaces:
     """A lattice over free space anchored at the start, connected part reachable from it.
 
     Free means: inside some region (when the world has regions, else inside the walls'
@@ -381,7 +383,7 @@ def _grid_places(raw: dict, start: geo.Pose, segments: np.ndarray, regions: list
 
     nodes = {name(c): cells[c] for c in sorted(reach)}
     edges = sorted({tuple(sorted((name(c), name(n)))) for c in reach for n in adjacency[c]})
-    return PlaceGraph(nodes, [tuple(e) for e in edges])
+    return WorldPlaces(nodes, [tuple(e) for e in edges])
 
 
 def _goal(raw: Any, objects: list[WorldObject], regions: list[Region]) -> Optional[Goal]:

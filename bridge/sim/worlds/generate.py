@@ -17,7 +17,7 @@ from typing import Optional
 import networkx as nx
 
 from . import floor_directions, hydrant_cone, office_floor, office_kitchen
-from .world import World, dump_world
+from ..world import World, dump_world
 
 
 def configure(parser, command: str) -> None:

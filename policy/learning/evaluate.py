@@ -16,8 +16,10 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from ..decision import Policy
+from ..model import ModelError
+from ..runs.episode import run_episode, with_start
 from .corpus import Corpus, CorpusError, load_corpus
-from .episode import run_episode, with_start
 
 
 @dataclass
@@ -105,9 +107,6 @@ def run(args) -> int:
     if args.random:
         results = [r for c in corpora for r in random_destination(c, args.radius)]
     else:
-        from .decision import Policy
-        from .model import ModelError
-
         try:
             policy = Policy(args.model)
         except ModelError as exc:

@@ -13,6 +13,9 @@ from pathlib import Path
 
 import yaml
 
+from bridge.sim.world import dump_world
+from bridge.sim.worlds import hydrant_cone, office_kitchen
+
 from .training import world_graph
 
 
@@ -32,8 +35,6 @@ def parse_spec(spec: str) -> tuple[str, dict, int]:
 
 
 def generate_world(generator: str, options: dict, seed: int):
-    from bridge.sim import hydrant_cone, office_kitchen
-
     if generator == "hydrant-cone":
         return hydrant_cone.generate(options["config"], seed=seed, relation=options["relation"],
                                      sensor_range=options.get("sensor_range"))
@@ -57,7 +58,6 @@ def demonstration(world) -> dict:
 
 def write_corpora(specs: list[str], out_dir: str | Path, first_seed: int = 0) -> list[Path]:
     """One world file and one single-direction corpus file per generated world; returns the corpora."""
-    from bridge.sim.world import dump_world
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)

@@ -15,8 +15,8 @@ from typing import Optional
 
 import numpy as np
 
-from .config import load_config
-from .world import World, load_world
+from ..config import load_config
+from ..world import World, load_world
 
 COMMANDS = {
     None: "go to the hydrant",

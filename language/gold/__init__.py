@@ -1,7 +1,8 @@
-"""Gold SDC fixtures: "verb | relation | landmark | nav_relation | nav_landmark" per SDC.
+"""Hand-annotated gold directions: "verb | relation | landmark | nav_relation | nav_landmark" per SDC.
 
-The compact form keeps the hand-annotated gold (tests/fixtures/language/) readable; empty
-or missing trailing fields are null.
+The YAML files beside this module are the parser's gold sets, shipped with the package so
+that `langmap bench language` runs from an install; the compact form keeps them readable;
+empty or missing trailing fields are null.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import yaml
 
 from bridge.messages import SDC
 
-FIXTURE_DIR = Path(__file__).resolve().parent.parent / "tests" / "fixtures" / "language"
+GOLD_DIR = Path(__file__).resolve().parent
 FIELDS = ("verb", "relation", "landmark", "nav_relation", "nav_landmark")
 
 
@@ -32,7 +33,7 @@ def sdc_from_gold(line: str) -> SDC:
 
 
 def load_gold(path: Path) -> list[GoldDirection]:
-    """Every direction of a fixture file; top-level keys are groups (basic, complex, ...)."""
+    """Every direction of a gold file; top-level keys are groups (basic, complex, ...)."""
     with open(path, encoding="utf-8") as f:
         data = yaml.safe_load(f)
     return [GoldDirection(group, item["text"], tuple(sdc_from_gold(s) for s in item["sdcs"]))

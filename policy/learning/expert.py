@@ -14,7 +14,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from .actions import Candidate
+from ..actions import Candidate
 
 
 class Expert:

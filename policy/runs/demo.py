@@ -10,8 +10,12 @@ from __future__ import annotations
 import json
 import sys
 
+from bridge.sim.worlds import hydrant_cone
+
 from .follow import FollowError, add_run_arguments, follow_world
-from .story import draw_run, outcome, reached, summary, tell
+from .picture import draw_run
+from .record import outcome, reached
+from .story import summary, tell
 
 DEMO_TEXT = "go to the hydrant behind the cone"
 DEMO_WORLD = "1H2C"    # thesis Table 7.2/7.4 row 3: two cones, one hydrant
@@ -32,8 +36,6 @@ def configure(parser, command: str) -> None:
 
 
 def demo_world(seed: int = DEMO_SEED, sensor_range: float = DEMO_RANGE):
-    from bridge.sim import hydrant_cone
-
     return hydrant_cone.generate(DEMO_WORLD, seed=seed, sensor_range=sensor_range, relation="behind")
 
 

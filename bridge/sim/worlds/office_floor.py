@@ -18,9 +18,9 @@ from typing import Optional
 
 import numpy as np
 
-from .config import load_config
+from ..config import load_config
 from .office_kitchen import room_widths
-from .world import World, load_world
+from ..world import World, load_world
 
 HALL = "hall"
 SIDES = {(0, -1): "south", (0, 1): "north", (-1, 0): "west", (1, 0): "east"}

@@ -3,7 +3,7 @@
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from bridge.journal import HEADER, Journal, scan, write_atomically
+from mapper.journal import HEADER, Journal, scan, write_atomically
 
 records = st.lists(st.tuples(st.sampled_from(["observation", "annotations"]), st.binary(max_size=300)), max_size=30)
 

@@ -18,9 +18,12 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from typing import Optional
 
-from bridge.sim.hydrant_cone import COMMANDS
+from bridge.sim.worlds import hydrant_cone, office_kitchen
+from bridge.sim.worlds.hydrant_cone import COMMANDS
 
-from .story import SUCCESS_RADIUS_M, Run, goal_error, reached, score_against
+from ..decision import Policy
+from ..runs.episode import run_episode
+from ..runs.record import SUCCESS_RADIUS_M, Run, goal_error, reached, score_against
 
 KITCHEN_COMMAND = "go to the kitchen that is down the hallway"
 ENVIRONMENTS = 10  # thesis §7.4: "for each configuration, we sample ten environments"
@@ -102,7 +105,6 @@ class Trial:
 
 def make_world(trial: Trial):
     """The trial's generated world (goal chosen by the generator per the command's meaning)."""
-    from bridge.sim import hydrant_cone, office_kitchen
 
     if trial.generator == "hydrant-cone":
         return hydrant_cone.generate(trial.config, seed=trial.env_seed, sensor_range=trial.range,
@@ -116,7 +118,6 @@ def run_trial(trial: Trial) -> dict:
     A run that raises counts as a failure and keeps its error, so one bad episode
     neither hides in the averages nor stops the bench.
     """
-    from .episode import run_episode
 
     world = make_world(trial)
     try:
@@ -140,8 +141,6 @@ _POLICIES: dict = {}
 def _policy(model):
     """One policy per worker process and model file (loading it is the slow part)."""
     if model not in _POLICIES:
-        from .decision import Policy
-
         _POLICIES[model] = Policy(model)
     return _POLICIES[model]
 

@@ -22,9 +22,9 @@ import networkx as nx
 import numpy as np
 import yaml
 
-from .config import load_config
-from .geometry import wrap_angle
-from .world import World
+from ..config import load_config
+from ..geometry import wrap_angle
+from ..world import World
 
 NOT_GOALS = {"door", "window"}  # reached through navigation landmarks or never a goal here
 UNNAMED = {"door", "intersection", "window"}  # never used as a navigation landmark

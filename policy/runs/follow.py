@@ -23,8 +23,16 @@ from bridge import keys
 from bridge.messages import Action, Command, MapDistribution, Parse, Status
 from bridge.schema import WireError
 from bridge.session import Peer, free_tcp_endpoint
+from bridge.sim import peer as sim_peer
+from bridge.sim.world import load_world
+from language import peer as language_peer
+from mapper import daemon as mapper_daemon
 
-from .story import Run, Step, draw_run, outcome, path_by_sdc, path_length, score_against, summary, tell
+from .. import peer as policy_peer
+from ..settings import settings
+from .picture import draw_run, path_by_sdc, path_length
+from .record import Run, Step, outcome, score_against
+from .story import summary, tell
 
 log = logging.getLogger(__name__)
 
@@ -36,7 +44,6 @@ STOP_ACK_S = 2.0  # how long to wait after the verdict for the robot's last repo
 
 def default_max_steps() -> int:
     """The same bound the policy peer and `run_episode` apply (configs/policy.yaml)."""
-    from .settings import settings
 
     return int(settings("episode")["max_steps"])
 
@@ -76,10 +83,6 @@ def local_peers(world, robot: str = keys.DEFAULT_ROBOT, *, seed: int = 0, model=
     The mapper listens on the hub (as `langmap mapper` does); the others connect to it.
     Everything opened is closed on exit, in reverse order.
     """
-    from bridge.sim import peer as sim_peer
-    from language import peer as language_peer
-    from mapper import daemon as mapper_daemon
-    from policy import peer as policy_peer
 
     endpoint = free_tcp_endpoint()
     with contextlib.ExitStack() as stack:
@@ -350,8 +353,6 @@ def run(args) -> int:
 
 
 def _in_process(args) -> Run:
-    from bridge.sim.world import load_world
-
     world = load_world(args.world)
     result, sim = follow_world(world, args.text, robot=args.robot, seed=args.seed, model=args.model,
                                known_map=args.known_map, language_prior=not args.no_language_prior,
@@ -372,8 +373,6 @@ def _attach(args) -> Run:
         result = follow(observer, args.text, max_steps=args.max_steps, timeout=args.timeout,
                         components=PEERS_NOT_ROBOT)
     if args.world:
-        from bridge.sim.world import load_world
-
         world = load_world(args.world)
         score_against(result, world)
         # the robot's odometer counts since it started; the places this command's actions

@@ -15,6 +15,8 @@ from typing import Optional
 
 import yaml
 
+from bridge.sim.world import WorldError, load_world
+
 Pose = tuple[float, float, float]
 
 
@@ -45,8 +47,6 @@ def _fail(source, where, reason):
 
 
 def load_corpus(path: str | Path) -> Corpus:
-    from bridge.sim.world import WorldError, load_world
-
     path = Path(path)
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))

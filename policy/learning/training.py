@@ -16,17 +16,18 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+import language
 from bridge.messages import PlaceNode, Places, Parse
 
-from .actions import PlaceGraph
+from ..actions import PlaceGraph
+from ..decision import Policy
+from ..features import Featurizer, SdcStart, Similarity
+from ..model import Model, word_keys
+from ..runs.episode import run_episode, with_start
+from ..settings import settings
 from .corpus import Corpus, CorpusError, landmark_label, sdc_segments
-from .decision import Policy
-from .episode import run_episode, with_start
+from .dagger import DaggerResult, Example, dagger, make_example
 from .expert import Expert
-from .features import Featurizer, SdcStart, Similarity
-from .learning import DaggerResult, Example, dagger, make_example
-from .model import Model, word_keys
-from .settings import settings
 
 
 @dataclass
@@ -130,7 +131,6 @@ def train(corpora: Sequence[Corpus], iterations: Optional[int] = None, supervise
           similarity: Optional[Similarity] = None, mapper_config=None, progress=None,
           provenance: Optional[dict] = None) -> DaggerResult:
     """Learn a model from demonstration corpora with DAgger (or supervised) in belief space."""
-    import language
 
     cfg = settings("learning")
     similarity = similarity or Similarity()

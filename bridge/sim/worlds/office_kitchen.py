@@ -13,9 +13,9 @@ from typing import Optional
 
 import numpy as np
 
-from .config import load_config
-from .geometry import polygon_centroid
-from .world import World, load_world
+from ..config import load_config
+from ..geometry import polygon_centroid
+from ..world import World, load_world
 
 COMMAND = "go to the kitchen that is down the hallway"
 FURNITURE = {"kitchen": ["refrigerator", "microwave"], "office": ["desk"], "lab": ["table"],

@@ -19,10 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .corpus import Corpus, load_corpus
-from .evaluate import evaluate, random_destination, summary
+from ..decision import Policy
+from ..learning.corpus import Corpus, load_corpus
+from ..learning.evaluate import evaluate, random_destination, summary
+from ..learning.training import train
 
-DEFAULT_DIR = Path(__file__).resolve().parent.parent / "configs" / "worlds" / "office-floor"
+DEFAULT_DIR = Path(__file__).resolve().parents[2] / "configs" / "worlds" / "office-floor"
 THESIS_TABLE_4_1 = {"full": (2.63, 85), "supervised": (7.12, 75), "known-map": (9.53, 60), "random": (32.43, 6)}
 THESIS_TABLE_4_2 = {"full": (2.63, 85), "similarity": (7.49, 60), "geometric": (20.21, 10), "combinations": (5.71, 65),
                     "stop": (9.63, 40), "verbs": (6.96, 65), "relations": (7.50, 70), "verbs+relations": (9.21, 60)}
@@ -72,9 +74,6 @@ def regroup(pairs) -> list[Corpus]:
 
 
 def run_config(name: str, ablate: list[str], train_set, test_set, args) -> dict:
-    from .decision import Policy
-    from .training import train
-
     test = regroup(test_set)
     if name == "random":
         results = [r for c in test for r in random_destination(c, args.radius)]

@@ -16,8 +16,8 @@ from typing import Callable, Iterable, Optional, Sequence
 
 import numpy as np
 
-from .decision import Decision
-from .model import Model
+from ..decision import Decision
+from ..model import Model
 
 
 @dataclass

@@ -3,7 +3,7 @@
     langmap train --corpus my.corpus.yaml --out my-model.json
     langmap train --generate hydrant-cone:1H1C:behind:6 office-kitchen:3 --out model.json
 
-`--generate` writes generated worlds and their shortest-path demonstrations (policy.demonstrations)
+`--generate` writes generated worlds and their shortest-path demonstrations (policy.learning.demonstrations)
 to --corpus-dir and trains on them too. Baselines: --supervised (expert states only),
 --no-language-prior, --known-map; --ablate drops a feature group (thesis Table 4.2).
 """
@@ -14,7 +14,12 @@ import sys
 import tempfile
 import time
 
+from ..model import ModelError
+from ..settings import settings
 from .corpus import CorpusError, load_corpus
+from .dagger import progress_bar
+from .demonstrations import write_corpora
+from .training import train
 
 
 def configure(parser, command: str) -> None:
@@ -33,12 +38,6 @@ def configure(parser, command: str) -> None:
 
 
 def run(args) -> int:
-    from .demonstrations import write_corpora
-    from .learning import progress_bar
-    from .model import ModelError
-    from .settings import settings
-    from .training import train
-
     paths = list(args.corpus)
     try:
         if args.generate:

@@ -1,6 +1,6 @@
 """`langmap bench loop`: the decision loop's stages timed against their floors (issue 9, thesis §7.2-7.3).
 
-Real follows on generated office floors (bridge.sim.office_floor, sized to about N places):
+Real follows on generated office floors (bridge.sim.worlds.office_floor, sized to about N places):
 the simulated robot senses, the mapper core folds, the policy fetches the distribution over
 a real Zenoh query (the mapper's answer serialized, sent, decoded and validated, as
 `policy.peer` does on a silent stream) and decides on what it decoded with `Policy.evaluate`,
@@ -32,6 +32,14 @@ import numpy as np
 from bridge import keys
 from bridge.messages import MapDistribution
 from bridge.session import Peer, free_tcp_endpoint, open_session, wait_for_peer
+from bridge.sim.config import load_config
+from bridge.sim.robot import SimRobot
+from bridge.sim.worlds import floor_directions, office_floor
+import language
+from mapper import Mapper
+from mapper.bench import bare_latency
+
+from ..decision import Policy
 
 STAGES = ("mapper_update", "map_query", "enumeration", "features", "cost", "step")
 FLOOR_OF = {"mapper_update": "bare_gtsam", "map_query": "empty_query", "cost": "matmul"}
@@ -77,8 +85,6 @@ def progress(message: str) -> None:
 def floor_world(places: int, seed: int):
     """An office floor of about `places` 1 m places (cells ≈ places; aspect 3:2, at least the
     12 × 5 cells a floor's rooms need) with directions composed on it."""
-    from bridge.sim import floor_directions, office_floor
-    from bridge.sim.config import load_config
 
     params = copy.deepcopy(load_config()["generators"]["office-floor"])
     width = max(int(round((places * 1.5) ** 0.5)), 12)
@@ -142,9 +148,6 @@ def heap_bytes(world, text: str, particles: int, args) -> int:
     """Python heap (tracemalloc) held by a mapper of `particles` that has folded the start
     observation and the direction, plus its distribution decoded as the policy holds it.
     GTSAM's C++ memory is not counted; the fit over particle counts removes what is fixed."""
-    import language
-    from bridge.sim.robot import SimRobot
-    from mapper import Mapper
 
     gc.collect()
     tracemalloc.start()
@@ -196,9 +199,6 @@ def follow_row(world, directions, particles: int, steps: int, wire: Wire, policy
     """Follow directions (the next one when a run ends) until `steps` decisions are measured, or
     MIN_STEPS once the row's --budget is spent; returns the observations of the longest follow
     (the mapper floor replays them: each follow starts a new mapper, its seq from 0)."""
-    import language
-    from bridge.sim.robot import SimRobot
-    from mapper import Mapper
 
     runs, began = [], time.perf_counter()
 
@@ -251,8 +251,6 @@ def follow_row(world, directions, particles: int, steps: int, wire: Wire, policy
 def mapper_floor(mapper_particles: int, observations, args, seed: int) -> list[float]:
     """mapper.bench's bare-GTSAM update (N independent ISAM2s, no mapper logic) on this run's
     graph: a mapper refolded with the run's first observations, then the next ones replayed."""
-    from mapper import Mapper
-    from mapper.bench import bare_latency
 
     mapper = Mapper({"particles": 1}, seed=seed)
     head = max(len(observations) - args.floor_updates, 1)
@@ -317,10 +315,6 @@ def scaling(rows: list[dict]) -> dict:
 # ---------------------------------------------------------------- run
 
 def measure(args, keep_decisions: bool = False) -> dict:
-    import language
-
-    from .decision import Policy
-
     particle_counts = int_list(args.particles, "particles")
     place_targets = int_list(args.places, "places")
     if args.steps < 1 or args.budget <= 0:

@@ -15,12 +15,15 @@ import math
 from dataclasses import dataclass, field
 from typing import Callable, Optional
 
+import language
 from bridge.messages import Action, MapDistribution, Parse
 from bridge.schema import WireError
+from bridge.sim.robot import SimRobot
+from mapper import Mapper
 
-from .decision import Decision, Policy
-from .settings import settings
-from .story import SUCCESS_RADIUS_M, Step
+from ..decision import Decision, Policy
+from ..settings import settings
+from .record import SUCCESS_RADIUS_M, Step
 
 Pose = tuple[float, float, float]
 # observer(decision, distribution, sdc_index, robot) → index of the candidate to execute instead, or None
@@ -61,9 +64,6 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     follows only SDCs [first, last) (training solves SDCs from their own starts, §4.5.1);
     `observer` sees every decision and may substitute the action executed (DAgger's expert).
     """
-    import language
-    from bridge.sim.robot import SimRobot
-    from mapper import Mapper
 
     command_id = parse.command_id if parse else f"episode-{seed}-{next(_RUNS)}"
     parse = parse or language.read(text, command_id)
