@@ -1,21 +1,37 @@
-"""The one WordNet reader of the process (DESIGN.md, WordNet): loaded once, or None.
+"""The one WordNet reader of the process: loaded once, or None.
 
-Loading takes seconds, so it happens once, lazily, under a lock; lookups hold
-`LOOKUP_LOCK`. When no WordNet can be had the reason is logged loudly once and callers
-fall back to string matching.
+nltk's reader rebuilds its lemma index, adjective satellites and exception lists from the
+database text on every open (seconds), and maps every synset to WordNet 3.0 for the
+multilingual functions, which langmap never calls. `TablesReader` skips that mapping and
+keeps the rebuilt tables in a pickle beside the provisioned WordNet, stamped with the
+database files' sizes and modification times, so every process after the first opens
+WordNet in a fraction of a second and a changed database rebuilds them.
+
+Loading happens once, lazily, under a lock; lookups hold `LOOKUP_LOCK`. When no WordNet
+can be had the reason is logged loudly once and callers fall back to string matching.
 """
 
 from __future__ import annotations
 
 import logging
+import os
+import pickle
+import tempfile
 import threading
 import warnings
+from collections import defaultdict
 from pathlib import Path
 from typing import Optional
+
+import nltk
+from nltk.corpus.reader.wordnet import ADJ, ADJ_SAT, WordNetCorpusReader
 
 from .wordnet_setup import DEFAULT_CACHE, provision
 
 log = logging.getLogger(__name__)
+
+TABLES_FILE = DEFAULT_CACHE / "wordnet-tables.pickle"
+TABLES_FORMAT = 1  # bump when the pickled layout changes
 
 _lock = threading.Lock()
 _loaded = False
@@ -25,15 +41,80 @@ _reader = None
 LOOKUP_LOCK = threading.RLock()
 
 
-def open_wordnet(root: Path):
-    """A WordNet reader over the database directory `root`, or None (with a loud warning)."""
-    try:
-        from nltk.corpus.reader.wordnet import WordNetCorpusReader
+def stamp(root: Path) -> dict:
+    """What the tables were built from: every database file's size and modification time."""
+    files = sorted(p for p in Path(root).iterdir() if p.is_file())
+    return {"format": TABLES_FORMAT, "nltk": nltk.__version__, "root": str(Path(root).resolve()),
+            "files": [(p.name, p.stat().st_size, p.stat().st_mtime_ns) for p in files]}
 
+
+def read_tables(path: Path, expected: dict) -> Optional[dict]:
+    """The pickled tables when they were built from the same files, else None."""
+    try:
+        with open(path, "rb") as f:
+            saved = pickle.load(f)
+    except (OSError, pickle.PickleError, EOFError, AttributeError, ValueError):
+        return None
+    return saved["tables"] if isinstance(saved, dict) and saved.get("stamp") == expected else None
+
+
+def write_tables(path: Path, stamp_: dict, tables: dict) -> None:
+    """Atomically: processes opening WordNet at once each write a whole file, the last one wins."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
+        with os.fdopen(fd, "wb") as f:
+            pickle.dump({"stamp": stamp_, "tables": tables}, f, protocol=pickle.HIGHEST_PROTOCOL)
+        os.replace(tmp, path)
+    except OSError as exc:  # a read-only home still gets WordNet, just not faster next time
+        log.info("WordNet tables not cached at %s: %s", path, exc)
+
+
+class TablesReader(WordNetCorpusReader):
+    """nltk's WordNet reader whose open-time tables come from `tables` when given."""
+
+    def __init__(self, root: Path, tables: Optional[dict] = None):
+        self._tables = tables
         with warnings.catch_warnings():  # "multilingual functions not available": no OMW, by design
             warnings.simplefilter("ignore", UserWarning)
-            reader = WordNetCorpusReader(str(root), None)
+            super().__init__(str(root), None)
+
+    def tables(self) -> dict:
+        """What a later open can reuse instead of parsing the database again."""
+        lemmas = {lemma: dict(by_pos) for lemma, by_pos in self._lemma_pos_offset_map.items()}
+        exceptions = {pos: table for pos, table in self._exception_map.items() if pos != ADJ_SAT}
+        return {"satellites": self.satellite_offsets, "lemmas": lemmas, "exceptions": exceptions}
+
+    def _scan_satellites(self):
+        if self._tables is None:
+            return super()._scan_satellites()
+        self.satellite_offsets = self._tables["satellites"]
+
+    def _load_lemma_pos_offset_map(self):
+        if self._tables is None:
+            return super()._load_lemma_pos_offset_map()
+        self._lemma_pos_offset_map = defaultdict(dict, self._tables["lemmas"])
+
+    def _load_exception_map(self):
+        if self._tables is None:
+            return super()._load_exception_map()
+        self._exception_map = dict(self._tables["exceptions"])
+        self._exception_map[ADJ_SAT] = self._exception_map[ADJ]
+
+    def map_wn(self, version="wordnet"):
+        """No mapping to WordNet 3.0: only the multilingual (OMW) lookups read it."""
+        return None
+
+
+def open_wordnet(root: Path, tables_file: Path = TABLES_FILE):
+    """A WordNet reader over the database directory `root`, or None (with a loud warning)."""
+    try:
+        expected = stamp(root)
+        tables = read_tables(tables_file, expected)
+        reader = TablesReader(root, tables)
         reader.synsets("door")  # forces the index to load: fail here, not mid-parse
+        if tables is None:
+            write_tables(tables_file, expected, reader.tables())
         return reader
     except Exception as exc:  # any failure means "no WordNet", never a crash
         log.warning("*** WordNet unavailable (%s: %s) at %s: landmark similarity falls back to "
@@ -43,17 +124,13 @@ def open_wordnet(root: Path):
 
 
 def default_root() -> Path:
-    """The provisioned cache (DESIGN.md), else nltk's own data, else the cache path anyway."""
+    """The provisioned cache, else nltk's own data, else the cache path anyway."""
     cache = provision()
     if cache is not None:
-        import nltk
-
         if str(cache) not in nltk.data.path:
             nltk.data.path.insert(0, str(cache))
         return cache / "corpora" / "wordnet"
     try:
-        import nltk
-
         return Path(str(nltk.data.find("corpora/wordnet")))
     except LookupError:
         return DEFAULT_CACHE / "corpora" / "wordnet"
