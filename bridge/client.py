@@ -1,7 +1,8 @@
 """User-side wire tools: `langmap say`, `langmap watch`, `langmap status`.
 
-They are ordinary Zenoh peers: `say` is one put on the command key, `watch` one
-subscriber on the distribution stream, `status` a liveliness query plus a map query.
+They are plain clients on the wire (tokenless `Peer`s: they never count as a live component of
+the robot): `say` is one put on the command key, `watch` one subscriber on the distribution
+stream, `status` a liveliness query plus a map query.
 """
 
 from __future__ import annotations
@@ -13,12 +14,10 @@ import time
 import uuid
 from collections import defaultdict
 
-import zenoh
-
 from . import keys
 from .messages import Command, MapDistribution, Parse
 from .schema import WireError
-from .session import credentials_from_args, open_session, wait_for_peer
+from .session import Peer
 
 
 def configure(parser, command: str) -> None:
@@ -41,27 +40,8 @@ def run(args) -> int:
     return {"say": say, "watch": watch, "status": status}[args.command](args)
 
 
-def _session(args):
-    return open_session(args.config, args.listen, args.connect, credentials_from_args(args))
-
-
-def put_when_read(session: zenoh.Session, key: str, payload: str, wait: float) -> bool:
-    """Put once a reader of `key` is linked to us; False if none appears within `wait` s.
-
-    Zenoh peers do not forward for each other, so a put made before gossip has linked us to
-    the reader (the language peer, say) would be lost.
-    """
-    publisher = session.declare_publisher(key, encoding=zenoh.Encoding.APPLICATION_JSON)
-    try:
-        deadline = time.monotonic() + wait
-        while not publisher.matching_status.matching:
-            if time.monotonic() >= deadline:
-                return False
-            time.sleep(0.05)
-        publisher.put(payload)
-        return True
-    finally:
-        publisher.undeclare()
+def _client(args) -> Peer:
+    return Peer.from_args(args.command, args, token=False)
 
 
 def say(args) -> int:
@@ -71,8 +51,8 @@ def say(args) -> int:
         print(f"langmap say: {exc}", file=sys.stderr)
         return 2
     key = keys.command(args.robot)
-    with _session(args) as session:
-        if not put_when_read(session, key, command.to_json(), args.wait):
+    with _client(args) as peer:
+        if not peer.put_when_read(key, command, args.wait):
             print(f"langmap say: nobody reads {key} within {args.wait:g} s "
                   f"(is the language peer running? try --connect)", file=sys.stderr)
             return 1
@@ -80,25 +60,25 @@ def say(args) -> int:
     return 0
 
 
-def request_parse(session: zenoh.Session, robot: str, text: str, timeout: float = 10.0) -> Parse:
-    """The wire half of `langmap parse --remote`: put a command, await the language peer's parse of it."""
+def request_parse(peer: Peer, text: str, timeout: float = 10.0) -> Parse:
+    """The wire half of `langmap parse --remote`: put a command, await the language peer's parse of it.
+
+    `peer` stays subscribed to the parse stream until it closes: open one for the request.
+    """
     command = Command.from_dict({"schema": Command.SCHEMA, "text": text, "id": uuid.uuid4().hex[:12]})
-    replies: queue.Queue = queue.Queue()
-    subscriber = session.declare_subscriber(keys.language_parse(robot), lambda s: replies.put(s.payload.to_bytes()))
-    try:
-        if not put_when_read(session, keys.command(robot), command.to_json(), timeout):
-            raise TimeoutError(f"nobody reads {keys.command(robot)} within {timeout:g} s (is the language peer running?)")
-        deadline = time.monotonic() + timeout
-        while (left := deadline - time.monotonic()) > 0:
-            try:
-                parse = Parse.from_json(replies.get(timeout=left))
-            except queue.Empty:
-                break
-            if parse.command_id == command.id:
-                return parse
-        raise TimeoutError(f"the language peer did not answer on {keys.language_parse(robot)} within {timeout:g} s")
-    finally:
-        subscriber.undeclare()
+    parses = peer.subscribe(keys.language_parse(peer.robot), None, inbox=queue.Queue())
+    if not peer.put_when_read(keys.command(peer.robot), command, timeout):
+        raise TimeoutError(f"nobody reads {keys.command(peer.robot)} within {timeout:g} s (is the language peer running?)")
+    deadline = time.monotonic() + timeout
+    while (left := deadline - time.monotonic()) > 0:
+        try:
+            _, payload = parses.get(timeout=left)
+        except queue.Empty:
+            break
+        parse = Parse.from_json(payload)
+        if parse.command_id == command.id:
+            return parse
+    raise TimeoutError(f"the language peer did not answer on {keys.language_parse(peer.robot)} within {timeout:g} s")
 
 
 def most_probable_hypotheses(dist: MapDistribution, top: int = 3) -> list[tuple[str, float, tuple[float, float]]]:
@@ -136,19 +116,17 @@ def summary_line(dist: MapDistribution, top: int = 3) -> str:
 
 
 def watch(args) -> int:
-    inbox: queue.Queue = queue.Queue()
-    with _session(args) as session:
-        session.declare_subscriber(keys.map_distribution(args.robot),
-                                   lambda s: inbox.put(s.payload.to_bytes()))
+    with _client(args) as peer:
+        inbox = peer.subscribe(keys.map_distribution(args.robot), None, inbox=queue.Queue())
         # start with the current map, so a quiet mapper still shows where it stands
-        if wait_for_peer(session, 2.0):
-            for reply in session.get(keys.map_query(args.robot), timeout=2.0):
+        if peer.wait_for_peer(2.0):
+            for reply in peer.query(keys.map_query(args.robot), timeout=2.0):
                 if reply.ok:
-                    inbox.put(reply.ok.payload.to_bytes())
+                    inbox.put((keys.map_query(args.robot), reply.payload))
         seen = 0
         while not args.count or seen < args.count:
             try:
-                payload = inbox.get(timeout=args.timeout or None)
+                _, payload = inbox.get(timeout=args.timeout or None)
             except queue.Empty:
                 print(f"langmap watch: no map update for {args.timeout:g} s", file=sys.stderr)
                 return 1
@@ -164,14 +142,13 @@ def watch(args) -> int:
 
 
 def status(args) -> int:
-    with _session(args) as session:
-        wait_for_peer(session, args.timeout)
-        alive = sorted(str(r.ok.key_expr).rsplit("/", 1)[-1]
-                       for r in session.liveliness().get(keys.alive(args.robot), timeout=args.timeout) if r.ok)
+    with _client(args) as peer:
+        peer.wait_for_peer(args.timeout)
+        alive = sorted(peer.alive(args.timeout))
         summary = None
-        for reply in session.get(keys.map_query(args.robot) + "?summary", timeout=args.timeout):
+        for reply in peer.query(keys.map_query(args.robot) + "?summary", timeout=args.timeout):
             if reply.ok:
-                summary = json.loads(reply.ok.payload.to_bytes())
+                summary = json.loads(reply.payload)
     if args.json:
         print(json.dumps({"robot": args.robot, "alive": alive, "mapper": summary}))
         return 0

@@ -1,9 +1,10 @@
-"""Zenoh session helpers: the only module of `bridge` that opens sessions.
+"""The one module of langmap that imports zenoh: every component reaches the wire through `Peer`.
 
 A `Peer` is one langmap component on the wire: it owns a session opened from
-`configs/zenoh.json5`, a liveliness token at `langmap/<robot>/alive/<component>`, an error
-publisher, and subscriptions whose callbacks only enqueue (never block or call Zenoh
-inside a callback: DESIGN.md) for a worker thread to handle.
+`configs/zenoh.json5`, a liveliness token at `langmap/<robot>/alive/<component>` (none for a
+plain client such as `langmap say`), puts, queries, and subscriptions whose callbacks only
+enqueue for a worker thread to handle (blocking or calling Zenoh inside a callback can
+deadlock). Callers get payload bytes, never Zenoh objects.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Iterable, Optional
+from typing import Callable, Iterable, NamedTuple, Optional
 
 import zenoh
 
@@ -31,6 +32,7 @@ CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs"
 DEFAULT_ZENOH_CONFIG = CONFIG_DIR / "zenoh.json5"
 HUB_ENDPOINT = "tcp/127.0.0.1:7447"
 QUEUE_DEPTH = 10_000
+POLL_S = 0.02       # how often the wait_* loops look again
 
 
 def free_tcp_endpoint(host: str = "127.0.0.1") -> str:
@@ -79,32 +81,35 @@ def credentials_from_args(args) -> Optional[Credentials]:
     return Credentials(args.user, read_password(args.password_file), args.credentials, args.access)
 
 
-def open_session(config_path=None, listen=None, connect=None, credentials=None) -> zenoh.Session:
+def _open_session(config_path=None, listen=None, connect=None, credentials=None) -> zenoh.Session:
     return zenoh.open(make_config(config_path, listen, connect, credentials))
 
 
-def wait_for_peer(session: zenoh.Session, timeout: float = 5.0) -> bool:
-    """Block until the session has at least one peer or router, or the timeout passes."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        info = session.info
-        if list(info.peers_zid()) or list(info.routers_zid()):
-            return True
-        time.sleep(0.05)
-    return False
+def _payload(message: Message | str | bytes) -> str | bytes:
+    return message.to_json() if isinstance(message, Message) else message
+
+
+class Reply(NamedTuple):
+    """One answer to a query: the replier's payload, or (ok False) its error report."""
+
+    ok: bool
+    payload: bytes
 
 
 class Peer:
-    """One component on the wire. Use as a context manager so the session always closes."""
+    """One component on the wire. Use as a context manager so the session always closes.
+
+    `token=False` makes a plain client (`langmap say`, `watch`, `status`): it talks on the wire
+    but does not count as a live component of the robot.
+    """
 
     def __init__(self, component: str, robot: str = keys.DEFAULT_ROBOT, *, config=None,
-                 listen=None, connect=None, credentials: Optional[Credentials] = None,
-                 session: Optional[zenoh.Session] = None):
+                 listen=None, connect=None, credentials: Optional[Credentials] = None, token: bool = True):
         self.component = keys.check_robot(component)
         self.robot = keys.check_robot(robot)
-        self._owns_session = session is None
-        self.session = session or open_session(config, listen, connect, credentials)
-        self._token = self.session.liveliness().declare_token(keys.alive(self.robot, self.component))
+        self._session = _open_session(config, listen, connect, credentials)
+        self._token = (self._session.liveliness().declare_token(keys.alive(self.robot, self.component))
+                       if token else None)
         self._subscribers = []
         self._queryables = []
         self._threads: list[threading.Thread] = []
@@ -112,9 +117,43 @@ class Peer:
         self.dropped = 0
 
     # -- output
-    def put(self, key: str, message: Message | str | bytes) -> None:
-        payload = message.to_json() if isinstance(message, Message) else message
-        self.session.put(key, payload, encoding=zenoh.Encoding.APPLICATION_JSON)
+    def put(self, key: str, message: Message | str | bytes, *, block: bool = False) -> None:
+        """Put once; `block=True` waits out congestion instead of dropping (for floods)."""
+        congestion = {"congestion_control": zenoh.CongestionControl.BLOCK} if block else {}
+        self._session.put(key, _payload(message), encoding=zenoh.Encoding.APPLICATION_JSON, **congestion)
+
+    def wait_for_reader(self, key: str, timeout: float) -> bool:
+        """True once a subscriber of `key` is linked to this session; False after `timeout` s.
+
+        Zenoh peers do not forward for one another: a put made before this session has its own
+        link to the reader (gossip makes it shortly after connecting) is lost.
+        """
+        publisher = self._session.declare_publisher(key)
+        try:
+            return self._matched(publisher, timeout)
+        finally:
+            publisher.undeclare()
+
+    def put_when_read(self, key: str, message: Message | str | bytes, timeout: float) -> bool:
+        """Put once a reader of `key` is linked to us (see `wait_for_reader`); False if none
+        appears within `timeout` s, and then nothing is put."""
+        publisher = self._session.declare_publisher(key, encoding=zenoh.Encoding.APPLICATION_JSON)
+        try:
+            if not self._matched(publisher, timeout):
+                return False
+            publisher.put(_payload(message))
+            return True
+        finally:
+            publisher.undeclare()
+
+    @staticmethod
+    def _matched(publisher, timeout: float) -> bool:
+        deadline = time.monotonic() + timeout
+        while not publisher.matching_status.matching:
+            if time.monotonic() >= deadline:
+                return False
+            time.sleep(POLL_S)
+        return True
 
     def status(self, event: str, **detail) -> None:
         self.put(keys.status(self.robot),
@@ -163,7 +202,7 @@ class Peer:
                 except Exception as exc:  # a bad message must never stop the peer
                     self.report_error(k, exc, payload)
 
-        self._subscribers.append(self.session.declare_subscriber(key, on_sample))
+        self._subscribers.append(self._session.declare_subscriber(key, on_sample))
         if handle is not None:
             self._spawn(work, f"{self.component}:{key}")
         return inbox
@@ -187,16 +226,50 @@ class Peer:
                 params = {k: v for k, v in dict(query.parameters).items()}
                 try:
                     reply = answer(str(query.key_expr), params)
-                    payload = reply.to_json() if isinstance(reply, Message) else reply
-                    query.reply(query.key_expr, payload, encoding=zenoh.Encoding.APPLICATION_JSON)
+                    query.reply(query.key_expr, _payload(reply), encoding=zenoh.Encoding.APPLICATION_JSON)
                 except Exception as exc:
                     report = self.report_error(str(query.selector), exc)
                     query.reply_err(report.to_json())
                 finally:
                     query.drop()
 
-        self._queryables.append(self.session.declare_queryable(key, on_query))
+        self._queryables.append(self._session.declare_queryable(key, on_query))
         self._spawn(work, f"{self.component}:query:{key}")
+
+    def query(self, selector: str, timeout: float = 2.0) -> list[Reply]:
+        """Every reply to `selector` (a key, then `?parameters`) within `timeout` s; none if nobody answers."""
+        replies = []
+        for reply in self._session.get(selector, timeout=timeout):
+            if reply.ok is not None:
+                replies.append(Reply(True, reply.ok.payload.to_bytes()))
+            else:
+                replies.append(Reply(False, reply.err.payload.to_bytes()))
+        return replies
+
+    # -- who is there
+    def alive(self, timeout: float = 1.0) -> set[str]:
+        """The components of this robot whose liveliness tokens answer within `timeout` s."""
+        replies = self._session.liveliness().get(keys.alive(self.robot), timeout=timeout)
+        return {str(r.ok.key_expr).rsplit("/", 1)[-1] for r in replies if r.ok is not None}
+
+    def wait_alive(self, components: Iterable[str], timeout: float) -> set[str]:
+        """Wait until every one of `components` is alive; the ones still missing after `timeout`
+        s (empty when all came up)."""
+        wanted = set(components)
+        deadline = time.monotonic() + timeout
+        while (missing := wanted - self.alive()) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        return missing
+
+    def wait_for_peer(self, timeout: float = 5.0) -> bool:
+        """True once this session has linked to at least one peer or router; False after `timeout` s."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            info = self._session.info
+            if list(info.peers_zid()) or list(info.routers_zid()):
+                return True
+            time.sleep(POLL_S)
+        return False
 
     def _spawn(self, target, name):
         t = threading.Thread(target=target, name=name, daemon=True)
@@ -221,12 +294,17 @@ class Peer:
             t.join(timeout=2)
         for entity in self._subscribers + self._queryables:
             entity.undeclare()
-        self._token.undeclare()
-        if self._owns_session:
-            self.session.close()
+        if self._token is not None:
+            self._token.undeclare()
+        self._session.close()
 
     def __enter__(self):
         return self
 
     def __exit__(self, *exc):
         self.close()
+
+
+def open_hub(endpoint: str) -> Peer:
+    """A tokenless peer that only listens on `endpoint`: what a private group of peers connects to."""
+    return Peer("hub", listen=[endpoint], connect=[], token=False)

@@ -9,8 +9,10 @@ from __future__ import annotations
 import json
 import sys
 
+from bridge.client import request_parse
 from bridge.messages import Parse
 from bridge.schema import WireError
+from bridge.session import Peer
 
 from .reading import read
 
@@ -50,11 +52,8 @@ def render(parse: Parse) -> str:
 
 
 def _remote(args, text: str) -> Parse:
-    from bridge.client import request_parse
-    from bridge.session import credentials_from_args, open_session
-
-    with open_session(args.config, args.listen, args.connect, credentials_from_args(args)) as session:
-        return request_parse(session, args.robot, text, args.timeout)
+    with Peer.from_args("parse", args, token=False) as peer:
+        return request_parse(peer, text, args.timeout)
 
 
 def run(args) -> int:

@@ -146,13 +146,13 @@ class PolicyPeer:
         """Retry a silent stream with the mapper's queryable, in the compact encoding (each shared
         node once, decoded to an equal distribution); True when it answered."""
         answered = False
-        for reply in self.peer.session.get(f"{keys.map_query(self.peer.robot)}?format=compact", timeout=1.0):
+        for reply in self.peer.query(f"{keys.map_query(self.peer.robot)}?format=compact", timeout=1.0):
             if reply.ok:
                 try:
-                    self.events.put(("map", MapDistribution.from_json(reply.ok.payload.to_bytes())))
+                    self.events.put(("map", MapDistribution.from_json(reply.payload)))
                     answered = True
                 except WireError as exc:
-                    self.peer.report_error(keys.map_query(self.peer.robot), exc, reply.ok.payload.to_bytes())
+                    self.peer.report_error(keys.map_query(self.peer.robot), exc, reply.payload)
         return answered
 
     def _report_waiting(self, timeout: float) -> None:

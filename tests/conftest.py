@@ -4,7 +4,7 @@ import time
 
 import pytest
 
-from bridge.session import Peer, free_tcp_endpoint, open_session, wait_for_peer
+from bridge.session import Peer, free_tcp_endpoint, open_hub
 
 
 @pytest.fixture
@@ -15,10 +15,9 @@ def endpoint():
 
 @pytest.fixture
 def hub(endpoint):
-    """A session listening on `endpoint`: what other sessions in a test connect to."""
-    session = open_session(listen=[endpoint], connect=[])
-    yield session
-    session.close()
+    """A tokenless peer listening on `endpoint`: what the other peers of a test connect to."""
+    with open_hub(endpoint) as peer:
+        yield peer
 
 
 @pytest.fixture
@@ -28,7 +27,7 @@ def make_peer(hub, endpoint):
 
     def make(component: str, robot: str = "robot0") -> Peer:
         peer = Peer(component, robot, listen=["tcp/127.0.0.1:0"], connect=[endpoint])
-        assert wait_for_peer(peer.session, 5.0), "peer did not connect to the test hub"
+        assert peer.wait_for_peer(5.0), "peer did not connect to the test hub"
         peers.append(peer)
         return peer
 

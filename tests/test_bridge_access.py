@@ -8,7 +8,7 @@ import pytest
 from bridge import keys
 from bridge.access import acl_section, credential_users, load_writers
 from bridge.messages import Observation, Odometry
-from bridge.session import Credentials, Peer, wait_for_peer
+from bridge.session import Credentials, Peer
 
 from conftest import wait_until
 
@@ -55,7 +55,7 @@ def test_only_the_robot_user_may_put_observations(endpoint, credentials_file):
     impostor = Peer("impostor", credentials=Credentials("robot", "wrong-password", credentials_file),
                     listen=[], connect=[endpoint])
     try:
-        assert wait_for_peer(robot.session) and wait_for_peer(visitor.session)
+        assert robot.wait_for_peer() and visitor.wait_for_peer()
         got = queue.Queue()
         mapper.subscribe(keys.observations(), lambda k, payload: got.put(Observation.from_json(payload).seq))
 
@@ -75,7 +75,7 @@ def test_only_the_robot_user_may_put_observations(endpoint, credentials_file):
         while not got.empty():
             received.append(got.get())
         assert 666 not in received and 2 in received
-        assert not wait_for_peer(impostor.session, 0.5)  # a wrong password never connects
+        assert not impostor.wait_for_peer(0.5)  # a wrong password never connects
     finally:
         for p in (impostor, visitor, robot, mapper):
             p.close()

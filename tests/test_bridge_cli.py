@@ -9,7 +9,7 @@ import pytest
 
 from bridge import cli, keys
 from bridge.messages import Command, MapDistribution, MapNode, Particle, RobotEstimate
-from bridge.session import open_session
+from bridge.session import Peer
 
 
 def langmap(*args, timeout=60):
@@ -41,7 +41,7 @@ def test_a_command_whose_package_has_not_landed_says_so(monkeypatch, capsys):
 
 def test_say_in_another_process_reaches_a_subscriber(hub, endpoint):
     got = queue.Queue()
-    hub.declare_subscriber(keys.command("r7"), lambda s: got.put(s.payload.to_bytes()))
+    hub.subscribe(keys.command("r7"), lambda k, payload: got.put(payload))
     result = langmap("say", "go to the hydrant behind the cone", "--id", "c42", "--robot", "r7",
                      "--connect", endpoint, "--listen", "tcp/127.0.0.1:0")
     assert result.returncode == 0, result.stderr
@@ -55,7 +55,7 @@ def test_say_without_any_peer_fails_clearly(endpoint):
 
 
 def test_say_waits_for_a_reader_not_just_any_peer(hub, endpoint):
-    hub.declare_subscriber(keys.status(), lambda s: None)  # a peer, but not one that reads commands
+    hub.subscribe(keys.status(), lambda k, payload: None)  # a peer, but not one that reads commands
     result = langmap("say", "go", "--connect", endpoint, "--listen", "tcp/127.0.0.1:0", "--wait", "1")
     assert result.returncode == 1 and "nobody reads" in result.stderr
 
@@ -94,15 +94,10 @@ def test_watch_in_another_process_prints_one_line_per_update(hub, endpoint):
     assert "hydrant p=0.75 @(4.0,1.0)" in lines[0]
 
 
-def test_status_lists_live_peers_and_mapper_summary(hub, endpoint):
-    token = hub.liveliness().declare_token(keys.alive("robot0", "mapper"))
-    queryable = hub.declare_queryable(
-        keys.map_query(), lambda q: q.reply(q.key_expr, '{"particles": 50, "ess": 41.2, "seq": 9}'))
-    try:
+def test_status_lists_live_peers_and_mapper_summary(endpoint):
+    with Peer("mapper", listen=[endpoint], connect=[]) as mapper:       # the peer `status` connects to
+        mapper.queryable(keys.map_query(), lambda key, params: '{"particles": 50, "ess": 41.2, "seq": 9}')
         result = langmap("status", "--connect", endpoint, "--listen", "tcp/127.0.0.1:0", "--timeout", "3")
-    finally:
-        queryable.undeclare()
-        token.undeclare()
     assert result.returncode == 0, result.stderr
     assert "1 peer(s) alive: mapper" in result.stdout
     assert "particles=50" in result.stdout and "ess=41.2" in result.stdout
@@ -123,9 +118,6 @@ def test_request_parse_waits_for_the_parse_of_its_own_command(make_peer, endpoin
             language.put(keys.language_parse(), parse)
 
     language.subscribe(keys.command(), answer)
-    client = open_session(listen=["tcp/127.0.0.1:0"], connect=[endpoint])
-    try:
-        parse = request_parse(client, "robot0", "go to the hydrant", timeout=10)
-    finally:
-        client.close()
+    with Peer("parse", listen=["tcp/127.0.0.1:0"], connect=[endpoint], token=False) as client:
+        parse = request_parse(client, "go to the hydrant", timeout=10)
     assert parse.text == "go to the hydrant" and parse.sdcs[0].landmark == "hydrant"

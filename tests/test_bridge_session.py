@@ -1,4 +1,4 @@
-"""Real in-process Zenoh sessions on a private loopback port: put/sub, get/queryable, errors."""
+"""Real in-process Zenoh sessions on a private loopback port: put/sub, query/queryable, errors, who is alive."""
 
 import json
 import queue
@@ -6,6 +6,7 @@ import queue
 from bridge import keys
 from bridge.messages import ErrorReport, Observation, Odometry, Status
 from bridge.schema import WireError
+from bridge.session import Peer
 
 from conftest import wait_until
 
@@ -40,11 +41,11 @@ def test_get_reaches_queryable_and_returns_its_reply(make_peer):
     mapper.queryable(keys.map_query(), lambda key, params: json.dumps({"key": key, "params": params}))
 
     def answered():
-        replies = list(client.session.get(keys.map_query() + "?label=hydrant;summary", timeout=1.0))
-        return [r.ok for r in replies if r.ok]
+        return client.query(keys.map_query() + "?label=hydrant;summary", timeout=1.0)
 
-    reply = json.loads(wait_until(answered)[0].payload.to_bytes())
-    assert reply == {"key": "langmap/robot0/map", "params": {"label": "hydrant", "summary": ""}}
+    replies = wait_until(answered)
+    assert [ok for ok, _ in replies] == [True]
+    assert json.loads(replies[0].payload) == {"key": "langmap/robot0/map", "params": {"label": "hydrant", "summary": ""}}
 
 
 def test_failing_query_gets_an_error_reply_naming_the_problem(make_peer):
@@ -56,9 +57,9 @@ def test_failing_query_gets_an_error_reply_naming_the_problem(make_peer):
     mapper.queryable(keys.map_query(), refuse)
 
     def errored():
-        return [r.err for r in client.session.get(keys.map_query() + "?label=unicorn", timeout=1.0) if r.err]
+        return [r.payload for r in client.query(keys.map_query() + "?label=unicorn", timeout=1.0) if not r.ok]
 
-    report = ErrorReport.from_json(wait_until(errored)[0].payload.to_bytes())
+    report = ErrorReport.from_json(wait_until(errored)[0])
     assert (report.field, report.component) == ("label", "mapper")
     assert "unicorn" in report.reason
 
@@ -105,9 +106,42 @@ def test_status_and_liveliness(make_peer):
     status = wait_until(heard)
     assert (status.component, status.event, status.detail) == ("mapper", "ready", {"particles": 50})
 
-    def alive():
-        return sorted(str(r.ok.key_expr) for r in client.session.liveliness().get(keys.alive(), timeout=1.0) if r.ok)
-
-    assert "langmap/robot0/alive/mapper" in wait_until(lambda: "langmap/robot0/alive/mapper" in alive() and alive())
+    wait_until(lambda: "mapper" in client.alive())
     mapper.close()
-    wait_until(lambda: "langmap/robot0/alive/mapper" not in alive())
+    wait_until(lambda: "mapper" not in client.alive())
+
+
+
+def test_query_with_nobody_answering_returns_no_replies(make_peer):
+    assert make_peer("client").query(keys.map_query(), timeout=0.5) == []
+
+
+def test_alive_lists_exactly_the_live_components_of_its_robot(make_peer, endpoint):
+    client = make_peer("client")
+    for component, robot in [("mapper", "robot0"), ("language", "robot0"), ("policy", "robot1")]:
+        make_peer(component, robot)
+    with Peer("say", listen=["tcp/127.0.0.1:0"], connect=[endpoint], token=False) as plain:
+        assert plain.wait_for_peer()
+        assert client.wait_alive({"client", "mapper", "language"}, 5.0) == set()
+        assert client.alive() == {"client", "mapper", "language"}      # not robot1's policy, not the tokenless say
+    assert client.wait_alive({"client", "policy"}, 0.5) == {"policy"}
+
+
+def test_wait_for_reader_is_false_until_a_subscriber_is_declared(make_peer):
+    robot, language = make_peer("robot"), make_peer("language")
+    assert robot.wait_for_reader(keys.command(), 0.5) is False
+    assert robot.put_when_read(keys.command(), "unheard", 0.2) is False
+    got = queue.Queue()
+    language.subscribe(keys.command(), lambda k, payload: got.put(payload))
+    assert robot.wait_for_reader(keys.command(), 5.0) is True
+    assert robot.put_when_read(keys.command(), '"heard"', 5.0) is True
+    assert got.get(timeout=5.0) == b'"heard"'
+    assert got.empty()
+
+
+def test_a_blocking_put_arrives_like_any_other(make_peer):
+    robot, mapper = make_peer("robot"), make_peer("mapper")
+    got = collect(mapper, keys.observations())
+    assert robot.wait_for_reader(keys.observations(), 5.0)
+    robot.put(keys.observations(), obs(3), block=True)
+    assert Observation.from_json(got.get(timeout=5.0)) == obs(3)

@@ -12,7 +12,7 @@ import pytest
 from bridge import keys
 from mapper.journal import scan
 from bridge.messages import Annotations, Entity, MapDistribution, Relation
-from bridge.session import Peer, wait_for_peer
+from bridge.session import Peer
 from mapper.core import Mapper
 from mapper.persist import JOURNAL, Persistent
 from mapper.scripted import ScriptedRobot, behind
@@ -31,13 +31,13 @@ def start(endpoint, state_dir):
 
 
 def ask(peer, selector):
-    replies = [r for r in peer.session.get(selector, timeout=3.0) if r.ok]
-    return replies[0].ok.payload.to_bytes() if replies else None
+    replies = [r for r in peer.query(selector, timeout=3.0) if r.ok]
+    return replies[0].payload if replies else None
 
 
 def connected(endpoint):
     peer = Peer("user", listen=[], connect=[endpoint])
-    assert wait_for_peer(peer.session, 20.0)
+    assert peer.wait_for_peer(20.0)
     wait_until(lambda: ask(peer, keys.map_query() + "?summary"), timeout=30.0)
     return peer
 

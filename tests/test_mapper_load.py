@@ -6,7 +6,6 @@ import math
 
 import gtsam
 import numpy as np
-import zenoh
 
 from bridge import keys
 from bridge.messages import Annotations, Entity, Observation
@@ -49,19 +48,19 @@ def test_a_flood_of_5000_observations_folds_every_detection(make_peer):
 
 
 def flood(service, client):
-    wait_until(lambda: list(client.session.liveliness().get(keys.alive(component="mapper"), timeout=1.0)))
+    assert client.wait_alive(["mapper"], 5.0) == set()
     world = corridor()
     observations = drive(ScriptedRobot(world, sensor_range=3.0), 5000)
     sent = sum(len(o.detections) for o in observations)
     for i, obs in enumerate(observations):      # as fast as the wire takes them
-        client.session.put(keys.observations(), obs.to_json(), congestion_control=zenoh.CongestionControl.BLOCK)
+        client.put(keys.observations(), obs, block=True)
         if i == 2500:
-            client.session.put(keys.annotations(), Annotations(command_id="mid", entities=[
-                Entity(ref="e0", label="hydrant")]).to_json(), congestion_control=zenoh.CongestionControl.BLOCK)
+            client.put(keys.annotations(), Annotations(command_id="mid", entities=[Entity(ref="e0", label="hydrant")]),
+                       block=True)
 
     def summary():
-        replies = [r for r in client.session.get(keys.map_query() + "?summary", timeout=5.0) if r.ok]
-        return json.loads(replies[0].ok.payload.to_bytes()) if replies else None
+        replies = [r for r in client.query(keys.map_query() + "?summary", timeout=5.0) if r.ok]
+        return json.loads(replies[0].payload) if replies else None
 
     done = wait_until(lambda: (s := summary()) and s["observation_seq"] == 4999 and s["queue"] == 0 and s, timeout=60)
     assert done["folded_detections"] == sent and done["dropped"] == 0

@@ -7,7 +7,6 @@ import random
 
 import numpy as np
 import pytest
-import zenoh
 
 from bridge import keys
 from bridge.messages import Annotations, Entity, ErrorReport, MapDistribution, Relation
@@ -23,10 +22,10 @@ ANNOTATIONS = Annotations(command_id="c7",
 
 
 def query(peer, selector, timeout=10.0):
-    replies = list(peer.session.get(selector, timeout=timeout))
+    """(ok, payload) of the one reply to `selector`."""
+    replies = peer.query(selector, timeout)
     assert len(replies) == 1, f"{len(replies)} replies to {selector}"
-    reply = replies[0]
-    return (True, reply.ok.payload.to_bytes()) if reply.ok is not None else (False, reply.err.payload.to_bytes())
+    return tuple(replies[0])
 
 
 @pytest.fixture
@@ -37,7 +36,7 @@ def wire(make_peer):
     stream, errors = queue.Queue(), queue.Queue()
     client.subscribe(keys.map_distribution(), lambda k, p: stream.put(MapDistribution.from_json(p)))
     client.subscribe(keys.errors(), lambda k, p: errors.put(ErrorReport.from_json(p)))
-    wait_until(lambda: list(client.session.liveliness().get(keys.alive(component="mapper"), timeout=1.0)))
+    assert client.wait_alive(["mapper"], 5.0) == set()
     yield service, client, stream, errors
     service.close()
 
@@ -171,7 +170,7 @@ def test_fuzz_of_bad_payloads_changes_nothing_and_the_daemon_keeps_answering(wir
     for start in range(0, len(payloads), 25):    # in batches, blocking: a default put drops under congestion
         batch = payloads[start:start + 25]
         for key, payload in batch:
-            client.session.put(key, payload, congestion_control=zenoh.CongestionControl.BLOCK)
+            client.put(key, payload, block=True)
         reports += [errors.get(timeout=10) for _ in batch]
     assert all(r.component == "mapper" and r.reason for r in reports)
     assert {r.key for r in reports} == {keys.observations(), keys.annotations()}
@@ -190,18 +189,18 @@ def test_langmap_mapper_serves_until_interrupted():
     import sys
     from pathlib import Path
 
-    from bridge.session import Peer, free_tcp_endpoint, wait_for_peer
+    from bridge.session import Peer, free_tcp_endpoint
     endpoint = free_tcp_endpoint()
     exe = Path(sys.executable).with_name("langmap")
     proc = subprocess.Popen([str(exe), "mapper", "--listen", endpoint, "--particles", "7", "--seed", "2"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         with Peer("user", listen=[], connect=[endpoint]) as user:
-            assert wait_for_peer(user.session, 20.0)
+            assert user.wait_for_peer(20.0)
 
             def summary():
-                replies = [r for r in user.session.get(keys.map_query() + "?summary", timeout=2.0) if r.ok]
-                return json.loads(replies[0].ok.payload.to_bytes()) if replies else None
+                replies = [r for r in user.query(keys.map_query() + "?summary", timeout=2.0) if r.ok]
+                return json.loads(replies[0].payload) if replies else None
 
             answer = wait_until(summary, timeout=20.0)
             assert answer["particles"] == 7 and answer["observation_seq"] == -1

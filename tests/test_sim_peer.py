@@ -44,15 +44,6 @@ def send(peer, sdc_index=0, **fields):
     peer.put(keys.policy_action(), Action(command_id="t1", sdc_index=sdc_index, **fields))
 
 
-def wait_for_subscriber(peer, key):
-    """Block until a subscriber on `key` is reachable, so a put cannot go unheard."""
-    publisher = peer.session.declare_publisher(key)
-    try:
-        wait_until(lambda: publisher.matching_status.matching)
-    finally:
-        publisher.undeclare()
-
-
 def expected_detections(world, pose):
     out = []
     for o in world.objects:
@@ -72,7 +63,7 @@ def test_sim_peer_executes_actions_and_reports_observations(make_peer):
     server = sim_peer.serve(make_peer("robot-sim"), world, seed=0, noise=False)
     try:
         first = take(observations, lambda o: o.seq == 0)
-        wait_for_subscriber(user, keys.policy_action())
+        assert user.wait_for_reader(keys.policy_action(), 5.0)   # else the first action could go unheard
         assert first.places.visited == "g0_0"
         assert sorted((d.label, round(d.x, 6), round(d.y, 6)) for d in first.detections) == \
             expected_detections(world, world.robot)

@@ -10,6 +10,7 @@ follow --render`) reuse them.
 from __future__ import annotations
 
 import json
+import queue
 import sys
 import zlib
 from pathlib import Path
@@ -21,8 +22,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
+from bridge import keys  # noqa: E402
 from bridge.messages import MapDistribution  # noqa: E402
 from bridge.schema import WireError  # noqa: E402
+from bridge.session import Peer  # noqa: E402
 
 from . import geometry as geo  # noqa: E402
 from .world import World, WorldError, load_world  # noqa: E402
@@ -218,17 +221,11 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def _live_distribution(args) -> MapDistribution:
-    """The next distribution on the robot's map stream (DESIGN.md `map/distribution`)."""
-    import queue
-
-    from bridge import keys
-    from bridge.session import Peer
-
-    inbox: queue.Queue = queue.Queue()
-    with Peer.from_args("render", args) as peer:
-        peer.subscribe(keys.map_distribution(args.robot), lambda k, payload: inbox.put(payload))
+    """The next distribution on the robot's map stream (docs/contracts.md `map/distribution`)."""
+    with Peer.from_args("render", args, token=False) as peer:
+        inbox = peer.subscribe(keys.map_distribution(args.robot), None, inbox=queue.Queue())
         try:
-            payload = inbox.get(timeout=args.timeout)
+            _, payload = inbox.get(timeout=args.timeout)
         except queue.Empty:
             raise ValueError(f"no map distribution on {keys.map_distribution(args.robot)} "
                              f"within {args.timeout:g} s (is the mapper running? try --connect)") from None

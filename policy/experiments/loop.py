@@ -31,7 +31,7 @@ import numpy as np
 
 from bridge import keys
 from bridge.messages import MapDistribution
-from bridge.session import Peer, free_tcp_endpoint, open_session, wait_for_peer
+from bridge.session import Peer, free_tcp_endpoint, open_hub
 from bridge.sim.config import load_config
 from bridge.sim.robot import SimRobot
 from bridge.sim.worlds import floor_directions, office_floor
@@ -107,11 +107,11 @@ class Wire:
 
     def __init__(self, robot: str = keys.DEFAULT_ROBOT):
         endpoint = free_tcp_endpoint()
-        self.hub = open_session(listen=[endpoint], connect=[])
+        self.hub = open_hub(endpoint)
         self.mapper_peer = Peer("mapper", robot, listen=["tcp/127.0.0.1:0"], connect=[endpoint])
         self.policy_peer = Peer("policy", robot, listen=["tcp/127.0.0.1:0"], connect=[endpoint])
         for peer in (self.mapper_peer, self.policy_peer):
-            if not wait_for_peer(peer.session, 5.0):
+            if not peer.wait_for_peer(5.0):
                 raise RuntimeError("bench loop: a peer did not connect to the private hub")
         self.mapper = None
         self.map_key = f"{keys.map_query(robot)}?format=compact"
@@ -121,10 +121,10 @@ class Wire:
         self.mapper_peer.queryable(self.empty_key, lambda key, params: "")
 
     def ask(self, key: str) -> bytes:
-        for reply in self.policy_peer.session.get(key, timeout=QUERY_TIMEOUT_S):
+        for reply in self.policy_peer.query(key, timeout=QUERY_TIMEOUT_S):
             if reply.ok:
-                return reply.ok.payload.to_bytes()
-            raise RuntimeError(f"bench loop: query {key} failed: {reply.err.payload.to_string()}")
+                return reply.payload
+            raise RuntimeError(f"bench loop: query {key} failed: {reply.payload.decode('utf-8', 'replace')}")
         raise RuntimeError(f"bench loop: query {key} got no reply within {QUERY_TIMEOUT_S:g} s")
 
     def distribution(self) -> MapDistribution:

@@ -107,33 +107,15 @@ def local_peers(world, robot: str = keys.DEFAULT_ROBOT, *, seed: int = 0, model=
 
 def wait_alive(peer: Peer, components=COMPONENTS, timeout: float = 10.0) -> None:
     """Block until every component's liveliness token is visible, or name the missing ones."""
-    deadline = time.monotonic() + timeout
-    missing = set(components)
-    while missing and time.monotonic() < deadline:
-        replies = peer.session.liveliness().get(keys.alive(peer.robot), timeout=1.0)
-        alive = {str(r.ok.key_expr).rsplit("/", 1)[-1] for r in replies if r.ok}
-        missing = set(components) - alive
-        if missing:
-            time.sleep(0.1)
+    missing = peer.wait_alive(components, timeout)
     if missing:
         raise FollowError(f"no {', '.join(sorted(missing))} peer alive on robot {peer.robot!r} within {timeout:g} s")
 
 
 def wait_for_reader(peer: Peer, key: str, timeout: float) -> None:
-    """Block until a subscriber of `key` is reachable from this session.
-
-    Zenoh peers do not forward for one another: a put made before this session has its own
-    link to the reader (gossip makes it shortly after connecting) is lost.
-    """
-    publisher = peer.session.declare_publisher(key)
-    try:
-        deadline = time.monotonic() + timeout
-        while not publisher.matching_status.matching:
-            if time.monotonic() > deadline:
-                raise FollowError(f"nothing reads {key} within {timeout:g} s: is the language peer running?")
-            time.sleep(0.02)
-    finally:
-        publisher.undeclare()
+    """Block until a subscriber of `key` is reachable (Peer.wait_for_reader says why it must be)."""
+    if not peer.wait_for_reader(key, timeout):
+        raise FollowError(f"nothing reads {key} within {timeout:g} s: is the language peer running?")
 
 
 def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps: Optional[int] = None,
@@ -221,9 +203,9 @@ class _Watcher:
         """
         deadline = time.monotonic() + timeout
         while self.latest is None and time.monotonic() < deadline:
-            for reply in peer.session.get(keys.map_query(peer.robot), timeout=1.0):
+            for reply in peer.query(keys.map_query(peer.robot), timeout=1.0):
                 if reply.ok:
-                    self._decode(self._distribution, None, reply.ok.payload.to_bytes())
+                    self._decode(self._distribution, None, reply.payload)
             if self.latest is not None and self.latest.observation_seq < 0:
                 self.latest = None
             if self.latest is None:
