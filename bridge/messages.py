@@ -23,6 +23,9 @@ from .schema import (MAX_LIST, MAX_STRING, Message, WireError, decode, dumps, du
                      schema_of)
 
 MAX_DIRECTION_CHARS = 2000
+MAX_ORDINAL = 100          # "the 100th door": beyond that it is not a count a person gives
+MAX_DISTANCE_M = 10_000.0  # a clause's distance, metres or counted things
+MAX_CONSTRAINTS = 16       # path constraints per clause
 
 Point = tuple[float, float]
 Segment = tuple[float, float, float, float]
@@ -229,14 +232,49 @@ class Annotations(Message):
 
 
 @dataclass
+class Distance:
+    """How far a clause goes: metres (`m`), or a count of things passed along the way."""
+
+    value: float
+    unit: Literal["m", "block", "segment", "intersection", "hall", "door", "place"]
+
+    def validate(self) -> None:
+        _need(0 < self.value <= MAX_DISTANCE_M, "value", f"must be in (0, {MAX_DISTANCE_M:g}]")
+
+
+@dataclass
+class PathConstraint:
+    """What a clause's whole path must do or avoid ("staying left of the building", "don't
+    go into the kitchen"; thesis Ch. 8 action constraints)."""
+
+    relation: str
+    landmark: Optional[str] = None
+    side: Optional[Literal["left", "right"]] = None
+    negated: bool = False
+
+
+@dataclass
 class SDC:
-    """An extended spatial description clause (thesis §3.1, §5.1)."""
+    """An extended spatial description clause (thesis §3.1, §5.1) with what people add to it:
+    which instance (`ordinal`, -1 the last), how far, on which side, path constraints, a
+    navigation mode (thesis Ch. 8) and where to face at the end (docs/contracts.md)."""
 
     verb: Optional[str] = None
     relation: Optional[str] = None
     landmark: Optional[str] = None
     nav_relation: Optional[str] = None
     nav_landmark: Optional[str] = None
+    ordinal: Optional[int] = None
+    distance: Optional[Distance] = None
+    side: Optional[Literal["left", "right"]] = None
+    constraints: list[PathConstraint] = field(default_factory=list)
+    mode: Optional[Literal["quickly", "covertly", "carefully"]] = None
+    heading: Optional[Literal["left", "right", "back", "ahead"]] = None
+
+    def validate(self) -> None:
+        _need(self.ordinal is None or self.ordinal == -1 or 1 <= self.ordinal <= MAX_ORDINAL, "ordinal",
+              f"must be -1 (the last) or 1..{MAX_ORDINAL}")
+        _need(len(self.constraints) <= MAX_CONSTRAINTS, "constraints", f"at most {MAX_CONSTRAINTS} per clause")
 
 
 @dataclass
@@ -598,9 +636,12 @@ class Action(Message):
     path: list[str] = field(default_factory=list)
     landmark: Optional[str] = None
     cost: float = 0.0
+    final_heading: Optional[float] = None   # radians, map frame: turn in place after the move (None: keep)
 
     def validate(self) -> None:
         _need(self.kind == "stop" or self.target is not None, "target", "a move needs a target place")
+        _need(self.final_heading is None or abs(self.final_heading) <= 2 * math.pi, "final_heading",
+              "must be within ±2π radians")
 
 
 # ---------------------------------------------------------------- status and errors

@@ -1,5 +1,7 @@
 """Hypothesis strategies that build valid instances of every wire message."""
 
+import math
+
 from hypothesis import strategies as st
 
 from bridge import messages as m
@@ -52,8 +54,16 @@ def annotations(draw):
     return m.Annotations(command_id=draw(ident), entities=entities, relations=relations)
 
 
+side = st.none() | st.sampled_from(["left", "right"])
+distance = st.builds(m.Distance, value=st.floats(min_value=0.01, max_value=m.MAX_DISTANCE_M),
+                     unit=st.sampled_from(["m", "block", "segment", "intersection", "hall", "door", "place"]))
+path_constraint = st.builds(m.PathConstraint, relation=label, landmark=maybe_label, side=side, negated=st.booleans())
 sdc = st.builds(m.SDC, verb=maybe_label, relation=maybe_label, landmark=maybe_label,
-                nav_relation=maybe_label, nav_landmark=maybe_label)
+                nav_relation=maybe_label, nav_landmark=maybe_label,
+                ordinal=st.none() | st.just(-1) | st.integers(1, m.MAX_ORDINAL), distance=st.none() | distance,
+                side=side, constraints=st.lists(path_constraint, max_size=2),
+                mode=st.none() | st.sampled_from(["quickly", "covertly", "carefully"]),
+                heading=st.none() | st.sampled_from(["left", "right", "back", "ahead"]))
 behavior = st.builds(m.Behavior, sdc_index=st.integers(0, 10), action=label,
                      constraints=st.lists(st.builds(m.Constraint, kind=st.sampled_from(["path", "goal", "heading"]),
                                                     relation=maybe_label, landmark=maybe_label), max_size=2))
@@ -82,9 +92,10 @@ def map_distribution(draw):
 
 action = st.builds(m.Action, command_id=st.none() | ident, sdc_index=st.integers(0, 10),
                    kind=st.sampled_from(["explore", "backtrack"]), target=ident,
-                   path=st.lists(ident, max_size=5), landmark=maybe_label, cost=finite) | \
+                   path=st.lists(ident, max_size=5), landmark=maybe_label, cost=finite,
+                   final_heading=st.none() | st.floats(min_value=-math.pi, max_value=math.pi)) | \
     st.builds(m.Action, command_id=st.none() | ident, sdc_index=st.integers(0, 10), kind=st.just("stop"),
-              target=st.none(), cost=finite)
+              target=st.none(), cost=finite, final_heading=st.none() | st.floats(min_value=-math.pi, max_value=math.pi))
 command = st.builds(m.Command, text=label, id=st.none() | ident)
 status = st.builds(m.Status, component=ident, event=label, stamp=finite,
                    detail=st.dictionaries(ident, st.integers() | label | st.booleans(), max_size=3))

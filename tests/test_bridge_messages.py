@@ -114,3 +114,41 @@ def test_wire_errors_survive_pickling_for_worker_pools():
 
     error = pickle.loads(pickle.dumps(WireError("detections[0].x", "must be a number")))
     assert (error.field, error.reason, str(error)) == ("detections[0].x", "must be a number", "detections[0].x: must be a number")
+
+
+def parse_with(**sdc) -> dict:
+    return {"schema": "langmap.parse/1", "command_id": "c1", "text": "go", "sdcs": [{"verb": "go", **sdc}],
+            "annotations": {"schema": "langmap.annotations/1", "command_id": "c1"}}
+
+
+def test_the_clause_fields_people_add_round_trip():
+    payload = parse_with(landmark="door", ordinal=2, side="left", distance={"value": 5, "unit": "m"},
+                         constraints=[{"relation": "into", "landmark": "kitchen", "negated": True}],
+                         mode="covertly", heading="back")
+    sdc = m.Parse.from_dict(payload).sdcs[0]
+    assert (sdc.ordinal, sdc.side, sdc.distance, sdc.mode, sdc.heading) == (2, "left", m.Distance(5.0, "m"), "covertly", "back")
+    assert sdc.constraints == [m.PathConstraint(relation="into", landmark="kitchen", negated=True)]
+    assert m.Parse.from_json(m.Parse.from_dict(payload).to_json()) == m.Parse.from_dict(payload)
+
+
+@pytest.mark.parametrize("sdc, field", [
+    ({"ordinal": 0}, "sdcs[0].ordinal"), ({"ordinal": 1.5}, "sdcs[0].ordinal"), ({"ordinal": True}, "sdcs[0].ordinal"),
+    ({"side": "up"}, "sdcs[0].side"), ({"distance": {"value": -1, "unit": "m"}}, "sdcs[0].distance.value"),
+    ({"distance": {"value": 2, "unit": "furlong"}}, "sdcs[0].distance.unit"),
+    ({"distance": {"value": float("nan"), "unit": "m"}}, "sdcs[0].distance.value"),
+    ({"mode": "slowly"}, "sdcs[0].mode"), ({"heading": "up"}, "sdcs[0].heading"),
+    ({"constraints": [{"landmark": "kitchen"}]}, "sdcs[0].constraints[0].relation"),
+    ({"constraints": [{"relation": "into", "negated": "yes"}]}, "sdcs[0].constraints[0].negated"),
+])
+def test_bad_clause_fields_are_refused_naming_the_field(sdc, field):
+    with pytest.raises(WireError) as err:
+        m.Parse.from_dict(parse_with(**sdc))
+    assert err.value.field == field
+
+
+@pytest.mark.parametrize("heading", [float("inf"), 7.0, "left"])
+def test_a_final_heading_must_be_an_angle(heading):
+    action = {"schema": "langmap.action/1", "command_id": "c1", "sdc_index": 0, "kind": "stop", "final_heading": heading}
+    with pytest.raises(WireError) as err:
+        m.Action.from_dict(action)
+    assert err.value.field == "final_heading"

@@ -12,7 +12,9 @@ def test_json_has_three_sdcs_the_first_with_its_navigation_landmark(capsys):
     out = json.loads(capsys.readouterr().out)
     assert len(out["sdcs"]) == 3
     assert out["sdcs"][0] == {"verb": "go", "relation": "to", "landmark": "door",
-                              "nav_relation": "after", "nav_landmark": "water fountain"}
+                              "nav_relation": "after", "nav_landmark": "water fountain",
+                              "ordinal": None, "distance": None, "side": None, "constraints": [],
+                              "mode": None, "heading": None}
     assert [e["label"] for e in out["annotations"]["entities"]] == ["door", "water fountain", "cabinet"]
 
 
