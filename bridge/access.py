@@ -10,18 +10,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import yaml
-
+from .config import config_path, load_yaml
 from .keys import PREFIX
 
-DEFAULT_ACCESS = Path(__file__).resolve().parent.parent / "configs" / "access.yaml"
+DEFAULT_ACCESS = config_path("access.yaml")
 READ_MESSAGES = ["declare_subscriber", "query", "reply", "declare_queryable",
                  "liveliness_token", "liveliness_query", "declare_liveliness_subscriber"]
 
 
 def load_writers(path: str | Path = DEFAULT_ACCESS) -> dict[str, list[str]]:
-    data = yaml.safe_load(Path(path).read_text()) or {}
-    writers = data.get("writers")
+    writers = load_yaml(path).get("writers")
     if not isinstance(writers, dict) or not all(isinstance(v, list) for v in writers.values()):
         raise ValueError(f"{path}: 'writers' must map each key to a list of user names")
     return {str(k): [str(u) for u in v] for k, v in writers.items()}

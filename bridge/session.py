@@ -22,13 +22,13 @@ import zenoh
 
 from . import keys
 from .access import DEFAULT_ACCESS, acl_section, credential_users, load_writers, read_password
+from .config import config_path
 from .messages import ErrorReport, Status
 from .schema import Message, WireError
 
 log = logging.getLogger(__name__)
 
-CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs"
-DEFAULT_ZENOH_CONFIG = CONFIG_DIR / "zenoh.json5"
+DEFAULT_ZENOH_CONFIG = config_path("zenoh.json5")
 HUB_ENDPOINT = "tcp/127.0.0.1:7447"
 QUEUE_DEPTH = 10_000
 

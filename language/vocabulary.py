@@ -11,9 +11,9 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any, Optional, Sequence
 
-import yaml
+from bridge.config import config_path, load_yaml
 
-CONFIG_PATH = Path(__file__).resolve().parent.parent / "configs" / "language.yaml"
+CONFIG_PATH = config_path("language.yaml")
 
 Tokens = Sequence[str]
 
@@ -115,5 +115,4 @@ def from_config(data: dict) -> Vocabulary:
 @lru_cache(maxsize=4)
 def load(path: Path = CONFIG_PATH) -> Vocabulary:
     """The vocabulary of `path` (configs/language.yaml by default), read once per process."""
-    with open(path, encoding="utf-8") as f:
-        return from_config(yaml.safe_load(f))
+    return from_config(load_yaml(path))

@@ -6,35 +6,21 @@ demonstrations (thesis §6.3) without touching code.
 
 from __future__ import annotations
 
-import copy
 from pathlib import Path
 from typing import Any, Mapping, Optional
 
-import yaml
+from bridge.config import config_path, load_yaml, merged
 
-DEFAULT_PATH = Path(__file__).resolve().parent.parent / "configs" / "mapper.yaml"
-
-
-def merge(base: dict, override: Mapping) -> dict:
-    """Recursive dict update: nested sections are merged key by key, other values replaced."""
-    out = copy.deepcopy(base)
-    for key, value in override.items():
-        if isinstance(value, Mapping) and isinstance(out.get(key), dict):
-            out[key] = merge(out[key], value)
-        else:
-            out[key] = copy.deepcopy(value)
-    return out
+DEFAULT_PATH = config_path("mapper.yaml")
 
 
 def load_config(override: Optional[Mapping[str, Any] | str | Path] = None) -> dict:
     """The default file merged with `override` (a dict, or the path of another YAML file)."""
-    with open(DEFAULT_PATH) as f:
-        config = yaml.safe_load(f)
+    config = load_yaml(DEFAULT_PATH)
     if isinstance(override, (str, Path)):
-        with open(override) as f:
-            override = yaml.safe_load(f) or {}
+        override = load_yaml(override)
     if override:
-        config = merge(config, override)
+        config = merged(config, override)
     check(config)
     return config
 

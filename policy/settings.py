@@ -5,16 +5,15 @@ from __future__ import annotations
 from functools import lru_cache
 from pathlib import Path
 
-import yaml
+from bridge.config import config_path, load_yaml
 
-CONFIG_PATH = Path(__file__).resolve().parent.parent / "configs" / "policy.yaml"
+CONFIG_PATH = config_path("policy.yaml")
 SECTIONS = ("features", "learning", "episode", "peer")
 
 
 @lru_cache(maxsize=None)
 def _load(path: str) -> dict:
-    with open(path, encoding="utf-8") as f:
-        data = yaml.safe_load(f) or {}
+    data = load_yaml(path)
     missing = [s for s in SECTIONS if s not in data]
     if missing:
         raise ValueError(f"{path}: missing section(s) {', '.join(missing)}")

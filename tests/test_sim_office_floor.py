@@ -8,6 +8,7 @@ import networkx as nx
 import pytest
 
 from bridge.cli import main
+from bridge.config import config_path
 from bridge.sim.worlds import floor_directions, office_floor
 from policy.learning.corpus import load_corpus, sdc_segments
 
@@ -103,9 +104,7 @@ def test_shipped_default_corpus_is_current_and_large_enough():
     """configs/worlds/office-floor: `langmap worlds office-floor -o configs/worlds/office-floor`."""
     import yaml
 
-    from bridge.sim.config import DEFAULT_PATH
-
-    shipped = DEFAULT_PATH.parent / "worlds" / "office-floor"
+    shipped = config_path("worlds", "office-floor")
     corpora = sorted(shipped.glob("*.corpus.yaml"))
     loaded = [load_corpus(p) for p in corpora]
     assert len({c.world.name for c in loaded}) >= 10

@@ -6,6 +6,7 @@ import matplotlib.image as mpimg
 import numpy as np
 
 from bridge.cli import main
+from bridge.config import config_path
 from bridge.messages import MapDistribution, MapNode, Particle, RobotEstimate
 from bridge.sim import geometry as geo
 from bridge.sim.worlds import hydrant_cone, office_kitchen
@@ -71,9 +72,7 @@ def test_render_refuses_bad_input(tmp_path, capsys):
 
 
 def test_render_draws_a_corpus_demonstration(tmp_path):
-    from bridge.sim.config import DEFAULT_PATH
-
-    corpus = DEFAULT_PATH.parent / "worlds" / "office-floor" / "office-floor-s1.corpus.yaml"
+    corpus = config_path("worlds", "office-floor", "office-floor-s1.corpus.yaml")
     out = tmp_path / "demo.png"
     assert main(["render", "--corpus", str(corpus), "--direction", "office-floor-s1-d2", "-o", str(out)]) == 0
     assert mpimg.imread(out).shape[:2] == (800, 800)

@@ -2,14 +2,14 @@
 
 import copy
 import math
-from pathlib import Path
 
 import pytest
 
+from bridge.config import config_path
 from bridge.sim import geometry as geo
 from bridge.sim.world import WorldError, load_world
 
-WORLDS = Path(__file__).resolve().parent.parent / "configs" / "worlds"
+WORLDS = config_path("worlds")
 
 
 def base_world():

@@ -6,28 +6,16 @@ import copy
 from functools import lru_cache
 from pathlib import Path
 
-import yaml
+from ..config import config_path, load_yaml
 
-DEFAULT_PATH = Path(__file__).resolve().parents[2] / "configs" / "sim.yaml"
+DEFAULT_PATH = config_path("sim.yaml")
 
 
 @lru_cache(maxsize=8)
 def _read(path: str) -> dict:
-    with open(path, encoding="utf-8") as f:
-        data = yaml.safe_load(f)
-    if not isinstance(data, dict):
-        raise ValueError(f"{path}: the simulator config must be a mapping")
-    return data
+    return load_yaml(path)
 
 
 def load_config(path: str | Path | None = None) -> dict:
     """A fresh copy of the config (callers may modify it)."""
     return copy.deepcopy(_read(str(path or DEFAULT_PATH)))
-
-
-def merged(base: dict, override: dict | None) -> dict:
-    """`base` with `override`'s keys replacing it, recursively for mappings."""
-    out = copy.deepcopy(base)
-    for k, v in (override or {}).items():
-        out[k] = merged(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else copy.deepcopy(v)
-    return out

@@ -18,8 +18,9 @@ from typing import Any, Optional
 import numpy as np
 import yaml
 
+from ..config import merged
 from . import geometry as geo
-from .config import load_config, merged
+from .config import load_config
 
 OBJECT_WALL_CLEARANCE = 0.05  # an object centre nearer than this to a wall is inside it
 

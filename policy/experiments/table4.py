@@ -19,12 +19,14 @@ from pathlib import Path
 
 import numpy as np
 
+from bridge.config import config_path
+
 from ..decision import Policy
 from ..learning.corpus import Corpus, load_corpus
 from ..learning.evaluate import evaluate, random_destination, summary
 from ..learning.training import train
 
-DEFAULT_DIR = Path(__file__).resolve().parents[2] / "configs" / "worlds" / "office-floor"
+DEFAULT_DIR = config_path("worlds", "office-floor")
 THESIS_TABLE_4_1 = {"full": (2.63, 85), "supervised": (7.12, 75), "known-map": (9.53, 60), "random": (32.43, 6)}
 THESIS_TABLE_4_2 = {"full": (2.63, 85), "similarity": (7.49, 60), "geometric": (20.21, 10), "combinations": (5.71, 65),
                     "stop": (9.63, 40), "verbs": (6.96, 65), "relations": (7.50, 70), "verbs+relations": (9.21, 60)}
