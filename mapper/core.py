@@ -1,7 +1,7 @@
 """`Mapper`: the distribution of semantic maps, folded from observations and annotations (thesis §5.3).
 
-A pure core (no Zenoh): `fold_observation`, `fold_annotations`, `distribution`, plus the
-`label` and `summary` views the daemon serves. Every fold validates first and builds its new
+A pure core (no Zenoh): `fold_observation`, `fold_annotations`, then `distribution` and
+`payload` (built by mapper/views.py) and the `label` and `summary` views the daemon serves. Every fold validates first and builds its new
 state aside, committing only when it succeeded, so bad input raises and changes nothing.
 """
 
@@ -15,45 +15,17 @@ import gtsam
 import numpy as np
 
 from bridge.schema import encode, gc_paused
-from bridge.messages import (Annotations, MapDistribution, MapNode, NodeTexts, Observation,
-                             Particle as WireParticle, RobotEstimate)
+from bridge.messages import Annotations, MapDistribution, Observation, RobotEstimate
 
 from . import filter as pf
 from .checks import check_annotations, check_observation
 from .config import load_config
 from .footprint import ObservedSpace
 from .grounding import Context
-from .particles import Node, Particle, Track, rotation, same_label
+from .particles import Particle, Track, rotation, same_label
 from .places import PlaceMemory
 from .relations import RelationModel, RelationModels
-
-
-PAYLOAD_FORMS = ("v1", "compact")
-_VIEW_CACHES = ("_payloads", "_texts", "_values_before", "_values_now")
-
-
-def _hypothesis_key(p: Particle, node: Node, sigma: float) -> tuple:
-    """What a hypothesized node's marginal depends on within its Track (Particle.marginal, §5.3):
-    the offsets along its anchor chain and the observed node or pose the chain ends at."""
-    chain: list = ["hypothesized", sigma, node.id, node.kind, node.label]
-    for _ in range(len(p.nodes)):
-        chain.append(np.asarray(node.offset).tobytes())
-        anchor = node.anchor
-        if anchor.startswith("X") and anchor not in p.nodes:
-            chain.append(anchor)
-            return tuple(chain)
-        node = p.nodes[anchor]
-        if node.key is not None:
-            chain.append(node.key)
-            return tuple(chain)
-    raise ValueError(f"node {chain[2]!r}: its anchors form a cycle")
-
-
-def _cov2(cov: np.ndarray) -> tuple:
-    """The symmetric part, 0.5 (C + Cᵀ), as nested tuples (in Python floats: the same IEEE sums as numpy's)."""
-    (a, b), (c, d) = cov.tolist()
-    off = 0.5 * (b + c)
-    return ((0.5 * (a + a), off), (off, 0.5 * (d + d)))
+from .views import WireView
 
 
 class Mapper:
@@ -77,21 +49,20 @@ class Mapper:
         self.observation_seq = -1
         self.stamp = 0.0
         self.command_id: Optional[str] = None
-        self._latest: Optional[MapDistribution] = None
-        self._payloads: dict[str, str] = {}     # JSON of _latest per form, built on demand
-        self._texts = NodeTexts()              # node JSON texts, reused across updates
-        self._values_before: dict = {}         # the last update's views by their values (Mapper._view)
-        self._values_now: dict = {}
+        self.wire = WireView(self.config["noise"]["hypothesis_sigma"])
 
     def __getstate__(self) -> dict:
-        """A snapshot leaves out the caches of the wire view (rebuilt on demand)."""
-        return {k: v for k, v in self.__dict__.items() if k not in _VIEW_CACHES}
+        """A snapshot keeps the last distribution built, not the wire view's caches (rebuilt on demand)."""
+        state = {k: v for k, v in self.__dict__.items() if k != "wire"}
+        state["_latest"] = self.wire.latest
+        return state
 
     def __setstate__(self, state: dict) -> None:
-        """Restore a snapshot; the Tracks' views are rebuilt (a snapshot of older code cached them
-        in another form)."""
-        self.__dict__.update({"_payloads": {}, "_texts": NodeTexts(), "_values_before": {}, "_values_now": {},
-                              **{k: v for k, v in state.items() if k not in _VIEW_CACHES}})
+        """Restore a snapshot; the wire view's caches and the Tracks' views are rebuilt."""
+        state = dict(state)
+        latest = state.pop("_latest", None)
+        self.__dict__.update(state)
+        self.wire = WireView(self.config["noise"]["hypothesis_sigma"], latest)
         for p in self.particles:
             p.track.views.clear()
 
@@ -164,7 +135,7 @@ class Mapper:
 
     def _updated(self) -> MapDistribution:
         self.seq += 1
-        self._latest, self._payloads = None, {}
+        self.wire.changed()
         return self.distribution()
 
     # ---------------------------------------------------------------- views
@@ -172,37 +143,6 @@ class Mapper:
     def weights(self) -> np.ndarray:
         w = np.exp([p.log_weight for p in self.particles])
         return w / w.sum()
-
-    def _nodes(self, p: Particle) -> list[MapNode]:
-        """A particle's nodes for the wire. Views are kept per Track and shared by the particles
-        holding it: an observed node's by its key, a hypothesized node's by what its marginal
-        depends on (`_hypothesis_key`), so a view is built once per distinct node."""
-        sigma = self.config["noise"]["hypothesis_sigma"]
-        out, views, seen = [], p.track.views, self._values_now
-        for node in p.nodes.values():
-            cache_key = (node.key, node.id, node.label) if node.key is not None else _hypothesis_key(p, node, sigma)
-            entry = views.get(cache_key)
-            if entry is None:
-                entry = views[cache_key] = self._view(p, node, sigma)
-            view, values = entry
-            seen[values] = view
-            out.append(view)
-        return out
-
-    def _view(self, p: Particle, node: Node, sigma: float) -> tuple[MapNode, tuple]:
-        """A node's view and the values it is made of. A view of the same values in this update or
-        the last (another Track: ISAM2 leaves most estimates bit for bit as they were) is reused,
-        so particles share it and its JSON text is not written again."""
-        mean, cov = p.marginal(node.id, sigma)
-        mean, cov, extent = np.asarray(mean, dtype=float), np.asarray(cov, dtype=float), p.extent(node.id)
-        extent = None if extent is None else np.asarray(extent, dtype=float)
-        values = (node.id, node.kind, node.label, node.status, mean.tobytes(), cov.tobytes(),
-                  None if extent is None else (extent.shape, extent.tobytes()))
-        view = self._values_now.get(values) or self._values_before.get(values)
-        if view is None:
-            view = MapNode(node.id, node.kind, node.label, node.status, tuple(mean.tolist()), _cov2(cov),
-                           None if extent is None else list(map(tuple, extent.tolist())))
-        return view, values
 
     def robot(self) -> RobotEstimate:
         """The robot pose of the heaviest particle's metric map, covariance in the map frame."""
@@ -215,34 +155,12 @@ class Mapper:
         return RobotEstimate(x=pose.x(), y=pose.y(), theta=pose.theta(), cov=cov.tolist())
 
     def distribution(self) -> MapDistribution:
-        """The wire view of the distribution (DESIGN.md map distribution), cached until the next fold."""
-        if self._latest is None:
-            with gc_paused:     # thousands of views, none in a cycle (bridge.schema.gc_paused)
-                self._latest = self._build_distribution()
-        return self._latest
-
-    def _build_distribution(self) -> MapDistribution:
-        self._values_now = {}
-        particles = [WireParticle(weight=float(w), nodes=self._nodes(p), edges=list(p.edges))
-                     for p, w in zip(self.particles, self.weights())]
-        self._values_before, self._values_now = self._values_now, {}   # this update's views, for the next
-        return MapDistribution(seq=self.seq, observation_seq=self.observation_seq, stamp=self.stamp, ess=self.ess,
-                               robot=self.robot(), places=self.places.message(), particles=particles,
-                               command_id=self.command_id)
+        """The wire view of the distribution (docs/contracts.md), cached until the next fold."""
+        return self.wire.distribution(self)
 
     def payload(self, form: str = "v1") -> str:
-        """The distribution's JSON, `v1` (`MapDistribution.to_json`, the stream's; from node texts
-        kept across updates) or `compact` (`to_compact_json`), each built once per update."""
-        if form not in PAYLOAD_FORMS:
-            raise ValueError(f"format: must be one of {', '.join(PAYLOAD_FORMS)}, got {form!r}")
-        if form not in self._payloads:
-            dist = self.distribution()
-            if form == "compact":
-                self._payloads[form] = dist.to_compact_json()
-            else:
-                self._texts = self._texts.renewed()     # keeps the texts of nodes still in use
-                self._payloads[form] = dist.to_json(self._texts)
-        return self._payloads[form]
+        """The distribution's JSON in `form` (`v1` or `compact`), built once per update (views.WireView)."""
+        return self.wire.payload(self, form)
 
     def label_view(self, label: str) -> dict:
         """That label's nodes per particle with the particle's weight (the `label=<l>` query)."""

@@ -244,7 +244,7 @@ def test_cached_views_equal_fresh_marginals_and_are_reused():
                 assert view.mean == (float(mean[0]), float(mean[1]))
                 assert np.allclose(view.cov, 0.5 * (cov + cov.T), rtol=0, atol=0)
                 hypothesized += node.key is None
-        mapper._latest = None                       # rebuilt: every view comes from the caches
+        mapper.wire.changed()                       # rebuilt: every view comes from the caches
         again = mapper.distribution()
         assert all(a is b for p, q in zip(dist.particles, again.particles) for a, b in zip(p.nodes, q.nodes))
     assert hypothesized > 0
@@ -254,9 +254,9 @@ def test_a_moved_hypothesis_gets_a_new_view():
     mapper = next(_folded_mapper(1))
     p = next(p for p in mapper.particles if any(n.key is None for n in p.nodes.values()))
     node = next(n for n in p.nodes.values() if n.key is None)
-    before = next(v for v in mapper._nodes(p) if v.id == node.id)
+    before = next(v for v in mapper.wire.nodes(p) if v.id == node.id)
     node.offset = node.offset + 1.0                # the filter moves hypotheses in place (Particle.remove)
-    after = next(v for v in mapper._nodes(p) if v.id == node.id)
+    after = next(v for v in mapper.wire.nodes(p) if v.id == node.id)
     assert after.mean == pytest.approx((before.mean[0] + 1.0, before.mean[1] + 1.0))
 
 
@@ -306,7 +306,7 @@ def test_views_of_equal_values_are_shared_across_tracks():
     twin.track.views.clear()
     assert twin.track is not first.track
     mapper.particles[1] = twin
-    mapper._latest = None
+    mapper.wire.changed()
     dist = mapper.distribution()
     assert [id(n) for n in dist.particles[1].nodes] == [id(n) for n in dist.particles[0].nodes]
     moved = twin.copy()
@@ -316,7 +316,7 @@ def test_views_of_equal_values_are_shared_across_tracks():
     if hypothesis is not None:                    # a different value is a different view
         hypothesis.offset = hypothesis.offset + 0.5
         mapper.particles[2] = moved
-        mapper._latest = None
+        mapper.wire.changed()
         views = {n.id: n for n in mapper.distribution().particles[2].nodes}
         assert views[hypothesis.id] is not next(n for n in dist.particles[0].nodes if n.id == hypothesis.id)
 
