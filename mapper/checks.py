@@ -3,13 +3,18 @@
 The schema (bridge.messages) already rejects wrong types, missing fields and non-finite
 numbers; these checks add the mapper's own limits from `configs/mapper.yaml` so that a
 hostile or broken message is rejected with the field named, before any state changes.
+Decoding a payload and `admitted` are the mapper's one validation of an input: what passed
+them is folded without being checked again (`Mapper.fold_admitted`).
 """
 
 from __future__ import annotations
 
 import math
 
+from bridge.messages import Annotations, Observation
 from bridge.schema import WireError
+
+KINDS = {"observations": Observation, "annotations": Annotations}   # input key suffix → its message
 
 
 def _need(ok: bool, field: str, reason: str) -> None:
@@ -58,3 +63,14 @@ def check_annotations(ann, limits: dict) -> None:
     _need(len(ann.relations) <= limits["relations"], "relations", f"more than {limits['relations']} relations")
     for i, r in enumerate(ann.relations):
         _need(r.figure != r.ground, f"relations[{i}]", "figure and ground must be different entities")
+
+
+def admitted(message: Observation | Annotations, config: dict) -> Observation | Annotations:
+    """`message` itself if it is within the mapper's limits; else WireError naming the field."""
+    if isinstance(message, Observation):
+        check_observation(message, config["limits"], config["association"]["min_range"])
+    elif isinstance(message, Annotations):
+        check_annotations(message, config["limits"])
+    else:
+        raise TypeError(f"the mapper folds an Observation or Annotations, got {type(message).__name__}")
+    return message

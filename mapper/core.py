@@ -1,8 +1,11 @@
 """`Mapper`: the distribution of semantic maps, folded from observations and annotations (thesis §5.3).
 
 A pure core (no Zenoh): `fold_observation`, `fold_annotations`, then `distribution` and
-`payload` (built by mapper/views.py) and the `label` and `summary` views the daemon serves. Every fold validates first and builds its new
-state aside, committing only when it succeeded, so bad input raises and changes nothing.
+`payload` (built by mapper/views.py) and the `label` and `summary` views the daemon serves.
+An input is validated once: `fold_observation` and `fold_annotations` check what a caller built
+in process, the daemon's edge checks a payload as it decodes it and folds it by `fold_admitted`.
+Every fold builds its new state aside, committing only when it succeeded, so bad input raises
+and changes nothing.
 """
 
 from __future__ import annotations
@@ -18,7 +21,7 @@ from bridge.schema import encode, gc_paused
 from bridge.messages import Annotations, MapDistribution, Observation, RobotEstimate
 
 from . import filter as pf
-from .checks import check_annotations, check_observation
+from .checks import admitted
 from .config import load_config
 from .footprint import ObservedSpace
 from .grounding import Context
@@ -85,22 +88,31 @@ class Mapper:
             raise
 
     def checked(self, message: Observation | Annotations) -> Observation | Annotations:
-        """The input after the wire's full validation (nested fields included) and the mapper's limits."""
-        if isinstance(message, Observation):
-            message = Observation.from_dict(message.to_dict())
-            check_observation(message, self.config["limits"], self.config["association"]["min_range"])
-        elif isinstance(message, Annotations):
-            message = Annotations.from_dict(message.to_dict())
-            check_annotations(message, self.config["limits"])
-        else:
+        """A message built in process, validated as a payload would be at the edge: the wire's full
+        schema (nested fields included, by a round trip) and the mapper's limits (`checks.admitted`)."""
+        if not isinstance(message, (Observation, Annotations)):
             raise TypeError(f"the mapper folds an Observation or Annotations, got {type(message).__name__}")
-        return message
+        return admitted(type(message).from_dict(message.to_dict()), self.config)
 
     def fold_observation(self, obs: Observation) -> MapDistribution:
-        """Eq. 5.10–5.13 for a robot observation. A seq already folded is ignored; an older one is refused."""
+        """Eq. 5.10–5.13 for a robot observation built in process: `checked`, then folded."""
         if not isinstance(obs, Observation):
             raise TypeError(f"fold_observation needs an Observation, got {type(obs).__name__}")
-        obs = self.checked(obs)
+        return self._observe(self.checked(obs))
+
+    def fold_annotations(self, annotations: Annotations) -> MapDistribution:
+        """Eq. 5.11 for language built in process: `checked`, then folded."""
+        if not isinstance(annotations, Annotations):
+            raise TypeError(f"fold_annotations needs Annotations, got {type(annotations).__name__}")
+        return self._annotate(self.checked(annotations))
+
+    def fold_admitted(self, message: Observation | Annotations) -> MapDistribution:
+        """Fold an input that passed the edge (decoded from its payload, then `checks.admitted`),
+        without checking it again: the daemon's path and the journal's replay."""
+        return self._observe(message) if isinstance(message, Observation) else self._annotate(message)
+
+    def _observe(self, obs: Observation) -> MapDistribution:
+        """A valid observation: a seq already folded is ignored; an older one is refused."""
         if obs.seq == self.observation_seq:
             return self.distribution()
         if obs.seq < self.observation_seq:
@@ -119,11 +131,8 @@ class Mapper:
         self.observation_seq, self.stamp = obs.seq, obs.stamp
         return self._updated()
 
-    def fold_annotations(self, annotations: Annotations) -> MapDistribution:
-        """Eq. 5.11 for language: ground each annotation per particle (skipped without a language prior)."""
-        if not isinstance(annotations, Annotations):
-            raise TypeError(f"fold_annotations needs Annotations, got {type(annotations).__name__}")
-        annotations = self.checked(annotations)
+    def _annotate(self, annotations: Annotations) -> MapDistribution:
+        """Valid annotations: ground each per particle (skipped without a language prior)."""
         if self.config["language_prior"]:
             def step():
                 particles = pf.annotate(self.particles, annotations, self._context())

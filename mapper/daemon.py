@@ -1,9 +1,10 @@
-"""`langmap mapper`: the Zenoh shell around `Mapper` (DESIGN.md wire contract, issue 8).
+"""`langmap mapper`: the Zenoh shell around `Mapper` (the wire contract: docs/contracts.md).
 
 Both inputs (observations, annotations) go into one bounded inbox that the Zenoh callbacks
-only append to (mapper/inbox.py); one worker thread takes what is waiting, coalescing
-odometry when input outruns the filter, and for each input: journals it (with
-`--state-dir`, mapper/persist.py), folds it under the lock and publishes the distribution.
+only append to (mapper/inbox.py); one worker thread takes what is waiting, decodes and checks
+it (once: the mapper folds it as admitted), coalescing odometry when input outruns the filter,
+and for each input: journals it (with `--state-dir`, mapper/persist.py), folds it
+under the lock and publishes the distribution.
 A bad message is reported on `errors` and changes nothing. The `summary` query answers from
 the figures of the last fold plus the live load (queue, lag), without waiting for a fold.
 """
@@ -20,10 +21,11 @@ from bridge import keys
 from bridge.schema import WireError
 from bridge.session import HUB_ENDPOINT, Peer
 
+from .checks import admitted
 from .config import load_config
 from .core import Mapper
 from .inbox import Entry, Inbox
-from .persist import Persistent, fold
+from .persist import Persistent
 
 log = logging.getLogger(__name__)
 
@@ -56,8 +58,8 @@ class MapperService:
         robot = peer.robot
         self.out_key = keys.map_distribution(robot)
         self.compact_key = keys.map_compact(robot)
-        self.inbox = Inbox(load["queue_depth"], load["coalesce_backlog"], self._checked, config["limits"],
-                           config["association"]["gate_chi2"])
+        self.inbox = Inbox(load["queue_depth"], load["coalesce_backlog"], lambda message: admitted(message, config),
+                           config["limits"], config["association"]["gate_chi2"])
         peer.subscribe(keys.observations(robot), None, inbox=self.inbox)
         peer.subscribe(keys.annotations(robot), None, inbox=self.inbox)
         peer.queryable(keys.map_query(robot), self.answer)
@@ -70,10 +72,6 @@ class MapperService:
     @property
     def mapper(self) -> Mapper:
         return self.store.mapper if self.store else self._mapper
-
-    def _checked(self, message):
-        """Validation by the current mapper (a snapshot replaces the object; keep no old one alive)."""
-        return self.mapper.checked(message)
 
     def _report_recovery(self) -> None:
         if self.store is None:
@@ -128,7 +126,7 @@ class MapperService:
             if self.store is not None and fresh:
                 self.store.fold(entry.kind, message)
             else:
-                fold(mapper, entry.kind, message)   # refuses an out-of-order seq, journals nothing
+                mapper.fold_admitted(message)   # refuses an out-of-order seq, journals nothing
             self.folded[entry.kind] += 1
             self.folded["detections"] += entry.detections
             self.folded["coalesced"] += max(entry.observations - 1, 0)

@@ -1,8 +1,9 @@
 """The mapper's bounded input queue: under load it coalesces odometry, it never drops input.
 
 Zenoh callbacks only append raw samples (bridge.session.Peer.subscribe with `inbox=`); the
-daemon's single worker takes everything waiting at once, decodes and checks it, and, when
-that is a backlog, folds runs of consecutive observations as one (mapper/coalesce.py). So when input outruns the
+daemon's single worker takes everything waiting at once, decodes and checks it (the input's one
+validation: the mapper folds what passed without checking it again), and, when that is a
+backlog, folds runs of consecutive observations as one (mapper/coalesce.py). So when input outruns the
 filter, the backlog becomes fewer, larger updates instead of a growing lag. If the queue
 still fills (the worker stalled, e.g. on a snapshot), the callback compacts it the same way;
 only a queue full of what cannot be merged (annotations, bad payloads) refuses a sample,
@@ -18,11 +19,10 @@ import time
 from dataclasses import dataclass
 from typing import Callable, Optional
 
-from bridge.messages import Annotations, Observation
+from bridge.schema import WireError
 
 from . import coalesce
-
-KINDS = {"observations": Observation, "annotations": Annotations}
+from .checks import KINDS
 
 
 @dataclass
@@ -57,20 +57,31 @@ def decoded(key: str, payload, check: Callable) -> Entry:
     return entry
 
 
-def coalesced(entries: list[Entry], limits: dict, gate: float) -> list[Entry]:
-    """Runs of consecutive valid observations merged while `coalesce.mergeable` allows."""
+def coalesced(entries: list[Entry], check: Callable, limits: dict, gate: float) -> list[Entry]:
+    """Runs of consecutive valid observations merged while `_merged` allows."""
     out: list[Entry] = []
     for entry in entries:
         last = out[-1] if out else None
-        if (last is not None and last.error is None and entry.error is None
-                and last.kind == entry.kind == "observations"
-                and coalesce.mergeable(last.message, entry.message, limits)):
-            out[-1] = Entry(entry.key, last.payload, coalesce.merge(last.message, entry.message, gate), None,
-                            last.observations + entry.observations, last.detections + entry.detections,
-                            (last.parts or (last,)) + (entry,))
-        else:
+        merged = None if last is None else _merged(last, entry, check, limits, gate)
+        if merged is None:
             out.append(entry)
+        else:
+            out[-1] = Entry(entry.key, last.payload, merged, None, last.observations + entry.observations,
+                            last.detections + entry.detections, (last.parts or (last,)) + (entry,))
     return out
+
+
+def _merged(last: Entry, entry: Entry, check: Callable, limits: dict, gate: float):
+    """Two valid observations as one, if `coalesce.mergeable` allows; else None. The merge is an
+    input of its own and passes `check` like a decoded one (a carried detection may come closer
+    than the mapper's minimum range), or the two stay apart."""
+    if not (last.error is None and entry.error is None and last.kind == entry.kind == "observations"
+            and coalesce.mergeable(last.message, entry.message, limits)):
+        return None
+    try:
+        return check(coalesce.merge(last.message, entry.message, gate))
+    except WireError:
+        return None
 
 
 class Inbox:
@@ -108,7 +119,7 @@ class Inbox:
         return self.process(items) if len(items) >= self.backlog else [decoded(k, p, self.check) for k, p in items]
 
     def process(self, items: list) -> list[Entry]:
-        return coalesced([decoded(k, p, self.check) for k, p in items], self.limits, self.gate)
+        return coalesced([decoded(k, p, self.check) for k, p in items], self.check, self.limits, self.gate)
 
     def __len__(self) -> int:
         return len(self._items)

@@ -1,4 +1,4 @@
-"""Crash safety for the mapper (issue 8): journal every accepted input, snapshot, restore + replay.
+"""Crash safety for the mapper: journal every accepted input, snapshot, restore + replay.
 
 The core is deterministic per seed (one seeded generator, no clock, inputs folded in order),
 so the state is a function of the inputs: a snapshot of the Mapper plus the journal of inputs
@@ -7,6 +7,9 @@ Track's factors and estimate and restoring rebuilds the solvers (mapper/particle
 rebuilt solver agrees with the original only to round-off, so after writing a snapshot the
 live mapper continues from its own restored copy: the live run and any later restart then
 fold the same inputs into the same state, bit for bit.
+
+The edge admitted every journaled input under the same limits (they are in the fingerprint),
+so replay decodes it and folds it without checking it again.
 
 Files in the state directory: `snapshot.pickle` (written atomically; it is trusted state,
 keep the directory private to the mapper's user) and `journal.log`, whose first record names
@@ -22,20 +25,16 @@ import pickle
 from pathlib import Path
 from typing import Callable, Optional
 
-from .journal import Journal, Recovery, write_atomically
-from bridge.messages import Annotations, MapDistribution, Observation
+from bridge.messages import MapDistribution
 
+from .checks import KINDS
 from .core import Mapper
+from .journal import Journal, Recovery, write_atomically
 
 log = logging.getLogger(__name__)
 
 SNAPSHOT, JOURNAL = "snapshot.pickle", "journal.log"
 EPOCH = "epoch"
-KINDS = {"observations": Observation, "annotations": Annotations}
-
-
-def fold(mapper: Mapper, kind: str, message) -> MapDistribution:
-    return mapper.fold_observation(message) if kind == "observations" else mapper.fold_annotations(message)
 
 
 class Persistent:
@@ -84,7 +83,7 @@ class Persistent:
         replayed = 0
         for kind, payload in (records[1:] if continues else []):
             try:
-                fold(self.mapper, kind, KINDS[kind].from_json(payload))
+                self.mapper.fold_admitted(KINDS[kind].from_json(payload))
             except Exception as exc:  # it failed the same way when it was live, and changed nothing
                 log.debug("journal record %d (%s) refused again: %s", replayed + 1, kind, exc)
             replayed += 1
@@ -94,10 +93,10 @@ class Persistent:
         return recovery, replayed
 
     def fold(self, kind: str, message) -> MapDistribution:
-        """Journal the input, then fold it; every `snapshot_every` records, snapshot."""
+        """Journal an admitted input, then fold it; every `snapshot_every` records, snapshot."""
         self.journal.append(kind, message.to_json().encode("utf-8"))
         self._dirty = True
-        dist = fold(self.mapper, kind, message)
+        dist = self.mapper.fold_admitted(message)
         self.since_snapshot += 1
         if self.since_snapshot >= self.snapshot_every:
             self.snapshot()

@@ -1,8 +1,16 @@
-"""The journal keeps every accepted record and cuts a damaged tail at the last valid one."""
+"""The journal keeps every accepted record and cuts a damaged tail at the last valid one; a merge
+of two inputs is checked like an input of its own."""
+
+import functools
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from bridge import keys
+from bridge.messages import Detection, Observation, Odometry
+from mapper.checks import admitted
+from mapper.config import load_config
+from mapper.inbox import coalesced, decoded
 from mapper.journal import HEADER, Journal, scan, write_atomically
 
 records = st.lists(st.tuples(st.sampled_from(["observation", "annotations"]), st.binary(max_size=300)), max_size=30)
@@ -76,3 +84,18 @@ def test_sync_keeps_the_file_open_for_more_appends(tmp_path):
     journal.append("observation", b"two")
     journal.close()
     assert [p for _, p in scan(path)[0]] == [b"one", b"two"]
+
+
+CONFIG = load_config({"particles": 8})
+
+
+def test_a_merge_outside_the_limits_stays_two_inputs():
+    """A detection 1 m ahead, then a 1 m step: carried into the later frame it has no bearing."""
+    ahead = Observation(seq=0, stamp=0.0, odometry=Odometry(0.0, 0.0, 0.0), detections=[Detection("cone", 1.0, 0.0)])
+    step = Observation(seq=1, stamp=1.0, odometry=Odometry(1.0, 0.0, 0.0))
+    aside = Observation(seq=2, stamp=2.0, odometry=Odometry(0.5, 0.0, 0.0), detections=[Detection("cone", 0.5, 1.0)])
+    check = functools.partial(admitted, config=CONFIG)
+    entries = [decoded(keys.observations(), o.to_json().encode(), check) for o in (ahead, step, aside)]
+    merged = coalesced(entries, check, CONFIG["limits"], CONFIG["association"]["gate_chi2"])
+    assert [e.observations for e in merged] == [1, 2] and merged[0].message == ahead
+    assert merged[1].message.seq == 2 and len(merged[1].message.detections) == 1
