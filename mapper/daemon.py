@@ -3,10 +3,10 @@
 Both inputs (observations, annotations) go into one bounded inbox that the Zenoh callbacks
 only append to (mapper/inbox.py); one worker thread takes what is waiting, decodes and checks
 it (once: the mapper folds it as admitted), coalescing odometry when input outruns the filter,
-and for each input: journals it (with `--state-dir`, mapper/persist.py), folds it
-under the lock and publishes the distribution.
-A bad message is reported on `errors` and changes nothing. The `summary` query answers from
-the figures of the last fold plus the live load (queue, lag), without waiting for a fold.
+and for each input: journals its payload (with `--state-dir`, mapper/persist.py), folds it
+under the lock and publishes the distribution. A bad message is reported on `errors` and
+changes nothing. The `summary` query answers from the figures of the last fold plus the live
+load (queue, lag), without waiting for a fold.
 """
 
 from __future__ import annotations
@@ -124,7 +124,7 @@ class MapperService:
                 return   # the robot republishes its latest observation while idle
             fresh = entry.kind == "annotations" or message.seq > mapper.observation_seq
             if self.store is not None and fresh:
-                self.store.fold(entry.kind, message)
+                self.store.fold(entry.kind, entry.record, message)
             else:
                 mapper.fold_admitted(message)   # refuses an out-of-order seq, journals nothing
             self.folded[entry.kind] += 1

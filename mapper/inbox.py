@@ -41,6 +41,13 @@ class Entry:
     def kind(self) -> str:
         return self.key.rsplit("/", 1)[-1]
 
+    @property
+    def record(self) -> bytes:
+        """What the journal keeps of it: the payload as received. A coalesced entry has no payload
+        of its own; it keeps the merged observation, encoded, because that is what is folded
+        (replaying its parts one by one would fold different observations, giving another state)."""
+        return self.message.to_json().encode("utf-8") if self.parts else self.payload
+
 
 def decoded(key: str, payload, check: Callable) -> Entry:
     """A raw sample as an Entry; a decode or check failure is kept (reported by the worker)."""

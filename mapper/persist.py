@@ -8,13 +8,15 @@ rebuilt solver agrees with the original only to round-off, so after writing a sn
 live mapper continues from its own restored copy: the live run and any later restart then
 fold the same inputs into the same state, bit for bit.
 
-The edge admitted every journaled input under the same limits (they are in the fingerprint),
+A journal record is the accepted input's payload as received (a coalesced observation, which
+has no payload of its own, is journaled as the merge that was folded: mapper/inbox.py
+`Entry.record`). The edge admitted it under the same limits (they are in the fingerprint),
 so replay decodes it and folds it without checking it again.
 
 Files in the state directory: `snapshot.pickle` (written atomically; it is trusted state,
 keep the directory private to the mapper's user) and `journal.log`, whose first record names
 the snapshot epoch it continues. The journal is written to the OS at once (`kill -9` loses
-nothing) and fsync'd in batches (bridge/journal.py); `sync()` also fsyncs when input pauses.
+nothing) and fsync'd in batches (mapper/journal.py); `sync()` also fsyncs when input pauses.
 """
 
 from __future__ import annotations
@@ -92,9 +94,10 @@ class Persistent:
             self.snapshot()
         return recovery, replayed
 
-    def fold(self, kind: str, message) -> MapDistribution:
-        """Journal an admitted input, then fold it; every `snapshot_every` records, snapshot."""
-        self.journal.append(kind, message.to_json().encode("utf-8"))
+    def fold(self, kind: str, record: bytes, message) -> MapDistribution:
+        """Journal an admitted input's `record` (the bytes `message` was decoded from), then fold
+        `message`; every `snapshot_every` records, snapshot."""
+        self.journal.append(kind, record)
         self._dirty = True
         dist = self.mapper.fold_admitted(message)
         self.since_snapshot += 1

@@ -105,7 +105,7 @@ def test_kill_9_and_restart_serves_the_last_published_distribution(endpoint, tmp
 def folded(state_dir, inputs, snapshot_every=4, seed=0):
     store = Persistent(state_dir, lambda: Mapper({"particles": 8}, seed), {"seed": seed}, snapshot_every, 64, 0.2)
     for kind, message in inputs:
-        store.fold(kind, message)
+        store.fold(kind, message.to_json().encode(), store.mapper.checked(message))
     store.close()
     return store
 

@@ -1,17 +1,22 @@
-"""The journal keeps every accepted record and cuts a damaged tail at the last valid one; a merge
-of two inputs is checked like an input of its own."""
+"""The journal keeps every accepted record and cuts a damaged tail at the last valid one; the
+mapper journals each accepted payload as it arrived, checked once, and replays it to the same state."""
 
 import functools
+import json
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from bridge import keys
 from bridge.messages import Detection, Observation, Odometry
+from mapper import checks
 from mapper.checks import admitted
 from mapper.config import load_config
-from mapper.inbox import coalesced, decoded
+from mapper.core import Mapper
+from mapper.inbox import Inbox, coalesced, decoded
 from mapper.journal import HEADER, Journal, scan, write_atomically
+from mapper.persist import JOURNAL, Persistent
+from mapper.scripted import ScriptedRobot
 
 records = st.lists(st.tuples(st.sampled_from(["observation", "annotations"]), st.binary(max_size=300)), max_size=30)
 
@@ -87,6 +92,52 @@ def test_sync_keeps_the_file_open_for_more_appends(tmp_path):
 
 
 CONFIG = load_config({"particles": 8})
+OBJECTS = [("cone", 2.0, 1.0), ("chair", 3.0, -1.0), ("door", 5.0, 0.8), ("cone", 6.0, -1.2)]
+
+
+def samples(count: int) -> list[tuple[str, bytes]]:
+    """Observations along a short corridor as a robot might send them: JSON not in the mapper's
+    own formatting, so a re-encoded record would differ from the payload."""
+    robot = ScriptedRobot(OBJECTS, sensor_range=4.0)
+    return [(keys.observations(), json.dumps(robot.move((0.3 * i, 0.0, 0.0)).to_dict(), indent=1).encode())
+            for i in range(count)]
+
+
+def daemon_path(state_dir, payloads, backlog: int):
+    """What the daemon does with its input, without Zenoh: the inbox decodes and checks it,
+    each entry is journaled and folded as admitted."""
+    store = Persistent(state_dir, lambda: Mapper(CONFIG, 0), {"seed": 0}, 1000, 64, 0.2)
+    inbox = Inbox(100, backlog, lambda m: admitted(m, CONFIG), CONFIG["limits"], CONFIG["association"]["gate_chi2"])
+    for sample in payloads:
+        inbox.put_nowait(sample)
+    entries = inbox.take(timeout=0.1)
+    for entry in entries:
+        store.fold(entry.kind, entry.record, entry.message)
+    store.close()
+    return store, entries
+
+
+def test_each_accepted_payload_is_checked_once_and_journaled_as_received(tmp_path, monkeypatch):
+    calls = []
+    check = checks.check_observation
+    monkeypatch.setattr(checks, "check_observation", lambda *args: calls.append(args[0]) or check(*args))
+    payloads = samples(6)
+    store, entries = daemon_path(tmp_path, payloads, backlog=1000)
+    assert len(entries) == 6 and len(calls) == 6
+    assert [p for _, p in scan(tmp_path / JOURNAL)[0][1:]] == [p for _, p in payloads]
+    monkeypatch.undo()
+    restored = Persistent(tmp_path, lambda: Mapper(CONFIG, 0), {"seed": 0}, 1000, 64, 0.2)
+    assert restored.replayed == 6 and restored.mapper.payload() == store.mapper.payload()
+
+
+def test_a_coalesced_observation_is_journaled_as_the_merge_it_folded(tmp_path):
+    store, entries = daemon_path(tmp_path, samples(6), backlog=1)
+    merged = [e for e in entries if e.parts]
+    assert merged and sum(e.observations for e in entries) == 6
+    records = [p for _, p in scan(tmp_path / JOURNAL)[0][1:]]
+    assert [Observation.from_json(p) for p in records] == [e.message for e in entries]
+    restored = Persistent(tmp_path, lambda: Mapper(CONFIG, 0), {"seed": 0}, 1000, 64, 0.2)
+    assert restored.replayed == len(entries) and restored.mapper.payload() == store.mapper.payload()
 
 
 def test_a_merge_outside_the_limits_stays_two_inputs():
