@@ -12,11 +12,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Optional
+from typing import NamedTuple, Optional
 
 import gtsam
 import numpy as np
-from gtsam.symbol_shorthand import X
+from gtsam.symbol_shorthand import L, R, X
 from scipy.spatial import ConvexHull, QhullError
 
 from . import grounding
@@ -24,7 +24,7 @@ from .footprint import Footprint, ObservedSpace
 from .observe import (HYPOTHESIZED, NEW, OBSERVED, Assignment, associate, bearing_range_noise,
                       CURRENT, Motion, detections_in_map, extent_in_map, negative_information,
                       observed_candidates, predict_pose, region_cases)
-from .particles import Node, Particle, Track, landmark_key, tag
+from .particles import Node, Particle, Track, tag
 
 
 @dataclass
@@ -75,66 +75,71 @@ def _merge_extent(old: Optional[np.ndarray], new: np.ndarray) -> np.ndarray:
 def _solve(track: Track, proposal: Proposal, obs, motion: Motion, config: dict, hand_over: bool
            ) -> tuple[Track, list[Optional[int]], list[tuple[int, int]]]:
     """Extend `track` with this step's factors (`hand_over`: the last solve from it, see Track.extended);
-    returns the new Track, the new detection keys and the new (region index, key)s."""
-    noise = config["noise"]
+    returns the new Track, the new detection keys and the new (region index, key)s.
+
+    First the bookkeeping: the keyframe X(k) the measurements hang from, the landmark each one is
+    of, which detections still add a factor. Then the graph, one factor per measurement, and the
+    ISAM2 update."""
+    frame = _keyframe(track, proposal.pose, obs, config)
+    objects = _object_keys(track, proposal, obs)
+    detections, measured = _detection_factors(frame, objects.keys, obs, track.measured,
+                                              config["keyframes"]["max_views"])
+    regions = _region_keys(track, proposal, obs, track.landmarks + len(objects.new))
+
+    Xbase, Xk = X(track.base), X(frame.index)     # the robot's keyframe, and the one this step measures from
     graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
-    pose = proposal.pose
-    k, stay, measured = _keyframe(track, pose, obs, config)
-    if stay is None:   # a new keyframe X(k), reached from the robot's keyframe by the offset and this step
-        step = track.offset.compose(motion.step)
-        graph.add(gtsam.BetweenFactorPose2(X(track.base), X(k), step, gtsam.noiseModel.Diagonal.Sigmas(
-            _step_sigma(track, motion))))  # odometry since the keyframe
-        values.insert(X(k), pose)
-    offset = gtsam.Pose2() if stay is None else stay[1]
-    landmarks, objects = track.landmarks, dict(track.objects)
-    det_keys: list[Optional[int]] = []
-    for det, a in zip(obs.detections, proposal.assignments):
-        if a.kind == OBSERVED:
-            key = a.key
-        else:
-            key = landmark_key("object", landmarks)
-            landmarks += 1
-            objects[key] = tag(det.label)
-            values.insert(key, pose.transformFrom(np.array([det.x, det.y])))
-        det_keys.append(None if a.kind == OBSERVED else key)
-        if measured.get((k, key), 0) >= config["keyframes"]["max_views"]:
-            continue   # this keyframe has measured this landmark often enough (bounded growth)
-        measured[(k, key)] = measured.get((k, key), 0) + 1
-        x, y, sigma = _from_keyframe(det, offset, None if stay is None else stay[2])
-        graph.add(gtsam.BearingRangeFactor2D(X(k), key, gtsam.Rot2(math.atan2(y, x)), math.hypot(x, y),
-                                             bearing_range_noise(x, y, sigma)))  # detection of an object
-    regions, current, seen, new_regions = dict(track.regions), track.current_region, [], []
-    for index, case in proposal.regions:
-        region = _region(obs, index)
-        if case[0] == "new":
-            key = landmark_key("region", landmarks)
-            landmarks += 1
-            centroid = np.mean(np.asarray(region.extent, dtype=float), axis=0) if region.extent else np.zeros(2)
-            at = np.asarray(pose.transformFrom(centroid))
-            graph.add(gtsam.PriorFactorPoint2(key, at, gtsam.noiseModel.Diagonal.Sigmas(
-                np.asarray(noise["region_centroid_sigma"], dtype=float))))  # region centroid from its extent
-            values.insert(key, at)
-            regions[key] = (region.label, None)
-            new_regions.append((index, key))
-        else:
-            key = case[1]
-        seen.append((region, key))
-        if index == CURRENT:
-            current = key
-    new = track.extended(graph, values, track.poses + (stay is None), landmarks, objects, regions, current,
-                         measured, stay, hand_over)
-    if (track.updates + 1) % noise["covariance_refresh"]:
-        new.inherit_covariances(track, {key for key in det_keys if key is not None} |
-                                {a.key for a in proposal.assignments if a.kind == OBSERVED})
-    for region, key in seen:
-        if region.extent:
-            label, old = new.regions[key]
-            new.regions[key] = (label, _merge_extent(old, extent_in_map(new.pose(), region.extent)))
-    return new, det_keys, new_regions
+    if frame.new:
+        odometry = track.offset.compose(motion.step)  # the robot's offset on its keyframe, then this step
+        odometry_noise = gtsam.noiseModel.Diagonal.Sigmas(_step_sigma(track, motion))
+        graph.add(gtsam.BetweenFactorPose2(Xbase, Xk, odometry, odometry_noise))  # odometry since the robot's keyframe
+        values.insert(Xk, proposal.pose)
+    for key, bearing, distance, detection_noise in detections:
+        graph.add(gtsam.BearingRangeFactor2D(Xk, key, bearing, distance, detection_noise))  # an object seen from X(k)
+    for key, point in objects.new.items():
+        values.insert(key, point)
+    centroid_sigma = np.asarray(config["noise"]["region_centroid_sigma"], dtype=float)
+    centroid_noise = gtsam.noiseModel.Diagonal.Sigmas(centroid_sigma) if regions.centroids else None
+    for key, centroid in regions.centroids.items():
+        graph.add(gtsam.PriorFactorPoint2(key, centroid, centroid_noise))  # a new region's centroid, from its extent
+        values.insert(key, centroid)
+
+    # the ISAM2 update, on a copy of the Track's solver or on the solver handed over (Track.extended)
+    new = track.extended(graph, values, track.poses + frame.new, track.landmarks + len(objects.new) + len(regions.new),
+                         objects.tags, regions.tracked, regions.current, measured, frame.at, hand_over)
+    _carry_over(track, new, objects.keys, regions.seen, config["noise"]["covariance_refresh"])
+    return new, [key if key in objects.new else None for key in objects.keys], regions.new
 
 
-def _keyframe(track: Track, pose: gtsam.Pose2, obs, config: dict) -> tuple[int, Optional[tuple], dict]:
-    """Where this step's measurements hang: (keyframe index, `at` for Track.extended or None, factor counts).
+@dataclass(frozen=True)
+class Keyframe:
+    """The robot pose X(index) a step's measurements hang from: a new one, or one the robot stays on
+    with its pose relative to it (`offset`, covariance `offset_cov`)."""
+
+    index: int
+    offset: gtsam.Pose2 = gtsam.Pose2()
+    offset_cov: Optional[np.ndarray] = None     # None: X(index) is new, the robot is on it
+
+    @property
+    def new(self) -> bool:
+        return self.offset_cov is None
+
+    @property
+    def at(self) -> Optional[tuple[int, gtsam.Pose2, np.ndarray]]:
+        """Track.extended's `at`: where the robot stays, or None for a new keyframe."""
+        return None if self.new else (self.index, self.offset, self.offset_cov)
+
+    def seen(self, det) -> tuple[float, float, list]:
+        """A robot-frame detection as measured from the keyframe, its sigma grown by the offset's."""
+        if self.new:
+            return det.x, det.y, det.sigma
+        x, y = self.offset.transformFrom(np.array([det.x, det.y]))
+        sd = np.sqrt(np.diag(self.offset_cov))
+        grow = math.hypot(max(sd[0], sd[1]), math.hypot(det.x, det.y) * sd[2])
+        return float(x), float(y), [math.hypot(s, grow) for s in det.sigma]
+
+
+def _keyframe(track: Track, pose: gtsam.Pose2, obs, config: dict) -> Keyframe:
+    """Where this step's measurements hang.
 
     With `keyframes.radius` > 0 the robot stays on an existing keyframe within the radius and
     heading `angle` of its new pose, so poses grow with the places visited, not with time; its
@@ -142,32 +147,93 @@ def _keyframe(track: Track, pose: gtsam.Pose2, obs, config: dict) -> tuple[int, 
     A region observation, or a detection too close to the keyframe to have a bearing from it,
     makes a new keyframe."""
     kf = config["keyframes"]
-    measured = dict(track.measured)
     near = (track.nearest_keyframe(pose, kf["radius"], kf["angle"])
             if kf["radius"] > 0 and obs.region is None and not obs.regions else None)
     if near is not None:
-        offset = track.pose(near).between(pose)
-        cov = np.diag(np.square(obs.odometry.sigma))
-        if all(math.hypot(*_from_keyframe(d, offset, cov)[:2]) >= config["association"]["min_range"]
-               for d in obs.detections):
-            return near, (near, offset, cov), measured
-    return track.poses, None, measured
+        stay = Keyframe(near, track.pose(near).between(pose), np.diag(np.square(obs.odometry.sigma)))
+        if all(math.hypot(*stay.seen(d)[:2]) >= config["association"]["min_range"] for d in obs.detections):
+            return stay
+    return Keyframe(track.poses)
+
+
+class ObjectKeys(NamedTuple):
+    keys: list[int]                     # each detection's landmark L(j)
+    new: dict[int, np.ndarray]          # a new landmark → where the robot sees it (its initial value)
+    tags: dict[int, str]                # the Track's landmark → label tag, the new ones included
+
+
+def _object_keys(track: Track, proposal: Proposal, obs) -> ObjectKeys:
+    """Each detection's landmark: the observed one it is associated with, or a new L(j) numbered
+    on from the Track's landmarks."""
+    keys, new, tags = [], {}, dict(track.objects)
+    for det, a in zip(obs.detections, proposal.assignments):
+        key = a.key if a.kind == OBSERVED else L(track.landmarks + len(new))
+        if a.kind != OBSERVED:
+            new[key] = proposal.pose.transformFrom(np.array([det.x, det.y]))
+            tags[key] = tag(det.label)
+        keys.append(key)
+    return ObjectKeys(keys, new, tags)
+
+
+def _detection_factors(frame: Keyframe, keys: list[int], obs, measured: dict, max_views: int
+                       ) -> tuple[list[tuple], dict]:
+    """The detections that add a factor, as (landmark, bearing, range, noise) measured from the
+    keyframe, and the factor counts per (keyframe, landmark) with them: a pair takes at most
+    `max_views` (bounded growth)."""
+    measured, out = dict(measured), []
+    for det, key in zip(obs.detections, keys):
+        views = measured.get((frame.index, key), 0)
+        if views < max_views:
+            measured[(frame.index, key)] = views + 1
+            x, y, sigma = frame.seen(det)
+            out.append((key, gtsam.Rot2(math.atan2(y, x)), math.hypot(x, y), bearing_range_noise(x, y, sigma)))
+    return out, measured
+
+
+class RegionKeys(NamedTuple):
+    seen: list[tuple]                   # (region observation, landmark) per observed region
+    new: list[tuple[int, int]]          # (region index, R(j)) of the new ones
+    centroids: dict[int, np.ndarray]    # a new region → its centroid in the map (prior mean and initial value)
+    tracked: dict                       # the Track's regions, R(j) → (label, extent), the new ones included
+    current: Optional[int]              # the region the robot is in
+
+
+def _region_keys(track: Track, proposal: Proposal, obs, landmarks: int) -> RegionKeys:
+    """Each observed region's landmark: the one it matched (observe.region_cases) or a new R(j),
+    numbered on from `landmarks`, at the centroid of its extent."""
+    seen, new, centroids = [], [], {}
+    tracked, current = dict(track.regions), track.current_region
+    for index, case in proposal.regions:
+        region = _region(obs, index)
+        if case[0] == "new":
+            key = R(landmarks + len(new))
+            centroid = np.mean(np.asarray(region.extent, dtype=float), axis=0) if region.extent else np.zeros(2)
+            centroids[key] = np.asarray(proposal.pose.transformFrom(centroid))
+            tracked[key] = (region.label, None)
+            new.append((index, key))
+        else:
+            key = case[1]
+        seen.append((region, key))
+        if index == CURRENT:
+            current = key
+    return RegionKeys(seen, new, centroids, tracked, current)
+
+
+def _carry_over(parent: Track, track: Track, measured: list[int], seen: list[tuple], refresh: int) -> None:
+    """What the new Track takes from its parent: the covariances of the landmarks not measured
+    (but all are recomputed every `refresh` updates), and each seen region's extent, grown."""
+    if (parent.updates + 1) % refresh:
+        track.inherit_covariances(parent, set(measured))
+    for region, key in seen:
+        if region.extent:
+            label, old = track.regions[key]
+            track.regions[key] = (label, _merge_extent(old, extent_in_map(track.pose(), region.extent)))
 
 
 def _step_sigma(track: Track, motion: Motion) -> np.ndarray:
     """Sigmas of the odometry from the keyframe: the offset's covariance carried through this step."""
     adj = motion.adjoint
     return np.sqrt(np.diag(adj @ track.offset_cov @ adj.T) + np.diag(motion.noise))
-
-
-def _from_keyframe(det, offset: gtsam.Pose2, offset_cov: Optional[np.ndarray]) -> tuple[float, float, list]:
-    """A robot-frame detection as measured from the keyframe, its sigma grown by the offset's."""
-    if offset_cov is None:
-        return det.x, det.y, det.sigma
-    x, y = offset.transformFrom(np.array([det.x, det.y]))
-    sd = np.sqrt(np.diag(offset_cov))
-    grow = math.hypot(max(sd[0], sd[1]), math.hypot(det.x, det.y) * sd[2])
-    return float(x), float(y), [math.hypot(s, grow) for s in det.sigma]
 
 
 def _region(obs, index: int):

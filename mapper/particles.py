@@ -21,7 +21,7 @@ from typing import Optional
 
 import gtsam
 import numpy as np
-from gtsam.symbol_shorthand import L, R, X
+from gtsam.symbol_shorthand import X
 
 OBSERVED, HYPOTHESIZED = "observed", "hypothesized"
 POSE_CHR = gtsam.Symbol(X(0)).chr()
@@ -236,10 +236,6 @@ def _rebuilt(factors: gtsam.NonlinearFactorGraph, estimate: gtsam.Values, reline
     isam = _solver(relinearize)
     isam.update(factors, estimate)
     return isam
-
-
-def landmark_key(kind: str, index: int) -> int:
-    return R(index) if kind == "region" else L(index)
 
 
 @dataclass

@@ -84,9 +84,9 @@ class WireView:
         """A particle's nodes for the wire. Views are kept per Track and shared by the particles
         holding it: an observed node's by its key, a hypothesized node's by what its marginal
         depends on (`_hypothesis_key`), so a view is built once per distinct node."""
-        out, views, seen = [], p.track.views, self._values_now
+        out, views, seen, sigma = [], p.track.views, self._values_now, self.sigma
         for node in p.nodes.values():
-            cache_key = (node.key, node.id, node.label) if node.key is not None else _hypothesis_key(p, node, self.sigma)
+            cache_key = (node.key, node.id, node.label) if node.key is not None else _hypothesis_key(p, node, sigma)
             entry = views.get(cache_key)
             if entry is None:
                 entry = views[cache_key] = self._view(p, node)
