@@ -1,6 +1,6 @@
 """Coalescing odometry: two consecutive observations as one, when input outruns the mapper.
 
-The degraded mode of the daemon under load (issue 8): instead of dropping, consecutive
+The degraded mode of the daemon under load: instead of dropping, consecutive
 observations become one whose odometry is the composition of theirs (Eq. 5.10's motion
 step, covariance propagated through the adjoint) and whose detections are the earlier ones
 carried into the later robot frame, their noise grown by the later step's. A carried

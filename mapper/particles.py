@@ -104,7 +104,7 @@ class Track:
 
     @classmethod
     def start(cls, noise: dict) -> "Track":
-        """X(0) at the origin: the map frame is the robot's start pose (DESIGN.md coordinates)."""
+        """X(0) at the origin: the map frame is the robot's start pose."""
         graph = gtsam.NonlinearFactorGraph()
         values = gtsam.Values()
         prior = gtsam.noiseModel.Diagonal.Sigmas(np.asarray(noise["prior_pose_sigma"], dtype=float))
@@ -166,7 +166,7 @@ class Track:
         return best
 
     def __getstate__(self) -> dict:
-        """Pickle the factors and the estimate: an ISAM2 does not pickle (DESIGN.md GTSAM facts)."""
+        """Pickle the factors and the estimate: an ISAM2 does not pickle."""
         state = {k: v for k, v in self.__dict__.items() if k not in ("_isam", "_handed")}
         state["isam"] = self._factors()
         return state
