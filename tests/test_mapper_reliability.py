@@ -1,4 +1,4 @@
-"""Bounded growth (issue 8): with keyframes at places, driving the same corridor again adds no
+"""Bounded growth: with keyframes at places, driving the same corridor again adds no
 poses, no footprints and, once each keyframe has measured its landmarks `max_views` times, no
 factors; the map stays where the objects are."""
 
