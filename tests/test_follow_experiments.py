@@ -4,8 +4,10 @@ import json
 from types import SimpleNamespace
 
 from bridge.cli import main
-from policy.experiments.table7 import (THESIS_TABLE_7_4, format_7_4, hydrant_trials, make_world, plot_sweep,
-                                run_trial, summarize)
+from bridge.messages import Action
+from policy.experiments.table7 import (THESIS_TABLE_7_4, Crash, format_7_4, hydrant_trials, make_world, plot_sweep,
+                                       run_trial, summarize)
+from policy.runs.record import Run, Step, goal_error, reached
 
 
 def test_runs_cycle_over_ten_environments_with_their_own_noise_seeds():
@@ -23,13 +25,22 @@ def test_a_trial_is_scored_against_the_intended_hydrant():
     args = SimpleNamespace(seed=0, model=None, max_steps=None)
     known, = hydrant_trials("1H1C", 10.0, "behind", 1, True, args)
     result = run_trial(known)
-    assert result["end"] == "arrived" and result["success"] is (result["error"] <= 1.5)
-    assert result["distance"] > 0 and result["decisions"] >= 2
+    hydrant = next(o for o in make_world(known).objects if o.id == make_world(known).goal.object)
+    assert result.goal == (hydrant.x, hydrant.y) and result.goal_region is None
+    assert result.end_event == "arrived" and reached(result) is (goal_error(result) <= 1.5)
+    assert result.distance > 0 and result.decisions >= 2
+    assert all(s.distribution is None for s in result.steps)  # what crosses the pool is light
+
+
+def finished(end_event, distance, decisions, end=(0.0, 0.0, 0.0)):
+    """A scored run that ended at `end`, its goal at the origin."""
+    steps = [Step(Action("c", 0, "explore", target="p", path=["p"])) for _ in range(decisions - 1)]
+    return Run("go", "c", steps=steps + [Step(Action("c", 0, "stop"))], end_event=end_event, end_pose=end,
+               distance=distance, goal=(0.0, 0.0))
 
 
 def test_summaries_and_the_table_put_ours_beside_the_thesis(tmp_path):
-    runs = [{"success": True, "distance": 10.0, "decisions": 4, "end": "arrived"},
-            {"success": False, "distance": 20.0, "decisions": 8, "end": "gave_up"}]
+    runs = [finished("arrived", 10.0, 4), finished("gave_up", 20.0, 8)]
     s = summarize(runs)
     assert s == {"runs": 2, "success": 50.0, "distance": [15.0, 5.0], "decisions": [6.0, 2.0], "crashed": []}
     row = THESIS_TABLE_7_4[-1]
@@ -38,8 +49,7 @@ def test_summaries_and_the_table_put_ours_beside_the_thesis(tmp_path):
                                                           "distance_known": [9.2, 1.5], "distance_ours": [12.1, 5.8]}}]}
     table = format_7_4(result)
     assert "2H1C" in table and "nearest" in table and "46.2" in table and "15.0 ± 5.0" in table
-    crashed = summarize(runs + [{"success": False, "distance": None, "decisions": None, "end": "crashed",
-                                 "crash": "ValueError: boom", "trial": "w run seed 3"}])
+    crashed = summarize(runs + [Crash("w run seed 3", "ValueError: boom")])
     assert crashed["success"] == 33.3 and crashed["distance"] == [15.0, 5.0]  # a crash fails, and has no distance
     result["rows"][0]["ours"] = crashed
     assert "1 run(s) raised an error" in format_7_4(result) and "w run seed 3: ValueError: boom" in format_7_4(result)

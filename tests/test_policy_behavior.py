@@ -82,9 +82,10 @@ def test_follows_a_two_hydrant_world_to_the_hydrant_behind_the_cone(policy, run_
 
     from bridge.sim.worlds import hydrant_cone
     from policy.runs.episode import run_episode
+    from policy.runs.record import goal_error, reached, score_against
 
     world = hydrant_cone.generate("2H1C", seed=0, sensor_range=3.0, relation="behind")
-    result = run_episode(world, "go to the hydrant behind the cone", policy, seed=run_seed)
+    result = score_against(run_episode(world, "go to the hydrant behind the cone", policy, seed=run_seed), world)
     other = next(o for o in world.objects if o.label == "hydrant" and o.id != world.goal.object)
-    assert result.end_event == "arrived" and result.reached, (result.end_pose, result.goal_distance)
+    assert result.end_event == "arrived" and reached(result), (result.end_pose, goal_error(result))
     assert math.dist(result.end_pose[:2], (other.x, other.y)) > 1.5

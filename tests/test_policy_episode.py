@@ -9,6 +9,7 @@ from policy import Policy
 from policy.learning.corpus import CorpusError, load_corpus
 from policy.learning.demonstrations import write_corpora
 from policy.runs.episode import run_episode
+from policy.runs.record import goal_error, reached, score_against
 from policy.learning.evaluate import evaluate, random_destination, summary
 
 
@@ -26,18 +27,24 @@ def corpus(tmp_path_factory):
 def test_episode_reaches_the_hydrant_behind_the_cone(policy, corpus):
     world = corpus.world
     result = run_episode(world, "go to the hydrant behind the cone", policy, seed=0)
-    assert result.end_event == "arrived" and result.reached
-    assert result.goal_distance <= 1.5
-    assert result.actions[-1].kind == "stop" and result.actions[-1].landmark == "hydrant"
-    assert all(a.kind != "stop" for a in result.actions[:-1])
-    assert result.sdcs_completed == 1 and result.decisions == len(result.actions) == len(result.steps)
+    assert reached(result) is None  # unscored until related to a goal
+    score_against(result, world)
+    assert result.end_event == "arrived" and reached(result)
+    assert goal_error(result) <= 1.5
+    actions = [s.action for s in result.steps]
+    assert actions[-1].kind == "stop" and actions[-1].landmark == "hydrant"
+    assert all(a.kind != "stop" for a in actions[:-1])
+    assert result.sdcs_completed == 1 and result.decisions == len(result.steps)
     assert result.steps[0].distribution is not None and result.steps[-1].distribution is not None
-    assert result.distance > 0
+    assert result.final_distribution is result.steps[-1].distribution
+    assert result.start_pose == tuple(world.robot) and result.end_pose == result.steps[-1].pose
+    assert result.distance > 0 and not result.rejected
 
 
 def test_episode_gives_up_at_max_steps(policy, corpus):
-    result = run_episode(corpus.world, "go to the hydrant behind the cone", policy, seed=0, max_steps=1)
-    assert result.end_event == "gave_up" and not result.reached and result.decisions == 1
+    result = score_against(run_episode(corpus.world, "go to the hydrant behind the cone", policy, seed=0,
+                                       max_steps=1), corpus.world)
+    assert result.end_event == "gave_up" and reached(result) is False and result.decisions == 1
 
 
 def test_eval_scores_a_generated_corpus_and_the_random_baseline(policy, corpus):

@@ -4,7 +4,7 @@ Regimes (§4.5.1): *fixed* splits the directions by where they start (those left
 start x train, the rest test); *random* draws a fresh half/half split per trial. Each
 configuration is trained with DAgger on the training half and followed on the test half from
 its start pose; reported are the mean ending-distance error and the success rate within 5 m
-(Table 4.1's metric), for the full policy, supervised learning (expert states only),
+(Table 4.1's metric; `langmap eval`'s scoring, so a region goal counts anywhere inside), for the full policy, supervised learning (expert states only),
 no language prior, the known map and a random destination, and the feature ablations of
 Table 4.2. `--directions` subsamples the corpus so that a run fits the time at hand.
 """
@@ -88,6 +88,10 @@ def run_config(name: str, ablate: list[str], train_set, test_set, args) -> dict:
 
 
 def run(args) -> int:
+    if not args.radius > 0:
+        print(f"langmap bench corpus: --radius must be a positive number of metres, got {args.radius:g}",
+              file=sys.stderr)
+        return 2
     corpora = [load_corpus(p) for p in sorted(Path(args.corpus_dir).glob("*.corpus.yaml"))]
     if not corpora:
         print(f"langmap bench corpus: no *.corpus.yaml in {args.corpus_dir}", file=sys.stderr)

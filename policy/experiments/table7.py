@@ -2,8 +2,9 @@
 
 Thesis §7.4: hydrant/cone open-room worlds (Table 7.4, the sensing-range sweep of
 Fig 7.9) and the kitchen down the hallway (Table 7.5). Each run is one
-`policy.episode.run_episode`: the same mapper, language, policy and simulator cores as
-`langmap follow`, in one process without Zenoh, so hundreds of runs finish in minutes.
+`policy.runs.episode.run_episode`: the same mapper, language, policy and simulator cores as
+`langmap follow`, in one process without Zenoh, so hundreds of runs finish in minutes, each
+scored by `policy.runs.record.reached` as `follow` and `langmap eval` score theirs.
 The thesis' published numbers are printed beside ours as reference data only.
 """
 
@@ -15,15 +16,15 @@ import statistics
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
-from typing import Optional
+from dataclasses import dataclass, replace
+from typing import Optional, Union
 
 from bridge.sim.worlds import hydrant_cone, office_kitchen
 from bridge.sim.worlds.hydrant_cone import COMMANDS
 
 from ..decision import Policy
 from ..runs.episode import run_episode
-from ..runs.record import SUCCESS_RADIUS_M, Run, goal_error, reached, score_against
+from ..runs.record import SUCCESS_RADIUS_M, Run, Step, reached, score_against
 
 KITCHEN_COMMAND = "go to the kitchen that is down the hallway"
 ENVIRONMENTS = 10  # thesis §7.4: "for each configuration, we sample ten environments"
@@ -64,7 +65,7 @@ THESIS_TABLE_7_5 = {
 
 
 def configure(parser, command: str) -> None:
-    parser.description = (f"{parser.description}. Runs in-process with policy.episode.run_episode (the same "
+    parser.description = (f"{parser.description}. Runs in-process with policy.runs.episode.run_episode (the same "
                           "cores as `langmap follow`, no Zenoh) so hundreds of runs take minutes; "
                           "the thesis' published numbers are shown as reference.")
     default_runs = 100 if command == "table7.4" else 10
@@ -112,8 +113,19 @@ def make_world(trial: Trial):
     return office_kitchen.generate(seed=trial.env_seed, sensor_range=trial.range)
 
 
-def run_trial(trial: Trial) -> dict:
-    """Run one episode in this process and score it as thesis §7.3 does.
+@dataclass(frozen=True)
+class Crash:
+    """A trial whose episode raised: it counts as a failure and keeps its error."""
+
+    trial: str
+    error: str
+
+
+Result = Union[Run, Crash]
+
+
+def run_trial(trial: Trial) -> Result:
+    """Run one episode in this process and score it (`score_trial`).
 
     A run that raises counts as a failure and keeps its error, so one bad episode
     neither hides in the averages nor stops the bench.
@@ -121,18 +133,21 @@ def run_trial(trial: Trial) -> dict:
 
     world = make_world(trial)
     try:
-        episode = run_episode(world, trial.text, _policy(trial.model), seed=trial.run_seed,
-                              known_map=trial.known_map, language_prior=trial.language_prior,
-                              max_steps=trial.max_steps)
+        run = run_episode(world, trial.text, _policy(trial.model), seed=trial.run_seed,
+                          known_map=trial.known_map, language_prior=trial.language_prior,
+                          max_steps=trial.max_steps)
     except Exception as exc:  # noqa: BLE001 - reported per run, see the docstring
-        return {"success": False, "distance": None, "decisions": None, "error": None, "end": "crashed",
-                "crash": f"{type(exc).__name__}: {exc}",
-                "trial": f"{world.name} run seed {trial.run_seed}{' known map' if trial.known_map else ''}"}
-    run = score_against(Run(text=trial.text, command_id=str(trial.run_seed), end_event=episode.end_event,
-                            end_pose=tuple(episode.end_pose), distance=episode.distance), world)
-    run.steps = list(episode.steps)
-    return {"success": bool(reached(run)), "distance": float(run.distance), "decisions": run.decisions,
-            "error": goal_error(run), "end": run.end_event}
+        return Crash(f"{world.name} run seed {trial.run_seed}{' known map' if trial.known_map else ''}",
+                     f"{type(exc).__name__}: {exc}")
+    return score_trial(run, world)
+
+
+def score_trial(run: Run, world) -> Run:
+    """Score the run against the world's goal as thesis §7.3 does (`record.reached`), and keep
+    of it what the tables need: the distributions stay in the worker process."""
+    scored = score_against(run, world)
+    return replace(scored, parse=None, final_distribution=None, places=None,
+                   steps=[Step(s.action, None, s.pose) for s in scored.steps])
 
 
 _POLICIES: dict = {}
@@ -145,13 +160,13 @@ def _policy(model):
     return _POLICIES[model]
 
 
-def run_groups(groups: dict[str, list[Trial]], jobs: int, label: str) -> dict[str, list[dict]]:
+def run_groups(groups: dict[str, list[Trial]], jobs: int, label: str) -> dict[str, list[Result]]:
     """Every trial of every group through one pool of `jobs` workers (each loads the policy
     once); results come back per group, in order. Progress on stderr."""
     names = [name for name, trials in groups.items() for _ in trials]
     flat = [trial for trials in groups.values() for trial in trials]
     bar = Progress(len(flat), label)
-    results: dict[str, list[dict]] = {name: [] for name in groups}
+    results: dict[str, list[Result]] = {name: [] for name in groups}
     if jobs <= 1:
         outcomes = map(run_trial, flat)
         for name, result in zip(names, outcomes):
@@ -195,19 +210,19 @@ class Progress:
 
 # ---------------------------------------------------------------- statistics
 
-def summarize(results: list[dict]) -> dict:
+def summarize(results: list[Result]) -> dict:
     """Success rate (%) over all runs; mean/sd of distance and decisions over the runs that did
     not crash; the crashed runs (counted as failures) by name and error."""
     def mean_sd(values):
         return [round(statistics.fmean(values), 2), round(statistics.pstdev(values), 2)] if values else [None, None]
 
     n = len(results)
-    ran = [r for r in results if r["end"] != "crashed"]
+    ran = [r for r in results if isinstance(r, Run)]
     return {"runs": n,
-            "success": round(100.0 * sum(r["success"] for r in results) / n, 1) if n else None,
-            "distance": mean_sd([r["distance"] for r in ran]),
-            "decisions": mean_sd([r["decisions"] for r in ran]),
-            "crashed": [f"{r['trial']}: {r['crash']}" for r in results if r["end"] == "crashed"]}
+            "success": round(100.0 * sum(bool(reached(r)) for r in ran) / n, 1) if n else None,
+            "distance": mean_sd([r.distance for r in ran]),
+            "decisions": mean_sd([r.decisions for r in ran]),
+            "crashed": [f"{r.trial}: {r.error}" for r in results if isinstance(r, Crash)]}
 
 
 def _pm(pair) -> str:

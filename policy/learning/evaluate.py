@@ -1,9 +1,11 @@
 """`langmap eval`: follow every direction of any corpus from its start and score it (§4.5.1).
 
-Success is stopping (on the last SDC) within a radius of the direction's goal (default 1.5 m,
-thesis §7.3); also reported: whether it stopped at the demonstration's last place, the mean
-ending error, and the ratio of distance traveled to the demonstration's length. `--random`
-scores the thesis' random-destination baseline in expectation over the world's places.
+Success is `policy.runs.record.reached`, as for `langmap follow` and the benches: stopping (on
+the last SDC) within a radius of the direction's goal (default 1.5 m, thesis §7.3), or
+anywhere inside it when the direction's last landmark is a region ("walk into the kitchen").
+Also reported: whether it stopped at the demonstration's last place, the mean ending error,
+and the ratio of distance traveled to the demonstration's length. `--random` scores the
+thesis' random-destination baseline in expectation over the world's places, by the same rule.
 """
 
 from __future__ import annotations
@@ -16,10 +18,13 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from bridge.sim.world import Goal
+
 from ..decision import Policy
 from ..model import ModelError
 from ..runs.episode import run_episode, with_start
-from .corpus import Corpus, CorpusError, load_corpus
+from ..runs.record import SUCCESS_RADIUS_M, Run, at_goal, goal_error, reached, score_against
+from .corpus import Corpus, CorpusError, Direction, load_corpus
 
 
 @dataclass
@@ -41,31 +46,47 @@ def demo_length(world, path: Sequence[str]) -> float:
     return float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
 
 
+def direction_goal(world, direction: Direction) -> Goal:
+    """The direction's goal point, and its region when the last SDC's landmark is one."""
+    last = direction.landmarks[-1] if direction.landmarks else None
+    region = last if any(r.id == last for r in world.regions) else None
+    return Goal(direction.goal[0], direction.goal[1], region=region)
+
+
+def score_direction(run: Run, corpus: Corpus, direction: Direction,
+                    radius: float = SUCCESS_RADIUS_M) -> DirectionResult:
+    """Score a run of `direction` (followed from its start) against its goal (`record.reached`)."""
+    world = corpus.world
+    score_against(run, with_start(world, direction.start), direction_goal(world, direction), radius)
+    end_place = world.places.nearest(run.end_pose[0], run.end_pose[1])
+    return DirectionResult(corpus.path.name, direction.id, direction.text, float(bool(reached(run))),
+                           run.end_event == "arrived" and end_place == direction.path[-1], float(goal_error(run)),
+                           float(run.distance), demo_length(world, direction.path), run.decisions, run.end_event)
+
+
 def random_destination(corpus: Corpus, radius: float) -> list[DirectionResult]:
     """Thesis Table 4.1's random baseline: a uniformly random place, in expectation."""
     out = []
-    pts = np.array(list(corpus.world.places.nodes.values()), float)
+    world = corpus.world
+    pts = np.array(list(world.places.nodes.values()), float)
     for d in corpus.directions:
+        unrun = score_against(Run(d.text, d.id), world, direction_goal(world, d), radius)  # its goal, to ask at_goal
         errors = np.hypot(pts[:, 0] - d.goal[0], pts[:, 1] - d.goal[1])
-        out.append(DirectionResult(corpus.path.name, d.id, d.text, float(np.mean(errors <= radius)),
-                                   False, float(errors.mean()), float("nan"), demo_length(corpus.world, d.path),
+        out.append(DirectionResult(corpus.path.name, d.id, d.text, float(np.mean([at_goal(unrun, x, y) for x, y in pts])),
+                                   False, float(errors.mean()), float("nan"), demo_length(world, d.path),
                                    0, "random"))
     return out
 
 
-def evaluate(corpora: Sequence[Corpus], policy, radius: float = 1.5, known_map: bool = False,
+def evaluate(corpora: Sequence[Corpus], policy, radius: float = SUCCESS_RADIUS_M, known_map: bool = False,
              language_prior: bool = True, seed: int = 0, max_steps: Optional[int] = None,
              progress=None) -> list[DirectionResult]:
     results = []
     for corpus in corpora:
-        world = corpus.world
         for d in corpus.directions:
-            run = run_episode(with_start(world, d.start), d.text, policy, seed=seed, known_map=known_map,
-                              language_prior=language_prior, max_steps=max_steps, goal=d.goal, success_radius=radius)
-            end_place = world.places.nearest(run.end_pose[0], run.end_pose[1])
-            results.append(DirectionResult(
-                corpus.path.name, d.id, d.text, float(bool(run.reached)), run.end_event == "arrived" and end_place == d.path[-1],
-                float(run.goal_distance), float(run.distance), demo_length(world, d.path), run.decisions, run.end_event))
+            run = run_episode(with_start(corpus.world, d.start), d.text, policy, seed=seed, known_map=known_map,
+                              language_prior=language_prior, max_steps=max_steps)
+            results.append(score_direction(run, corpus, d, radius))
             if progress:
                 progress(len(results))
     return results
@@ -88,7 +109,8 @@ def _ok(success: float) -> str:
 def configure(parser, command: str) -> None:
     parser.add_argument("--corpus", nargs="+", required=True, metavar="FILE", help="corpus files (DESIGN.md §Corpus)")
     parser.add_argument("--model", default=None, help="policy model (default: the shipped default model)")
-    parser.add_argument("--radius", type=float, default=1.5, help="success radius around the goal, m (default %(default)s)")
+    parser.add_argument("--radius", type=float, default=SUCCESS_RADIUS_M,
+                        help="success radius around the goal, m (default %(default)s)")
     parser.add_argument("--known-map", action="store_true", help="baseline: the simulator reveals everything")
     parser.add_argument("--no-language-prior", action="store_true", help="baseline: the mapper ignores annotations")
     parser.add_argument("--random", action="store_true", help="baseline: a random destination (in expectation)")
@@ -98,6 +120,9 @@ def configure(parser, command: str) -> None:
 
 
 def run(args) -> int:
+    if not args.radius > 0:
+        print(f"langmap eval: --radius must be a positive number of metres, got {args.radius:g}", file=sys.stderr)
+        return 2
     try:
         corpora = [load_corpus(p) for p in args.corpus]
     except CorpusError as exc:

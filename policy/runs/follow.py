@@ -242,6 +242,8 @@ class _Watcher:
             handler(run, payload)
         except WireError as exc:
             log.warning("follow: ignoring an invalid message: %s", exc)
+            if run is not None:
+                run.rejected.append(str(exc))
 
     def _distribution(self, run, payload) -> None:
         self.latest = MapDistribution.from_json(payload)

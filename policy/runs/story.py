@@ -18,8 +18,9 @@ def summary(run: Run) -> str:
     lines = [f"{verdict} ({_ending(run)})"]
     error = goal_error(run)
     if error is not None:
+        anywhere = " or anywhere in the goal region" if run.goal_region is not None else ""
         lines.append(f"  goal ({run.goal[0]:.2f}, {run.goal[1]:.2f}), stopped {error:.2f} m from it "
-                     f"(success within {SUCCESS_RADIUS_M} m)")
+                     f"(success within {run.success_radius:g} m{anywhere})")
     if run.end_pose is not None:
         x, y, theta = run.end_pose
         lines.append(f"  end pose    x={x:.2f} m  y={y:.2f} m  yaw={math.degrees(theta):.0f} deg ({run.pose_source})")
