@@ -94,3 +94,12 @@ def test_the_random_baseline_counts_the_places_inside_the_goal_region(corpus):
     near = sum(math.dist(p, direction.goal) <= SUCCESS_RADIUS_M for p in places)
     share, = random_destination(corpus, SUCCESS_RADIUS_M)
     assert near < in_kitchen <= share.success * len(places) + 1e-9
+
+
+def test_the_commands_refuse_a_radius_that_is_not_positive(corpus, capsys):
+    from bridge.cli import main
+
+    assert main(["eval", "--corpus", str(corpus.path), "--radius", "0"]) == 2
+    assert "--radius must be a positive number" in capsys.readouterr().err
+    assert main(["bench", "corpus", "--radius", "-5"]) == 2
+    assert "--radius must be a positive number" in capsys.readouterr().err

@@ -51,6 +51,7 @@ def test_a_region_goal_counts_a_stop_anywhere_inside_it():
     run = hydrant_run(end=(9.0, 0.0, 0.0))
     run.goal_region = [(4.0, -5.0), (12.0, -5.0), (12.0, 5.0), (4.0, 5.0)]
     assert reached(run) is True
+    assert "success within 1.5 m or anywhere in the goal region" in summary(run)
     run.end_pose = (2.0, 0.0, 0.0)
     assert reached(run) is False
 

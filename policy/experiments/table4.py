@@ -119,7 +119,7 @@ def run(args) -> int:
         print(json.dumps(report, indent=1))
         return 0
     print(f"thesis Table 4.1/4.2 layout, {args.regime} regime, {len(pool)} office-floor directions, "
-          f"success within {args.radius:g} m")
+          f"success within {args.radius:g} m or in a goal region")
     print(f"{'configuration':<26} {'mean error (m)':>15} {'success (%)':>12}   thesis")
     for label, row in table.items():
         key = label.replace("no ", "") if label.startswith("no ") and label != "no-language-prior" else label

@@ -151,7 +151,7 @@ def run(args) -> int:
     for r in results:
         print(f"{(r.corpus + ':' + r.id)[:44]:<44} {_ok(r.success):>3} {r.error:8.2f} "
               f"{r.distance:7.2f} {r.demo_length:7.2f} {r.decisions:5d}  {r.end_event}")
-    print(f"\nsuccess within {args.radius:g} m: {stats['success_rate']:.0%} of {stats['directions']}   "
-          f"at the path's last place: {stats['at_last_place_rate']:.0%}   mean ending error: "
+    print(f"\nsuccess (within {args.radius:g} m or in a goal region): {stats['success_rate']:.0%} of "
+          f"{stats['directions']}   at the path's last place: {stats['at_last_place_rate']:.0%}   mean ending error: "
           f"{stats['mean_error_m']:.2f} m   path-length ratio: {stats['path_length_ratio']:.2f}")
     return 0
