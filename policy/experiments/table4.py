@@ -4,9 +4,10 @@ Regimes (§4.5.1): *fixed* splits the directions by where they start (those left
 start x train, the rest test); *random* draws a fresh half/half split per trial. Each
 configuration is trained with DAgger on the training half and followed on the test half from
 its start pose; reported are the mean ending-distance error and the success rate within 5 m
-(Table 4.1's metric; `langmap eval`'s scoring, so a region goal counts anywhere inside), for the full policy, supervised learning (expert states only),
-no language prior, the known map and a random destination, and the feature ablations of
-Table 4.2. `--directions` subsamples the corpus so that a run fits the time at hand.
+(Table 4.1's metric, scored as `langmap eval` scores: a region goal counts anywhere inside),
+for the full policy, supervised learning (expert states only), no language prior, the known
+map and a random destination, and the feature ablations of Table 4.2. `--directions`
+subsamples the corpus so that a run fits the time at hand.
 """
 
 from __future__ import annotations

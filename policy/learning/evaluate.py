@@ -47,7 +47,7 @@ def demo_length(world, path: Sequence[str]) -> float:
 
 
 def direction_goal(world, direction: Direction) -> Goal:
-    """The direction's goal point, and its region when the last SDC's landmark is one."""
+    """The direction's goal point, and its region when its last landmark is one ("walk into the kitchen")."""
     last = direction.landmarks[-1] if direction.landmarks else None
     region = last if any(r.id == last for r in world.regions) else None
     return Goal(direction.goal[0], direction.goal[1], region=region)
