@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[test]'
 	@touch $@
 
-# WordNet 3.0 comes from Debian (no network hub is reachable); see DESIGN.md, WordNet.
+# WordNet 3.0 comes from Debian's packages (no network hub is reachable; language/wordnet_setup.py).
 $(WORDNET_STAMP): $(STAMP)
 	@if [ ! -f /usr/share/wordnet/index.sense ]; then \
 	  if [ "$$(id -u)" = 0 ]; then SUDO=; elif command -v sudo >/dev/null; then SUDO=sudo; else SUDO=none; fi; \

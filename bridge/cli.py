@@ -1,4 +1,4 @@
-"""The `langmap` console script: one subcommand per DESIGN.md command.
+"""The `langmap` console script: one subcommand per command of the command line.
 
 Each subcommand lives in the package that owns it, in a module exposing
 `configure(parser)` and `run(args) -> int`; this dispatcher imports only the chosen one,

@@ -1,4 +1,4 @@
-"""Key expressions of the wire contract (DESIGN.md, Wire contract): one function per key."""
+"""Key expressions of the wire contract (docs/architecture.md, the wire): one function per key."""
 
 import re
 

@@ -1,4 +1,4 @@
-"""Message schemas of the wire contract (DESIGN.md, Wire contract).
+"""Message schemas of the wire contract (docs/architecture.md, the wire).
 
 Each top-level message is a dataclass with a schema tag; `Cls.from_json(payload)`
 validates (types, required fields, finite numbers, sizes, cross-references) and raises
@@ -173,7 +173,7 @@ class Places:
 
 @dataclass
 class Observation(Message):
-    """What the robot sensed after a move (DESIGN.md observation)."""
+    """What the robot sensed after a move (docs/architecture.md, the follow loop)."""
 
     SCHEMA = "langmap.observation/1"
     seq: int

@@ -1,6 +1,6 @@
 """Typed, validated decoding of JSON payloads into dataclasses.
 
-Every receiver validates what it reads (DESIGN.md: types, required fields, finite
+Every receiver validates what it reads (types, required fields, finite
 numbers, sane sizes). Messages are declared once as dataclasses; this module turns
 their type hints into checking constructors (built once per hint, so a payload's values
 are not walked through `typing` one by one), and every failure raises one error type

@@ -364,7 +364,7 @@ verb_headings:
 # Direction length bounds (characters).
 max_chars: 2000
 
-# Grounding similarity from WordNet (§5.3 grounding; DESIGN.md WordNet).
+# Grounding similarity from WordNet (§5.3 grounding; language/word_similarity.py).
 similarity:
   # Noun senses per word compared (most frequent first): more admits rare senses
   # ("lift" as a ski tow) that make unrelated pairs look related.

@@ -94,7 +94,7 @@ generators:
       stairs: [1, 2]
       couch: [0, 1]
     windows: [2, 4]              # on the outer walls at corridor ends and in rooms
-  floor-directions:    # the corpus of directions over an office floor (DESIGN.md §Corpus)
+  floor-directions:    # the corpus of directions over an office floor (docs/contracts.md, world and corpus files)
     sdcs: [0.15, 0.3, 0.3, 0.15, 0.1]  # probability of 1..5 SDCs per direction
     clause_weights: {to: 5, past: 2, turn: 0.8, through: 0.8, region: 1.5, after: 1.5}
     route_length: [3.0, 25.0]    # m per clause

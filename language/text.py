@@ -1,4 +1,4 @@
-"""Checking and tokenizing a direction before parsing (issue 4, bad input).
+"""Checking and tokenizing a direction before parsing.
 
 A direction is refused with a `WireError` naming the reason when it is empty, too long,
 or holds control characters; otherwise it becomes lower-case word tokens with the

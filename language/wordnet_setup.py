@@ -1,4 +1,4 @@
-"""Provision WordNet 3.0 for nltk from Debian's files (DESIGN.md, WordNet).
+"""Provision WordNet 3.0 for nltk from Debian's files.
 
 No network hub is reachable, so `make` installs Debian's wordnet-base and
 wordnet-sense-index and this module copies `/usr/share/wordnet` into an nltk data

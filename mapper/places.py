@@ -1,6 +1,6 @@
 """The place graph shared by all particles: visited and frontier places with edges (thesis §3.2).
 
-The robot reports places in its drifting odometry frame (DESIGN.md, REP-105 `odom`); the
+The robot reports places in its drifting odometry frame (REP-105 `odom`); the
 mapper serves them in `map` by applying the current correction map ← odom (the solved pose
 composed with the inverse of the dead-reckoned one).
 """

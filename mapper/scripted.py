@@ -1,7 +1,7 @@
 """A scripted robot for a world of point objects: the observations a perfect sensor would send.
 
 Used by the tests (thesis Fig 7.6 and the kitchen/hallway scenario driven without a policy)
-and by `langmap bench mapper`; it builds DESIGN.md observation messages only, no mapper logic.
+and by `langmap bench mapper`; it builds wire observation messages only, no mapper logic.
 """
 
 from __future__ import annotations

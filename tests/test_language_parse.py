@@ -29,7 +29,7 @@ def test_corpus_direction_parses_to_its_gold(gold):
 
 @pytest.mark.parametrize("gold", USER, ids=[f"{g.group}-{i}" for i, g in enumerate(USER)])
 def test_user_phrasing_parses_to_its_gold(gold):
-    """Reordered clauses, "until you see", numbers, synonyms, politeness (issue 4)."""
+    """Reordered clauses, "until you see", numbers, synonyms, politeness."""
     assert tuple(parse(gold.text)) == gold.sdcs
 
 

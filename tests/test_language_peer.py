@@ -1,4 +1,4 @@
-"""The language peer over real in-process Zenoh (issue 4): command in, parse and annotations out."""
+"""The language peer over real in-process Zenoh: command in, parse and annotations out."""
 
 import json
 

@@ -1,4 +1,4 @@
-"""language.similarity: WordNet grounding features (thesis §5.3; DESIGN.md WordNet)."""
+"""language.similarity: WordNet grounding features (thesis §5.3)."""
 
 import logging
 

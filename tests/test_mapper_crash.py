@@ -1,4 +1,4 @@
-"""Crash safety (issue 8): `kill -9` the mapper daemon, restart it, and it serves the distribution it
+"""Crash safety: `kill -9` the mapper daemon, restart it, and it serves the distribution it
 last published; a torn or corrupt journal tail is reported and cut, nothing before it lost."""
 
 import json

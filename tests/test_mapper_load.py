@@ -1,4 +1,4 @@
-"""Load (issue 8): a flood of observations is folded by coalescing odometry, never by dropping
+"""Load: a flood of observations is folded by coalescing odometry, never by dropping
 detections or annotations; the bounded inbox compacts itself instead of refusing samples."""
 
 import json

@@ -1,4 +1,4 @@
-"""The filter's speed-ups do not change its results (issue 9): a seeded follow on a known-map
+"""The filter's speed-ups do not change its results: a seeded follow on a known-map
 office floor (regions, places, occluders, keyframes, association with observed and
 hypothesized nodes, negative information, resampling; thesis §5.2-5.4) ends in the same
 particles as the filter before them. The digest was recorded from the unoptimized filter

@@ -1,4 +1,4 @@
-"""Every part its own OS process on loopback: the deployment of a real robot (issue 7).
+"""Every part its own OS process on loopback: the deployment of a real robot.
 
 `langmap mapper` listens on a private port; `language`, `policy` and `robot-sim` connect to
 it; `langmap say` sends the direction; the robot must stop within 1.5 m of the hydrant

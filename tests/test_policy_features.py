@@ -1,4 +1,4 @@
-"""The batched feature computation (issue 9) against reference matrices of the per-end code it
+"""The batched feature computation against reference matrices of the per-end code it
 replaced, plus the edge cases of the batching: no landmark nodes, a label in only some
 particles, a path end at the SDC's start, a one-place graph, node objects shared across
 particles.

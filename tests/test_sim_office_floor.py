@@ -1,5 +1,5 @@
 """Office floors and their corpora: connected floors, valid corpora, demonstrations that
-are connected, satisfy each clause and end at the goal (issue 5 (c); thesis §4.5, §6.3)."""
+are connected, satisfy each clause and end at the goal (thesis §4.5, §6.3)."""
 
 import math
 import re

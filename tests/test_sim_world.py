@@ -1,4 +1,4 @@
-"""World files: loading, the grid lattice, and clear errors for bad worlds (DESIGN.md §World)."""
+"""World files: loading, the grid lattice, and clear errors for bad worlds (docs/contracts.md)."""
 
 import copy
 import math

@@ -1,6 +1,6 @@
 """`langmap robot-sim`: the simulated robot as a peer on the wire (the shell of `SimRobot`).
 
-It speaks only the wire contract (DESIGN.md), so a real robot bridge can take its place:
+It speaks only the wire contract (docs/architecture.md), so a real robot bridge can take its place:
 observations out on `langmap/<robot>/observations`, actions in from
 `langmap/<robot>/policy/action`, progress on `status`, rejected actions on `errors`
 (docs/contracts.md, the follow loop).
@@ -97,7 +97,7 @@ def serve(peer: Peer, world: World, seed: int = 0, known_map: bool = False, nois
 
 
 def configure(parser, command: str) -> None:
-    parser.add_argument("--world", required=True, help="world file (YAML, DESIGN.md §World)")
+    parser.add_argument("--world", required=True, help="world file (YAML, docs/contracts.md)")
     parser.add_argument("--known-map", action="store_true",
                         help="reveal the whole world in the first observation (the thesis' known-map baseline)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the odometry and detection noise")

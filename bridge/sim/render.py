@@ -189,7 +189,7 @@ def configure(parser, command: str) -> None:
 
 
 def read_demonstration(corpus_path: str | Path, ident: Optional[str]) -> tuple[World, dict, str]:
-    """A corpus direction (DESIGN.md §Corpus) as (world, trajectory by SDC, text)."""
+    """A corpus direction (docs/contracts.md) as (world, trajectory by SDC, text)."""
     import yaml
 
     corpus_path = Path(corpus_path)

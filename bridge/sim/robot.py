@@ -5,7 +5,7 @@ travels, under line-of-sight and sensing-range constraints, with a partial topol
 graph of visited and frontier places (§4.5.1, §6.3); the "known map" baseline of
 Tables 7.2-7.5 starts with the whole map. `SimRobot` is that simulator as a pure core:
 actions in, `bridge.messages.Observation`s out, exactly as a real robot bridge would
-speak on the wire (DESIGN.md observation).
+speak on the wire (docs/architecture.md, the follow loop).
 
 Frames: world-file coordinates are the truth. Observations use the robot frame, and
 place positions the odometry frame (REP-105 `odom`): origin at the start pose, x forward,

@@ -1,4 +1,4 @@
-"""World files (DESIGN.md §World): the truth a simulated robot reveals as it travels.
+"""World files (docs/contracts.md): the truth a simulated robot reveals as it travels.
 
 A world is walls (polylines that block sight and motion), objects with optional
 footprints, labeled regions, a place graph (explicit, or a `grid` lattice over free

@@ -1,4 +1,4 @@
-"""`langmap bench loop`: the decision loop's stages timed against their floors (issue 9, thesis §7.2-7.3).
+"""`langmap bench loop`: the decision loop's stages timed against their floors (thesis §7.2-7.3).
 
 Real follows on generated office floors (bridge.sim.worlds.office_floor, sized to about N places):
 the simulated robot senses, the mapper core folds, the policy fetches the distribution over
@@ -46,7 +46,7 @@ FLOOR_OF = {"mapper_update": "bare_gtsam", "map_query": "empty_query", "cost": "
 # (places, exponents) are fitted against the place count the policy saw, not the target
 EMPTY_KEY_SUFFIX = "bench/empty"
 QUERY_TIMEOUT_S = 10.0
-TARGET = {"particles": 100, "places": 200, "step_p95_ms": 150.0}   # issue 9's target on a 2-core machine
+TARGET = {"particles": 100, "places": 200, "step_p95_ms": 150.0}   # the target on a 2-core machine (README)
 MIN_STEPS = 2                   # a row over its --budget still measures this many decisions
 _COMMANDS = itertools.count()   # every followed direction its own command id (the policy keys SDC starts by it)
 

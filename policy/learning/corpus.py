@@ -1,4 +1,4 @@
-"""Demonstration corpora (DESIGN.md, World and corpus files): directions with their paths.
+"""Demonstration corpora (docs/contracts.md, world and corpus files): directions with their paths.
 
 A corpus names its world (relative to the corpus file) and lists directions, each with a
 start (pose or place), the demonstrated place path, optionally the path index range of

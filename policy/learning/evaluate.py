@@ -107,7 +107,7 @@ def _ok(success: float) -> str:
 
 
 def configure(parser, command: str) -> None:
-    parser.add_argument("--corpus", nargs="+", required=True, metavar="FILE", help="corpus files (DESIGN.md §Corpus)")
+    parser.add_argument("--corpus", nargs="+", required=True, metavar="FILE", help="corpus files (docs/contracts.md, world and corpus files)")
     parser.add_argument("--model", default=None, help="policy model (default: the shipped default model)")
     parser.add_argument("--radius", type=float, default=SUCCESS_RADIUS_M,
                         help="success radius around the goal, m (default %(default)s)")

@@ -23,7 +23,7 @@ from .training import train
 
 
 def configure(parser, command: str) -> None:
-    parser.add_argument("--corpus", nargs="*", default=[], metavar="FILE", help="corpus files (DESIGN.md §Corpus)")
+    parser.add_argument("--corpus", nargs="*", default=[], metavar="FILE", help="corpus files (docs/contracts.md, world and corpus files)")
     parser.add_argument("--generate", nargs="*", default=[], metavar="SPEC",
                         help="generated corpora, e.g. hydrant-cone:2H1C:behind:12 office-kitchen:6")
     parser.add_argument("--corpus-dir", default=None, help="where --generate writes (default: a temporary dir)")

@@ -1,4 +1,4 @@
-"""Directions with shortest-path demonstrations over a generated office floor (DESIGN.md §Corpus).
+"""Directions with shortest-path demonstrations over a generated office floor (docs/contracts.md).
 
 The thesis trains and tests its policy on corpora of multi-SDC directions through an
 office floor, each with its ground-truth path (§4.5.1, Appendix A.1), and on directions
@@ -286,7 +286,7 @@ def compose(world: World, count: int, seed: int = 0, params: Optional[dict] = No
 
 
 def write_corpus(world: World, world_file: str | Path, directions: list[dict], path: str | Path) -> None:
-    """A corpus file (DESIGN.md §Corpus) naming its world relative to itself."""
+    """A corpus file (docs/contracts.md) naming its world relative to itself."""
     path = Path(path)
     world_ref = Path(world_file).resolve()
     try:
