@@ -10,7 +10,7 @@ read-only: particles share them.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Optional
+from typing import Optional
 
 import numpy as np
 
@@ -18,9 +18,6 @@ from bridge.schema import gc_paused
 from bridge.messages import MapDistribution, MapNode, NodeTexts, Particle as WireParticle
 
 from .particles import Node, Particle
-
-if TYPE_CHECKING:
-    from .core import Mapper
 
 PAYLOAD_FORMS = ("v1", "compact")
 
@@ -64,14 +61,14 @@ class WireView:
         """The mapper folded: the next read builds a new distribution (reusing the unchanged views)."""
         self.latest, self._payloads = None, {}
 
-    def distribution(self, mapper: Mapper) -> MapDistribution:
-        """The wire view of `mapper`'s distribution, cached until `changed`."""
+    def distribution(self, mapper) -> MapDistribution:
+        """The wire view of `mapper`'s (a `Mapper`'s) distribution, cached until `changed`."""
         if self.latest is None:
             with gc_paused:     # thousands of views, none in a cycle (bridge.schema.gc_paused)
                 self.latest = self._build(mapper)
         return self.latest
 
-    def _build(self, mapper: Mapper) -> MapDistribution:
+    def _build(self, mapper) -> MapDistribution:
         self._values_now = {}
         particles = [WireParticle(weight=float(w), nodes=self.nodes(p), edges=list(p.edges))
                      for p, w in zip(mapper.particles, mapper.weights())]
@@ -110,7 +107,7 @@ class WireView:
                            None if extent is None else list(map(tuple, extent.tolist())))
         return view, values
 
-    def payload(self, mapper: Mapper, form: str = "v1") -> str:
+    def payload(self, mapper, form: str = "v1") -> str:
         """The distribution's JSON, `v1` (`MapDistribution.to_json`, the stream's; from node texts
         kept across updates) or `compact` (`to_compact_json`), each built once per update."""
         if form not in PAYLOAD_FORMS:

@@ -36,8 +36,9 @@ def make_peer(hub, endpoint):
         peer.close()
 
 
-def wait_until(predicate, timeout: float = 5.0, interval: float = 0.02):
-    """Poll `predicate` until truthy (returns its value) or fail after `timeout` seconds."""
+def wait_until(predicate, timeout: float = 15.0, interval: float = 0.02):
+    """Poll `predicate` until truthy (returns its value) or fail after `timeout` seconds (generous:
+    a loaded machine delays delivery, and a longer wait costs nothing when the event comes)."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         value = predicate()

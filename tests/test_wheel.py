@@ -109,7 +109,9 @@ def test_the_fresh_venv_sees_only_the_wheel(installed):
     for path in (*probe["files"], probe["configs"], probe["model"]):
         assert Path(path).resolve().is_relative_to(venv), f"{path} is not from the fresh venv"
     assert Path(probe["configs"]).name == "configs" and Path(probe["configs"]).parent.name == "bridge"
-    assert not [p for p in probe["path"] if p and Path(p).resolve().is_relative_to(REPO)]
+    dependencies = {Path(p).resolve() for p in site.getsitepackages()}   # the .pth's lines (the venv may sit in the checkout)
+    assert not [p for p in probe["path"]
+                if p and Path(p).resolve().is_relative_to(REPO) and Path(p).resolve() not in dependencies]
     assert probe["editable"] == [], "the checkout's editable install leaked into the fresh venv"
 
 
