@@ -121,3 +121,51 @@ generators:
       past: [go past, walk past, go straight past, continue past]
       through: [go through]
       region: [go to, go into, walk into]
+  hallways:            # corridor networks whose floors, pictures and furniture name the halls
+    grid: [[4, 6], [3, 5]]       # junction columns (x) and rows (y)
+    spacing: [5, 9]              # whole metres between neighbouring junction lines, drawn per line
+    corridor_width: 2.0
+    drop_junctions: 0.12         # chance a grid junction is left out (never disconnecting the rest)
+    main_halls: [1, 2]           # rows or columns kept as one long straight hall
+    extra_corridors: 0.5         # chance a grid edge outside the spanning tree is a corridor too
+    floor_change: 0.3            # chance a straight hall changes floor at an intersection (or corner)
+    place_spacing: 1.5           # m between places along a corridor (rounded to divide it evenly)
+    floors: [blue tile floor, brick floor, grass carpet, wood floor, concrete floor, flower carpet,
+             yellow tile floor, black stone floor]
+    pictures: [fish, eiffel tower, butterfly, flower, horse, lighthouse, sailboat, mountain]
+    furniture: [chair, sofa, lamp, coat rack, easel, stool, bench, plant]
+    furnished_junctions: 0.4     # chance a dead end, corner or intersection has a piece of furniture
+    end_pictures: 0.3            # chance a dead end or intersection has a picture on a closed side
+    corridor_pictures: 0.4       # chance a corridor between two junctions has a picture on a wall
+    doors: [0, 2]                # doors along each corridor between two junctions
+    sensor_range: 5.0
+    fov_deg: 120.0
+  hallway-directions:  # directions over a hallway world as people write them (docs/contracts.md, corpus)
+    clauses: [0.15, 0.25, 0.3, 0.2, 0.1]   # probability of 1..5 movement clauses per direction
+    clause_weights: {end_of_hall: 1.5, nth_turn: 1.5, nth_intersection: 1.0, count_segments: 1.2, metres: 0.5,
+                     turn: 1.2, floor_turn: 1.0, follow_floor: 1.2, until_floor: 0.6, picture_turn: 1.0,
+                     go_to: 1.2, go_past: 0.6, nth_door: 0.7, face_hall: 0.4}
+    negation: 0.3                # chance a straight clause also says which side hall not to take
+    redundancy: 0.15             # chance a clause is followed by a remark that adds nothing new
+    face_at_end: 0.3             # chance a direction ends by facing something near its end (or a hall)
+    face_within: 3.0             # m: "face the X" names only something this near and in sight
+    mistakes: {swap_side: 0.05, off_by_one: 0.05}   # per clause: left/right swapped, a count off by one
+    max_tries: 40
+    synonyms:                    # world label → words a direction may use
+      sofa: [sofa, couch]
+      coat rack: [coat rack, hat rack, coatrack]
+      stool: [stool, barstool]
+      lamp: [lamp, floor lamp]
+      plant: [plant, potted plant]
+      easel: [easel]
+      chair: [chair]
+      bench: [bench]
+    floors:                      # floor label → adjectives before "hall", nouns after "the hall with the"
+      blue tile floor: {adjectives: [blue-tiled, blue tile, blue], nouns: [blue tiles, blue tile floor, blue tile]}
+      brick floor: {adjectives: [brick, bricked], nouns: [brick floor, bricks, brick]}
+      grass carpet: {adjectives: [grassy, grass, green carpeted], nouns: [grass carpet, grassy carpet, green carpet]}
+      wood floor: {adjectives: [wooden, wood, wood-floored], nouns: [wood floor, wooden floor, wood]}
+      concrete floor: {adjectives: [concrete, cement, gray concrete], nouns: [concrete floor, concrete, cement floor]}
+      flower carpet: {adjectives: [flowered, flower-carpeted, flowery], nouns: [flower carpet, flowered carpet, flowers]}
+      yellow tile floor: {adjectives: [yellow-tiled, yellow tile, yellow], nouns: [yellow tiles, yellow tile floor]}
+      black stone floor: {adjectives: [black stone, stone, dark stone], nouns: [black stone floor, black stones, stone floor]}

@@ -4,6 +4,8 @@
     langmap worlds office-kitchen --seed 0 -o kitchen.yaml
     langmap worlds hydrant-cone --config 1H2C --count 10 -o worlds/   # seeds 0..9
     langmap worlds office-floor --floors 10 --directions 24 -o floors/  # worlds + corpus files
+    langmap worlds hallways --seed 3 -o hall.yaml
+    langmap worlds hallways --corpus --count 5 --directions 30 -o halls/   # worlds + corpus files
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from typing import Optional
 
 import networkx as nx
 
-from . import floor_directions, hydrant_cone, office_floor, office_kitchen
+from . import floor_directions, hallway_directions, hallways, hydrant_cone, office_floor, office_kitchen
 from ..world import World, dump_world
 
 
@@ -36,7 +38,13 @@ def configure(parser, command: str) -> None:
     of.add_argument("--range", type=float, default=None, help="sensing range in m (default configs/sim.yaml)")
     of.add_argument("--seed", type=int, default=0, help="first floor seed (default %(default)s)")
     of.add_argument("-o", "--out", required=True, help="directory for the floors and their corpus files")
-    for p in (hc, ok):
+    hw = sub.add_parser("hallways", help="corridor networks with floors, pictures and furniture; with --corpus, "
+                                         "directions as people write them")
+    hw.add_argument("--range", type=float, default=None, help="sensing range in m (default configs/sim.yaml)")
+    hw.add_argument("--corpus", action="store_true",
+                    help="also write a corpus of directions per world; -o is then a directory")
+    hw.add_argument("--directions", type=int, default=30, help="directions per world with --corpus (default %(default)s)")
+    for p in (hc, ok, hw):
         p.add_argument("--seed", type=int, default=0, help="world seed (default %(default)s)")
         p.add_argument("--count", type=int, default=1, help="worlds for seeds SEED..SEED+COUNT-1; -o is then a directory")
         p.add_argument("-o", "--out", required=True, help="world file to write (a directory with --count > 1)")
@@ -61,23 +69,31 @@ def goal_distance(world: World) -> Optional[float]:
 def make(args, seed: int) -> World:
     if args.generator == "hydrant-cone":
         return hydrant_cone.generate(args.layout, seed=seed, sensor_range=args.range, relation=args.relation)
+    if args.generator == "hallways":
+        return hallways.generate(seed=seed, sensor_range=args.range)
     return office_kitchen.generate(seed=seed, sensor_range=args.range)
+
+
+def write_pairs(out: Path, seeds: range, per_world: int, generator, composer, sensor_range=None) -> list[Path]:
+    """Worlds from `generator.generate` with one corpus file each from `composer.compose`
+    (the same seed for both); returns the corpus paths."""
+    out.mkdir(parents=True, exist_ok=True)
+    corpora = []
+    for s in seeds:
+        world = generator.generate(seed=s, sensor_range=sensor_range)
+        world_path = out / f"{world.name}.yaml"
+        dump_world(world.raw, world_path)
+        corpus_path = out / f"{world.name}.corpus.yaml"
+        floor_directions.write_corpus(world, world_path, composer.compose(world, per_world, seed=s), corpus_path)
+        corpora.append(corpus_path)
+        print(f"{corpus_path}: {per_world} directions on {world.name} ({len(world.places.nodes)} places, "
+              f"{len(world.objects)} objects, {len(world.regions)} regions)", flush=True)
+    return corpora
 
 
 def write_floors(out: Path, floors: int, per_floor: int, seed: int = 0, sensor_range=None) -> list[Path]:
     """Office floors with one corpus file each; returns the corpus paths."""
-    out.mkdir(parents=True, exist_ok=True)
-    corpora = []
-    for s in range(seed, seed + floors):
-        world = office_floor.generate(seed=s, sensor_range=sensor_range)
-        world_path = out / f"{world.name}.yaml"
-        dump_world(world.raw, world_path)
-        corpus_path = out / f"{world.name}.corpus.yaml"
-        floor_directions.write_corpus(world, world_path, floor_directions.compose(world, per_floor, seed=s), corpus_path)
-        corpora.append(corpus_path)
-        print(f"{corpus_path}: {per_floor} directions on {world.name} ({len(world.places.nodes)} places, "
-              f"{len(world.objects)} objects, {len(world.regions)} regions)", flush=True)
-    return corpora
+    return write_pairs(out, range(seed, seed + floors), per_floor, office_floor, floor_directions, sensor_range)
 
 
 def run(args) -> int:
@@ -89,6 +105,17 @@ def run(args) -> int:
             write_floors(Path(args.out), args.floors, args.directions, args.seed, args.range)
         except ValueError as exc:
             print(f"langmap worlds office-floor: {exc}", file=sys.stderr)
+            return 2
+        return 0
+    if args.generator == "hallways" and args.corpus:
+        if args.count < 1 or args.directions < 1:
+            print("langmap worlds hallways: --count and --directions must be at least 1", file=sys.stderr)
+            return 2
+        try:
+            write_pairs(Path(args.out), range(args.seed, args.seed + args.count), args.directions,
+                        hallways, hallway_directions, args.range)
+        except ValueError as exc:
+            print(f"langmap worlds hallways: {exc}", file=sys.stderr)
             return 2
         return 0
     if args.count < 1:
