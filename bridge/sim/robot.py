@@ -31,6 +31,7 @@ from .world import Region, World
 # The sensing range a revealed (known-map) observation reports: every point of any world is
 # within it (world coordinates stay far below the wire's 1e5 m limit). A definition, not a tunable.
 REVEALED_RANGE_M = 1.0e4
+TURN_TOLERANCE_RAD = 1e-6  # a final heading this close to the current one needs no turn
 
 
 class SimRobot:
@@ -96,19 +97,23 @@ class SimRobot:
         return self._observe(self._pose, reveal=self.known_map)
 
     def execute(self, action: Action) -> list[Observation]:
-        """Move along `action.path` to `action.target`, one observation per place reached.
+        """Move along `action.path` to `action.target`, one observation per place reached, then
+        turn in place to `action.final_heading` when it is given (one more observation).
 
-        A stop moves nothing and returns []. An invalid action raises WireError (a ValueError)
+        A stop moves nothing; with a `final_heading` it turns in place (docs/contracts.md, what a
+        clause carries), else it returns []. An invalid action raises WireError (a ValueError)
         naming the field and the problem, and leaves the robot where it was.
         """
         if self._seq < 0:
             raise RuntimeError("take the initial observation before executing actions")
-        if action.kind == "stop":
-            return []
-        route = self.check_route(action)
-        observations = []
-        for place_id in route:
-            observations.append(self._move_to(place_id))
+        heading = action.final_heading
+        if heading is not None and not (isinstance(heading, (int, float)) and math.isfinite(heading)
+                                        and abs(heading) <= 2 * math.pi):
+            raise WireError("final_heading", f"must be a finite angle within ±2π radians, got {heading!r}")
+        route = [] if action.kind == "stop" else self.check_route(action)
+        observations = [self._move_to(place_id) for place_id in route]
+        if heading is not None and abs(geo.wrap_angle(heading - self._pose[2])) > TURN_TOLERANCE_RAD:
+            observations.append(self._turn_to(heading))
         return observations
 
     def check_route(self, action: Action) -> list[str]:
@@ -171,11 +176,18 @@ class SimRobot:
         self._place = place_id
         return self._observe((px, py, pth))
 
+    def _turn_to(self, heading: float) -> Observation:
+        """Rotate in place: the next observation reports the rotation and what the robot now sees."""
+        px, py, pth = self._pose
+        self._time += abs(geo.wrap_angle(heading - pth)) / self._config["motion"]["turn_rate"]
+        self._pose = (px, py, geo.wrap_angle(heading))
+        return self._observe((px, py, pth), in_place=True)
+
     # -- sensing
-    def _observe(self, previous: geo.Pose, reveal: bool = False) -> Observation:
+    def _observe(self, previous: geo.Pose, reveal: bool = False, in_place: bool = False) -> Observation:
         self._seq += 1
         self._visited.add(self._place)
-        odometry = self._odometry(previous)
+        odometry = self._odometry(previous, in_place)
         pose = self._pose
         objects = [o for o in (self.world.objects if reveal else sensing.visible_objects(self.world, pose))
                    if math.hypot(o.x - pose[0], o.y - pose[1]) >= self._config["sensor"]["min_range"]]
@@ -198,15 +210,17 @@ class SimRobot:
         self.latest = observation
         return observation
 
-    def _odometry(self, previous: geo.Pose) -> Odometry:
-        """Relative motion since `previous` (robot frame), noisy when `noise` is on."""
+    def _odometry(self, previous: geo.Pose, in_place: bool = False) -> Odometry:
+        """Relative motion since `previous` (robot frame), noisy when `noise` is on. A turn in
+        place reports no translation: the wheels counter-rotate, so only the rotation is uncertain."""
         dx, dy, dth = geo.relative(previous, self._pose)
         odo = self.world.noise["odometry"]
         moved = math.hypot(dx, dy)
         sigma = [odo["base"][k] + odo["per_m"][k] * moved for k in range(3)]
         sigma[2] += odo["per_rad"] * abs(dth)
         if self.noise:
-            dx, dy, dth = (dx + self._rng.normal(0, sigma[0]), dy + self._rng.normal(0, sigma[1]),
+            ex, ey = self._rng.normal(0, sigma[0]), self._rng.normal(0, sigma[1])
+            dx, dy, dth = (0.0 if in_place else dx + ex, 0.0 if in_place else dy + ey,
                            geo.wrap_angle(dth + self._rng.normal(0, sigma[2])))
         self._odom = geo.compose(self._odom, dx, dy, dth)
         return Odometry(dx=dx, dy=dy, dtheta=dth, sigma=sigma)
