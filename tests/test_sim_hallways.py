@@ -21,25 +21,27 @@ HELD_OUT = sorted((Path(__file__).resolve().parents[1] / "configs" / "worlds" / 
 PARAMS = load_config()["generators"]["hallways"]
 
 
+def world_and_directions(seed):
+    world = hallways.generate(seed=seed)
+    return world, hallway_directions.compose(world, 40, seed=seed)
+
+
 @pytest.fixture(scope="module")
 def worlds():
-    out = {}
-    for seed in SEEDS:
-        world = hallways.generate(seed=seed)
-        out[seed] = (world, hallway_directions.compose(world, 40, seed=seed))
-    return out
+    return {seed: world_and_directions(seed) for seed in SEEDS}
 
 
 def graph(world):
-    g = nx.Graph()
-    g.add_nodes_from(world.places.nodes)
-    g.add_edges_from(world.places.edges)
-    return g
+    """The place graph, every place a node even when it has no edge."""
+    return nx.Graph(world.places.neighbors)
 
 
-def test_worlds_are_deterministic_per_seed(worlds):
-    assert hallways.generate(seed=7).raw == worlds[7][0].raw
-    assert hallways.generate(seed=8).raw != worlds[7][0].raw
+def test_worlds_and_directions_are_deterministic_per_seed(worlds):
+    world, directions = worlds[7]
+    again, said_again = world_and_directions(7)
+    assert again.raw == world.raw and said_again == directions
+    assert hallways.generate(seed=8).raw != world.raw
+    assert hallway_directions.compose(world, 10, seed=1) != directions[:10]
 
 
 def test_every_place_is_reachable_and_every_corridor_has_a_floor(worlds):
@@ -58,8 +60,6 @@ def test_every_place_is_reachable_and_every_corridor_has_a_floor(worlds):
             elif degree >= 3:
                 assert label == hallways.INTERSECTION
         assert {r.label for r in world.regions} <= floors | {hallways.INTERSECTION, hallways.CORNER}
-        assert all(len({world.region_at(x, y).label for x, y in (world.places.nodes[a], world.places.nodes[b])}) >= 1
-                   for a, b in world.places.edges)
 
 
 def test_junction_kinds_and_labels_are_as_documented(worlds):
@@ -101,12 +101,6 @@ def test_the_cli_writes_a_world_and_world_corpus_pairs(tmp_path, capsys):
     assert corpus.world.name == "hallways-s5" and len(corpus.directions) == 5
     assert main(["worlds", "hallways", "--corpus", "--directions", "0", "-o", str(tmp_path / "x")]) == 2
     assert "--directions must be at least 1" in capsys.readouterr().err
-
-
-def test_directions_are_deterministic_per_seed(worlds):
-    world, directions = worlds[0]
-    assert hallway_directions.compose(world, 10, seed=0) == directions[:10]
-    assert hallway_directions.compose(world, 10, seed=1) != directions[:10]
 
 
 def test_generated_paths_follow_edges_and_end_at_their_goals(worlds):
