@@ -493,7 +493,8 @@ class Composer:
             text, slip = self.mistake(c.text)
             if slip:
                 mistakes.append(f"clause {i + 1}: {slip}")
-            joiner = "" if not i else ". " if sentence_ended else self.pick(JOINERS)
+            joiners = JOINERS if len(clauses[i - 1].route) > 1 else [j for j in JOINERS if "there" not in j]
+            joiner = "" if not i else ". " if sentence_ended else self.pick(joiners)
             if not body or joiner.endswith(". "):
                 text = text[0].upper() + text[1:]
             body += joiner + text
