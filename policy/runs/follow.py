@@ -21,6 +21,7 @@ from typing import Callable, Optional
 
 from bridge import keys
 from bridge.messages import Action, Command, MapDistribution, Parse, Status
+from bridge.recording import recording_of_run
 from bridge.schema import WireError
 from bridge.session import Peer, free_tcp_endpoint
 from bridge.sim import peer as sim_peer
@@ -58,6 +59,7 @@ def configure(parser, command: str) -> None:
     add_run_arguments(parser)
     parser.add_argument("--story", action="store_true", help="also print the story of the run, step by step")
     parser.add_argument("--render", metavar="PNG", help="draw the run: path by SDC and the map distribution at chosen steps")
+    parser.add_argument("--record", metavar="MCAP", help="record the robot's whole wire during the run (as `langmap record`)")
 
 
 def add_run_arguments(parser) -> None:
@@ -304,11 +306,12 @@ def _pose_in(detail: dict) -> Optional[tuple]:
 
 def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int = 0, model=None,
                  known_map: bool = False, language_prior: bool = True, max_steps: Optional[int] = None,
-                 timeout: float = 300.0, config=None) -> tuple[Run, object]:
+                 timeout: float = 300.0, config=None, record: Optional[str] = None) -> tuple[Run, object]:
     """Run the four peers here, follow `text` through `world`; returns the run and the simulator."""
     with local_peers(world, robot, seed=seed, model=model, known_map=known_map, language_prior=language_prior,
                      max_steps=max_steps, config=config) as (endpoint, sim):
-        with Peer("follow", robot, config=config, connect=[endpoint]) as observer:
+        with Peer("follow", robot, config=config, connect=[endpoint]) as observer, \
+                recording_of_run(observer, record):
             run = follow(observer, text, max_steps=max_steps, timeout=timeout,
                          robot_pose=lambda: sim.robot.pose)
         run.distance, run.distance_source = float(sim.robot.distance), "simulator"
@@ -338,7 +341,8 @@ def _in_process(args) -> Run:
     world = load_world(args.world)
     result, sim = follow_world(world, args.text, robot=args.robot, seed=args.seed, model=args.model,
                                known_map=args.known_map, language_prior=not args.no_language_prior,
-                               max_steps=args.max_steps, timeout=args.timeout, config=args.config)
+                               max_steps=args.max_steps, timeout=args.timeout, config=args.config,
+                               record=args.record)
     if args.render:
         draw_run(world, result, args.render)
     return result
@@ -350,7 +354,8 @@ def _attach(args) -> Run:
                           "starts; with --connect, pass them to the running daemons instead")
     if args.render and not args.world:
         raise FollowError("--render with --connect needs --world FILE to draw the run on")
-    with Peer.from_args("follow", args) as observer:
+    with Peer.from_args("follow", args) as observer, \
+            recording_of_run(observer, args.record):
         # a real robot's bridge may go by any name: its observations reaching the mapper show it is there
         result = follow(observer, args.text, max_steps=args.max_steps, timeout=args.timeout,
                         components=PEERS_NOT_ROBOT)
