@@ -4,7 +4,7 @@
 # listed may put on a key. A user in the credentials file with no entry here can
 # connect and read but write nothing. Every peer enforces this on what it receives.
 writers:
-  command: [operator, follow]
+  command: [operator, follow, console]   # console: the browser console writes commands and nothing else
   language/parse: [language]
   annotations: [language]
   observations: [robot]
