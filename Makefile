@@ -5,10 +5,11 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.langmap-installed
 WORDNET_STAMP := $(VENV)/.langmap-wordnet
+BROWSER_STAMP := $(VENV)/.langmap-browser
 
 .PHONY: setup test demo bench clean
 
-setup: $(STAMP) $(WORDNET_STAMP)
+setup: $(STAMP) $(WORDNET_STAMP) $(BROWSER_STAMP)
 
 $(STAMP): pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -24,6 +25,15 @@ $(WORDNET_STAMP): $(STAMP)
 	  fi; \
 	fi
 	@$(PY) -m language.wordnet_setup || echo "WARNING: no WordNet; landmark similarity falls back to string matching"
+	@touch $@
+
+# Headless Chromium for the console's browser test, from Debian, only as root with apt-get
+# (the test skips, saying why, where there is none).
+$(BROWSER_STAMP): $(STAMP)
+	@if ! command -v chromium >/dev/null && [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null \
+	    || echo "WARNING: could not install chromium; the console's browser test will skip"; \
+	fi
 	@touch $@
 
 test: setup

@@ -313,7 +313,8 @@ class ConsoleServer:
                 first, last = self.state.span()
                 text = None if frame is None else self._frame_text(frame, live=False)
             if text is None:
-                page.send(_notice("error", f"update {request.index} is not in the history (it holds {first}..{last})"))
+                held = f"it holds {first}..{last}" if last >= first else "it is empty"
+                page.send(_notice("error", f"update {request.index} is not in the history ({held})"))
             else:
                 page.live = False
                 page.send(text, frame=True)
