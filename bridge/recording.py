@@ -164,6 +164,7 @@ class Recording:
         self.recorder = McapRecorder(path)
         self._inbox = _StampedInbox()
         self._progress = progress
+        self._peer = peer
         self._stop = threading.Event()
         self._heard: set[str] = set()
         self._heard_changed = threading.Condition()
@@ -198,8 +199,9 @@ class Recording:
 
     def line(self) -> str:
         size = self.recorder.path.stat().st_size if self.recorder.path.exists() else 0
+        dropped = f", {self._peer.dropped} lost to a full queue" if self._peer.dropped else ""
         return (f"recorded {self.recorder.messages} messages on {self.recorder.topics} keys, "
-                f"{size / 1024:.0f} KiB, {time.monotonic() - self.started:.0f} s")
+                f"{size / 1024:.0f} KiB, {time.monotonic() - self.started:.0f} s{dropped}")
 
     def close(self) -> None:
         """Write what is queued, then the summary and footer."""

@@ -11,7 +11,7 @@ import pytest
 from bridge import keys
 from bridge.access import load_writers
 from bridge.console import server as console_server
-from bridge.console.inbound import FRAME_BURST, Gate, Refused, Say, Seek, parse_frame
+from bridge.console.inbound import FRAME_BURST, Flood, Gate, Refused, Say, Seek, parse_frame
 from bridge.console.view import MAX_NODES, ConsoleState, ellipse, merged_nodes
 from bridge.messages import MapDistribution, MapNode, Particle, RobotEstimate
 
@@ -74,7 +74,7 @@ def test_a_flood_of_frames_is_cut_off_and_directions_are_rate_limited():
         try:
             gate.admit(seek)
             admitted += 1
-        except Refused as exc:
+        except Flood as exc:
             assert "too many frames" in str(exc)
     assert admitted == FRAME_BURST
     now[0] += 10.0

@@ -14,6 +14,7 @@ import subprocess
 import time
 from pathlib import Path
 
+import aiohttp
 import numpy as np
 import pytest
 from PIL import Image
@@ -118,8 +119,6 @@ async def open_page(session, port, url):
 
 
 def test_a_direction_typed_into_the_page_moves_the_robot_and_shows_hypotheses(chromium, tmp_path):
-    import aiohttp
-
     artifacts = Path(os.environ.get("LANGMAP_TEST_ARTIFACTS", tmp_path))
     artifacts.mkdir(parents=True, exist_ok=True)
     world = hydrant_cone.generate("1H2C", seed=3, sensor_range=3.0, relation="behind")

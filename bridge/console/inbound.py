@@ -28,6 +28,10 @@ class Refused(ValueError):
     """A browser frame the console will not act on; the message is what the page shows."""
 
 
+class Flood(Refused):
+    """More frames than a page may send: the page is told at most once a second."""
+
+
 @dataclass
 class Say:
     command: Command
@@ -97,13 +101,11 @@ class Gate:
     def __init__(self, clock=time.monotonic):
         self.frames = TokenBucket(FRAMES_PER_S, FRAME_BURST, clock)
         self.says = TokenBucket(SAYS_PER_S, SAY_BURST, clock)
-        self.refused = 0
 
     def admit(self, text: Optional[str]) -> Say | Seek | Live:
         """The request of one frame (`None`: a binary frame), or `Refused`."""
         if not self.frames.take():
-            self.refused += 1
-            raise Refused(f"too many frames: at most {FRAMES_PER_S:g} a second; ignored")
+            raise Flood(f"too many frames: at most {FRAMES_PER_S:g} a second; ignored")
         if text is None:
             raise Refused("binary frame refused: the console takes JSON text frames")
         request = parse_frame(text)

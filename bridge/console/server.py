@@ -28,11 +28,10 @@ from typing import Optional
 from aiohttp import WSMsgType, web
 
 from .. import keys
-from ..messages import Action, ErrorReport, MapDistribution, Parse, Status
-from ..messages import MAX_DIRECTION_CHARS
+from ..messages import MAX_DIRECTION_CHARS, Action, ErrorReport, MapDistribution, Parse, Status
 from ..schema import WireError
 from ..session import Peer
-from .inbound import Gate, Live, Refused, Say, Seek
+from .inbound import Flood, Gate, Live, Refused, Say, Seek
 from .view import ConsoleState
 
 log = logging.getLogger(__name__)
@@ -67,12 +66,10 @@ class _LatestSamples:
     def __init__(self):
         self._items: dict[str, bytes] = {}
         self._cond = threading.Condition()
-        self.replaced = 0
 
     def put_nowait(self, item: tuple[str, bytes]) -> None:
         key, payload = item
         with self._cond:
-            self.replaced += key in self._items
             self._items[key] = payload
             self._cond.notify()
 
@@ -291,13 +288,12 @@ class ConsoleServer:
         """Act on one frame from a page, or tell it why not (changing nothing)."""
         try:
             request = page.gate.admit(text)
+        except Flood as exc:
+            if time.monotonic() - page.flood_noticed >= FLOOD_NOTICE_S:
+                page.flood_noticed = time.monotonic()
+                page.send(_notice("error", str(exc)))
+            return
         except Refused as exc:
-            flood = str(exc).startswith("too many frames")
-            now = time.monotonic()
-            if flood and now - page.flood_noticed < FLOOD_NOTICE_S:
-                return
-            if flood:
-                page.flood_noticed = now
             page.send(_notice("error", str(exc)))
             return
         if isinstance(request, Say):
