@@ -5,6 +5,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.langmap-installed
 WORDNET_STAMP := $(VENV)/.langmap-wordnet
+BROWSER_STAMP := $(VENV)/.langmap-browser
 
 .PHONY: setup test demo bench clean
 
@@ -26,7 +27,16 @@ $(WORDNET_STAMP): $(STAMP)
 	@$(PY) -m language.wordnet_setup || echo "WARNING: no WordNet; landmark similarity falls back to string matching"
 	@touch $@
 
-test: setup
+# Headless Chromium for the console's browser test, from Debian, only as root with apt-get
+# (the test skips, saying why, where there is none).
+$(BROWSER_STAMP): $(STAMP)
+	@if ! command -v chromium >/dev/null && [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null \
+	    || echo "WARNING: could not install chromium; the console's browser test will skip"; \
+	fi
+	@touch $@
+
+test: setup $(BROWSER_STAMP)
 	$(PY) -m pytest
 
 demo: setup
