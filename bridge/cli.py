@@ -124,6 +124,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     args = command_parser(name, text, module).parse_args(rest)
     args.command = name
+    try:
+        keys.check_robot(args.robot)
+    except ValueError as exc:
+        print(f"langmap {name}: --robot: {exc}", file=sys.stderr)
+        return 2
     logging.basicConfig(level=args.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     try:
         return int(module.run(args) or 0)

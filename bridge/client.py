@@ -141,10 +141,23 @@ def watch(args) -> int:
     return 0
 
 
+def live_components(peer: Peer, timeout: float) -> set[str]:
+    """Every component alive within `timeout` s. A client linked to the hub first hears only the
+    hub's token: peers do not answer for one another, and the links to the others come by gossip
+    a moment later. So it keeps asking, for the whole `timeout`, and reports every component that
+    answered (well-formed names only: `Peer.alive`)."""
+    deadline = time.monotonic() + timeout
+    peer.wait_for_peer(timeout)
+    seen: set[str] = set()
+    while (left := deadline - time.monotonic()) > 0:
+        seen |= peer.alive(min(left, 0.5))
+        time.sleep(min(0.1, max(deadline - time.monotonic(), 0)))
+    return seen
+
+
 def status(args) -> int:
     with _client(args) as peer:
-        peer.wait_for_peer(args.timeout)
-        alive = sorted(peer.alive(args.timeout))
+        alive = sorted(live_components(peer, args.timeout))
         summary = None
         for reply in peer.query(keys.map_query(args.robot) + "?summary", timeout=args.timeout):
             if reply.ok:

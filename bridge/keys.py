@@ -1,17 +1,25 @@
-"""Key expressions of the wire contract (DESIGN.md, Wire contract): one function per key."""
+"""Key expressions of the wire contract (docs/architecture.md, "The wire"): one function per key."""
 
-import re
+from .names import ROBOT_ID, is_robot_id
 
 PREFIX = "langmap"
 DEFAULT_ROBOT = "robot0"
-_ROBOT_ID = re.compile(r"^[A-Za-z0-9_\-]{1,64}$")
 
 
 def check_robot(robot: str) -> str:
-    """A robot id is one key chunk: no '/', '*', '$' or '?' may leak into the key space."""
-    if not isinstance(robot, str) or not _ROBOT_ID.match(robot):
-        raise ValueError(f"robot id {robot!r} must be 1-64 letters, digits, '_' or '-'")
+    """A robot id (or component name) is one key chunk (bridge/names.py): no '/', '*', '$' or '?'
+    may leak into the key space."""
+    if not isinstance(robot, str) or not is_robot_id(robot):
+        raise ValueError(f"robot id {robot!r} {ROBOT_ID.rule}")
     return robot
+
+
+def component_of(key: str, robot: str) -> str | None:
+    """The component a liveliness key `langmap/<robot>/alive/<component>` names; None for any other
+    key (a spoofed token with a wildcard, a bidi character or an extra chunk is nobody)."""
+    head = f"{PREFIX}/{robot}/alive/"
+    name = key[len(head):] if key.startswith(head) else ""
+    return name if is_robot_id(name) else None
 
 
 def _key(robot: str, *rest: str) -> str:
@@ -50,6 +58,12 @@ def map_query(robot: str = DEFAULT_ROBOT) -> str:
 
 def policy_action(robot: str = DEFAULT_ROBOT) -> str:
     return _key(robot, "policy", "action")
+
+
+def policy_decision(robot: str = DEFAULT_ROBOT) -> str:
+    """Not a key anyone puts on: the name under which the policy reports its own failures on
+    `errors` (a decision it could not make), apart from the inputs it refused."""
+    return _key(robot, "policy", "decision")
 
 
 def status(robot: str = DEFAULT_ROBOT) -> str:

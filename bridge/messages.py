@@ -19,13 +19,18 @@ from typing import Any, Callable, Iterable, Literal, Optional
 
 import numpy as np
 
-from .schema import (MAX_LIST, MAX_STRING, Message, WireError, decode, dumps, dumps_fields, gc_paused, parse_json,
+from .names import Ident, Label, RobotId, is_ident, is_label
+from .schema import (MAX_LIST, Message, WireError, decode, dumps, dumps_fields, gc_paused, parse_json,
                      schema_of)
 
 MAX_DIRECTION_CHARS = 2000
 MAX_ORDINAL = 100          # "the 100th door": beyond that it is not a count a person gives
 MAX_DISTANCE_M = 10_000.0  # a clause's distance, metres or counted things
 MAX_CONSTRAINTS = 16       # path constraints per clause
+MAX_COORDINATE = 1e6       # metres: a map estimate beyond 1000 km is not a building's
+MAX_VARIANCE = 1e12        # m²: a standard deviation of 1000 km says "unknown" well enough
+MIN_VARIANCE = 1e-12       # m²: round-off allowed on a singular covariance's determinant
+PSD_TOLERANCE = 1e-9
 
 Point = tuple[float, float]
 Segment = tuple[float, float, float, float]
@@ -37,10 +42,6 @@ def _need(ok: bool, field_name: str, reason: str) -> None:
         raise WireError(field_name, reason)
 
 
-def _label(value: str, field_name: str = "label") -> None:
-    _need(bool(value.strip()), field_name, "must be a non-empty label")
-
-
 def _positive(values, field_name: str, count: int) -> None:
     _need(len(values) == count, field_name, f"must have {count} entries, got {len(values)}")
     for i, v in enumerate(values):
@@ -48,8 +49,9 @@ def _positive(values, field_name: str, count: int) -> None:
 
 
 def _covariance(cov, field_name: str) -> None:
-    """Square, non-negative variances, symmetric (field names formatted only for a fault: a
-    distribution checks thousands)."""
+    """Square, non-negative variances, symmetric, bounded and positive semi-definite: a consumer
+    takes square roots and inverses of it (field names formatted only for a fault: a distribution
+    checks thousands)."""
     n = len(cov)
     for i, row in enumerate(cov):
         if len(row) != n:
@@ -57,9 +59,28 @@ def _covariance(cov, field_name: str) -> None:
     for i in range(n):
         if not cov[i][i] >= 0:
             raise WireError(f"{field_name}[{i}][{i}]", "a variance must not be negative")
+        if not cov[i][i] <= MAX_VARIANCE:
+            raise WireError(f"{field_name}[{i}][{i}]", f"a variance must be at most {MAX_VARIANCE:g} m²")
         for j in range(i):
             if not math.isclose(cov[i][j], cov[j][i], rel_tol=1e-6, abs_tol=1e-9):
                 raise WireError(f"{field_name}[{i}][{j}]", "covariance must be symmetric")
+    if not _semidefinite(cov):
+        raise WireError(field_name, "covariance must be positive semi-definite")
+
+
+def _semidefinite(cov) -> bool:
+    """Within round-off: a 2×2 by its determinant (the common case, no numpy), else by eigenvalues."""
+    if len(cov) == 2:
+        (a, b), (c, d) = cov
+        return b * c <= a * d * (1 + PSD_TOLERANCE) + PSD_TOLERANCE * MIN_VARIANCE
+    eig = np.linalg.eigvalsh(np.asarray(cov, dtype=float))
+    return bool(eig.min() >= -PSD_TOLERANCE * max(1.0, float(np.abs(eig).max())))
+
+
+def _coordinates(values, field_name: str) -> None:
+    for i, v in enumerate(values):
+        if not abs(v) <= MAX_COORDINATE:
+            raise WireError(f"{field_name}[{i}]", f"|{v:g}| exceeds the {MAX_COORDINATE:g} m limit")
 
 
 # ---------------------------------------------------------------- command
@@ -70,7 +91,7 @@ class Command(Message):
 
     SCHEMA = "langmap.command/1"
     text: str
-    id: Optional[str] = None
+    id: Optional[Ident] = None
 
     def validate(self) -> None:
         _need(bool(self.text.strip()), "text", "must not be empty")
@@ -108,13 +129,12 @@ class Odometry:
 class Detection:
     """An object seen this step, position in the robot frame."""
 
-    label: str
+    label: Label
     x: float
     y: float
     sigma: list[float] = field(default_factory=lambda: [0.2, 0.2])
 
     def validate(self) -> None:
-        _label(self.label)
         _positive(self.sigma, "sigma", 2)
 
 
@@ -122,12 +142,11 @@ class Detection:
 class RegionObservation:
     """The region the robot is in; `transition` is true on the step it entered it."""
 
-    label: str
+    label: Label
     transition: bool = False
     extent: Optional[list[Point]] = None  # polygon, robot frame
 
     def validate(self) -> None:
-        _label(self.label)
         _need(self.extent is None or len(self.extent) >= 3, "extent", "a polygon needs at least 3 vertices")
 
 
@@ -143,32 +162,35 @@ class Sensor:
 
 @dataclass
 class PlaceNode:
-    id: str
+    id: Ident
     x: float
     y: float
     frontier: bool = False
-
-    def validate(self) -> None:
-        _label(self.id, "id")
 
 
 @dataclass
 class Places:
     """A place-graph update: the place reached and the known places/edges around it."""
 
-    visited: Optional[str] = None
+    visited: Optional[Ident] = None
     nodes: list[PlaceNode] = field(default_factory=list)
-    edges: list[tuple[str, str]] = field(default_factory=list)
+    edges: list[tuple[Ident, Ident]] = field(default_factory=list)
 
     def validate(self) -> None:
+        """Ids unique, edges between two known places, each (a, b) listed once: a graph a planner
+        can search (an edge listed both ways, (a, b) and (b, a), is one undirected edge)."""
         ids = [n.id for n in self.nodes]
         known = set(ids)
         _need(len(known) == len(ids), "nodes", "place ids must be unique")
         _need(self.visited is None or self.visited in known, "visited",
               f"place {self.visited!r} is not among the nodes")
+        seen: dict[tuple[str, str], int] = {}
         for i, (a, b) in enumerate(self.edges):
             for end in (a, b):
                 _need(end in known, f"edges[{i}]", f"unknown place {end!r}")
+            _need(a != b, f"edges[{i}]", f"an edge must join two places, got {a!r} twice")
+            first = seen.setdefault((a, b), i)
+            _need(first == i, f"edges[{i}]", f"repeats edges[{first}] ({a!r}, {b!r})")
 
 
 @dataclass
@@ -194,23 +216,16 @@ class Observation(Message):
 
 @dataclass
 class Entity:
-    ref: str
-    label: str
+    ref: Ident
+    label: Label
     kind: Literal["object", "region"] = "object"
-
-    def validate(self) -> None:
-        _label(self.ref, "ref")
-        _label(self.label)
 
 
 @dataclass
 class Relation:
-    relation: str
-    figure: str
-    ground: Optional[str] = None  # a goal-only relation ("to the hydrant") has no ground
-
-    def validate(self) -> None:
-        _label(self.relation, "relation")
+    relation: Label
+    figure: Ident
+    ground: Optional[Ident] = None  # a goal-only relation ("to the hydrant") has no ground
 
 
 @dataclass
@@ -218,7 +233,7 @@ class Annotations(Message):
     """Entities and relations a direction implies (thesis §5.2)."""
 
     SCHEMA = "langmap.annotations/1"
-    command_id: str
+    command_id: Ident
     entities: list[Entity] = field(default_factory=list)
     relations: list[Relation] = field(default_factory=list)
 
@@ -247,8 +262,8 @@ class PathConstraint:
     """What a clause's whole path must do or avoid ("staying left of the building", "don't
     go into the kitchen"; thesis Ch. 8 action constraints)."""
 
-    relation: str
-    landmark: Optional[str] = None
+    relation: Label
+    landmark: Optional[Label] = None
     side: Optional[Literal["left", "right"]] = None
     negated: bool = False
 
@@ -259,11 +274,11 @@ class SDC:
     which instance (`ordinal`, -1 the last), how far, on which side, path constraints, a
     navigation mode (thesis Ch. 8) and where to face at the end (docs/contracts.md)."""
 
-    verb: Optional[str] = None
-    relation: Optional[str] = None
-    landmark: Optional[str] = None
-    nav_relation: Optional[str] = None
-    nav_landmark: Optional[str] = None
+    verb: Optional[Label] = None
+    relation: Optional[Label] = None
+    landmark: Optional[Label] = None
+    nav_relation: Optional[Label] = None
+    nav_landmark: Optional[Label] = None
     ordinal: Optional[int] = None
     distance: Optional[Distance] = None
     side: Optional[Literal["left", "right"]] = None
@@ -282,14 +297,14 @@ class Constraint:
     """One constraint of a behavior: where the path goes or ends, relative to what."""
 
     kind: Literal["path", "goal", "heading"]
-    relation: Optional[str] = None
-    landmark: Optional[str] = None
+    relation: Optional[Label] = None
+    landmark: Optional[Label] = None
 
 
 @dataclass
 class Behavior:
     sdc_index: int
-    action: str
+    action: Label
     constraints: list[Constraint] = field(default_factory=list)
 
 
@@ -298,7 +313,7 @@ class Parse(Message):
     """The language peer's reading of a command."""
 
     SCHEMA = "langmap.parse/1"
-    command_id: str
+    command_id: Ident
     text: str
     sdcs: list[SDC]
     annotations: Annotations
@@ -310,16 +325,19 @@ class Parse(Message):
 
 @dataclass
 class MapNode:
-    id: str
+    id: Ident
     kind: Literal["object", "region"]
-    label: str
+    label: Label
     status: Literal["observed", "hypothesized"]
     mean: Point
     cov: Cov2
     extent: Optional[list[Point]] = None  # region polygon, map frame
 
     def validate(self) -> None:
+        _coordinates(self.mean, "mean")
         _covariance(self.cov, "cov")
+        for i, point in enumerate(self.extent or ()):
+            _coordinates(point, f"extent[{i}]")
 
     @staticmethod
     def wire_key(value: Any) -> Optional[tuple]:
@@ -351,7 +369,7 @@ class MapNode:
         the generic decoder's look (which then names the fault)."""
         id_, kind, label, status, *numbers, points = key
         literals = _node_literals()
-        if not (type(id_) is str and type(label) is str and len(id_) <= MAX_STRING and len(label) <= MAX_STRING
+        if not (type(id_) is str and type(label) is str and is_ident(id_) and is_label(label)
                 and kind in literals["kind"] and status in literals["status"]
                 and not set(map(type, numbers)) - _NUMBER_TYPES
                 and (points is None or len(points) <= MAX_LIST)):
@@ -373,7 +391,9 @@ class MapNode:
 
 @functools.cache
 def _node_literals() -> dict[str, tuple]:
-    return {name: typing.get_args(hint) for name, hint, _ in schema_of(MapNode)}
+    """The values a node's Literal fields allow (empty for its other fields)."""
+    return {name: typing.get_args(hint) if typing.get_origin(hint) is Literal else ()
+            for name, hint, _ in schema_of(MapNode)}
 
 
 _NUMBER_TYPES = {int, float}          # never bool: True == 1 would merge a bad node into a good one
@@ -384,7 +404,7 @@ _KEY_TYPES = _NUMBER_TYPES | {str}
 class Particle:
     weight: float
     nodes: list[MapNode] = field(default_factory=list)
-    edges: list[tuple[str, str, str]] = field(default_factory=list)  # (figure, ground, relation)
+    edges: list[tuple[Ident, Ident, Label]] = field(default_factory=list)  # (figure, ground, relation)
 
     def validate(self) -> None:
         _need(self.weight >= 0, "weight", "must not be negative")
@@ -398,6 +418,8 @@ class RobotEstimate:
     cov: list[list[float]] = field(default_factory=lambda: [[0.0] * 3 for _ in range(3)])
 
     def validate(self) -> None:
+        _coordinates((self.x, self.y), "x/y")
+        _need(abs(self.theta) <= MAX_COORDINATE, "theta", f"must be within ±{MAX_COORDINATE:g} radians")
         _need(len(self.cov) == 3, "cov", "must be 3x3")
         _covariance(self.cov, "cov")
 
@@ -414,13 +436,18 @@ class MapDistribution(Message):
     robot: RobotEstimate
     places: Places = field(default_factory=Places)
     particles: list[Particle] = field(default_factory=list)
-    command_id: Optional[str] = None
+    command_id: Optional[Ident] = None
 
     def validate(self) -> None:
-        _need(self.ess >= 0, "ess", "must not be negative")
+        """Besides each part's own checks: a distribution has at least one particle and its
+        weights sum to 1 (a policy has nothing to decide on otherwise), seqs are not negative."""
+        _need(self.seq >= 0, "seq", "must not be negative")
+        _need(self.observation_seq >= -1, "observation_seq", "must be -1 (none folded yet) or a seq")
+        _need(bool(self.particles), "particles", "a distribution needs at least one particle")
+        _need(0 <= self.ess <= len(self.particles) * (1 + 1e-6), "ess",
+              f"must be between 0 and the {len(self.particles)} particles, got {self.ess:g}")
         total = sum(p.weight for p in self.particles)
-        _need(not self.particles or abs(total - 1.0) < 1e-6, "particles",
-              f"weights must sum to 1, got {total}")
+        _need(abs(total - 1.0) < 1e-6, "particles", f"weights must sum to 1, got {total}")
 
     # The JSON is assembled from one text per node, so a node shared by many particles (the
     # mapper shares a Track's views; a decoded distribution shares interned nodes) is encoded
@@ -470,10 +497,7 @@ class MapDistribution(Message):
         if not isinstance(particles, list) or len(particles) > MAX_LIST:
             decode(list[Particle], particles, "particles")     # names the fault
         particles = [_particle_of(p, f"particles[{i}]", table) for i, p in enumerate(particles)]
-        dist = decode(cls, {k: v for k, v in data.items() if k not in ("schema", "nodes", "particles")})
-        dist.particles = particles
-        dist.validate()
-        return dist
+        return decode(cls, {**{k: v for k, v in data.items() if k not in ("schema", "nodes")}, "particles": particles})
 
 
 class NodeTexts:
@@ -506,6 +530,7 @@ class NodeTexts:
 
 COMPACT_MAP_SCHEMA = "langmap.map.compact/1"
 _TEXT_COLUMNS = ("id", "kind", "label", "status")
+_TEXT_GRAMMAR = {"id": is_ident, "label": is_label}   # the other text columns are Literals
 
 
 def _float_column(values: Iterable[float], name: str) -> str:
@@ -572,19 +597,17 @@ def _node_table(columns: Any) -> list[MapNode]:
 
     doubt = np.zeros(n, dtype=bool)
     for name, values in text.items():
-        allowed = _node_literals()[name]
-        if allowed:
-            doubt |= _column_doubts(values, lambda v: type(v) is str and v in allowed,
-                                    lambda vs: set(map(type, vs)) <= {str} and set(vs) <= set(allowed))
-        else:
-            doubt |= _column_doubts(values, lambda v: type(v) is str and len(v) <= MAX_STRING,
-                                    lambda vs: set(map(type, vs)) <= {str} and max(map(len, vs), default=0) <= MAX_STRING)
-    a, b = cov[:, 1, 0], cov[:, 0, 1]
-    diff = np.abs(a - b)   # math.isclose(a, b, rel_tol=1e-6, abs_tol=1e-9), as MapNode.validate asks
-    doubt |= ~(np.isfinite(mean).all(axis=1) & np.isfinite(cov).reshape(n, 4).all(axis=1)
-               & (cov[:, 0, 0] >= 0) & (cov[:, 1, 1] >= 0)
-               & ((diff <= np.abs(1e-6 * a)) | (diff <= np.abs(1e-6 * b)) | (diff <= 1e-9)))
-    bad_points = ~np.isfinite(points).all(axis=1)
+        ok = _TEXT_GRAMMAR.get(name) or functools.partial(operator.contains, _node_literals()[name])
+        doubt |= _column_doubts(values, lambda v: type(v) is str and ok(v),
+                                lambda vs: all(type(v) is str and ok(v) for v in set(vs)))
+    c00, c01, c10, c11 = cov[:, 0, 0], cov[:, 0, 1], cov[:, 1, 0], cov[:, 1, 1]
+    diff = np.abs(c10 - c01)   # math.isclose(c10, c01, rel_tol=1e-6, abs_tol=1e-9), as MapNode.validate asks
+    with np.errstate(invalid="ignore", over="ignore"):   # NaN and inf compare False: doubted
+        doubt |= ~((np.abs(mean) <= MAX_COORDINATE).all(axis=1)
+                   & (c00 >= 0) & (c11 >= 0) & (c00 <= MAX_VARIANCE) & (c11 <= MAX_VARIANCE)
+                   & ((diff <= np.abs(1e-6 * c10)) | (diff <= np.abs(1e-6 * c01)) | (diff <= 1e-9))
+                   & (c01 * c10 <= c00 * c11 * (1 + PSD_TOLERANCE) + PSD_TOLERANCE * MIN_VARIANCE))
+    bad_points = ~(np.abs(points) <= MAX_COORDINATE).all(axis=1)
     if bad_points.any():
         doubt[np.repeat(np.arange(n), sizes)[bad_points]] = True
 
@@ -629,16 +652,17 @@ class Action(Message):
     """The policy's chosen step (thesis Eq. 3.11)."""
 
     SCHEMA = "langmap.action/1"
-    command_id: Optional[str]
+    command_id: Optional[Ident]
     sdc_index: int
     kind: Literal["explore", "backtrack", "stop"]
-    target: Optional[str] = None
-    path: list[str] = field(default_factory=list)
-    landmark: Optional[str] = None
+    target: Optional[Ident] = None
+    path: list[Ident] = field(default_factory=list)
+    landmark: Optional[Label] = None
     cost: float = 0.0
     final_heading: Optional[float] = None   # radians, map frame: turn in place after the move (None: keep)
 
     def validate(self) -> None:
+        _need(self.sdc_index >= 0, "sdc_index", "must not be negative")
         _need(self.kind == "stop" or self.target is not None, "target", "a move needs a target place")
         _need(self.final_heading is None or abs(self.final_heading) <= 2 * math.pi, "final_heading",
               "must be within ±2π radians")
@@ -649,8 +673,8 @@ class Action(Message):
 @dataclass
 class Status(Message):
     SCHEMA = "langmap.status/1"
-    component: str
-    event: str
+    component: RobotId
+    event: Ident
     stamp: float
     detail: dict[str, Any] = field(default_factory=dict)
 
@@ -660,7 +684,7 @@ class ErrorReport(Message):
     """A rejected input: which message (key), which field, why."""
 
     SCHEMA = "langmap.error/1"
-    component: str
+    component: RobotId
     key: str
     field: str
     reason: str

@@ -27,6 +27,7 @@ from typing import Any, Callable, Iterable, Optional, Union
 MAX_PAYLOAD_BYTES = 8 * 1024 * 1024  # a 100-particle, 800-place distribution fits well inside
 MAX_LIST = 100_000
 MAX_STRING = 4096
+MAX_INT = 2**53 - 1   # what every JSON reader holds exactly: a larger seq would compare wrong somewhere
 
 Decoder = Callable[[Any, str, dict], Any]   # (JSON value, field path, intern memo) -> value
 
@@ -98,6 +99,29 @@ def _type_name(tp: Any) -> str:
     return getattr(tp, "__name__", str(tp))
 
 
+class Grammar:
+    """A string type with a rule, used as `Annotated[str, Grammar(...)]` (bridge/names.py): the
+    decoder refuses a string that `ok` rejects, naming the field and the rule."""
+
+    def __init__(self, name: str, ok: Callable[[str], bool], rule: str):
+        self.name, self.ok, self.rule = name, ok, rule
+
+    def check(self, value: Any, path: str) -> str:
+        if not isinstance(value, str):
+            raise WireError(path, f"must be a string ({self.name}), got {type(value).__name__}")
+        if not self.ok(value):
+            raise WireError(path, f"{self.rule}, got {_excerpt(value)}")
+        return value
+
+    def __repr__(self) -> str:
+        return f"Grammar({self.name!r})"
+
+
+def _excerpt(value: str, limit: int = 40) -> str:
+    """A refused string shown safely: repr escapes control and bidi characters."""
+    return repr(value[:limit]) + ("..." if len(value) > limit else "")
+
+
 def decode(tp: Any, value: Any, path: str = "", memo: Optional[dict] = None) -> Any:
     """Check `value` against the type hint `tp` and build it (dataclasses recursively).
 
@@ -109,6 +133,12 @@ def decode(tp: Any, value: Any, path: str = "", memo: Optional[dict] = None) -> 
 def decoder(tp: Any) -> Decoder:
     """The checking constructor for the type hint `tp`, built once per hint."""
     origin = typing.get_origin(tp)
+    if origin is typing.Annotated:
+        base, *extras = typing.get_args(tp)
+        grammar = next((e for e in extras if isinstance(e, Grammar)), None)
+        if grammar is None or base is not str:
+            raise TypeError(f"schema type {tp!r} is not supported")
+        return lambda value, path, memo: grammar.check(value, path)
     if origin in (Union, types.UnionType):
         return _union(typing.get_args(tp))
     if origin is typing.Literal:
@@ -199,7 +229,9 @@ def _bool(value, path, memo):
 
 def _int(value, path, memo):
     if isinstance(value, bool) or not isinstance(value, int):
-        raise WireError(path, f"must be an integer, got {value!r}")
+        raise WireError(path, f"must be an integer, got {repr(value)[:40]}")
+    if not -MAX_INT <= value <= MAX_INT:
+        raise WireError(path, f"must be an integer within ±(2^53 - 1), got one of {len(str(abs(value)))} digits")
     return value
 
 
@@ -229,7 +261,7 @@ _SCALARS: dict[Any, Decoder] = {Any: _any, bool: _bool, int: _int, float: _float
 @functools.cache
 def schema_of(cls: type) -> tuple[tuple[str, Any, bool], ...]:
     """(name, type hint, required) per init field; resolving hints is costly, so once per class."""
-    hints = typing.get_type_hints(cls)
+    hints = typing.get_type_hints(cls, include_extras=True)
     return tuple((f.name, hints[f.name], f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING)
                  for f in dataclasses.fields(cls) if f.init)
 
@@ -239,6 +271,8 @@ def _dataclass(cls: type) -> Decoder:
     fields: list = []   # (name, decoder, required), resolved at the first use (a hint may name this class)
 
     def build(value, path, memo):
+        if isinstance(value, cls):   # built and checked already by a specialised decoder (never from JSON)
+            return value
         if not isinstance(value, dict):
             raise WireError(path, f"must be an object ({_type_name(cls)}), got {type(value).__name__}")
         if not fields:

@@ -25,7 +25,7 @@ from . import keys
 from .access import DEFAULT_ACCESS, acl_section, credential_users, load_writers, read_password
 from .config import config_path
 from .messages import ErrorReport, Status
-from .schema import Message, WireError
+from .schema import MAX_PAYLOAD_BYTES, Message, WireError
 
 log = logging.getLogger(__name__)
 
@@ -89,6 +89,17 @@ def _payload(message: Message | str | bytes) -> str | bytes:
     return message.to_json() if isinstance(message, Message) else message
 
 
+def _refusal(sample, key: Optional[str]) -> tuple[str, Optional[WireError]]:
+    """A sample's key, and the WireError refusing it unread when its key is not exactly `key`
+    (None: any key matching the subscription) or its payload is over the limit (else None)."""
+    got, size = str(sample.key_expr), len(sample.payload)
+    if key is not None and got != key:
+        return got, WireError("key", f"a put on {got!r} is not this peer's {key!r}: ignored")
+    if size > MAX_PAYLOAD_BYTES:
+        return got, WireError("", f"payload of {size} bytes exceeds the {MAX_PAYLOAD_BYTES}-byte limit")
+    return got, None
+
+
 class Reply(NamedTuple):
     """One answer to a query: the replier's payload, or (ok False) its error report."""
 
@@ -99,8 +110,10 @@ class Reply(NamedTuple):
 class Peer:
     """One component on the wire. Use as a context manager so the session always closes.
 
-    `token=False` makes a plain client (`langmap say`, `watch`, `status`): it talks on the wire
-    but does not count as a live component of the robot.
+    `token=False` opens without a liveliness token: a plain client (`langmap say`, `watch`,
+    `status`) never counts as a live component of the robot, and a component that must first
+    restore or subscribe calls `announce()` once it can serve (a peer seen alive is one that
+    reads: docs/reliability.md).
     """
 
     def __init__(self, component: str, robot: str = keys.DEFAULT_ROBOT, *, config=None,
@@ -108,13 +121,21 @@ class Peer:
         self.component = keys.check_robot(component)
         self.robot = keys.check_robot(robot)
         self._session = _open_session(config, listen, connect, credentials)
-        self._token = (self._session.liveliness().declare_token(keys.alive(self.robot, self.component))
-                       if token else None)
+        self._token = None
         self._subscribers = []
         self._queryables = []
         self._threads: list[threading.Thread] = []
         self._stop = threading.Event()
         self.dropped = 0
+        self._refusals: queue.Queue = queue.Queue(maxsize=1024)   # (key, WireError) of samples refused unread
+        self._spawn(self._report_refusals, f"{self.component}:refusals")
+        if token:
+            self.announce()
+
+    def announce(self) -> None:
+        """Declare this component's liveliness token (once): from now on it counts as alive."""
+        if self._token is None:
+            self._token = self._session.liveliness().declare_token(keys.alive(self.robot, self.component))
 
     # -- output
     def put(self, key: str, message: Message | str | bytes, *, block: bool = False) -> None:
@@ -176,7 +197,11 @@ class Peer:
         """Run `handle(key, payload)` on a worker thread for each sample on `key`.
 
         The Zenoh callback only enqueues. A handler that raises has its error reported
-        on `errors` and the worker keeps serving. `inbox` replaces the bounded queue with the
+        on `errors` and the worker keeps serving. Two kinds of sample never reach `handle` or
+        the inbox; the Peer reports them on `errors` itself: one whose key is not exactly `key`
+        (a put on a wildcard such as `langmap/*/observations` matches every robot's subscriber;
+        only the robot's own key is its input), and one larger than the payload limit, refused
+        by its size before it is copied out of Zenoh. `inbox` replaces the bounded queue with the
         caller's own (anything with `put_nowait((key, payload))` raising queue.Full); with
         `handle=None` no worker starts and the caller serves the inbox, which several
         subscriptions may share so one worker sees their samples in arrival order.
@@ -184,10 +209,15 @@ class Peer:
         if handle is None and inbox is None:
             raise ValueError("subscribe needs a handle or an inbox the caller serves")
         inbox = queue.Queue(maxsize=depth) if inbox is None else inbox
+        exact = "*" not in key
 
         def on_sample(sample):
+            got, refusal = _refusal(sample, key if exact else None)
             try:
-                inbox.put_nowait((str(sample.key_expr), sample.payload.to_bytes()))
+                if refusal is None:
+                    inbox.put_nowait((got, sample.payload.to_bytes()))
+                else:
+                    self._refusals.put_nowait((got, refusal))
             except queue.Full:
                 self.dropped += 1
 
@@ -206,6 +236,14 @@ class Peer:
         if handle is not None:
             self._spawn(work, f"{self.component}:{key}")
         return inbox
+
+    def _report_refusals(self) -> None:
+        while not self._stop.is_set():
+            try:
+                key, error = self._refusals.get(timeout=0.1)
+            except queue.Empty:
+                continue
+            self.report_error(key, error)
 
     def queryable(self, key: str, answer: Callable[[str, dict], Message | str]) -> None:
         """Answer queries on `key` with `answer(selector_key, parameters)` on a worker thread."""
@@ -250,7 +288,8 @@ class Peer:
     def alive(self, timeout: float = 1.0) -> set[str]:
         """The components of this robot whose liveliness tokens answer within `timeout` s."""
         replies = self._session.liveliness().get(keys.alive(self.robot), timeout=timeout)
-        return {str(r.ok.key_expr).rsplit("/", 1)[-1] for r in replies if r.ok is not None}
+        names = (keys.component_of(str(r.ok.key_expr), self.robot) for r in replies if r.ok is not None)
+        return {name for name in names if name is not None}
 
     def wait_alive(self, components: Iterable[str], timeout: float) -> set[str]:
         """Wait until every one of `components` is alive; the ones still missing after `timeout`

@@ -15,7 +15,7 @@ import sys
 import threading
 
 from bridge import keys
-from bridge.messages import Command
+from bridge.messages import Command, Parse
 from bridge.schema import WireError
 from bridge.session import Peer
 
@@ -52,6 +52,7 @@ class LanguageService:
         parse = read(command.text, command_id)
         if not parse.sdcs:
             raise WireError("text", "; ".join(parse.warnings))
+        Parse.from_json(parse.to_json())   # what every receiver will check: refused here, named, if it fails
         self.peer.put(keys.language_parse(self.peer.robot), parse)
         self.peer.put(keys.annotations(self.peer.robot), parse.annotations)
         self.peer.status("parsed", command_id=command_id, sdcs=len(parse.sdcs),
@@ -80,9 +81,11 @@ def configure(parser, command: str) -> None:
 def run(args) -> int:
     done = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: done.set())
-    wordnet()  # before the liveliness token: peers that see "language" alive can send at once
-    with Peer.from_args(COMPONENT, args) as peer:
+    wordnet()
+    # alive only once subscribed: a command put by anyone who sees "language" alive is read
+    with Peer.from_args(COMPONENT, args, token=False) as peer:
         service = serve(peer)
+        peer.announce()
         peer.status("ready")
         print(f"language: reading commands on {keys.command(args.robot)}; parses on "
               f"{keys.language_parse(args.robot)}, annotations on {keys.annotations(args.robot)}"

@@ -33,7 +33,7 @@ SIMILARITY_FEATURES: tuple[str, ...] = (
     "gloss_overlap",  # Dice overlap of the two glosses' content words
     "wordnet",        # 1 when both phrases were found in WordNet, else the WordNet features are 0
 )
-_WORD = re.compile(r"[a-z0-9]+")
+_WORD = re.compile(r"[^\W_]+")   # letters and digits of any script: every wire label has one (bridge/names.py)
 _STOPWORDS = frozenset(
     "a an the of or and to in on for with by from as at is it its that this which who used "
     "usually especially often something someone one any some such into out up".split())

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import logging
+import signal
 import threading
 import time
 from typing import Optional
@@ -184,7 +185,8 @@ class MapperService:
             return self.mapper.payload(parameters.get("format", "v1"))
 
     def close(self) -> None:
-        """Stop folding and close the journal (the Peer owns and later undeclares the subscriptions)."""
+        """Stop folding; with a state dir, write a final snapshot (a restart replays nothing) and
+        close the journal. The Peer owns and later undeclares the subscriptions and the token."""
         with self.lock:
             if self.closed:
                 return
@@ -193,6 +195,8 @@ class MapperService:
         self._worker.join(timeout=10)
         if self.store is not None:
             with self.lock:
+                if self.store.since_snapshot:
+                    self.store.snapshot()
                 self.store.close()
         self.peer.status("stopped")
 
@@ -222,8 +226,12 @@ def run(args) -> int:
     if args.snapshot_every is not None:
         config["persistence"]["snapshot_every"] = args.snapshot_every
     listen = args.listen if args.listen is not None else [HUB_ENDPOINT]
-    with Peer.from_args("mapper", args, listen=listen) as peer:
+    done = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: done.set())
+    # alive only once it can serve: after the state dir is restored and the queryable is up
+    with Peer.from_args("mapper", args, listen=listen, token=False) as peer:
         service = serve(peer, config, args.seed, not args.no_language_prior, args.state_dir)
+        peer.announce()
         restored = ""
         if service.store is not None:
             rec = service.store.recovery
@@ -232,7 +240,7 @@ def run(args) -> int:
         print(f"mapper: {len(service.mapper.particles)} particles, listening on {', '.join(listen)}; "
               f"stream {service.out_key}{restored}; Ctrl-C to stop", flush=True)
         try:
-            threading.Event().wait()
+            done.wait()
         except KeyboardInterrupt:
             pass
         finally:

@@ -11,13 +11,14 @@ from __future__ import annotations
 
 import logging
 import queue
+import signal
 import threading
 import time
 from typing import Optional
 
 from bridge import keys
 from bridge.messages import MapDistribution, Parse, Status
-from bridge.schema import WireError
+from bridge.schema import MAX_INT, WireError
 from bridge.session import Peer
 
 from .decision import Policy
@@ -78,10 +79,20 @@ class PolicyPeer:
                 continue
             try:
                 self._handle(kind, message)
+            except WireError as exc:  # an input the wire schema let through but the policy cannot use
+                self.peer.report_error(self._key_of(kind), exc)
+                continue
+            try:
                 self._advance()
             except Exception as exc:  # a bad decision must not stop the peer
-                log.exception("policy loop")
-                self.peer.report_error(keys.policy_action(self.peer.robot), exc)
+                log.exception("policy decision")
+                self.peer.report_error(keys.policy_decision(self.peer.robot), WireError(
+                    "decision", f"command {self.parse.command_id if self.parse else None}, SDC {self.sdc}: "
+                                f"{type(exc).__name__}: {exc}"))
+
+    def _key_of(self, kind: str) -> str:
+        robot = self.peer.robot
+        return {"parse": keys.language_parse(robot), "map": keys.map_compact(robot), "status": keys.status(robot)}[kind]
 
     def _handle(self, kind: str, message) -> None:
         if kind == "parse":
@@ -89,7 +100,11 @@ class PolicyPeer:
                 return                                  # the same command again: keep following it
             self.parse, self.sdc, self.decisions = message, 0, 0
             self.policy.reset()
-            self.policy.prepare(message, self.latest)
+            try:
+                self.policy.prepare(message, self.latest)
+            except ValueError as exc:
+                self.parse = None
+                raise WireError("sdcs", f"the policy cannot read this parse: {exc}") from None
             self._wait("map")
             self.peer.status("command", command_id=message.command_id, sdcs=len(message.sdcs))
             if not message.sdcs:
@@ -99,7 +114,7 @@ class PolicyPeer:
         elif kind == "status" and self.waiting_for == "action_done" and message.event == "action_done":
             cid = message.detail.get("command_id")
             if cid is None or self.parse is None or cid == self.parse.command_id:
-                self.need_seq = int(message.detail.get("observation_seq", -1))
+                self.need_seq = observation_seq(message.detail)
                 self._wait("observation")
 
     def _ready(self) -> bool:
@@ -168,6 +183,16 @@ class PolicyPeer:
         self.since = time.monotonic()
 
 
+def observation_seq(detail: dict) -> int:
+    """The seq an `action_done` status says the robot's move ended with (docs/contracts.md, the
+    follow loop step 5); WireError naming `detail.observation_seq` for anything but a seq."""
+    seq = detail.get("observation_seq")
+    if type(seq) is not int or not 0 <= seq <= MAX_INT:
+        raise WireError("detail.observation_seq", f"must be an observation seq (an integer 0 to 2^53 - 1), "
+                                                  f"got {repr(seq)[:40]}")
+    return seq
+
+
 def serve(peer: Peer, model=None, seed: int = 0, *, policy: Optional[Policy] = None,
           max_steps: Optional[int] = None) -> PolicyPeer:
     """Declare the policy's subscriptions on an open peer; `.close()` the result to stop.
@@ -186,11 +211,17 @@ def configure(parser, command: str) -> None:
 
 
 def run(args) -> int:
+    """Serve until Ctrl-C or SIGTERM; both end cleanly (token withdrawn, session closed, rc 0)."""
+    done = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: done.set())
     with Peer.from_args("policy", args) as peer:
         served = serve(peer, args.model, args.seed, max_steps=args.max_steps)
         print(f"policy peer for {args.robot} ready (Ctrl-C to stop)", flush=True)
         try:
-            while True:
-                time.sleep(1.0)
+            done.wait()
+        except KeyboardInterrupt:
+            pass
         finally:
             served.close()
+            peer.status("stopped")
+    return 0

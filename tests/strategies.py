@@ -5,11 +5,15 @@ import math
 from hypothesis import strategies as st
 
 from bridge import messages as m
+from bridge.names import is_label
 
 finite = st.floats(allow_nan=False, allow_infinity=False, min_value=-1e6, max_value=1e6)
 positive = st.floats(min_value=1e-6, max_value=1e3, allow_nan=False)
-label = st.text(min_size=1, max_size=20).filter(lambda s: s.strip())
-ident = st.text(alphabet="abcdefghijklmnopqrstuvwxyz0123456789_", min_size=1, max_size=8)
+_alnum = st.characters(categories=["L", "Nd"])
+label = st.builds(lambda first, rest: first + rest, _alnum,   # the label grammar (bridge/names.py)
+                  st.text(st.one_of(_alnum, st.sampled_from(" -_'\u2019"), st.characters(categories=["Mn"])),
+                          max_size=19)).filter(is_label)
+ident = st.from_regex(r"[a-z0-9][a-z0-9_.:-]{0,7}", fullmatch=True)
 maybe_label = st.none() | label
 
 
@@ -25,7 +29,8 @@ def covariance(draw, n=2):
 def places(draw):
     ids = draw(st.lists(ident, min_size=0, max_size=6, unique=True))
     nodes = [m.PlaceNode(id=i, x=draw(finite), y=draw(finite), frontier=draw(st.booleans())) for i in ids]
-    edges = [(draw(st.sampled_from(ids)), draw(st.sampled_from(ids))) for _ in range(draw(st.integers(0, 5)))] if ids else []
+    pairs = [(a, b) for a in ids for b in ids if a != b]    # no self-loops, each edge once
+    edges = draw(st.lists(st.sampled_from(pairs), max_size=5, unique=True)) if pairs else []
     visited = draw(st.sampled_from(ids)) if ids and draw(st.booleans()) else None
     return m.Places(visited=visited, nodes=nodes, edges=edges)
 
@@ -78,15 +83,15 @@ map_node = st.builds(m.MapNode, id=ident, kind=st.sampled_from(["object", "regio
 
 @st.composite
 def map_distribution(draw):
-    raw = draw(st.lists(st.floats(min_value=0.01, max_value=1.0), min_size=0, max_size=4))
+    raw = draw(st.lists(st.floats(min_value=0.01, max_value=1.0), min_size=1, max_size=4))
     total = sum(raw)
     particles = [m.Particle(weight=w / total, nodes=draw(st.lists(map_node, max_size=3)),
                             edges=draw(st.lists(st.tuples(ident, ident, label), max_size=2))) for w in raw]
-    if particles:  # make the weights sum to exactly 1 after float rounding
-        particles[-1].weight = max(0.0, 1.0 - sum(p.weight for p in particles[:-1]))
+    # make the weights sum to exactly 1 after float rounding
+    particles[-1].weight = max(0.0, 1.0 - sum(p.weight for p in particles[:-1]))
     robot = m.RobotEstimate(x=draw(finite), y=draw(finite), theta=draw(finite), cov=draw(covariance(3)))
     return m.MapDistribution(seq=draw(st.integers(0, 2**40)), observation_seq=draw(st.integers(0, 2**40)),
-                             stamp=draw(finite), ess=draw(st.floats(min_value=0, max_value=1e3)), robot=robot,
+                             stamp=draw(finite), ess=draw(st.floats(min_value=0, max_value=len(raw))), robot=robot,
                              places=draw(places()), particles=particles, command_id=draw(st.none() | ident))
 
 
@@ -97,9 +102,10 @@ action = st.builds(m.Action, command_id=st.none() | ident, sdc_index=st.integers
     st.builds(m.Action, command_id=st.none() | ident, sdc_index=st.integers(0, 10), kind=st.just("stop"),
               target=st.none(), cost=finite, final_heading=st.none() | st.floats(min_value=-math.pi, max_value=math.pi))
 command = st.builds(m.Command, text=label, id=st.none() | ident)
-status = st.builds(m.Status, component=ident, event=label, stamp=finite,
+robot_id = st.from_regex(r"[a-z0-9][a-z0-9_-]{0,7}", fullmatch=True)
+status = st.builds(m.Status, component=robot_id, event=ident, stamp=finite,
                    detail=st.dictionaries(ident, st.integers() | label | st.booleans(), max_size=3))
-error_report = st.builds(m.ErrorReport, component=ident, key=label, field=label, reason=label, stamp=finite,
+error_report = st.builds(m.ErrorReport, component=robot_id, key=label, field=label, reason=label, stamp=finite,
                          excerpt=st.text(max_size=30))
 
 ALL = {m.Command: command, m.Observation: observation, m.Annotations: annotations(), m.Parse: parse,

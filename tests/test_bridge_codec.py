@@ -36,7 +36,7 @@ def shared_distribution(draw):
                                     edges=draw(st.lists(st.tuples(ident, ident, label), max_size=2))))
     particles[-1].weight = 1.0 - sum(p.weight for p in particles[:-1])
     base = draw(map_distribution())
-    return dataclasses.replace(base, particles=particles)
+    return dataclasses.replace(base, particles=particles, ess=min(base.ess, count))
 
 
 distributions = map_distribution() | shared_distribution()
@@ -170,7 +170,7 @@ def _set(path, value):
     (_with_column("extent_points", 3, math.nan), "nodes[1].extent[1][1]", "finite"),
     (_set(("nodes", "kind", 1), "thing"), "nodes[1].kind", "one of"),
     (_set(("nodes", "status", 0), 7), "nodes[0].status", "one of"),
-    (_set(("nodes", "label", 0), "x" * 5000), "nodes[0].label", "characters"),
+    (_set(("nodes", "label", 0), "x" * 5000), "nodes[0].label", "must be a label"),
     (_set(("nodes", "id", 1), None), "nodes[1].id", "string"),
     (_set(("nodes", "label"), ["cone"]), "nodes.label", "entries for 2 nodes"),
     (_set(("nodes", "mean"), _floats([1.0, 2.0])), "nodes.mean", "4 float64"),

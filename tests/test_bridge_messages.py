@@ -41,7 +41,7 @@ def observation(**changes):
     (observation(seq="three"), "seq", "integer"),
     (observation(seq=True), "seq", "integer"),
     (observation(detections=[{"label": "cone", "x": "far", "y": 0}]), "detections[0].x", "number"),
-    (observation(detections=[{"label": "  ", "x": 1, "y": 0}]), "detections[0].label", "non-empty"),
+    (observation(detections=[{"label": "  ", "x": 1, "y": 0}]), "detections[0].label", "must be a label"),
     (observation(detections=[{"label": "cone", "x": 1, "y": 0, "sigma": [0.1, -1]}]), "detections[0].sigma[1]", "positive"),
     (observation(odometry={"dx": 1, "dy": 0}), "odometry.dtheta", "required"),
     (observation(schema="langmap.map/1"), "schema", "expected"),

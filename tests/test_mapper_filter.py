@@ -147,10 +147,10 @@ def test_a_refused_message_leaves_the_random_stream_untouched():
 def test_unknown_relation_word_and_any_label_are_accepted():
     mapper = Mapper({"particles": 10}, seed=0)
     mapper.fold_observation(observation(0))
-    ann = Annotations(command_id="u", entities=[Entity(ref="a", label="Ünïcode thing ☃"), Entity(ref="b", label="cone")],
+    ann = Annotations(command_id="u", entities=[Entity(ref="a", label="Ünïcode thing 门"), Entity(ref="b", label="cone")],
                       relations=[Relation(relation="kitty-corner from", figure="a", ground="b")])
     dist = mapper.fold_annotations(ann)
-    assert all(any(n.label == "Ünïcode thing ☃" for n in p.nodes) for p in dist.particles)
+    assert all(any(n.label == "Ünïcode thing 门" for n in p.nodes) for p in dist.particles)
     assert dist.command_id == "u"
 
 
