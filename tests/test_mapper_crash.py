@@ -99,7 +99,7 @@ def test_kill_9_and_restart_serves_the_last_published_distribution(endpoint, tmp
     assert again == last
     assert summary["journal_cut_bytes"] == len(torn) and "torn record" in summary["journal_cut_reason"]
     assert "torn record" in err and "cut a bad tail" in out
-    assert [kind for kind, _ in scan(state / JOURNAL)[0]] == ["epoch", "observations", "observations", "observations"]
+    assert [kind for kind, _ in scan(state / JOURNAL)[0]] == ["epoch"]   # a clean stop snapshots: nothing to replay
 
 
 def folded(state_dir, inputs, snapshot_every=4, seed=0):
