@@ -5,6 +5,10 @@ features:
   pass_radius: 3.0        # m; lateral distance within which a path "passes" a landmark
   through_radius: 1.0     # m; lateral distance within which a path "goes through" a landmark
   moments: 2              # K of Eq. 6.3-6.5 (mean and variance)
+  count_radius: 2.0       # m; lateral distance within which a path passes an instance it counts ("the second door")
+  ordinal_reach: 10.0     # m; how far ahead of a path's end another instance makes it not "the last"
+  constraint_match: 0.7   # language.relatedness from which a label is a path constraint's landmark
+  facing_verbs: [face]    # verbs whose stop ends facing the grounded landmark ("face the easel")
 learning:
   iterations: 15          # N DAgger iterations (§6.3 used 15)
   gamma: 0.5              # learning rate alpha_t = t^-gamma (Eq. 4.9; §6.3 used 0.7, too fast a decay for

@@ -20,3 +20,13 @@ def central_moments(raw: np.ndarray) -> np.ndarray:
 
 def moment_layout(names: list[str], k: int = 2) -> list[str]:
     return [f"m{j}:{n}" for j in range(1, k + 1) for n in names]
+
+
+def grouped_moments(values: np.ndarray, weights: np.ndarray, group: np.ndarray, n_groups: int, k: int) -> np.ndarray:
+    """K moments (Eq. 6.3-6.5) of per-row features, rows being particles or groups of alike
+    particles: values rows × cols, `weights` per row summing to 1 within each of the `n_groups`
+    groups that `group` assigns the rows to. Returns K × n_groups × cols."""
+    members = np.zeros((n_groups, len(weights)))
+    members[group, np.arange(len(weights))] = weights
+    raw = np.stack([members @ values ** (i + 1) for i in range(k)])
+    return central_moments(raw)

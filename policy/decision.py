@@ -2,9 +2,11 @@
 
 One decision: enumerate actions (Eq. 6.1), compute their features in every particle
 (§3.4), aggregate by particle weight into K moments (Eq. 6.3-6.5), append the robot's own
-history in this command (policy/history.py) and whether a stop is confirmed by what was
-observed (policy/confirmation.py), cost them with the model's weights for the SDC's words,
-return the cheapest as a wire `Action`.
+history in this command (policy/history.py), whether a stop is confirmed by what was
+observed (policy/confirmation.py) and what the clause adds beyond the thesis' fields
+(policy/clauses.py), cost them with the model's weights for the SDC's words, return the
+cheapest as a wire `Action`; a stop that turns in place says where it ends facing
+(policy/turning.py), and the next clause starts from that heading.
 """
 
 from __future__ import annotations
@@ -19,11 +21,14 @@ import numpy as np
 from bridge.messages import SDC, Action, MapDistribution, Parse
 
 from .actions import Candidate, PlaceGraph, enumerate_actions, landmark_labels
+from .clauses import ClauseFeaturizer
 from .confirmation import CONFIRMED_COLUMN, unconfirmed_stops
 from .features import Featurizer, SdcStart, Similarity
 from .history import VisitHistory
 from .model import DEFAULT_MODEL, Model
 from .settings import settings
+from .turning import final_headings
+from .words import word_overlap
 
 
 @dataclass
@@ -37,11 +42,17 @@ class Decision:
     chosen: int
     start: SdcStart
     seconds: dict = field(default_factory=dict)   # stage → wall time (enumeration, features, cost): `bench loop` reads it
+    final_headings: list = field(default_factory=list)   # per action: the heading a stop turns to, else None
+
+    def final_heading(self) -> Optional[float]:
+        """Where the chosen action ends facing if it turns in place (rad, map frame), else None."""
+        return self.final_headings[self.chosen] if self.final_headings else None
 
     def action(self, command_id: Optional[str], sdc_index: int) -> Action:
         c = self.candidates[self.chosen]
         return Action(command_id=command_id, sdc_index=sdc_index, kind=c.kind, target=c.target,
-                      path=list(c.path), landmark=c.landmark, cost=float(self.costs[self.chosen]))
+                      path=list(c.path), landmark=c.landmark, cost=float(self.costs[self.chosen]),
+                      final_heading=self.final_heading())
 
     def ranked(self, n: int) -> list[tuple[Candidate, float]]:
         order = np.argsort(self.costs, kind="stable")[:n]
@@ -66,13 +77,16 @@ class Policy:
             raise ValueError(f"the model has K={self.model.moments} moments, configs/policy.yaml asks for "
                              f"{self.config['moments']}")
         self.featurizer = Featurizer(self.similarity, self.config, self.model.canonical)
-        self._starts: dict[tuple[Optional[str], int], SdcStart] = {}
+        self.clauses = ClauseFeaturizer(self.featurizer, self.config)
+        self._starts: dict[tuple[Optional[str], int], tuple[SdcStart, int]] = {}   # → start, observation_seq
+        self._last: Optional[tuple[tuple[Optional[str], int], Decision]] = None
         self.history = VisitHistory()
         self._confirmed = self.model.layout.index(CONFIRMED_COLUMN)
 
     def reset(self) -> None:
         """Forget where SDCs started and where the robot has been (a new episode begins)."""
         self._starts = {}
+        self._last = None
         self.history.reset()
 
     def prepare(self, parse: Parse, distribution: Optional[MapDistribution] = None) -> None:
@@ -88,14 +102,32 @@ class Policy:
         for phrase in sorted(phrases):
             for label in sorted(labels):
                 self.similarity(phrase, label)
+                word_overlap(phrase, label)
 
     def sdc_start(self, distribution: MapDistribution, sdc_index: int) -> SdcStart:
-        """Where SDC `sdc_index` of this command began: the place of the first decision on it."""
+        """Where SDC `sdc_index` of this command began: the place of the first decision on it,
+        facing where the previous clause's stop turned the robot, else the robot's heading."""
         key = (distribution.command_id, sdc_index)
         if key not in self._starts:
             self._starts = {k: v for k, v in self._starts.items() if k[0] == distribution.command_id}
-            self._starts[key] = SdcStart(distribution.places.visited, float(distribution.robot.theta))
-        return self._starts[key]
+            turned = self._turned_before(key)
+            heading = float(distribution.robot.theta) if turned is None else turned
+            self._starts[key] = (SdcStart(distribution.places.visited, heading), distribution.observation_seq)
+        return self._starts[key][0]
+
+    def _turned_before(self, key: tuple[Optional[str], int]) -> Optional[float]:
+        """The heading the previous clause's stop turned to, when the last decision made was that
+        stop (the action chosen, or the one a caller substituted in `Decision.chosen`)."""
+        if self._last is None or self._last[0] != (key[0], key[1] - 1):
+            return None
+        decision = self._last[1]
+        return decision.final_heading() if decision.candidates[decision.chosen].kind == "stop" else None
+
+    def heading_now(self, distribution: MapDistribution, sdc_index: int) -> float:
+        """The robot's heading for a turn in place: its clause's start heading until it moves in the
+        clause (a new observation), then the heading of its last move."""
+        start, seq = self._starts[(distribution.command_id, sdc_index)]
+        return start.heading if distribution.observation_seq == seq else float(distribution.robot.theta)
 
     def evaluate(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution) -> Decision:
         if not 0 <= sdc_index < len(sdcs):
@@ -108,16 +140,21 @@ class Policy:
         sdc = sdcs[sdc_index]
         F = self.featurizer(candidates, distribution, graph, sdc, start, self.model.moments)
         self.history.observe(distribution)
+        headings = final_headings(candidates, sdc, self.heading_now(distribution, sdc_index), distribution,
+                                  self.config["facing_verbs"])
         F = np.hstack([F, self.history.features(candidates, graph, distribution.places.visited,
                                                 float(self.config["length_scale"])),
-                       unconfirmed_stops(candidates, F, self._confirmed, sdc)])
+                       unconfirmed_stops(candidates, F, self._confirmed, sdc),
+                       self.clauses(candidates, distribution, graph, sdc, start, self.model.moments, F, headings)])
         t2 = time.perf_counter()
         blocks = self.model.active_blocks(sdc)
         costs = self.model.costs(F, blocks)
         chosen = int(np.argmin(costs))
         t3 = time.perf_counter()
-        return Decision(candidates, F, blocks, costs, chosen, start,
-                        {"enumeration": t1 - t0, "features": t2 - t1, "cost": t3 - t2})
+        decision = Decision(candidates, F, blocks, costs, chosen, start,
+                            {"enumeration": t1 - t0, "features": t2 - t1, "cost": t3 - t2}, headings)
+        self._last = ((distribution.command_id, sdc_index), decision)
+        return decision
 
     def decide(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution) -> Action:
         """The lowest-cost action for SDC `sdc_index`; the robot is at `distribution.places.visited`."""

@@ -97,7 +97,7 @@ def feature_layout(similarity_names: Sequence[str]) -> list[str]:
     return base_layout(similarity_names) + stop_layout(similarity_names)
 
 
-class _Nodes:
+class LandmarkNodes:
     """The landmark nodes of all particles as distinct units, and each particle's instances per label.
 
     Particles share most of their map (a Track's node views, copies made by resampling, one
@@ -134,6 +134,7 @@ class _Nodes:
         self.related = (keys & 1).astype(float)
         self.ground_observed = ((keys >> 1) & 1).astype(float)
         unit = unit.reshape(-1)
+        self._held, self._held_unit = held, unit
         particle = np.repeat(np.arange(n_p), counts)
         key = particle * n_l + self.label[unit]                # instances in node order per (particle, label)
         order = np.argsort(key, kind="stable")
@@ -145,8 +146,17 @@ class _Nodes:
         rows = np.concatenate([np.tile(np.arange(n_l), n_p)[:, None], table.reshape(n_p * n_l, width)], axis=1)
         distinct, group_of = _unique_rows(rows)                          # sorted by label
         self.group_label = distinct[:, 0]
+        self.instances = distinct[:, 1:]                                    # every instance, related or not
         self.groups = _prefer_related(distinct[:, 1:], self.related * self.observed)  # groups × width units, -1 = none
         self.group_of = group_of.reshape(n_p, n_l)                          # (particle, label) → group
+
+    def extents(self) -> list[Optional[np.ndarray]]:
+        """Each unit's region polygon (points × 2, map frame), None for an object or a region
+        without one: what "entering" a region means (policy/path_constraints.py)."""
+        held = np.zeros(len(self.xy), dtype=int)
+        held[self._held_unit] = np.arange(len(self._held_unit))
+        extents = [self._held[i].extent for i in held]
+        return [None if e is None else np.asarray(e, float).reshape(-1, 2) for e in extents]
 
     def group_weights(self, weights: np.ndarray) -> np.ndarray:
         """Each group's share of the normalized particle weights (per label they sum to 1)."""
@@ -238,15 +248,22 @@ class Featurizer:
         self.canonical = canonical or {}
         self.layout = feature_layout(similarity.names)
         self.n_base = len(base_layout(similarity.names))
+        self._last_nodes: tuple = (None, None)
+        self._last_tree: tuple = (None, None, None)
 
     def canonical_for(self, verb: Optional[str]) -> Optional[np.ndarray]:
         row = self.canonical.get(verb if verb in self.canonical else "*")
         return None if row is None else np.asarray(row, float)
 
     def tree(self, graph: PlaceGraph, start: SdcStart) -> PathTree:
-        """Every place's shortest path from the SDC's start: one Dijkstra (the graph caches it)."""
-        _, pred = graph.tree(start.place)
-        return PathTree(graph.xy, pred, graph.index[start.place], start.heading)
+        """Every place's shortest path from the SDC's start: one Dijkstra (the graph caches it),
+        the tree kept for the last graph and start asked about."""
+        graph_, start_, tree = self._last_tree
+        if graph_ is not graph or start_ != start:
+            _, pred = graph.tree(start.place)
+            tree = PathTree(graph.xy, pred, graph.index[start.place], start.heading)
+            self._last_tree = (graph, start, tree)
+        return tree
 
     def path_features(self, graph: PlaceGraph, start: SdcStart, end: str) -> tuple[np.ndarray, np.ndarray, float]:
         """Path features of the SDC-start→end shortest path, its polyline and final heading."""
@@ -265,7 +282,7 @@ class Featurizer:
     def particle_landmarks(self, distribution: MapDistribution, graph: PlaceGraph, sdc: SDC, start: SdcStart,
                            end: str) -> tuple[list[str], np.ndarray]:
         """The landmark features of the path ending at `end` in every particle: labels, particles × labels × f."""
-        labels, nodes = self._nodes(distribution)
+        labels, nodes = self.landmark_nodes(distribution)
         tree, at = self.tree(graph, start), np.array([graph.index[end]])
         choice, end_d2 = _nearest(_end_distances2(tree, at, nodes), nodes.groups)
         per_group = self._pair_features(tree, at, self._path_vectors(tree, at), nodes,
@@ -273,9 +290,13 @@ class Featurizer:
                                         tree.project(nodes.xy), choice, end_d2)
         return labels, np.stack([v[:, 0] for v in per_group], axis=1)[nodes.group_of]
 
-    def _nodes(self, distribution):
-        labels = landmark_labels(distribution)
-        return labels, _Nodes(distribution, labels)
+    def landmark_nodes(self, distribution: MapDistribution) -> tuple[list[str], LandmarkNodes]:
+        """The distribution's labels and landmark nodes, kept for the last distribution asked
+        about (its features and its clause features read the same ones)."""
+        if self._last_nodes[0] is not distribution:
+            labels = landmark_labels(distribution)
+            self._last_nodes = (distribution, (labels, LandmarkNodes(distribution, labels)))
+        return self._last_nodes[1]
 
     def __call__(self, candidates: list[Candidate], distribution: MapDistribution, graph: PlaceGraph,
                  sdc: SDC, start: SdcStart, k: int = 2) -> np.ndarray:
@@ -298,7 +319,7 @@ class Featurizer:
         robot = distribution.places.visited
         if start.place not in graph.index:
             start = SdcStart(robot, start.heading)
-        labels, nodes = self._nodes(distribution)
+        labels, nodes = self.landmark_nodes(distribution)
         n_l, n_sim, n_lm = len(labels), len(self.similarity.names), len(LANDMARK_FEATURES)
         canon = self.canonical_for(sdc.verb)
         ends = sorted({c.target or robot for c in candidates})
@@ -364,7 +385,7 @@ class Featurizer:
                 len(lm_stop), len(STOP_LANDMARK) * n_sim)
         return F.reshape(len(candidates), -1)
 
-    def _landmark_moments(self, tree: PathTree, at: np.ndarray, paths: np.ndarray, nodes: _Nodes,
+    def _landmark_moments(self, tree: PathTree, at: np.ndarray, paths: np.ndarray, nodes: LandmarkNodes,
                           weights: np.ndarray, here: Optional[int], needs_ground: bool, k: int) -> np.ndarray:
         """The K moments of the landmark features per (path end, label) over the particles (Eq.
         6.3-6.5): ends (+ the stop's gated copy of end `here`, last) × labels × K × f.
@@ -419,7 +440,7 @@ class Featurizer:
             raw[:, LANDMARK_FEATURES.index(name)] = raw[:, LANDMARK_FEATURES.index(like)]
         return central_moments(raw).transpose(3, 2, 0, 1)     # ends × labels × K × f
 
-    def _unit_constants(self, nodes: _Nodes, needs_ground: bool) -> dict[str, np.ndarray]:
+    def _unit_constants(self, nodes: LandmarkNodes, needs_ground: bool) -> dict[str, np.ndarray]:
         """The landmark features that depend on the grounded unit alone, per unit."""
         # §7.3's failure closed: a landmark whose relation ground is only hypothesized is not "all observed"
         return {"has_landmark": np.ones(len(nodes.xy)), "missing_landmark": np.zeros(len(nodes.xy)),
@@ -428,7 +449,7 @@ class Featurizer:
                 "relation_ground_observed": nodes.ground_observed,
                 "all_observed": nodes.observed * nodes.ground_observed if needs_ground else nodes.observed}
 
-    def _pair_features(self, tree: PathTree, at: np.ndarray, paths: np.ndarray, nodes: _Nodes, consts: dict,
+    def _pair_features(self, tree: PathTree, at: np.ndarray, paths: np.ndarray, nodes: LandmarkNodes, consts: dict,
                        projection, choice: np.ndarray, end_d2: np.ndarray, skip=()) -> list[Optional[np.ndarray]]:
         """LANDMARK_FEATURES (one groups × ends array each, None for those in `skip`) of each
         group's grounding `choice` for the paths to the places `at` (`end_d2` its squared
@@ -469,7 +490,7 @@ class Featurizer:
         return out
 
 
-def _end_distances2(tree: PathTree, at: np.ndarray, nodes: _Nodes) -> np.ndarray:
+def _end_distances2(tree: PathTree, at: np.ndarray, nodes: LandmarkNodes) -> np.ndarray:
     """Squared distances of every unit to the places `at` (units × ends), and a last row of ∞
     that a group's empty instance slot (-1) points at."""
     d2 = np.empty((len(nodes.xy) + 1, len(at)))

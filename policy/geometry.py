@@ -72,15 +72,18 @@ class PathTree:
         self.forward = cos * d[:, 0] + sin * d[:, 1]
         self.left = -sin * d[:, 0] + cos * d[:, 1]
 
-    def project(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def project(self, q: np.ndarray, signed: bool = False) -> tuple[np.ndarray, ...]:
         """For every place's path and every point of q (m×2): the arc length along the path of
         the point's closest point on it, and the distance to it (places × m). A one-point path
-        projects everything to arc length 0."""
+        projects everything to arc length 0. `signed` adds the side the point is on, seen along
+        the closest segment's heading (the start heading for a one-point path): the sine of its
+        bearing there, +1 straight left, -1 straight right (REP-103, y left)."""
         q = np.asarray(q, float).reshape(-1, 2)
         n, m = len(self.xy), len(q)
         qx, qy = q[:, 0], q[:, 1]
         arc = np.zeros((n, m))
         lateral2 = np.full((n, m), np.inf)          # squared; the root's children start their own polyline
+        side = np.zeros((n, m)) if signed else None
         cum = np.zeros(n)                           # arc length at each place along its path
         for c in self.levels:
             p = self.parent[c]
@@ -89,6 +92,7 @@ class PathTree:
             seg_len2 = np.maximum(abx * abx + aby * aby, MIN_SEGMENT2)
             seg_len = np.sqrt(seg_len2)
             rx, ry = qx - ax, qy - ay                                                 # level × m
+            cross = (abx * ry - aby * rx) / seg_len if signed else None               # signed offset from the line
             t = rx * abx
             t += ry * aby
             t /= seg_len2
@@ -101,10 +105,17 @@ class PathTree:
             before = lateral2[p]
             closer = rx < before
             lateral2[c] = np.minimum(rx, before)
+            if signed:
+                side[c] = np.where(closer, cross / np.sqrt(np.maximum(rx, MIN_SEGMENT2)), side[p])
             t *= seg_len
             t += cum[p, None]
             arc[c] = np.where(closer, t, arc[p])
             cum[c] = cum[p] + seg_len[:, 0]
         alone = self.origin == np.arange(n)
-        lateral2[alone] = (qx - self.xy[alone, 0, None]) ** 2 + (qy - self.xy[alone, 1, None]) ** 2
-        return arc, np.sqrt(lateral2)
+        dx, dy = qx - self.xy[alone, 0, None], qy - self.xy[alone, 1, None]
+        lateral2[alone] = dx ** 2 + dy ** 2
+        if not signed:
+            return arc, np.sqrt(lateral2)
+        left = np.cos(self.heading) * dy - np.sin(self.heading) * dx
+        side[alone] = left / np.sqrt(np.maximum(lateral2[alone], MIN_SEGMENT2))
+        return arc, np.sqrt(lateral2), np.clip(side, -1.0, 1.0)

@@ -4,7 +4,8 @@ W has one shared block and one block per word of the training vocabulary (the SD
 relation and navigation relation): an SDC's cost uses the shared block plus the blocks of
 its words, so each word learns its own weights and an unseen word falls back to the shared
 ones (§4.5.2 ablates verbs and relations). The file carries a version, the feature layout
-and the vocabulary, and refuses to load when they do not match the code.
+and the vocabulary, and refuses to load when they do not match the code, except that a file
+without the clause columns (policy/clauses.py) loads with zero weight on them.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numpy as np
 from bridge.messages import SDC
 
 from .belief import moment_layout
+from .clauses import clause_layout
 from .features import PATH_FEATURES, feature_layout
 from .confirmation import CONFIRMATION_FEATURES
 from .history import HISTORY_FEATURES
@@ -46,6 +48,8 @@ class Model:
         self.moments = int(moments)
         self.layout = (moment_layout(feature_layout(self.similarity_names), self.moments) + list(HISTORY_FEATURES)
                        + list(CONFIRMATION_FEATURES))   # appended columns: policy/history.py, policy/confirmation.py
+        self.n_fixed = len(self.layout)                 # the columns every model file has
+        self.layout += clause_layout(self.moments)      # and those a file may lack (policy/clauses.py)
         self.vocabulary = [SHARED, *[w for w in vocabulary if w != SHARED]]
         self.block = {w: i for i, w in enumerate(self.vocabulary)}
         shape = (len(self.vocabulary), len(self.layout))
@@ -65,6 +69,7 @@ class Model:
             "combinations": lambda n: "*sim_" in n,
             "stop": lambda n: n.split(":", 1)[1].startswith("stop"),
             "history": lambda n: n in HISTORY_FEATURES,
+            "clauses": lambda n: n in self.layout[self.n_fixed:],
         }
         unknown = [a for a in ablate if a not in groups and a not in ("verbs", "relations")]
         if unknown:
@@ -88,8 +93,14 @@ class Model:
         return self.weights[list(blocks)].sum(axis=0)
 
     def costs(self, F: np.ndarray, blocks: Sequence[int]) -> np.ndarray:
-        """c(x, a, S_t) = W·F_a for every action (Eq. 6.9)."""
-        return (F * self.mask) @ self.effective(blocks)
+        """c(x, a, S_t) = W·F_a for every action (Eq. 6.9). With no weight on the clause columns
+        the product is taken over the other columns alone, the very sum a model file without
+        them computed, so such a model's decisions are exactly what they were."""
+        w = self.effective(blocks)
+        n = self.n_fixed
+        if not w[n:].any():
+            return (F[:, :n] * self.mask[:n]) @ w[:n]
+        return (F * self.mask) @ w
 
     # ------------------------------------------------------------------ file
     def to_dict(self) -> dict:
@@ -129,6 +140,8 @@ class Model:
                     canonical=data.get("canonical"), provenance=data.get("provenance"),
                     ablate=data.get("ablate", ()))
         stored = data.get("feature_layout") or []
+        if stored == model.layout[:model.n_fixed]:
+            stored = model.layout           # a file from before the clause columns: they weigh 0
         if stored != model.layout:
             missing = [n for n in model.layout if n not in stored]
             extra = [n for n in stored if n not in model.layout]
@@ -139,7 +152,8 @@ class Model:
         if sorted(weights) != sorted(model.vocabulary):
             raise ModelError(f"{path}: weights do not cover the vocabulary")
         for word, row in weights.items():
-            if len(row) != len(model.layout):
-                raise ModelError(f"{path}: weights[{word!r}] has {len(row)} entries, the layout has {len(model.layout)}")
-            model.weights[model.block[word]] = row
+            if len(row) != len(data["feature_layout"]):
+                raise ModelError(f"{path}: weights[{word!r}] has {len(row)} entries, the layout has "
+                                 f"{len(data['feature_layout'])}")
+            model.weights[model.block[word], :len(row)] = row
         return model

@@ -125,7 +125,8 @@ class PolicyPeer:
                         for c, cost in decision.ranked(int(self.config["top_alternatives"]) + 1)[1:]]
         self.peer.status("decision", command_id=parse.command_id, sdc=self.sdc + 1, of=len(parse.sdcs),
                          kind=action.kind, target=action.target, landmark=action.landmark,
-                         cost=round(action.cost, 4), alternatives=alternatives, decisions=self.decisions,
+                         cost=round(action.cost, 4), final_heading=action.final_heading,
+                         alternatives=alternatives, decisions=self.decisions,
                          observation_seq=d.observation_seq)
         if action.kind != "stop":
             self._wait("action_done")

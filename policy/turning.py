@@ -1,0 +1,86 @@
+"""Where the robot faces when a clause ends: turning in place (docs/contracts.md `heading`, `final_heading`).
+
+"Turn left", "turn around", "face the easel": a clause's stop may end facing left, right, back
+or ahead of the robot's current heading, which is the heading of its last move in this clause,
+or the clause's start heading while it has not moved (a turned heading, after a turn in
+place). The stop then carries that heading on the wire (`Action.final_heading`, map frame), and
+the next clause's features start from it (`SdcStart.heading`, thesis Fig. 3.8). A clause whose
+verb faces a landmark ("face the easel") and names no heading ends facing the grounded
+landmark: the particle-weighted mean bearing of its instance nearest the robot.
+
+The heading features let the learner weigh turning in place against moving: whether the
+action is a stop that turns, and how well a move's net turn from the clause's start agrees
+with the commanded turn.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Optional, Sequence
+
+import numpy as np
+
+from bridge.messages import SDC, MapDistribution
+
+from .actions import Candidate
+from .geometry import wrap
+
+HEADING_OFFSET = {"ahead": 0.0, "left": math.pi / 2, "right": -math.pi / 2, "back": math.pi}   # rad, CCW
+HEADING_FEATURES = ("heading:stop_turns", "heading:path_agreement")
+
+
+def turned(heading: float, sdc: SDC) -> Optional[float]:
+    """The heading the clause's stop ends facing, or None when the clause names no heading."""
+    if sdc.heading is None:
+        return None
+    return float(wrap(heading + HEADING_OFFSET[sdc.heading]))
+
+
+def facing(distribution: MapDistribution, label: str) -> Optional[float]:
+    """The mean bearing from the robot to its nearest instance of `label`, over the particles
+    that hold one (weighted), or None when none does."""
+    x, y = distribution.robot.x, distribution.robot.y
+    total = np.zeros(2)
+    for particle in distribution.particles:
+        xy = [node.mean for node in particle.nodes if node.label == label]
+        if not xy:
+            continue
+        d = np.asarray(xy, float) - (x, y)
+        nearest = d[np.argmin(np.hypot(d[:, 0], d[:, 1]))]
+        norm = float(np.hypot(*nearest))
+        if norm > 1e-9:
+            total += particle.weight * nearest / norm
+    return float(math.atan2(total[1], total[0])) if np.hypot(*total) > 1e-9 else None
+
+
+def final_headings(candidates: Sequence[Candidate], sdc: SDC, heading: float, distribution: MapDistribution,
+                   facing_verbs: Sequence[str]) -> list[Optional[float]]:
+    """Per action, the heading it ends facing if it turns in place (stops only), else None."""
+    out: list[Optional[float]] = [None] * len(candidates)
+    commanded = turned(heading, sdc)
+    faces = commanded is None and sdc.verb in facing_verbs
+    bearings: dict[str, Optional[float]] = {}
+    for i, c in enumerate(candidates):
+        if c.kind != "stop":
+            continue
+        if commanded is not None:
+            out[i] = commanded
+        elif faces and c.landmark is not None:
+            if c.landmark not in bearings:
+                bearings[c.landmark] = facing(distribution, c.landmark)
+            out[i] = bearings[c.landmark]
+    return out
+
+
+def heading_features(candidates: Sequence[Candidate], sdc: SDC, net_turn: np.ndarray,
+                     headings: Sequence[Optional[float]]) -> np.ndarray:
+    """actions × HEADING_FEATURES; `net_turn` is each action's path net turn from the clause's
+    start heading (rad), `headings` what `final_headings` gave."""
+    out = np.zeros((len(candidates), len(HEADING_FEATURES)))
+    turns = np.array([h is not None for h in headings])
+    out[:, 0] = turns
+    if sdc.heading is not None:
+        moves = np.array([c.kind != "stop" for c in candidates])
+        agreement = np.cos(wrap(np.asarray(net_turn, float) - HEADING_OFFSET[sdc.heading]))
+        out[:, 1] = np.where(moves, agreement, 1.0)
+    return out
