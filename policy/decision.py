@@ -72,6 +72,9 @@ class Policy:
                  config: Optional[dict] = None):
         self.similarity = similarity or Similarity()
         self.model = load_model(model, self.similarity)
+        if self.model.similarity_names != self.similarity.names:
+            raise ValueError(f"the model was built for similarity features {list(self.model.similarity_names)}, "
+                             f"the policy's similarity gives {list(self.similarity.names)}")
         self.config = config or settings("features")
         if int(self.config.get("moments", self.model.moments)) != self.model.moments:
             raise ValueError(f"the model has K={self.model.moments} moments, configs/policy.yaml asks for "

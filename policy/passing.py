@@ -66,8 +66,9 @@ def ordinal_features(a: Along, ordinal: int, side_sign: float, radius: float, to
                      reach: float) -> dict[str, np.ndarray]:
     """ORDINAL_FEATURES per group and end. `at`: the ordinal-th passed instance (the last one
     for -1) is within `near` of the path's end; `deficit`: the share of the count still to pass
-    (for "the last": 1 while none is passed or another lies ahead of the end, within `reach`
-    along its heading); `beyond`: the instance was passed and left behind."""
+    (for "the last": 1 while none is passed or another lies ahead of the end, more than
+    `tolerance` and at most `reach` along its heading); `beyond`: the instance was passed and
+    left behind."""
     hit = passed(a, radius, tolerance, side_sign)
     n = hit.sum(axis=-1)
     order = np.argsort(np.where(hit, a.arc, np.inf), axis=-1, kind="stable")
@@ -82,7 +83,7 @@ def ordinal_features(a: Along, ordinal: int, side_sign: float, radius: float, to
         beside = np.abs(a.across) < radius
         if side_sign:
             beside &= a.across * side_sign > 0
-        ahead = (a.valid & (a.ahead > near) & (a.ahead <= reach) & beside).any(axis=-1)
+        ahead = (a.valid & (a.ahead > tolerance) & (a.ahead <= reach) & beside).any(axis=-1)
         deficit = (~exists | ahead).astype(float)
     chosen = np.take_along_axis(order, pick[..., None], axis=-1)
     close = np.take_along_axis(a.end_distance, chosen, axis=-1)[..., 0] < near

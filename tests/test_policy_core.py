@@ -239,3 +239,8 @@ def test_prepare_computes_the_words_similarity_before_the_first_decision():
     asked.clear()
     policy.decide(sdcs, 0, d)
     assert asked == []                    # the decision found every pair it needed cached
+
+
+def test_a_model_built_for_other_similarity_features_is_refused():
+    with pytest.raises(ValueError, match="similarity features"):
+        Policy(Model(["exact"]), similarity=EXACT)
