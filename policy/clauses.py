@@ -55,6 +55,7 @@ class ClauseFeaturizer:
         self.constraints = ConstraintFeatures(match or language.relatedness, float(config["constraint_match"]),
                                               featurizer.through_radius, featurizer.pass_radius)
         self.overlap = overlap
+        self._combined_columns: dict[int, list[int]] = {}        # K → the columns of F that OVERLAP_COMBINED names
 
     def __call__(self, candidates: Sequence[Candidate], distribution: MapDistribution, graph: PlaceGraph, sdc: SDC,
                  start: SdcStart, k: int, F: np.ndarray, headings: Sequence[Optional[float]]) -> np.ndarray:
@@ -127,7 +128,8 @@ class ClauseFeaturizer:
         for i, label in enumerate(labels, 1):
             words[i] = self.overlap(sdc.landmark, label), self.overlap(sdc.nav_landmark, label)
         out[:, :2] = words[slot]
-        names = moment_layout(self.featurizer.layout, k)
-        columns = [names.index(f"m1:{g}") for g in OVERLAP_COMBINED]
-        out[:, 2:] = F[:, columns] * out[:, :1]
+        if k not in self._combined_columns:
+            names = moment_layout(self.featurizer.layout, k)
+            self._combined_columns[k] = [names.index(f"m1:{g}") for g in OVERLAP_COMBINED]
+        out[:, 2:] = F[:, self._combined_columns[k]] * out[:, :1]
         return out

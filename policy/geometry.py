@@ -17,7 +17,7 @@ MIN_SEGMENT2 = 1e-12    # m²; floor of a segment's squared length in the projec
 
 
 def wrap(angle):
-    """Angle(s) to (-π, π]."""
+    """Angle(s) to [-π, π)."""
     return (np.asarray(angle) + np.pi) % (2 * np.pi) - np.pi
 
 

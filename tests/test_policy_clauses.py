@@ -22,6 +22,7 @@ from policy.path_constraints import inside
 from policy.settings import settings
 from policy.words import word_overlap
 from test_policy_core import EXACT, distribution, line_places, node
+from test_policy_history import edited_default_model
 
 LEFT_DOORS = [(1.5, 1.0), (3.5, 1.0), (5.5, 1.0)]
 RIGHT_DOORS = [(2.5, -1.0)]
@@ -390,13 +391,9 @@ def test_a_model_with_clause_weights_round_trips_and_costs_them(tmp_path, simila
 
 
 def test_a_model_file_with_part_of_the_clause_columns_is_refused(tmp_path):
-    data = json.loads(DEFAULT_MODEL.read_text(encoding="utf-8"))
-    data["feature_layout"] = data["feature_layout"] + clause_layout(data["moments"])[:3]
-    data["weights"] = {w: row + [0.0] * 3 for w, row in data["weights"].items()}
-    path = tmp_path / "partial.json"
-    path.write_text(json.dumps(data), encoding="utf-8")
+    partial = edited_default_model(tmp_path / "partial.json", extra=clause_layout(2)[:3])
     with pytest.raises(ModelError, match="feature layout"):
-        Model.load(path)
+        Model.load(partial)
 
 
 def test_ablating_the_clauses_masks_exactly_their_columns(similarity):

@@ -87,13 +87,18 @@ def test_the_appended_columns_follow_the_layout_and_time_inside_features(similar
     assert policy.model.layout[start:start + len(HISTORY_FEATURES)] == list(HISTORY_FEATURES)
 
 
-def test_a_model_file_without_the_history_columns_is_refused_naming_them(tmp_path):
+def edited_default_model(path, keep=None, extra=()):
+    """The shipped model file with only the columns `keep(name)` accepts, and `extra` ones (weight 0)."""
     data = json.loads(DEFAULT_MODEL.read_text(encoding="utf-8"))
-    keep = [i for i, n in enumerate(data["feature_layout"]) if n not in HISTORY_FEATURES]   # a file from before
-    data["feature_layout"] = [data["feature_layout"][i] for i in keep]
-    data["weights"] = {w: [row[i] for i in keep] for w, row in data["weights"].items()}
-    old = tmp_path / "old.json"
-    old.write_text(json.dumps(data), encoding="utf-8")
+    columns = [i for i, n in enumerate(data["feature_layout"]) if keep is None or keep(n)]
+    data["feature_layout"] = [data["feature_layout"][i] for i in columns] + list(extra)
+    data["weights"] = {w: [row[i] for i in columns] + [0.0] * len(extra) for w, row in data["weights"].items()}
+    path.write_text(json.dumps(data), encoding="utf-8")
+    return path
+
+
+def test_a_model_file_without_the_history_columns_is_refused_naming_them(tmp_path):
+    old = edited_default_model(tmp_path / "old.json", keep=lambda n: n not in HISTORY_FEATURES)   # a file from before
     with pytest.raises(ModelError, match="history:end_visits"):
         Model.load(old)
 
