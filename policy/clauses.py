@@ -99,7 +99,8 @@ class ClauseFeaturizer:
                     sdc.constraints, labels, nodes, a, tree, at, weights / weights.sum(), k)[:, :, None, :]
             if door_distance:
                 m = self.constraints.label_weights("door", labels)[nodes.group_label]
-                count = passed(a, self.count_radius, self.featurizer.through_radius).sum(axis=-1) * m[:, None]          # groups × ends
+                count = a.of_groups(passed(a, self.count_radius, self.featurizer.through_radius)).sum(axis=-1).T
+                count = count * m[:, None]                                              # groups × ends
                 doors = grouped_moments(count, group_weights, nodes.group_label, len(labels), 1)[0].sum(axis=0)
         out = np.zeros((len(candidates), len(clause_layout(k))))
         out[:, :k * n_b] = belief[:, :, slot, end_of].transpose(2, 0, 1).reshape(len(candidates), k * n_b)

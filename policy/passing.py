@@ -9,8 +9,9 @@ closest segment says. A particle that holds fewer instances
 along a path than the ordinal asks for lacks the instance still to come (a door not yet seen),
 which the count deficit states; a particle whose mapper hypothesized it has it ahead.
 
-Arrays are groups × ends × instance slots, a group being the particles that hold the same
-instances of one label (`LandmarkNodes`), so the moments are taken per label over groups.
+The geometry is computed once per distinct instance (unit) and end, and gathered into the
+instance slots of each group, a group being the particles that hold the same instances of one
+label (`LandmarkNodes`), so the moments are taken per label over groups.
 """
 
 from __future__ import annotations
@@ -30,9 +31,11 @@ SIDE_SIGN = {None: 0.0, "left": 1.0, "right": -1.0}
 
 @dataclass
 class Along:
-    """Every group's instances relative to every end's path: groups × ends × slots."""
+    """Every instance (unit) relative to every end's path, ends × (units + 1), the last column
+    standing for an empty instance slot (never passed, nearest to nothing, on no side); and
+    each group's instances as unit columns (`units`, groups × slots)."""
 
-    valid: np.ndarray          # the slot holds an instance (groups × 1 × slots)
+    units: np.ndarray          # groups × slots: a unit, or the empty column
     arc: np.ndarray            # m along the path to the instance's closest point
     lateral: np.ndarray        # m from the path
     side: np.ndarray           # sine of its bearing from the path, + left
@@ -41,37 +44,50 @@ class Along:
     ahead: np.ndarray          # m ahead of the end along the end's heading
     across: np.ndarray         # m left of that heading line (signed)
 
+    def of_groups(self, values: np.ndarray) -> np.ndarray:
+        """A per-unit array (ends × units + 1) for every group's instance slots: ends × groups × slots."""
+        return values[:, self.units]
+
+    def at_slot(self, values: np.ndarray, slot: np.ndarray) -> np.ndarray:
+        """A per-unit array at each group's instance `slot` (ends × groups): ends × groups."""
+        unit = self.units[np.arange(len(self.units))[None, :], slot]
+        return np.take_along_axis(values, unit, axis=1)
+
 
 def along(tree: PathTree, at: np.ndarray, nodes: LandmarkNodes) -> Along:
-    """Project every instance of every group onto the paths to the places `at`."""
-    units = nodes.instances
-    u = np.maximum(units, 0)
-    arc, lateral, side = (v[at][:, u].transpose(1, 0, 2) for v in tree.project(nodes.xy, signed=True))
-    dx = nodes.x[u][:, None, :] - tree.xy[at, 0][None, :, None]
-    dy = nodes.y[u][:, None, :] - tree.xy[at, 1][None, :, None]
-    cos, sin = np.cos(tree.final_heading[at])[None, :, None], np.sin(tree.final_heading[at])[None, :, None]
-    return Along(valid=(units >= 0)[:, None, :], arc=arc, lateral=lateral, side=side,
-                 end_distance=np.hypot(dx, dy), at_end=arc >= tree.length[at][None, :, None] - BEHIND,
-                 ahead=cos * dx + sin * dy, across=cos * dy - sin * dx)
+    """Project every instance onto the paths to the places `at`."""
+    n = len(nodes.xy)
+
+    def with_empty(values: np.ndarray, empty) -> np.ndarray:
+        return np.concatenate([values, np.full((len(values), 1), empty, dtype=values.dtype)], axis=1)
+
+    arc, lateral, side = (v[at] for v in tree.project(nodes.xy, signed=True))
+    dx, dy = nodes.x[None, :] - tree.xy[at, 0][:, None], nodes.y[None, :] - tree.xy[at, 1][:, None]
+    cos, sin = np.cos(tree.final_heading[at])[:, None], np.sin(tree.final_heading[at])[:, None]
+    return Along(units=np.where(nodes.instances >= 0, nodes.instances, n), arc=with_empty(arc, np.inf),
+                 lateral=with_empty(lateral, np.inf), side=with_empty(side, 0.0),
+                 end_distance=with_empty(np.hypot(dx, dy), np.inf),
+                 at_end=with_empty(arc >= tree.length[at][:, None] - BEHIND, False),
+                 ahead=with_empty(cos * dx + sin * dy, -np.inf), across=with_empty(cos * dy - sin * dx, np.inf))
 
 
 def passed(a: Along, radius: float, tolerance: float, side_sign: float = 0.0) -> np.ndarray:
-    """Which slots the path passes (groups × ends × slots): beside it, past its start, not more
-    than `tolerance` ahead of its end, and on the commanded side when one is given."""
-    out = a.valid & (a.arc > BEHIND) & (a.lateral < radius) & ~(a.at_end & (a.ahead > tolerance))
+    """Which units each path passes (ends × units + 1): beside it, past its start, not more than
+    `tolerance` ahead of its end, and on the commanded side when one is given."""
+    out = (a.arc > BEHIND) & (a.lateral < radius) & ~(a.at_end & (a.ahead > tolerance))
     return out & (a.side * side_sign > 0) if side_sign else out
 
 
 def ordinal_features(a: Along, ordinal: int, side_sign: float, radius: float, tolerance: float, near: float,
                      reach: float) -> dict[str, np.ndarray]:
-    """ORDINAL_FEATURES per group and end. `at`: the ordinal-th passed instance (the last one
-    for -1) is within `near` of the path's end; `deficit`: the share of the count still to pass
-    (for "the last": 1 while none is passed or another lies ahead of the end, more than
-    `tolerance` and at most `reach` along its heading); `beyond`: the instance was passed and
-    left behind."""
-    hit = passed(a, radius, tolerance, side_sign)
+    """ORDINAL_FEATURES per group and end (groups × ends). `at`: the ordinal-th passed instance
+    (the last one for -1) is within `near` of the path's end; `deficit`: the share of the count
+    still to pass (for "the last": 1 while none is passed or another lies ahead of the end,
+    more than `tolerance` and at most `reach` along its heading); `beyond`: the instance was
+    passed and left behind."""
+    hit = a.of_groups(passed(a, radius, tolerance, side_sign))
     n = hit.sum(axis=-1)
-    order = np.argsort(np.where(hit, a.arc, np.inf), axis=-1, kind="stable")
+    order = np.argsort(np.where(hit, a.of_groups(a.arc), np.inf), axis=-1, kind="stable")
     if ordinal > 0:
         exists = n >= ordinal
         pick = np.full(n.shape, min(ordinal - 1, order.shape[-1] - 1))
@@ -83,17 +99,24 @@ def ordinal_features(a: Along, ordinal: int, side_sign: float, radius: float, to
         beside = np.abs(a.across) < radius
         if side_sign:
             beside &= a.across * side_sign > 0
-        ahead = (a.valid & (a.ahead > tolerance) & (a.ahead <= reach) & beside).any(axis=-1)
+        ahead = a.of_groups((a.ahead > tolerance) & (a.ahead <= reach) & beside).any(axis=-1)
         deficit = (~exists | ahead).astype(float)
-    chosen = np.take_along_axis(order, pick[..., None], axis=-1)
-    close = np.take_along_axis(a.end_distance, chosen, axis=-1)[..., 0] < near
-    return {"ordinal:at": (exists & close & ~ahead).astype(float), "ordinal:deficit": deficit,
-            "ordinal:beyond": (exists & ~close & ~ahead).astype(float)}
+    chosen = np.take_along_axis(order, pick[..., None], axis=-1)[..., 0]
+    close = a.at_slot(a.end_distance, chosen) < near
+    values = {"ordinal:at": exists & close & ~ahead, "ordinal:deficit": deficit,
+              "ordinal:beyond": exists & ~close & ~ahead}
+    return {name: v.astype(float).T for name, v in values.items()}
+
+
+def nearest_slot(a: Along, distance: np.ndarray) -> np.ndarray:
+    """Each group's instance slot nearest by a per-unit `distance` (ends × groups); slot 0, the
+    empty one, for a group with no instance."""
+    return np.argmin(a.of_groups(distance), axis=-1)
 
 
 def side_features(a: Along, side_sign: float) -> dict[str, np.ndarray]:
-    """SIDE_FEATURES per group and end: the side of the path the label's instance nearest the
-    path's end (the action's grounding, §3.4) is on, and its agreement with the commanded side."""
-    nearest = np.argmin(np.where(a.valid, a.end_distance, np.inf), axis=-1)[..., None]
-    signed = np.where(a.valid.any(axis=-1), np.take_along_axis(a.side, nearest, axis=-1)[..., 0], 0.0)
+    """SIDE_FEATURES per group and end (groups × ends): the side of the path the label's
+    instance nearest the path's end (the action's grounding, §3.4) is on, and its agreement with
+    the commanded side."""
+    signed = a.at_slot(a.side, nearest_slot(a, a.end_distance)).T
     return {"side:signed": signed, "side:agreement": signed * side_sign}

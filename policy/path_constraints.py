@@ -23,7 +23,7 @@ from bridge.messages import PathConstraint
 from .belief import grouped_moments
 from .features import LandmarkNodes
 from .geometry import PathTree
-from .passing import SIDE_SIGN, Along
+from .passing import SIDE_SIGN, Along, nearest_slot
 
 CONSTRAINT_FEATURES = ("avoid:enters", "avoid:near", "visit:enters", "visit:near", "keep_side:agreement")
 
@@ -78,16 +78,14 @@ class ConstraintFeatures:
             if not m.any():
                 continue
             if polygons is None:
-                polygons = entered_on_path(tree, nodes.extents())[at]               # ends × units
-            group_m = m[nodes.group_label][:, None]                                # groups × 1
-            units = np.maximum(nodes.instances, 0)
-            region = polygons[:, units].transpose(1, 0, 2)                          # groups × ends × slots
-            enters = a.valid & (region | (a.lateral < self.through))
-            near = a.valid & (enters | (a.lateral < self.pass_radius))
-            closest = np.argmin(np.where(a.valid, a.lateral, np.inf), axis=-1)[..., None]
-            beside = np.take_along_axis(np.where(near, a.side, 0.0), closest, axis=-1)[..., 0]
-            per_group = {"enters": enters.any(axis=-1) * group_m, "near": near.any(axis=-1) * group_m,
-                         "side": beside * group_m}
+                entered = entered_on_path(tree, nodes.extents())[at]                       # ends × units
+                polygons = np.concatenate([entered, np.zeros((len(at), 1), dtype=bool)], axis=1)
+            group_m = m[nodes.group_label][:, None]                                        # groups × 1
+            enters = polygons | (a.lateral < self.through)                                 # ends × units + 1
+            near = enters | (a.lateral < self.pass_radius)
+            beside = a.at_slot(np.where(near, a.side, 0.0), nearest_slot(a, a.lateral))      # ends × groups
+            per_group = {"enters": a.of_groups(enters).any(axis=-1).T * group_m,
+                         "near": a.of_groups(near).any(axis=-1).T * group_m, "side": beside.T * group_m}
             per_particle = {name: self._strongest(v, nodes) for name, v in per_group.items()}
             if constraint.side is not None:
                 flip = -1.0 if constraint.negated else 1.0
