@@ -112,3 +112,25 @@ def test_an_observation_the_mapper_refuses_is_skipped_not_fatal(policy, monkeypa
                          observer=drive_onto_the_cone)
     assert result.rejected and "detection" in result.rejected[0]
     assert result.decisions >= 2                      # it decided again after the refused observation
+
+
+def test_a_stop_with_a_heading_turns_the_robot_in_place(policy, corpus):
+    """"turn left" alone: the stop carries final_heading and the simulated robot turns to it."""
+    import math
+
+    from bridge.messages import SDC, Annotations, Parse
+
+    world = corpus.world
+    parse = Parse(command_id="turn", text="turn left", sdcs=[SDC(verb="turn", heading="left")],
+                  annotations=Annotations(command_id="turn"))
+
+    def stop_at_once(decision, distribution, k, robot):
+        return next(i for i, c in enumerate(decision.candidates) if c.kind == "stop")
+
+    result = run_episode(world, parse.text, policy, seed=0, parse=parse, observer=stop_at_once, noise=False)
+    stop = result.steps[-1].action
+    assert stop.kind == "stop" and stop.final_heading is not None
+    expected = math.atan2(math.sin(world.robot[2] + math.pi / 2), math.cos(world.robot[2] + math.pi / 2))
+    assert math.isclose(stop.final_heading, expected, abs_tol=1e-9)
+    assert math.isclose(math.remainder(result.end_pose[2] - expected, 2 * math.pi), 0.0, abs_tol=1e-6)
+    assert result.end_pose[:2] == pytest.approx(world.robot[:2]) and result.end_event == "arrived"

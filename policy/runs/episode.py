@@ -87,7 +87,8 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
         steps.append(Step(action, distribution if keep else None, tuple(robot.pose)))
         if action.kind == "stop":
             k += 1
-            continue
+            if action.final_heading is None:
+                continue                        # a stop that turns in place still reports what it sees
         for observation in robot.execute(action):
             fold(mapper.fold_observation, observation, f"observation {observation.seq}")
         distribution = mapper.distribution()
