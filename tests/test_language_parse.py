@@ -24,13 +24,13 @@ def test_the_gold_covers_every_corpus_direction():
 
 @pytest.mark.parametrize("gold", CORPUS, ids=[f"{g.group}-{i}" for i, g in enumerate(CORPUS)])
 def test_corpus_direction_parses_to_its_gold(gold):
-    assert tuple(parse(gold.text)) == gold.sdcs
+    assert gold.view(parse(gold.text)) == gold.view(gold.sdcs)
 
 
 @pytest.mark.parametrize("gold", USER, ids=[f"{g.group}-{i}" for i, g in enumerate(USER)])
 def test_user_phrasing_parses_to_its_gold(gold):
-    """Reordered clauses, "until you see", numbers, synonyms, politeness (issue 4)."""
-    assert tuple(parse(gold.text)) == gold.sdcs
+    """Reordered clauses, "until you see", numbers, synonyms, politeness."""
+    assert gold.view(parse(gold.text)) == gold.view(gold.sdcs)
 
 
 def test_navigation_landmark_of_the_issue_example():
