@@ -3,8 +3,8 @@
 # lower-case token sequences; matching is longest-first. Keys map to the normalized term.
 
 # Words dropped wherever they stand in a clause.
-filler_words: [please, kindly, just, simply, now, okay, ok, so, also, hey, um, uh, again, quickly, slowly,
-               carefully, immediately, directly]
+filler_words: [please, kindly, just, simply, now, okay, ok, also, hey, um, uh, again, immediately, directly,
+               instead, there, here, actually, basically, really]
 
 # Phrases dropped at the start of a clause (politeness, sequencing).
 filler_prefixes:
@@ -33,12 +33,35 @@ filler_prefixes:
   - lastly
   - afterwards
   - after that
+  - from where you are
+  - from where you stand
+  - make sure to
+  - make sure you
+  - be sure to
+  - try to
+  - remember to
+  - you are going to
+  - you are gonna
+  - you want to
+  - you
+  - all the way
+  - you are
+  - you will be
 
 # Phrases dropped at the end of a clause.
-filler_suffixes: [thanks, thank you, for me, if you can, if you could]
+filler_suffixes: [thanks, thank you, for me, if you can, if you could, all the way, from here, from there, right away,
+                  right now]
 
-# Clause separators besides , ; . ! ? (thesis §3.1: directions are sequential).
-clause_separators: [and then, then, and, after that, afterwards]
+# Clause separators besides , ; . ! ? (thesis §3.1: directions are sequential). "but" also
+# says that a constraint after it belongs to the clause before (docs/contracts.md).
+clause_separators: [and then, then, and, after that, afterwards, but, but then, so that, so]
+
+# Words that open a clause of their own and stay in it: what follows them goes with the
+# clause they are said with ("... while staying left of the building", "without going
+# through the lobby"; thesis Ch. 8 action constraints).
+clause_openers: [while, whilst, without, avoiding, staying, keeping, remaining]
+# Of those, the markers dropped once the clause is cut ("while you drive to the car").
+subordinate_markers: [while, whilst]
 
 # Contractions and spelling variants rewritten before matching.
 rewrites:
@@ -53,6 +76,18 @@ rewrites:
   thru: through
   metres: meters
   metre: meter
+  "don't": do not
+  dont: do not
+  "doesn't": does not
+  "shouldn't": should not
+  "mustn't": must not
+  "won't": will not
+  "there's": there is
+  "you've": you have
+  lefthand: left hand
+  righthand: right hand
+  uturn: u turn
+  fwd: forward
 
 # Verb phrase → normalized verb (thesis Table 3.2).
 verbs:
@@ -66,6 +101,9 @@ verbs:
   bear right: turn right
   veer right: turn right
   go right: turn right
+  keep right: turn right
+  keep to the right: turn right
+  stay right: turn right
   turn left: turn left
   turn to the left: turn left
   turn to your left: turn left
@@ -76,12 +114,26 @@ verbs:
   bear left: turn left
   veer left: turn left
   go left: turn left
+  keep left: turn left
+  keep to the left: turn left
+  stay left: turn left
   turn around: turn around
   turn back: turn around
+  make a 180: turn around
+  do a 180: turn around
   make a u turn: turn around
   do a u turn: turn around
   turn: turn
-  face: turn
+  rotate: turn
+  rotate around: turn around
+  spin around: turn around
+  face: face
+  facing: face
+  turn to face: face
+  turn so you face: face
+  turn so that you face: face
+  turn so you are facing: face
+  turn so that you are facing: face
   go straight: go straight
   go straight ahead: go straight
   go forward: go straight
@@ -97,6 +149,14 @@ verbs:
   continue forward: go straight
   keep going straight: go straight
   keep straight: go straight
+  keep going forward: go straight
+  keep walking straight: go straight
+  keep walking forward: go straight
+  continue straight ahead: go straight
+  walk straight ahead: go straight
+  head straight ahead: go straight
+  move ahead: go straight
+  step forward: go straight
   go: go
   go back: go
   walk: go
@@ -108,19 +168,71 @@ verbs:
   proceed: go
   continue: go
   keep going: go
+  keep walking: go
+  keep moving: go
+  keep heading: go
+  keep driving: go
+  continue walking: go
+  continue on: go
+  carry on: go
+  go on: go
+  walk on: go
   travel: go
   navigate: go
+  make your way: go
+  make: go
   come: go
   get: go
   enter: go
+  exit: go
+  leave: go
+  take: go
   approach: go
   reach: go
   find: go
+  see: go
+  hit: go
   pass: go
   cross: go
   follow: go
   stop: go
+  halt: go
   arrive: go
+  going: go
+  walking: go
+  heading: go
+  moving: go
+  driving: go
+  navigating: go
+  traveling: go
+  travelling: go
+  proceeding: go
+  passing: go
+  crossing: go
+  entering: go
+  sneak: go
+  creep: go
+  tiptoe: go
+  hurry: go
+  hurry up: go
+  rush: go
+  run: go
+  race: go
+  dash: go
+  sprint: go
+
+# Verbs that say how to go as well (thesis Ch. 8 navigation modes).
+verb_modes:
+  sneak: covertly
+  creep: covertly
+  tiptoe: covertly
+  hurry: quickly
+  hurry up: quickly
+  rush: quickly
+  run: quickly
+  race: quickly
+  dash: quickly
+  sprint: quickly
 
 # Verbs that carry their spatial relation ("enter the kitchen" = go to the kitchen).
 implied_relations:
@@ -131,10 +243,29 @@ implied_relations:
   get: to
   stop: to
   arrive: to
+  halt: to
+  see: to
+  hit: to
   face: towards
+  facing: towards
+  turn to face: towards
+  turn so you face: towards
+  turn so that you face: towards
+  turn so you are facing: towards
+  turn so that you are facing: towards
   pass: past
+  passing: past
   cross: through
+  crossing: through
+  entering: to
   follow: down
+  take: down
+  exit: out of
+  leave: out of
+
+# Verbs after which a relation says where the robot ends up, as after a landmark
+# ("stop by the fridge" = stop near it, not go past it).
+stop_verbs: [stop, halt, arrive]
 
 # Verbs that end a landmark phrase when a comma is missing ("go to the door turn left");
 # multi-word verb phrases ("go straight") always do.
@@ -148,6 +279,7 @@ relations:
   to: to
   up to: to
   over to: to
+  down to: to
   into: to
   in to: to
   onto: to
@@ -161,6 +293,11 @@ relations:
   behind: behind
   in back of: behind
   in front of: in front of
+  to the front of: in front of
+  at the front of: in front of
+  to the back of: behind
+  at the back of: behind
+  in the back of: behind
   next to: next to
   beside: next to
   besides: next to
@@ -185,6 +322,10 @@ relations:
   right of: right of
   to the right of: right of
   on the right of: right of
+  on the left side of: left of
+  to the left side of: left of
+  on the right side of: right of
+  to the right side of: right of
   until you see: to
   until you reach: to
   until you get to: to
@@ -203,6 +344,11 @@ nav_relations:
   past: after
   by: near
   at: near
+  "on": "on"
+  with: with
+  has: with
+  have: with
+  having: with
 
 # Overrides of `relations` after a verb ("go by the kitchen" = go past it).
 path_relations:
@@ -210,10 +356,29 @@ path_relations:
   in: to
   inside: to
   inside of: to
+  up: down
+  out: out of
+  out of: out of
+
+# "the end of X" after a relation that goes to it ("to", "until you reach") is the
+# relation "at the end of"; "the end" of nothing named is no landmark.
+end_of: [end of, very end of, far end of, other end of]
+end_words: [end, ends]
+# "until the hall ends" / "when the hall ends": the relation or precondition that takes
+# its place before "the end of the hall".
+ends_openers:
+  until: until the end of
+  till: until the end of
+  when: at the end of
+  where: at the end of
+  once: at the end of
 
 # Relations that only constrain the path, never a landmark's place: after a landmark they
 # start a new clause with verb `go` ("head down the hall to the lab").
 path_only_relations: [to, towards, through, past]
+# Relations that traverse their landmark: after one, "past X" goes on along the path
+# ("walk down the hall past the bathrooms") rather than placing the hall after X.
+traversal_relations: [down, through, past]
 
 # Phrases that make a clause a precondition of the next one ("at the elevator, turn left",
 # "turn left when you reach the kitchen" = go to the elevator, then turn left).
@@ -234,6 +399,14 @@ preconditions:
   when you pass: past
   after passing: past
   after: past
+  at the end of: at the end of
+  at the far end of: at the end of
+
+# Preconditions only at the start of a clause ("in the hall with the fish picture, turn left").
+opening_preconditions:
+  in: to
+  inside: to
+  once in: to
 
 # Words that open a relative clause on a landmark ("the door that is after the whiteboard").
 relative_markers:
@@ -249,26 +422,61 @@ relative_markers:
   - that
   - which
 
-# Sides after a landmark ("the first door on your left"): an SDC cannot hold them yet;
-# dropped with a warning rather than glued onto the landmark.
+# Sides after a landmark ("the first door on your left"): the side of the path it is on.
 side_phrases:
-  - on your left
-  - on your right
-  - on the left
-  - on the right
-  - to your left
-  - to your right
-  - on the left side
-  - on the right side
-  - on your left side
-  - on your right side
-  - on the left hand side
-  - on the right hand side
+  on your left: left
+  on your right: right
+  on the left: left
+  on the right: right
+  to your left: left
+  to your right: right
+  to the left: left
+  to the right: right
+  at your left: left
+  at your right: right
+  on the left side: left
+  on the right side: right
+  on your left side: left
+  on your right side: right
+  to your left side: left
+  to your right side: right
+  on the left hand side: left
+  on the right hand side: right
+  on your left hand side: left
+  on your right hand side: right
+  on the lefthand side: left
+  on the righthand side: right
+# The same before the noun ("the left door").
+side_adjectives:
+  left: left
+  right: right
+  left hand: left
+  right hand: right
+# A landmark phrase that names a turn, not a thing ("take the second left").
+turn_words:
+  left: turn left
+  right: turn right
+  left turn: turn left
+  right turn: turn right
+
+# Words that make a clause a description ("the bathroom is on your left", "the lab is the
+# second door"): the robot goes to what is described.
+copulas: [is, are, will be, should be, would be, is going to be, is located, are located, will be located, lies,
+          sits, stands, is situated, be]
+# After a copula: words that only stress ("it is right next to the sofa") and predicates
+# that place nothing ("the printer is right there").
+intensifiers: [right, just, directly]
+at_hand: [there, here, ahead, straight ahead, in front of you]
+# Noun phrases that name the listener, never a landmark ("in front of you").
+listener_words: [you, yourself]
+# Noun phrases that stand for the landmark said last ("go through it", "the second one").
+anaphora: [it, them, one, ones, this one, that one]
 
 # Determiners and quantifiers stripped from landmark phrases.
-determiners: [the, a, an, this, that, these, those, your, my, our, its, some, any, another, other, each, every, one]
+determiners: [the, a, an, this, that, these, those, your, my, our, its, some, any, another, other, each, every,
+              very, far]
 
-# Numbers (spelled out or digits are handled the same way).
+# Numbers (spelled out or digits; "twenty five" adds up).
 numbers:
   one: 1
   two: 2
@@ -280,8 +488,36 @@ numbers:
   eight: 8
   nine: 9
   ten: 10
+  eleven: 11
+  twelve: 12
+  thirteen: 13
+  fourteen: 14
+  fifteen: 15
+  sixteen: 16
+  seventeen: 17
+  eighteen: 18
+  nineteen: 19
+  twenty: 20
+  thirty: 30
+  forty: 40
+  fifty: 50
+  sixty: 60
+  seventy: 70
+  eighty: 80
+  ninety: 90
+  a hundred: 100
+  one hundred: 100
+  hundred: 100
   a couple of: 2
+  a couple: 2
+  couple of: 2
+  a pair of: 2
   a few: 3
+  a dozen: 12
+# Tens that a following unit number adds to ("twenty five" = 25).
+tens: [twenty, thirty, forty, fifty, sixty, seventy, eighty, ninety]
+# Ordinals; digits with st/nd/rd/th ("3rd") are read the same way. "next" is the first met
+# from where the clause starts; "last" and "final" are -1 (docs/contracts.md).
 ordinals:
   first: 1
   second: 2
@@ -293,19 +529,95 @@ ordinals:
   eighth: 8
   ninth: 9
   tenth: 10
+  eleventh: 11
+  twelfth: 12
   next: 1
   last: -1
+  final: -1
+  very last: -1
 # "turn left twice" repeats a clause; more repeats than this are refused as a likely typo.
 repeats:
   once: 1
   twice: 2
   thrice: 3
 max_repeats: 4
-# Distances ("go three meters forward") are not part of an SDC: dropped with a warning.
-distance_units: [meter, meters, m, foot, feet, ft, step, steps, yard, yards, block, blocks]
+# Distances: a number and a unit ("5 meters", "ten feet", "two blocks"): metric ones in
+# metres (unit m, value times the factor), counted ones as counts of what is passed
+# (docs/contracts.md). "a"/"an" counts 1 before a unit that is never a landmark.
+distance_units:
+  meter: [m, 1.0]
+  meters: [m, 1.0]
+  m: [m, 1.0]
+  kilometer: [m, 1000.0]
+  kilometers: [m, 1000.0]
+  km: [m, 1000.0]
+  foot: [m, 0.3048]
+  feet: [m, 0.3048]
+  ft: [m, 0.3048]
+  yard: [m, 0.9144]
+  yards: [m, 0.9144]
+  yd: [m, 0.9144]
+  yds: [m, 0.9144]
+  step: [m, 0.75]      # a walking step
+  steps: [m, 0.75]
+  pace: [m, 0.75]
+  paces: [m, 0.75]
+  block: [block, 1]
+  blocks: [block, 1]
+  segment: [segment, 1]
+  segments: [segment, 1]
+  alley: [segment, 1]
+  alleys: [segment, 1]
+  intersection: [intersection, 1]
+  intersections: [intersection, 1]
+  junction: [intersection, 1]
+  junctions: [intersection, 1]
+  corner: [intersection, 1]
+  corners: [intersection, 1]
+  hall: [hall, 1]
+  halls: [hall, 1]
+  hallway: [hall, 1]
+  hallways: [hall, 1]
+  corridor: [hall, 1]
+  corridors: [hall, 1]
+  door: [door, 1]
+  doors: [door, 1]
+  doorway: [door, 1]
+  doorways: [door, 1]
+  place: [place, 1]
+  places: [place, 1]
+  spot: [place, 1]
+  spots: [place, 1]
+# Counted units that are also landmarks: after one of these words a count names the N-th
+# landmark passed ("go past two doors"), not a distance.
+landmark_units: [intersection, hall, door, place]
+counted_after: [past, through, by, after, beyond, pass, passing, cross, crossing]
+# Words before and after a distance that belong to it ("for about 10 feet", "two doors down").
+distance_before: [for, about, around, approximately, roughly, some, like, maybe, nearly, almost, another, over,
+                  down, along, up, only, an additional, additional, further]
+distance_after: [more, further, farther, or so, away]
+distance_between: [more, additional, extra, further]
+distance_after_at_end: [down, over, up, along]
+# Turning by an angle: the words are dropped, 180 of them turn around.
+degree_words: [degree, degrees, deg]
+around_degrees: 180
 
 # Head words that name a region rather than an object (thesis §5.2: "kitchen down the hallway").
 region_words:
+  - floor
+  - carpet
+  - rug
+  - tile
+  - tiles
+  - road
+  - street
+  - path
+  - sidewalk
+  - alley
+  - aisle
+  - grass
+  - lawn
+  - field
   - kitchen
   - kitchenette
   - hallway
@@ -336,6 +648,162 @@ region_words:
   - entrance
   - entryway
 
+# Navigation modes (thesis Ch. 8): phrases anywhere in a clause, dropped from it.
+modes:
+  quickly: quickly
+  quick: quickly
+  fast: quickly
+  rapidly: quickly
+  swiftly: quickly
+  hurriedly: quickly
+  speedily: quickly
+  in a hurry: quickly
+  asap: quickly
+  as fast as you can: quickly
+  as fast as possible: quickly
+  as quickly as you can: quickly
+  as quickly as possible: quickly
+  as soon as possible: quickly
+  at full speed: quickly
+  at top speed: quickly
+  be quick: quickly
+  covertly: covertly
+  stealthily: covertly
+  sneakily: covertly
+  secretly: covertly
+  quietly: covertly
+  silently: covertly
+  discreetly: covertly
+  unseen: covertly
+  undetected: covertly
+  without being seen: covertly
+  without being noticed: covertly
+  without being detected: covertly
+  without being spotted: covertly
+  out of sight: covertly
+  stay out of sight: covertly
+  staying out of sight: covertly
+  keep out of sight: covertly
+  keeping out of sight: covertly
+  stay hidden: covertly
+  staying hidden: covertly
+  be quiet: covertly
+  carefully: carefully
+  cautiously: carefully
+  slowly: carefully
+  gently: carefully
+  with care: carefully
+  be careful: carefully
+
+# Path constraints (thesis Ch. 8 action constraints; docs/contracts.md). A negation before
+# a verb, "avoid" or "without" says what the path must not do; its relation is the one said,
+# else the verb's own, else "near".
+negations: [do not, do not ever, never, not, you should not, you must not, please do not]
+avoid_words: [avoid, avoiding, steer clear of, steering clear of]
+keep_verbs: [stay, keep, remain, stick, staying, keeping, remaining, sticking]
+# Relations of an avoided path ("don't go into", "without going past").
+avoided_relations:
+  into: into
+  in: into
+  in to: into
+  inside: into
+  to: into
+  onto: into
+  "on": into
+  through: through
+  across: through
+  down: through
+  along: along
+  past: past
+  by: past
+  beyond: past
+  near: near
+  close to: near
+  next to: near
+  around: around
+  behind: behind
+# The relation a verb gives its object when it is avoided ("never enter the lab").
+constraint_verbs:
+  enter: into
+  entering: into
+  visit: into
+  visiting: into
+  pass: past
+  passing: past
+  cross: through
+  crossing: through
+  take: through
+  taking: through
+  use: through
+  using: through
+  approach: near
+  approaching: near
+  touch: near
+  touching: near
+  go: null
+  going: null
+  walk: null
+  walking: null
+  drive: null
+  driving: null
+  head: null
+  heading: null
+  move: null
+  moving: null
+  run: null
+  running: null
+  travel: null
+  traveling: null
+  step: null
+  stepping: null
+# After "stay"/"keep": [relation, avoided?].
+keep_relations:
+  to the left of: [left of, false]
+  left of: [left of, false]
+  on the left of: [left of, false]
+  on the left side of: [left of, false]
+  to the left side of: [left of, false]
+  to the right of: [right of, false]
+  right of: [right of, false]
+  on the right of: [right of, false]
+  on the right side of: [right of, false]
+  to the right side of: [right of, false]
+  away from: [near, true]
+  clear of: [near, true]
+  out of: [into, true]
+  "off": [into, true]
+  close to: [near, false]
+  near: [near, false]
+  next to: [near, false]
+  by: [near, false]
+  along: [along, false]
+  alongside: [along, false]
+  "on": ["on", false]
+  in: [in, false]
+  inside: [in, false]
+  within: [in, false]
+  behind: [behind, false]
+  in front of: [in front of, false]
+# Relations that only constrain the path, wherever they stand ("go around the building to
+# the car"); "along" only with an object (along a region is "down" it).
+constraint_relations:
+  around: around
+  round: around
+  via: through
+  by way of: through
+  along: along
+  alongside: along
+# Verbs that are a constraint themselves ("hug the wall").
+constraint_verbs_positive:
+  hug: along
+  hugging: along
+# "keep X on your left" / "with X on your left": the path passes X on the other side.
+side_keepers: [keep, keeping, with, having]
+# The side a constraint relation puts the path on.
+constraint_sides:
+  left of: left
+  right of: right
+
 # Behavior inference (§5.2): the constraint kind each relation places on the path.
 constraint_kinds:
   to: goal
@@ -354,7 +822,12 @@ constraint_kinds:
   left of: goal
   right of: goal
   in: goal
-# Heading a verb itself imposes (no landmark needed).
+# Where a turn with no landmark leaves the robot facing (the SDC's heading).
+turn_headings:
+  turn left: left
+  turn right: right
+  turn around: back
+# Heading a verb itself imposes (no landmark needed), for the behaviors.
 verb_headings:
   turn right: right
   turn left: left

@@ -3,8 +3,12 @@
 Annotations are what a direction says exists: one entity per landmark mention (kind
 `region` when its head word names a region) and, per clause, the navigation relation
 between the landmark and its navigation landmark plus the clause's own relation with no
-ground, which marks the landmark as that clause's goal. Behaviors are, per SDC, the
-action (its verb) and the constraints its relation and verb put on the path.
+ground, which marks the landmark as that clause's goal. A path constraint's landmark that
+the clause does not already name ("stay left of the building") is an entity with no
+relation: it exists, and is no goal. An avoided one ("don't go into the kitchen") yields
+nothing, so the mapper hypothesizes no place the robot might then head for
+(docs/contracts.md, "What a clause carries"). Behaviors are, per SDC, the action (its verb)
+and the constraints its relation and verb put on the path.
 """
 
 from __future__ import annotations
@@ -38,6 +42,12 @@ def annotations(sdcs: list[SDC], command_id: str, vocab: Vocabulary) -> Annotati
         if sdc.nav_landmark is not None and sdc.nav_relation is not None:
             relations.append(Relation(relation=sdc.nav_relation, figure=figure, ground=entity(sdc.nav_landmark)))
         relations.append(Relation(relation=sdc.relation or vocab.default_relation, figure=figure, ground=None))
+    for sdc in sdcs:
+        named = {sdc.landmark, sdc.nav_landmark}
+        for c in sdc.constraints:
+            if not c.negated and c.landmark is not None and c.landmark not in named:
+                entity(c.landmark)
+                named.add(c.landmark)
     result = Annotations(command_id=command_id, entities=entities, relations=relations)
     result.validate()
     return result

@@ -14,9 +14,10 @@ from bridge.messages import Parse
 from bridge.schema import WireError
 from bridge.session import Peer
 
+from .gold import FIELDS
 from .reading import read
 
-FIELDS = ("verb", "relation", "landmark", "nav_relation", "nav_landmark")
+EXTRA = ("ordinal", "distance", "side", "mode", "heading", "constraints")
 
 
 def configure(parser, command: str) -> None:
@@ -33,10 +34,23 @@ def table(rows: list[list[str]]) -> str:
     return "\n".join("  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip() for r in rows)
 
 
+def _cell(value) -> str:
+    """One field for the table: "-" when absent, "2 block", "not into kitchen; left of building"."""
+    if value is None or value == []:
+        return "-"
+    if isinstance(value, list):
+        return "; ".join(("not " if c.negated else "") + " ".join(filter(None, (c.relation, c.landmark)))
+                         for c in value)
+    if hasattr(value, "unit"):
+        return f"{value.value:g} {value.unit}"
+    return str(value)
+
+
 def render(parse: Parse) -> str:
     """The parse for people: one SDC per row, then entities, relations, behaviors, warnings."""
     lines = [f"direction: {parse.text}"]
-    rows = [["#", *FIELDS]] + [[str(i), *(getattr(s, f) or "-" for f in FIELDS)] for i, s in enumerate(parse.sdcs)]
+    rows = [["#", *FIELDS, *EXTRA]] + [[str(i), *(_cell(getattr(s, f)) for f in FIELDS + EXTRA)]
+                                       for i, s in enumerate(parse.sdcs)]
     lines.append(table(rows) if parse.sdcs else "no SDCs")
     labels = {e.ref: e.label for e in parse.annotations.entities}
     if parse.annotations.entities:

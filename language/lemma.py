@@ -1,4 +1,4 @@
-"""Singular lemmas of nouns, so "the doors" names the landmark "door" (issue 4, §3.1).
+"""Singular lemmas of nouns, so "the doors" names the landmark "door" (§3.1).
 
 WordNet's morphology (morphy) when WordNet is available; English suffix rules otherwise.
 """

@@ -1,27 +1,44 @@
-"""Directions → extended spatial description clauses (thesis §3.1 Eq. 3.6, §5.1 Table 5.2).
+"""Directions → extended spatial description clauses (thesis §3.1 Eq. 3.6, §5.1 Table 5.2, Ch. 8).
 
-A direction is a sequence of clauses (split on punctuation and on "and"/"then"); each
-clause is read left to right as
+A direction is cut into sentences and clauses (punctuation, "and", "then", "but"; "while",
+"without", "staying ..." open a clause of their own), and each clause is read left to right as
 
     [precondition] verb [precondition] [relation] landmark [[that is] nav_relation nav_landmark]
 
-with every phrase looked up, longest first, in the tables of configs/language.yaml.
-A landmark is whatever noun phrase stands there, determiners and counts removed and its
-head lemmatized, so a landmark need not be in any vocabulary.
+keeping what people add (docs/contracts.md, "What a clause carries"): a distance and a mode
+anywhere in it, an ordinal and a side on its landmark, a heading when it turns with no
+landmark. A description ("the bathroom is on your left", "the lab is the second door") sends
+the robot to what it describes. A clause that only constrains the path or sets a mode
+("stay left of the building", "don't go into the kitchen", "quickly") is joined to a clause
+that moves: the one it is said with, else the next, else the one before (`_attach`; the
+Tactical Behavior Specification of thesis Fig. 8.3). Every phrase is looked up, longest first,
+in configs/language.yaml; a landmark is whatever noun phrase stands there, its modifiers
+kept ("blue tiled hall"), "the picture of a fish" read as "fish picture", its head
+lemmatized, so it need not be in any vocabulary. What cannot be placed is named in warnings.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Optional
 
-from bridge.messages import SDC
+from bridge.messages import MAX_CONSTRAINTS, MAX_DISTANCE_M, MAX_ORDINAL, SDC, Distance, PathConstraint
 
+from . import amounts
 from . import text as text_mod
+from .annotate import kind_of
 from .lemma import singular
+from .spelling import corrected
 from .vocabulary import Vocabulary, load
 
 Tokens = list[str]
+OPPOSITE = {"left": "right", "right": "left"}
+
+# Where a clause that only constrains the path goes (module docstring).
+WITH_CLAUSE = "with clause"   # "..., staying left of X": the clause before in its sentence, else the next
+NEXT = "next"                 # "stay left of X; go to Y": the next clause, else the one before
+BEFORE = "before"             # "go to Y, but avoid X": the clause before
 
 
 @dataclass
@@ -33,10 +50,40 @@ class Reading:
 
 
 @dataclass
-class _Landmark:
+class Clause:
+    words: Tokens
+    sentence: int
+    opener: Optional[str] = None   # the separator that started it ("but")
+
+
+@dataclass
+class NounPhrase:
     label: Optional[str] = None
+    ordinal: Optional[int] = None
+    side: Optional[str] = None
     nav_relation: Optional[str] = None
     nav_landmark: Optional[str] = None
+    turn: Optional[str] = None     # "the second left" names a turn, not a thing
+
+
+@dataclass
+class Extras:
+    """What a clause says besides its SDC: said anywhere in it, given to its main SDC."""
+
+    mode: Optional[str] = None
+    distance: Optional[Distance] = None
+    side: Optional[str] = None
+    constraints: list[PathConstraint] = field(default_factory=list)
+
+
+@dataclass
+class Piece:
+    """One clause's reading: the SDCs it moves by, or only constraints and a mode for another."""
+
+    sdcs: list[SDC]
+    extras: Extras
+    attach: str
+    sentence: int
 
 
 def read_sdcs(direction: str, vocabulary: Optional[Vocabulary] = None) -> Reading:
@@ -44,8 +91,11 @@ def read_sdcs(direction: str, vocabulary: Optional[Vocabulary] = None) -> Readin
     vocab = vocabulary or load()
     direction = text_mod.check(direction, vocab)
     reading = Reading()
-    for clause in split_clauses(text_mod.tokens(direction, vocab), vocab):
-        reading.sdcs.extend(_clause(clean(clause, vocab, reading.warnings), vocab, reading.warnings))
+    tokens, notes = corrected(text_mod.tokens(direction, vocab), vocab)
+    reading.warnings.extend(notes)
+    reader = _Reader(vocab, reading.warnings)
+    pieces = [p for clause in split_clauses(tokens, vocab) for p in reader.pieces(clause)]
+    reading.sdcs = reader.attach(pieces)
     if not reading.sdcs:
         reading.warnings.append(
             f"no direction recognized in {_excerpt(direction)!r}: nothing to follow "
@@ -58,104 +108,523 @@ def parse(direction: str) -> list[SDC]:
     return read_sdcs(direction).sdcs
 
 
-def split_clauses(tokens: Tokens, vocab: Vocabulary) -> list[Tokens]:
-    """Cut at clause punctuation and separators ("and", "then", "and then")."""
-    clauses: list[Tokens] = [[]]
+def split_clauses(tokens: Tokens, vocab: Vocabulary) -> list[Clause]:
+    """Cut at clause punctuation and separators ("and", "then", "but"); sentences end at . ; ! ? :
+    A clause opener ("while", "without", "staying") starts a clause and stays in it."""
+    clauses = [Clause([], 0)]
+
+    def cut(sentence: int, opener: Optional[str] = None) -> None:
+        if clauses[-1].words:
+            clauses.append(Clause([], sentence, opener))
+        else:
+            clauses[-1].sentence, clauses[-1].opener = sentence, opener or clauses[-1].opener
+
     i = 0
     while i < len(tokens):
-        cut = vocab.separators.match(tokens, i)
-        if tokens[i] in text_mod.CLAUSE_PUNCTUATION or cut:
-            clauses.append([])
-            i += cut[1] if cut else 1
-            continue
-        clauses[-1].append(tokens[i])
-        i += 1
-    return [c for c in clauses if c]
-
-
-def clean(clause: Tokens, vocab: Vocabulary, warnings: list[str]) -> Tokens:
-    """Drop filler and politeness, and distances (which an SDC cannot hold)."""
-    words = [t for t in clause if t not in vocab.filler_words]
-    while cut := vocab.filler_prefixes.match(words, 0):
-        words = words[cut[1]:]
-    while cut := vocab.filler_suffixes.match_end(words):
-        words = words[:-cut[1]]
-    kept: Tokens = []
-    i = 0
-    while i < len(words):
-        count = vocab.counts.match(words, i)
-        if count and i + count[1] < len(words) and words[i + count[1]] in vocab.distance_units:
-            end = i + count[1] + 1
-            if kept and kept[-1] == "for":
-                kept.pop()
-            warnings.append(f"distance {' '.join(words[i:end])!r} is not part of an SDC; ignored")
-            i = end
-            continue
-        kept.append(words[i])
-        i += 1
-    return kept
-
-
-def _clause(words: Tokens, vocab: Vocabulary, warnings: list[str]) -> list[SDC]:
-    """The SDCs of one clause: usually one; a precondition or a second path relation adds one."""
-    if not words:
-        return []
-    repeat = 1
-    if (rep := vocab.repeats.match_end(words)) and rep[1] < len(words):
-        words, repeat = words[:-rep[1]], rep[0]
-        if repeat > vocab.max_repeats:
-            warnings.append(f"repeat count {repeat} is more than {vocab.max_repeats}; following once")
-            repeat = 1
-    out: list[SDC] = []
-    verb = implied = None
-    i = 0
-    if not _precondition_at(words, 0, vocab):
-        if got := vocab.verbs.match(words, 0):
-            verb, i = got[0], got[1]
-            implied = vocab.implied_relations.get(" ".join(words[:i]))
-    relation = None
-    pre = _precondition_at(words, i, vocab)
-    if pre and implied and pre[1] == 1:  # "stop at the printer": "at" is the verb's own relation
-        relation, i, pre = implied, i + 1, None
-    if pre:
-        landmark, i = _landmark_phrase(words, i + pre[1], vocab, warnings)
-        if landmark.label:
-            out.append(SDC("go", pre[0], landmark.label, landmark.nav_relation, landmark.nav_landmark))
-        if verb is None:  # "at the elevator turn left": the rest is the clause proper
-            return out + _clause(words[i:], vocab, warnings)
-    if relation is None and (got := vocab.path_relations.match(words, i)):
-        relation, i = got[0], i + got[1]
-    landmark, i = _landmark_phrase(words, i, vocab, warnings)
-    if landmark.label is None and relation is not None:
-        warnings.append(f"relation {relation!r} has no landmark in {' '.join(words)!r}; ignored")
-        relation = None
-    if verb is None and relation is None:
-        warnings.append(f"clause {' '.join(words)!r} has no verb or spatial relation; ignored")
-        return out
-    if implied and landmark.label is None:  # "stop", "enter": nothing to do without a landmark
-        warnings.append(f"{' '.join(words)!r} names no landmark; ignored")
-        return out
-    if landmark.label is not None and relation is None:
-        relation = implied or vocab.default_relation
-    out.extend(SDC(verb or "go", relation, landmark.label, landmark.nav_relation, landmark.nav_landmark)
-               for _ in range(repeat))
-    if i < len(words):  # "head down the hall to the lab": a second path relation, a second SDC
-        notes: list[str] = []
-        rest = _clause(words[i:], vocab, notes) if _starts_clause(words, i, vocab) else []
-        if rest:
-            out.extend(rest)
-            warnings.extend(notes)
+        token = tokens[i]
+        if token in text_mod.SENTENCE_END:
+            cut(clauses[-1].sentence + 1)
+            i += 1
+        elif token in text_mod.CLAUSE_PUNCTUATION:
+            cut(clauses[-1].sentence)
+            i += 1
+        elif sep := vocab.separators.match(tokens, i):
+            cut(clauses[-1].sentence, sep[0])
+            i += sep[1]
         else:
-            warnings.append(f"words {' '.join(words[i:])!r} were not understood; ignored")
-    return out
+            if token in vocab.clause_openers:
+                cut(clauses[-1].sentence)
+            clauses[-1].words.append(token)
+            i += 1
+    return [c for c in clauses if c.words]
 
 
-def _starts_clause(words: Tokens, i: int, vocab: Vocabulary) -> bool:
-    """A verb, a precondition or a path relation can start a clause; a nested navigation
-    relation ("the door near the desk behind the stairs") cannot."""
-    relation = vocab.path_relations.match(words, i)
-    return bool(vocab.verbs.match(words, i) or _precondition_at(words, i, vocab)
-                or (relation and relation[0] in vocab.path_only_relations))
+class _Reader:
+    """Reads the clauses of one direction; remembers the last landmark for "it", "the next one"."""
+
+    def __init__(self, vocab: Vocabulary, warnings: list[str]):
+        self.vocab = vocab
+        self.warnings = warnings
+        self.last_landmark: Optional[str] = None
+
+    # ------------------------------------------------------------ clauses into pieces
+
+    def pieces(self, clause: Clause) -> list[Piece]:
+        """The pieces of one clause: leading constraints, then the SDCs of the rest."""
+        words, extras, subordinate = self.clean(clause.words)
+        attach = WITH_CLAUSE if subordinate else BEFORE if clause.opener in ("but", "but then") else NEXT
+        out: list[Piece] = []
+        while words and (got := self._constraint(words)):
+            out.append(Piece([], Extras(constraints=[got[0]]), attach, clause.sentence))
+            words = words[got[1]:]
+        sdcs = self._clause(words, extras) if words else []
+        if not words and not out and extras.distance:  # "then two more blocks": a move of its own
+            sdcs = [SDC("go", distance=extras.distance)]
+        if sdcs:
+            for sdc in sdcs:
+                sdc.mode = sdc.mode or extras.mode
+            out.append(Piece(sdcs, Extras(), attach, clause.sentence))
+        elif extras.mode or extras.distance or extras.constraints:
+            if out:
+                out[0].extras.mode, out[0].extras.distance = extras.mode, extras.distance
+                out[0].extras.constraints.extend(extras.constraints)
+            else:
+                out.append(Piece([], extras, WITH_CLAUSE, clause.sentence))
+        for sdc in sdcs:
+            if sdc.landmark:
+                self.last_landmark = sdc.landmark
+        return out
+
+    def attach(self, pieces: list[Piece]) -> list[SDC]:
+        """Join each constraint-only piece to a piece that moves (module docstring); with none
+        that moves, they make one SDC of their own."""
+        moving = [i for i, p in enumerate(pieces) if p.sdcs]
+        if not moving:
+            if not pieces:
+                return []
+            alone = SDC("go")
+            for p in pieces:
+                self._give(p.extras, alone)
+            return [alone]
+        for i, p in enumerate(pieces):
+            if p.sdcs:
+                continue
+            before = [j for j in moving if j < i]
+            after = [j for j in moving if j > i]
+            same = [j for j in before if pieces[j].sentence == p.sentence]
+            if p.attach == WITH_CLAUSE and same:
+                self._give(p.extras, pieces[same[-1]].sdcs[-1])
+            elif p.attach == BEFORE and before:
+                self._give(p.extras, pieces[before[-1]].sdcs[-1])
+            elif after:
+                self._give(p.extras, pieces[after[0]].sdcs[0])
+            else:
+                self._give(p.extras, pieces[before[-1]].sdcs[-1])
+        return [sdc for p in pieces for sdc in p.sdcs]
+
+    def _give(self, extras: Extras, sdc: SDC) -> None:
+        room = MAX_CONSTRAINTS - len(sdc.constraints)
+        if len(extras.constraints) > room:
+            self.warnings.append(f"more than {MAX_CONSTRAINTS} path constraints on one clause; "
+                                 f"{len(extras.constraints) - room} ignored")
+        sdc.constraints.extend(extras.constraints[:max(room, 0)])
+        for name in ("mode", "distance"):
+            given, had = getattr(extras, name), getattr(sdc, name)
+            if given is not None and had not in (None, given):
+                self.warnings.append(f"second {name} {_said(given)!r} for one clause; kept {_said(had)!r}")
+            setattr(sdc, name, had or given)
+
+    # ------------------------------------------------------------ cleaning a clause
+
+    def clean(self, clause: Tokens) -> tuple[Tokens, Extras, bool]:
+        """Drop filler and politeness; take out the mode, an angle and a distance.
+        Returns the words left, what was taken out, and whether the clause is subordinate
+        ("while ...", "without ...", a gerund: it goes with the clause it is said with)."""
+        vocab = self.vocab
+        words = list(clause)
+        subordinate = False
+        while words and words[0] in vocab.subordinate_markers:
+            words, subordinate = words[1:], True
+        extras = Extras()
+        words = self._modes([t for t in words if t not in vocab.filler_words], extras)
+        words = self._trim(words)
+        if words and (words[0] in vocab.clause_openers or words[0].endswith("ing")):
+            subordinate = True
+        words = self._ends(words)
+        words = self._degrees(words)
+        words = self._distances(words, extras)
+        return words, extras, subordinate
+
+    def _trim(self, words: Tokens) -> Tokens:
+        vocab = self.vocab
+        while cut := vocab.filler_prefixes.match(words, 0):
+            words = words[cut[1]:]
+        while cut := vocab.filler_suffixes.match_end(words):
+            words = words[:-cut[1]]
+        return words
+
+    def _modes(self, words: Tokens, extras: Extras) -> Tokens:
+        """Thesis Ch. 8 navigation modes, said anywhere ("navigate covertly to", "as fast as you can")."""
+        kept: Tokens = []
+        i = 0
+        while i < len(words):
+            got = self.vocab.modes.match(words, i)
+            if got is None:
+                kept.append(words[i])
+                i += 1
+                continue
+            self._set_mode(extras, got[0], " ".join(words[i:i + got[1]]))
+            i += got[1]
+        return kept
+
+    def _set_mode(self, extras: Extras, mode: str, said: str) -> None:
+        if extras.mode not in (None, mode):
+            self.warnings.append(f"mode {said!r} after {extras.mode!r} in one clause; kept {extras.mode!r}")
+        extras.mode = extras.mode or mode
+
+    def _ends(self, words: Tokens) -> Tokens:
+        """"until the hall ends" → "until the end of the hall" (and "when ..." → "at the end of")."""
+        vocab = self.vocab
+        for k, word in enumerate(words):
+            if word not in vocab.end_words:
+                continue
+            for o in range(k - 2, -1, -1):
+                between = words[o + 1:k]
+                if words[o] in vocab.ends_openers and any(w not in vocab.determiners for w in between) \
+                        and not vocab.verbs.match(words, o + 1) and "you" not in between:
+                    return words[:o] + list(vocab.ends_openers[words[o]]) + between + words[k + 1:]
+        return words
+
+    def _degrees(self, words: Tokens) -> Tokens:
+        """"turn 90 degrees to the left" → "turn to the left"; 180 degrees turn around."""
+        for i in range(len(words)):
+            if got := amounts.degrees_at(words, i, self.vocab):
+                around = ["around"] if abs(got[0] - self.vocab.around_degrees) < 1e-9 else []
+                return words[:i] + around + self._degrees(words[i + got[1]:])
+        return words
+
+    def _distances(self, words: Tokens, extras: Extras) -> Tokens:
+        """Take out "for about 10 feet", "two blocks", "three doors down" into the distance; a
+        count of landmarks after "past" or "through" stays (the N-th one passed)."""
+        vocab = self.vocab
+        kept: Tokens = []
+        i = 0
+        while i < len(words):
+            got = amounts.distance_at(words, i, vocab)
+            before = [w for w in kept if w not in vocab.determiners]
+            if got is None or (got[0].unit in vocab.landmark_units and before and before[-1] in vocab.counted_after):
+                kept.append(words[i])
+                i += 1
+                continue
+            distance, end = got[0], i + got[1]
+            while cut := vocab.distance_before.match_end(kept):
+                kept = kept[:-cut[1]]
+            while cut := vocab.distance_after.match(words, end):
+                end += cut[1]
+            if end == len(words) - 1 and words[end] in vocab.distance_after_at_end:
+                end += 1
+            said = " ".join(words[i:end])
+            if distance.value > MAX_DISTANCE_M:
+                self.warnings.append(f"distance {said!r} is more than {MAX_DISTANCE_M:g}; ignored")
+            elif extras.distance is not None:
+                self.warnings.append(f"second distance {said!r} in one clause; ignored")
+            else:
+                extras.distance = distance
+            i = end
+        return kept
+
+    # ------------------------------------------------------------ path constraints
+
+    def _constraint(self, words: Tokens) -> Optional[tuple[PathConstraint, int]]:
+        """A path constraint at the start of `words` and its length (thesis Ch. 8): "don't go
+        into X", "avoid X", "without passing X", "stay left of X", "keep X on your left",
+        "go around X", "along the wall"; None when the words do not start one."""
+        vocab = self.vocab
+        if neg := (vocab.negations.match(words, 0) or (("without", 1) if words[0] == "without" else None)):
+            return self._avoided(words, neg[1], None)
+        if avoid := vocab.avoid_words.match(words, 0):
+            return self._avoided(words, avoid[1], "near")
+        if keep := vocab.keep_verbs.match(words, 0):
+            k = keep[1]
+            if got := vocab.keep_relations.match(words, k):
+                (relation, negated), k = got[0], k + got[1]
+                np, end = self._noun_phrase(words, k)
+                if np.label is None:
+                    return None
+                return PathConstraint(relation, np.label, vocab.constraint_sides.get(relation), bool(negated)), end
+            return self._kept_on(words, k)
+        if words[0] in vocab.side_keepers:
+            return self._kept_on(words, 1)
+        k = 0
+        if verb := (vocab.constraint_verbs_positive.match(words, 0)):
+            relation, k = verb[0], verb[1]
+        else:
+            if verb := vocab.verbs.match(words, 0):
+                k = verb[1]
+            got = vocab.constraint_relations.match(words, k)
+            if got is None:
+                return None
+            relation, k = got[0], k + got[1]
+        np, end = self._noun_phrase(words, k)
+        if np.label is None or (relation == "along" and kind_of(np.label, vocab) == "region"):
+            return None   # along a hall is "down" it
+        return PathConstraint(relation, np.label), end
+
+    def _avoided(self, words: Tokens, k: int, default: Optional[str]) -> Optional[tuple[PathConstraint, int]]:
+        """What the path must not do after a negation at `k`: [verb] [relation] landmark."""
+        vocab = self.vocab
+        relation = default
+        if verb := vocab.constraint_verbs.match(words, k):
+            relation, k = verb[0] or relation, k + verb[1]
+        if got := vocab.avoided_relations.match(words, k):
+            relation, k = got[0], k + got[1]
+        if relation is None:
+            return None
+        np, end = self._noun_phrase(words, k)
+        if np.label is None:
+            return None
+        return PathConstraint(relation, np.label, None, True), end
+
+    def _kept_on(self, words: Tokens, k: int) -> Optional[tuple[PathConstraint, int]]:
+        """"keep the building on your left": the path passes the building on its right."""
+        np, end = self._noun_phrase(words, k)
+        side = self._side_at(words, end)
+        if np.label is None or side is None:
+            return None
+        other = OPPOSITE[side[0]]
+        return PathConstraint(f"{other} of", np.label, other, False), end + side[1]
+
+    # ------------------------------------------------------------ one clause
+
+    def _clause(self, words: Tokens, extras: Extras) -> list[SDC]:
+        """The SDCs of one clause: usually one; a precondition or a second path relation adds one."""
+        vocab = self.vocab
+        if not words:
+            return []
+        repeat = 1
+        if (rep := vocab.repeats.match_end(words)) and rep[1] < len(words):
+            words, repeat = words[:-rep[1]], rep[0]
+            if repeat > vocab.max_repeats:
+                self.warnings.append(f"repeat count {repeat} is more than {vocab.max_repeats}; following once")
+                repeat = 1
+        if (side := self._side_at(words, 0)) and side[1] < len(words):  # "on your left you will see X"
+            extras.side, words = side[0], self._trim(words[side[1]:])
+        words = self._described(words) or words
+        out: list[SDC] = []
+        verb = implied = None
+        i = 0
+        opening = vocab.opening_preconditions.match(words, 0)
+        if not _precondition_at(words, 0, vocab) and not opening and (got := self._verb(words)):
+            verb, i = got
+            said = " ".join(words[:i])
+            implied = vocab.implied_relations.get(said)
+            if mode := vocab.verb_modes.get(said):
+                self._set_mode(extras, mode, said)
+        relation = None
+        pre = _precondition_at(words, i, vocab) or (opening if i == 0 else None)
+        if pre and implied:  # "stop at the printer": "at" is the verb's own relation
+            relation, i, pre = pre[0], i + pre[1], None
+        if pre:
+            pre_relation, j = self._end_of(pre[0], words, i + pre[1])
+            landmark, i = self._landmark_phrase(words, j, extras)
+            if landmark.label:
+                out.append(self._sdc("go", pre_relation, landmark))
+            if verb is None:  # "at the elevator turn left": the rest is the clause proper
+                return out + self._clause(words[i:], extras)
+        if relation is None:
+            table = vocab.nav_relations if " ".join(words[:i]) in vocab.stop_verbs else vocab.path_relations
+            if got := table.match(words, i):
+                relation, i = got[0], i + got[1]
+        relation, i = self._end_of(relation, words, i)
+        landmark, i = self._landmark_phrase(words, i, extras, relation in vocab.traversal_relations)
+        if landmark.turn:  # "take the second left"
+            verb, relation, implied = landmark.turn, None, None
+        if landmark.label is None and relation is not None:
+            self.warnings.append(f"relation {relation!r} has no landmark in {' '.join(words)!r}; ignored")
+            relation = None
+        if verb is None and relation is None:
+            self.warnings.append(f"clause {' '.join(words)!r} has no verb or spatial relation; ignored")
+            return out
+        if implied and landmark.label is None:  # "stop", "enter": nothing to do without a landmark
+            self.warnings.append(f"{' '.join(words)!r} names no landmark; ignored")
+            return out
+        if landmark.label is not None and relation is None:
+            relation = implied or vocab.default_relation
+        main = self._sdc(verb or "go", relation, landmark)
+        main.side = main.side or extras.side
+        self._give(extras, main)
+        out.extend([main] + [dataclasses.replace(main, constraints=list(main.constraints)) for _ in range(repeat - 1)])
+        while i < len(words):
+            if got := self._constraint(words[i:]):  # "go to the car around the building"
+                self._give(Extras(constraints=[got[0]]), main)
+                i += got[1]
+                continue
+            notes: list[str] = []
+            rest = self._clause_quietly(words[i:], notes) if self._starts_clause(words, i) else []
+            if rest:  # "head down the hall to the lab": a second path relation, a second SDC
+                out.extend(rest)
+                self.warnings.extend(notes)
+            else:
+                self.warnings.append(f"words {' '.join(words[i:])!r} were not understood; ignored")
+            break
+        return out
+
+    def _clause_quietly(self, words: Tokens, notes: list[str]) -> list[SDC]:
+        """`_clause` with its warnings kept in `notes`, for a reading that may be discarded."""
+        kept, self.warnings = self.warnings, notes
+        try:
+            return self._clause(words, Extras())
+        finally:
+            self.warnings = kept
+
+    def _described(self, words: Tokens) -> Optional[Tokens]:
+        """A description as the clause it asks for: "the bathroom is on your left" → "stop at the
+        bathroom on your left"; "the lab is the second door" → "stop the second door"."""
+        vocab = self.vocab
+        if vocab.verbs.match(words, 0) or _precondition_at(words, 0, vocab) or vocab.path_relations.match(words, 0):
+            return None
+        if cop := vocab.copulas.match(words, 0):
+            return ["stop", *self._predicate(words[cop[1]:])]
+        subject, j = self._noun_phrase(words, 0)
+        cop = vocab.copulas.match(words, j)
+        if subject.label is None or cop is None:
+            return None
+        predicate = self._predicate(words[j + cop[1]:])
+        if predicate and (predicate[0] in vocab.determiners or amounts.ordinal_at(predicate, 0, vocab)
+                          or amounts.number_at(predicate, 0, vocab)):
+            self.last_landmark = subject.label  # "the kitchen is the one on the left"
+            return ["stop", *predicate]
+        return ["stop", "at", *words[:j], *predicate]
+
+    def _predicate(self, words: Tokens) -> Tokens:
+        """What follows a copula, without "right" in "right there" and without "there" itself."""
+        vocab = self.vocab
+        while words and words[0] in vocab.intensifiers:
+            words = words[1:]
+        return [] if (here := vocab.at_hand.match(words, 0)) and here[1] == len(words) else words
+
+    def _starts_clause(self, words: Tokens, i: int) -> bool:
+        """A verb, a precondition or a path relation can start a clause; a nested navigation
+        relation ("the door near the desk behind the stairs") cannot."""
+        vocab = self.vocab
+        relation = vocab.path_relations.match(words, i)
+        return bool(vocab.verbs.match(words, i) or _precondition_at(words, i, vocab)
+                    or (relation and relation[0] in vocab.path_only_relations))
+
+    def _end_of(self, relation: Optional[str], words: Tokens, j: int) -> tuple[Optional[str], int]:
+        """"to the end of the hall" → ("at the end of", after "end of")."""
+        if relation != "to":
+            return relation, j
+        k = j
+        while k < len(words) and words[k] in self.vocab.determiners:
+            k += 1
+        if got := self.vocab.end_of.match(words, k):
+            return "at the end of", k + got[1]
+        return relation, j
+
+    def _sdc(self, verb: str, relation: Optional[str], np: NounPhrase) -> SDC:
+        ordinal = np.ordinal
+        if ordinal is not None and ordinal > MAX_ORDINAL:
+            self.warnings.append(f"ordinal {ordinal} is more than {MAX_ORDINAL}; ignored")
+            ordinal = None
+        heading = self.vocab.turn_headings.get(verb) if np.label is None else None
+        return SDC(verb, relation, np.label, np.nav_relation, np.nav_landmark,
+                   ordinal=ordinal, side=np.side, heading=heading)
+
+    # ------------------------------------------------------------ landmarks
+
+    def _verb(self, words: Tokens) -> Optional[tuple[str, int]]:
+        """The verb phrase at the start; a turn phrase ending in a side that is the adjective of
+        a noun gives way to its verb ("take the right hallway": take, not "take the right")."""
+        vocab = self.vocab
+        got = vocab.verbs.match(words, 0)
+        if got and got[1] > 1 and vocab.side_adjectives.match(words, got[1] - 1) and got[1] < len(words) \
+                and not self._ends_noun_phrase(words, got[1], False) and words[got[1]] not in vocab.determiners:
+            return vocab.verbs.match(words[:got[1] - 1], 0) or got
+        return got
+
+    def _landmark_phrase(self, words: Tokens, i: int, extras: Extras,
+                         traversing: bool = False) -> tuple[NounPhrase, int]:
+        """Landmark noun phrase at `i` with its side, navigation relation and landmark (§5.1).
+        After a relation that traverses it, a path relation goes on along the path instead."""
+        vocab = self.vocab
+        np, i = self._noun_phrase(words, i)
+        if np.label is None:
+            return np, i
+        if side := self._side_at(words, i):
+            np.side, i = side[0], i + side[1]
+        start = i
+        if marker := vocab.relative_markers.match(words, i):
+            i += marker[1]
+        nav = vocab.nav_relations.match(words, i)
+        if nav is None or (nav[0] in vocab.path_only_relations and i == start):
+            return np, start
+        onward = vocab.path_relations.match(words, i)
+        if traversing and i == start and onward and onward[0] in vocab.path_only_relations:
+            return np, start
+        relation, j = self._end_of(nav[0], words, i + nav[1])
+        other, j = self._noun_phrase(words, j)
+        if other.label is None or other.turn:
+            return np, start
+        if vocab.constraint_relations.match(words, i) and kind_of(other.label, vocab) != "region":
+            return np, start   # "the barrel along the wall": a path constraint, read after it
+        if relation == "with" and (side := self._side_at(words, j)):  # "the hall with the windows on your left"
+            other_side = OPPOSITE[side[0]]
+            extras.constraints.append(PathConstraint(f"{other_side} of", other.label, other_side, False))
+            return np, j + side[1]
+        for name, value in (("ordinal", other.ordinal), ("side", other.side)):
+            if value is not None:
+                self.warnings.append(f"{name} {value!r} of the navigation landmark {other.label!r} "
+                                     "is not part of an SDC; ignored")
+        np.nav_relation, np.nav_landmark = relation, other.label
+        if np.side is None and (side := self._side_at(words, j)):  # "the door after the fountain on the left"
+            np.side, j = side[0], j + side[1]
+        return np, j
+
+    def _noun_phrase(self, words: Tokens, i: int) -> tuple[NounPhrase, int]:
+        """The noun phrase at `i`: determiners dropped, counts, ordinals and sides taken out,
+        modifiers kept, head lemmatized; "it" and "the third" stand for the last landmark."""
+        vocab = self.vocab
+        np = NounPhrase()
+        count = None
+        while i < len(words):
+            if got := amounts.number_at(words, i, vocab):
+                count, i = int(got[0]), i + got[1]
+            elif words[i] in vocab.determiners:
+                i += 1
+            elif got := amounts.ordinal_at(words, i, vocab):
+                np.ordinal, i = got[0], i + got[1]
+            elif (got := vocab.side_adjectives.match(words, i)) and i + got[1] < len(words) \
+                    and not self._ends_noun_phrase(words, i + got[1], False):
+                np.side, i = got[0], i + got[1]
+            else:
+                break
+        if count is not None and np.ordinal in (None, 1):  # "past two doors", "the first two offices"
+            np.ordinal = count
+        start = i
+        while i < len(words) and not self._ends_noun_phrase(words, i, i > start):
+            i += 1
+        label = self._label(words[start:i]) if i > start else None
+        if label in vocab.anaphora or (label is None and np.ordinal is not None):
+            label = self.last_landmark
+        if label in vocab.listener_words:
+            label = None
+        if label in vocab.turn_words:
+            np.turn, label = vocab.turn_words[label], None
+        if label in vocab.end_words:
+            self.warnings.append("'the end' of nothing named is no landmark; ignored")
+            label = None
+        np.label = label
+        return np, i
+
+    def _label(self, noun: Tokens) -> str:
+        """The landmark label: head singular; "picture of a fish" → "fish picture"."""
+        noun = noun[:-1] + [singular(noun[-1])]
+        if "of" in noun[1:-1]:
+            k = noun.index("of")
+            owner = [w for w in noun[k + 1:] if w not in self.vocab.determiners]
+            if owner:
+                return " ".join(owner + noun[:k - 1] + [singular(noun[k - 1])])
+        return " ".join(noun)
+
+    def _side_at(self, words: Tokens, i: int) -> Optional[tuple[str, int]]:
+        """A side phrase at `i` ("on your left") unless a longer relation starts there ("to the left of")."""
+        side = self.vocab.side_phrases.match(words, i)
+        longer = self.vocab.nav_relations.match(words, i)
+        return side if side and not (longer and longer[1] > side[1]) else None
+
+    def _ends_noun_phrase(self, words: Tokens, i: int, after_first: bool) -> bool:
+        """A relation, relative clause, precondition, side or copula ends it; so does a verb (a missing comma)."""
+        vocab = self.vocab
+        if (vocab.nav_relations.match(words, i) or vocab.path_relations.match(words, i)
+                or vocab.relative_markers.match(words, i) or vocab.preconditions.match(words, i)
+                or self._side_at(words, i) or vocab.copulas.match(words, i)
+                or vocab.constraint_relations.match(words, i)):
+            return True
+        if not after_first:
+            return False
+        verb = vocab.verbs.match(words, i)
+        return bool(verb) and (verb[1] > 1 or words[i] in vocab.landmark_stop_verbs)
 
 
 def _precondition_at(words: Tokens, i: int, vocab: Vocabulary):
@@ -165,58 +634,8 @@ def _precondition_at(words: Tokens, i: int, vocab: Vocabulary):
     return pre if pre and (not rel or pre[1] >= rel[1]) else None
 
 
-def _landmark_phrase(words: Tokens, i: int, vocab: Vocabulary,
-                     warnings: list[str]) -> tuple[_Landmark, int]:
-    """Landmark noun phrase at `i`, with its navigation relation and landmark (§5.1)."""
-    label, i = _noun_phrase(words, i, vocab, warnings)
-    if label is None:
-        return _Landmark(), i
-    if side := vocab.side_phrases.match(words, i):
-        warnings.append(f"side {' '.join(words[i:i + side[1]])!r} of {label!r} is not part of an SDC; ignored")
-        i += side[1]
-    start = i
-    if marker := vocab.relative_markers.match(words, i):
-        i += marker[1]
-    nav = vocab.nav_relations.match(words, i)
-    if nav is None or (nav[0] in vocab.path_only_relations and i == start):
-        return _Landmark(label), start
-    nav_label, j = _noun_phrase(words, i + nav[1], vocab, warnings)
-    if nav_label is None:
-        return _Landmark(label), start
-    return _Landmark(label, nav[0], nav_label), j
-
-
-def _noun_phrase(words: Tokens, i: int, vocab: Vocabulary,
-                 warnings: list[str]) -> tuple[Optional[str], int]:
-    """The head noun phrase at `i`: determiners and counts dropped, head lemmatized."""
-    while i < len(words):
-        if words[i] in vocab.determiners:
-            i += 1
-        elif count := vocab.counts.match(words, i):
-            if i + count[1] < len(words):
-                warnings.append(f"count {' '.join(words[i:i + count[1]])!r} is not part of an SDC; ignored")
-            i += count[1]
-        else:
-            break
-    start = i
-    while i < len(words) and not _ends_noun_phrase(words, i, vocab, i > start):
-        i += 1
-    if i == start:
-        return None, i
-    noun = words[start:i]
-    return " ".join(noun[:-1] + [singular(noun[-1])]), i
-
-
-def _ends_noun_phrase(words: Tokens, i: int, vocab: Vocabulary, after_first: bool) -> bool:
-    """A relation, relative clause or precondition ends it; so does a verb (a missing comma)."""
-    if (vocab.nav_relations.match(words, i) or vocab.path_relations.match(words, i)
-            or vocab.relative_markers.match(words, i) or vocab.preconditions.match(words, i)
-            or vocab.side_phrases.match(words, i)):
-        return True
-    if not after_first:
-        return False
-    verb = vocab.verbs.match(words, i)
-    return bool(verb) and (verb[1] > 1 or words[i] in vocab.landmark_stop_verbs)
+def _said(value) -> str:
+    return f"{value.value:g} {value.unit}" if isinstance(value, Distance) else str(value)
 
 
 def _excerpt(direction: str, limit: int = 60) -> str:

@@ -1,4 +1,4 @@
-"""Checking and tokenizing a direction before parsing (issue 4, bad input).
+"""Checking and tokenizing a direction before parsing (bad input is refused, never guessed at).
 
 A direction is refused with a `WireError` naming the reason when it is empty, too long,
 or holds control characters; otherwise it becomes lower-case word tokens with the
@@ -15,7 +15,9 @@ from bridge.schema import WireError
 from .vocabulary import Vocabulary
 
 CLAUSE_PUNCTUATION = frozenset(",;.!?:")
-_TOKEN = re.compile(r"[^\W_]+(?:'[^\W_]+)?|[,;.!?:]")
+SENTENCE_END = frozenset(";.!?:")
+# ordinals in digits ("3rd"), numbers with decimals ("2.5", apart from a unit: "5m"), words
+_TOKEN = re.compile(r"\d+(?:st|nd|rd|th)(?![^\W_])|\d+(?:\.\d+)?|[^\W\d_]+(?:'[^\W\d_]+)?|[,;.!?:]")
 _ALLOWED_CONTROLS = frozenset("\t\n\r")
 
 

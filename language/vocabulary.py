@@ -1,7 +1,8 @@
 """The phrase tables of configs/language.yaml, loaded once, as longest-match phrase tables.
 
 Everything the parser knows about English phrasing (verbs, relations, fillers, region
-words) is data (thesis §3.1, §5.1); this module only turns it into fast lookups.
+words, counts and units, sides, modes, constraint phrases) is data (thesis §3.1, §5.1,
+Ch. 8); this module only turns it into fast lookups.
 """
 
 from __future__ import annotations
@@ -46,6 +47,25 @@ def _table(values) -> PhraseTable:
     return PhraseTable(values if isinstance(values, dict) else {v: v for v in values})
 
 
+# Sections whose phrases are the words a misspelling is corrected to (language/spelling.py).
+KEYWORD_SECTIONS = ("verbs", "relations", "nav_relations", "path_relations", "preconditions", "determiners",
+                    "numbers", "ordinals", "side_phrases", "clause_separators", "distance_units", "negations",
+                    "keep_verbs", "avoid_words", "modes", "copulas")
+
+
+def _keywords(data: dict) -> frozenset[str]:
+    words = set()
+    for section in KEYWORD_SECTIONS:
+        entries = data[section]
+        for phrase in (entries if isinstance(entries, dict) else {e: e for e in entries}):
+            words.update(w for w in str(phrase).split() if len(w) >= 3 and w.isalpha())
+    return frozenset(words)
+
+
+def _pairs(values: dict) -> dict[str, tuple]:
+    return {k: tuple(v) for k, v in values.items()}
+
+
 @dataclass(frozen=True)
 class Vocabulary:
     """The language tables, one attribute per section of configs/language.yaml."""
@@ -54,25 +74,64 @@ class Vocabulary:
     filler_prefixes: PhraseTable
     filler_suffixes: PhraseTable
     separators: PhraseTable
+    clause_openers: frozenset[str]
+    subordinate_markers: frozenset[str]
     rewrites: dict[str, tuple[str, ...]]
     verbs: PhraseTable
+    verb_modes: dict[str, str]
     implied_relations: dict[str, str]
+    stop_verbs: frozenset[str]
     landmark_stop_verbs: frozenset[str]
     default_relation: str
     path_relations: PhraseTable
     nav_relations: PhraseTable
     path_only_relations: frozenset[str]
+    traversal_relations: frozenset[str]
+    end_of: PhraseTable
+    end_words: frozenset[str]
+    ends_openers: dict[str, tuple[str, ...]]
     preconditions: PhraseTable
+    opening_preconditions: PhraseTable
     relative_markers: PhraseTable
     side_phrases: PhraseTable
+    side_adjectives: PhraseTable
+    turn_words: dict[str, str]
+    copulas: PhraseTable
+    intensifiers: frozenset[str]
+    at_hand: PhraseTable
+    listener_words: frozenset[str]
+    anaphora: frozenset[str]
     determiners: frozenset[str]
-    counts: PhraseTable  # cardinals and ordinals: stripped from landmarks
+    cardinals: PhraseTable
+    tens: frozenset[str]
+    ordinals: PhraseTable
     repeats: PhraseTable
     max_repeats: int
-    distance_units: frozenset[str]
+    distance_units: dict[str, tuple[str, float]]
+    landmark_units: frozenset[str]
+    counted_after: frozenset[str]
+    distance_before: PhraseTable
+    distance_after: PhraseTable
+    distance_between: frozenset[str]
+    distance_after_at_end: frozenset[str]
+    degree_words: frozenset[str]
+    around_degrees: float
     region_words: frozenset[str]
+    modes: PhraseTable
+    negations: PhraseTable
+    avoid_words: PhraseTable
+    keep_verbs: PhraseTable
+    avoided_relations: PhraseTable
+    constraint_verbs: PhraseTable
+    keep_relations: PhraseTable
+    constraint_relations: PhraseTable
+    constraint_verbs_positive: PhraseTable
+    side_keepers: frozenset[str]
+    constraint_sides: dict[str, str]
     constraint_kinds: dict[str, str]
+    turn_headings: dict[str, str]
     verb_headings: dict[str, str]
+    keywords: frozenset[str]
     max_chars: int
     similarity: dict[str, Any]
 
@@ -87,29 +146,76 @@ def from_config(data: dict) -> Vocabulary:
         filler_prefixes=_table(data["filler_prefixes"]),
         filler_suffixes=_table(data["filler_suffixes"]),
         separators=_table(data["clause_separators"]),
+        clause_openers=frozenset(data["clause_openers"]),
+        subordinate_markers=frozenset(data["subordinate_markers"]),
         rewrites={k: tuple(str(v).split()) for k, v in data["rewrites"].items()},
         verbs=_table(data["verbs"]),
+        verb_modes=dict(data["verb_modes"]),
         implied_relations=dict(data["implied_relations"]),
+        stop_verbs=frozenset(data["stop_verbs"]),
         landmark_stop_verbs=frozenset(data["landmark_stop_verbs"]),
         default_relation=data["default_relation"],
         path_relations=_table({**relations, **data["path_relations"]}),
         nav_relations=_table({**relations, **data["nav_relations"]}),
         path_only_relations=frozenset(data["path_only_relations"]),
+        traversal_relations=frozenset(data["traversal_relations"]),
+        end_of=_table(data["end_of"]),
+        end_words=frozenset(data["end_words"]),
+        ends_openers={k: tuple(str(v).split()) for k, v in data["ends_openers"].items()},
         preconditions=_table(data["preconditions"]),
+        opening_preconditions=_table(data["opening_preconditions"]),
         relative_markers=_table(data["relative_markers"]),
         side_phrases=_table(data["side_phrases"]),
+        side_adjectives=_table(data["side_adjectives"]),
+        turn_words=dict(data["turn_words"]),
+        copulas=_table(data["copulas"]),
+        intensifiers=frozenset(data["intensifiers"]),
+        at_hand=_table(data["at_hand"]),
+        listener_words=frozenset(data["listener_words"]),
+        anaphora=frozenset(data["anaphora"]),
         determiners=frozenset(data["determiners"]),
-        counts=_table({**digits, **numbers, **{k: int(v) for k, v in data["ordinals"].items()}}),
+        cardinals=_table(numbers),
+        tens=frozenset(data["tens"]),
+        ordinals=_table({**{k: int(v) for k, v in data["ordinals"].items()},
+                         **{f"{n}{_suffix(n)}": n for n in range(1, 1000)}}),
         repeats=_table({**{k: int(v) for k, v in data["repeats"].items()},
                         **{f"{w} times": n for w, n in {**numbers, **digits}.items()}}),
         max_repeats=int(data["max_repeats"]),
-        distance_units=frozenset(data["distance_units"]),
+        distance_units={k: (str(unit), float(factor)) for k, (unit, factor) in data["distance_units"].items()},
+        landmark_units=frozenset(data["landmark_units"]),
+        counted_after=frozenset(data["counted_after"]),
+        distance_before=_table(data["distance_before"]),
+        distance_after=_table(data["distance_after"]),
+        distance_between=frozenset(data["distance_between"]),
+        distance_after_at_end=frozenset(data["distance_after_at_end"]),
+        degree_words=frozenset(data["degree_words"]),
+        around_degrees=float(data["around_degrees"]),
         region_words=frozenset(data["region_words"]),
+        modes=_table(data["modes"]),
+        negations=_table(data["negations"]),
+        avoid_words=_table(data["avoid_words"]),
+        keep_verbs=_table(data["keep_verbs"]),
+        avoided_relations=_table(data["avoided_relations"]),
+        constraint_verbs=_table(data["constraint_verbs"]),
+        keep_relations=_table(_pairs(data["keep_relations"])),
+        constraint_relations=_table(data["constraint_relations"]),
+        constraint_verbs_positive=_table(data["constraint_verbs_positive"]),
+        side_keepers=frozenset(data["side_keepers"]),
+        constraint_sides=dict(data["constraint_sides"]),
         constraint_kinds=dict(data["constraint_kinds"]),
+        turn_headings=dict(data["turn_headings"]),
         verb_headings=dict(data["verb_headings"]),
+        keywords=_keywords(data),
         max_chars=int(data["max_chars"]),
         similarity=dict(data["similarity"]),
     )
+
+
+def _suffix(n: int) -> str:
+    """The English ordinal suffix of n (1st, 2nd, 3rd, 4th, 11th, 21st)."""
+    if n % 100 in (11, 12, 13):
+        return "th"
+    return {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
 
 
 @lru_cache(maxsize=4)

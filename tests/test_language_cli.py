@@ -33,3 +33,15 @@ def test_bad_input_exits_2_with_the_reason(capsys):
 def test_nonsense_exits_1_and_says_why(capsys):
     assert main(["parse", "blah blah"]) == 1
     assert "no direction recognized" in capsys.readouterr().out
+
+
+def test_a_3000_character_direction_exits_2_naming_its_length(capsys):
+    assert main(["parse", "go to the second door on your left " * 86]) == 2
+    assert "3010 characters, more than the 2000 allowed" in capsys.readouterr().err
+
+
+def test_the_table_shows_the_new_fields(capsys):
+    assert main(["parse", "don't go into the kitchen, hurry to the second door on your left"]) == 0
+    out = capsys.readouterr().out
+    row = next(line for line in out.splitlines() if line.startswith("0 "))
+    assert row.split() == ["0", "go", "to", "door", "-", "-", "2", "-", "left", "quickly", "-", "not", "into", "kitchen"]

@@ -35,7 +35,7 @@ def test_user_phrasing_parses_to_its_gold(gold):
 
 def test_navigation_landmark_of_the_issue_example():
     sdcs = parse("go to the door after the water fountain, turn right, go straight to the cabinet")
-    assert sdcs == [SDC("go", "to", "door", "after", "water fountain"), SDC("turn right"),
+    assert sdcs == [SDC("go", "to", "door", "after", "water fountain"), SDC("turn right", heading="right"),
                     SDC("go straight", "to", "cabinet")]
 
 
@@ -90,7 +90,7 @@ def test_unknown_words_still_make_a_landmark():
 
 
 def test_separators_split_clauses():
-    expected = [SDC("turn left"), SDC("go", "to", "sofa")]
+    expected = [SDC("turn left", heading="left"), SDC("go", "to", "sofa")]
     for sep in (", ", " and ", " then ", " and then ", "; ", ". "):
         assert parse(f"turn left{sep}go to the sofa") == expected, sep
 
