@@ -1,28 +1,38 @@
 """`langmap bench language`: parser accuracy on the hand-annotated gold SDCs.
 
 Per gold set: how often the number of SDCs is right, per-field accuracy over SDC
-slots (a missing or extra SDC counts as wrong in every field), and whole-direction exact
-match. The thesis corpus and the user development set are what the parser was tuned on;
-the held-out set was written before the parser and never tuned on; the late held-out set
-was written after it and never run before it was committed, nor tuned on.
+slots (a missing or extra SDC counts as wrong in every field) for the fields the set
+annotates, and whole-direction exact match over them. The thesis corpus, the user
+development set and the people development set are what the parser was tuned on; the
+held-out set was written before the parser and never tuned on; the late held-out set was
+written after it and never run before it was committed, nor tuned on; the people held-out
+set (ordinals, sides, distances, constraints, modes, headings) was written before the
+parser read those fields and is never tuned on.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Optional
 
 from bridge.messages import SDC
 from bridge.schema import WireError
 
-from .gold import FIELDS, GOLD_DIR, GoldDirection, load_gold
+from .gold import ALL_FIELDS, GOLD_DIR, GoldDirection, load_gold
 from .sdc import parse
 
 # (name, gold file, tuned on it?)
 SETS = (("corpus", "corpus.yaml", True), ("user", "user.yaml", True), ("held-out", "heldout.yaml", False),
-        ("held-out-late", "heldout_late.yaml", False))
+        ("held-out-late", "heldout_late.yaml", False), ("people", "people.yaml", True),
+        ("held-out-people", "heldout_people.yaml", False))
+# column headings of the fields in the table
+SHORT = {"verb": "verb", "relation": "rel", "landmark": "lmk", "nav_relation": "nav_rel", "nav_landmark": "nav_lmk",
+         "ordinal": "ord", "distance": "dist", "side": "side", "constraints": "constr", "mode": "mode",
+         "heading": "head"}
 
 
 @dataclass
@@ -32,7 +42,7 @@ class Score:
     directions: int
     sdcs: int
     count: float
-    fields: dict[str, float]
+    fields: dict[str, Optional[float]]   # None: the set does not annotate the field
     exact: float
     ms_per_direction: float
     misses: list[dict]
@@ -52,26 +62,30 @@ def _predict(text: str) -> list[SDC]:
 
 
 def score(name: str, gold: list[GoldDirection], tuned: bool) -> Score:
-    """Accuracy of `language.parse` against `gold`."""
-    slots = right_count = exact = 0
-    right = dict.fromkeys(FIELDS, 0)
+    """Accuracy of `language.parse` against `gold`, over the fields each direction annotates."""
+    right_count = exact = 0
+    right = dict.fromkeys(ALL_FIELDS, 0)
+    slots = dict.fromkeys(ALL_FIELDS, 0)
     misses = []
     started = time.perf_counter()
     predictions = [_predict(g.text) for g in gold]
     elapsed = time.perf_counter() - started
     for g, got in zip(gold, predictions):
-        n = max(len(g.sdcs), len(got))
-        slots += n
+        for f in g.fields:
+            slots[f] += max(len(g.sdcs), len(got))
         right_count += len(got) == len(g.sdcs)
-        exact += tuple(got) == g.sdcs
+        exact += g.matches(got)
         for i in range(min(len(got), len(g.sdcs))):
-            for f in FIELDS:
+            for f in g.fields:
                 right[f] += getattr(got[i], f) == getattr(g.sdcs[i], f)
-        if tuple(got) != g.sdcs:
-            misses.append({"text": g.text, "gold": [vars(s) for s in g.sdcs], "got": [vars(s) for s in got]})
+        if not g.matches(got):
+            misses.append({"text": g.text, "gold": [dataclasses.asdict(s) for s in g.sdcs],
+                           "got": [dataclasses.asdict(s) for s in got]})
     total = len(gold) or 1
+    annotated = {f for g in gold for f in g.fields}
     return Score(name=name, tuned=tuned, directions=len(gold), sdcs=sum(len(g.sdcs) for g in gold),
-                 count=right_count / total, fields={f: right[f] / (slots or 1) for f in FIELDS},
+                 count=right_count / total,
+                 fields={f: right[f] / (slots[f] or 1) if f in annotated else None for f in ALL_FIELDS},
                  exact=exact / total, ms_per_direction=1000 * elapsed / total, misses=misses)
 
 
@@ -82,9 +96,10 @@ def run_bench(gold_dir: Path = GOLD_DIR) -> list[Score]:
 
 
 def render(scores: list[Score]) -> str:
-    head = ["set", "tuned", "dirs", "sdcs", "#sdcs", *FIELDS, "exact", "ms/dir"]
+    head = ["set", "tuned", "dirs", "sdcs", "#sdcs", *(SHORT[f] for f in ALL_FIELDS), "exact", "ms/dir"]
     rows = [head] + [[s.name, "yes" if s.tuned else "no", str(s.directions), str(s.sdcs), f"{s.count:.1%}",
-                      *(f"{s.fields[f]:.1%}" for f in FIELDS), f"{s.exact:.1%}", f"{s.ms_per_direction:.2f}"]
+                      *("-" if s.fields[f] is None else f"{s.fields[f]:.1%}" for f in ALL_FIELDS),
+                      f"{s.exact:.1%}", f"{s.ms_per_direction:.2f}"]
                      for s in scores]
     widths = [max(len(r[i]) for r in rows) for i in range(len(head))]
     return "\n".join("  ".join(c.rjust(w) if j else c.ljust(w) for j, (c, w) in enumerate(zip(r, widths)))
@@ -103,7 +118,7 @@ def run(args) -> int:
     if args.json:
         print(json.dumps({"sets": [s.to_dict(args.misses) for s in scores]}, indent=2))
         return 0
-    print("language parser vs hand-annotated gold SDCs (per-field accuracy over SDC slots)")
+    print("language parser vs hand-annotated gold SDCs (per-field accuracy over SDC slots; - not annotated)")
     print(render(scores))
     if args.misses:
         for s in scores:

@@ -4,7 +4,7 @@ import json
 
 from bridge.cli import main
 from language.bench import score
-from language.gold import GoldDirection, sdc_from_gold
+from language.gold import ALL_FIELDS, GoldDirection, sdc_from_gold
 
 
 def _gold(text, *sdcs):
@@ -38,7 +38,20 @@ def test_bad_input_in_a_fixture_scores_as_no_sdcs():
 def test_the_command_reports_every_set_including_held_out(capsys):
     assert main(["bench", "language", "--json"]) == 0
     sets = {s["name"]: s for s in json.loads(capsys.readouterr().out)["sets"]}
-    assert set(sets) == {"corpus", "user", "held-out", "held-out-late"}
+    assert set(sets) == {"corpus", "user", "held-out", "held-out-late", "people", "held-out-people"}
     assert sets["held-out"]["tuned"] is False and sets["corpus"]["directions"] == 65
+    assert sets["held-out-people"]["tuned"] is False and sets["held-out-people"]["directions"] >= 40
+    assert sets["people"]["tuned"] is True and sets["people"]["directions"] >= 80
     assert sets["corpus"]["exact"] == 1.0
-    assert all(0.0 <= v <= 1.0 for s in sets.values() for v in s["fields"].values())
+    assert sets["corpus"]["fields"]["ordinal"] is None and sets["people"]["fields"]["ordinal"] is not None
+    assert all(0.0 <= v <= 1.0 for s in sets.values() for v in s["fields"].values() if v is not None)
+
+
+def test_only_annotated_fields_are_scored():
+    five = GoldDirection("t", "go to the second door", (sdc_from_gold("go | to | door"),))
+    every = GoldDirection("t", "go to the second door", (sdc_from_gold("go | to | door"),), ALL_FIELDS)
+    assert score("t", [five], tuned=True).exact == 1.0
+    wrong = score("t", [every], tuned=True)
+    assert wrong.exact == 0.0 and wrong.fields["ordinal"] == 0.0 and wrong.fields["landmark"] == 1.0
+    right = GoldDirection("t", "go to the second door", (sdc_from_gold("go | to | door | ordinal=2"),), ALL_FIELDS)
+    assert score("t", [right], tuned=True).exact == 1.0
