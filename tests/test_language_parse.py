@@ -24,18 +24,18 @@ def test_the_gold_covers_every_corpus_direction():
 
 @pytest.mark.parametrize("gold", CORPUS, ids=[f"{g.group}-{i}" for i, g in enumerate(CORPUS)])
 def test_corpus_direction_parses_to_its_gold(gold):
-    assert tuple(parse(gold.text)) == gold.sdcs
+    assert gold.view(parse(gold.text)) == gold.view(gold.sdcs)
 
 
 @pytest.mark.parametrize("gold", USER, ids=[f"{g.group}-{i}" for i, g in enumerate(USER)])
 def test_user_phrasing_parses_to_its_gold(gold):
     """Reordered clauses, "until you see", numbers, synonyms, politeness."""
-    assert tuple(parse(gold.text)) == gold.sdcs
+    assert gold.view(parse(gold.text)) == gold.view(gold.sdcs)
 
 
 def test_navigation_landmark_of_the_issue_example():
     sdcs = parse("go to the door after the water fountain, turn right, go straight to the cabinet")
-    assert sdcs == [SDC("go", "to", "door", "after", "water fountain"), SDC("turn right"),
+    assert sdcs == [SDC("go", "to", "door", "after", "water fountain"), SDC("turn right", heading="right"),
                     SDC("go straight", "to", "cabinet")]
 
 
@@ -90,7 +90,7 @@ def test_unknown_words_still_make_a_landmark():
 
 
 def test_separators_split_clauses():
-    expected = [SDC("turn left"), SDC("go", "to", "sofa")]
+    expected = [SDC("turn left", heading="left"), SDC("go", "to", "sofa")]
     for sep in (", ", " and ", " then ", " and then ", "; ", ". "):
         assert parse(f"turn left{sep}go to the sofa") == expected, sep
 
