@@ -6,7 +6,7 @@ import pytest
 from bridge.messages import SDC, MapDistribution, MapNode, Particle, PlaceNode, Places, RobotEstimate
 from policy.decision import Policy
 from policy.learning.expert import Expert
-from policy.learning.dagger import Learner, dagger, make_example
+from policy.learning.dagger import Learner, Outcome, dagger, make_example
 from policy.model import Model, word_keys
 from test_policy_core import EXACT
 
@@ -116,14 +116,14 @@ def test_dagger_lowers_training_loss_and_follows_a_held_out_turn_right():
     assert untrained_end != ("r2", True, 0)
     rng = np.random.default_rng(0)
 
-    def rollout(task, model, follow_expert):
-        verb, arm, lm, objects = task
-        examples = []
-        _, _, wrong = follow(policy, SDC(verb=verb, relation="to", landmark=lm), objects,
-                             Expert(ROUTE[arm], lm), follow_expert, examples, rng)
-        return examples, wrong
+    def collect(model, iteration, follow_expert):
+        for verb, arm, lm, objects in TRAIN:
+            examples = []
+            end, stopped, wrong = follow(policy, SDC(verb=verb, relation="to", landmark=lm), objects,
+                                         Expert(ROUTE[arm], lm), follow_expert, examples, rng)
+            yield Outcome(examples, wrong, stopped and end == ROUTE[arm][-1])
 
-    result = dagger(TRAIN, model, rollout, iterations=6, gamma=0.7, regularization=1e-4, passes=3, seed=0)
+    result = dagger(collect, model, iterations=6, gamma=0.7, regularization=1e-4, passes=3, seed=0)
     first, last = result.reports[0], result.reports[-1]
     assert last.hinge_after < first.hinge_before
     assert last.disagreement < result.reports[1].disagreement or last.disagreement == 0

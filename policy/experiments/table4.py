@@ -22,9 +22,10 @@ import numpy as np
 
 from bridge.config import config_path
 
-from ..decision import Policy
+from ..learning import rollouts
 from ..learning.corpus import Corpus, load_corpus
 from ..learning.evaluate import evaluate, random_destination, summary
+from ..learning.progress import Progress, quiet_argument, wanted
 from ..learning.training import train
 
 DEFAULT_DIR = config_path("worlds", "office-floor")
@@ -35,19 +36,26 @@ CONFIGS = {"full": {}, "supervised": {"supervised": True}, "no-language-prior": 
            "known-map": {"known_map": True}}
 
 
+ABLATIONS = ["similarity", "geometric", "combinations", "stop", "verbs", "relations", "verbs+relations"]
+THESIS_ITERATIONS = 16   # §4.5.1: N = 16 DAgger iterations for Tables 4.1 and 4.2
+
+
 def configure(parser, command: str) -> None:
     parser.add_argument("--corpus-dir", default=str(DEFAULT_DIR), help="office-floor corpora (default %(default)s)")
     parser.add_argument("--directions", type=int, default=40, help="directions drawn from the corpora (default %(default)s)")
     parser.add_argument("--regime", choices=["fixed", "random"], default="fixed")
     parser.add_argument("--trials", type=int, default=1, help="random-regime trials (the thesis ran 200)")
-    parser.add_argument("--iterations", type=int, default=None, help="DAgger iterations (default configs/policy.yaml)")
-    parser.add_argument("--configs", nargs="*", default=["full", "supervised", "no-language-prior", "random"],
-                        choices=[*CONFIGS, "random"])
-    parser.add_argument("--ablations", nargs="*", default=[],
-                        choices=["similarity", "geometric", "combinations", "stop", "verbs", "relations", "verbs+relations"])
+    parser.add_argument("--iterations", type=int, default=THESIS_ITERATIONS,
+                        help="DAgger iterations (default %(default)s, thesis §4.5.1)")
+    parser.add_argument("--configs", nargs="*", default=["full", "supervised", "known-map", "random"],
+                        choices=[*CONFIGS, "random"], help="Table 4.1 rows (default %(default)s)")
+    parser.add_argument("--ablations", nargs="*", default=None, choices=ABLATIONS,
+                        help="Table 4.2: the full policy retrained without each named feature group (all when none is named)")
     parser.add_argument("--radius", type=float, default=5.0, help="success radius, m (Table 4.1: 5)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", action="store_true")
+    rollouts.add_arguments(parser)
+    quiet_argument(parser)
 
 
 def directions(corpora: list[Corpus], n: int, rng) -> list[tuple[Corpus, object]]:
@@ -76,17 +84,17 @@ def regroup(pairs) -> list[Corpus]:
     return list(out.values())
 
 
-def run_config(name: str, ablate: list[str], train_set, test_set, args) -> dict:
+def run_config(name: str, ablate: list[str], train_set, test_set, args, workers, progress) -> dict:
     test = regroup(test_set)
     if name == "random":
         results = [r for c in test for r in random_destination(c, args.radius)]
     else:
         options = CONFIGS[name]
-        result = train(regroup(train_set), args.iterations, options.get("supervised", False),
-                       options.get("known_map", False), options.get("language_prior", True), ablate)
-        policy = Policy(result.model, similarity=None)
-        results = evaluate(test, policy, args.radius, options.get("known_map", False), options.get("language_prior", True),
-                           args.seed)
+        known_map, prior = options.get("known_map", False), options.get("language_prior", True)
+        result = train(regroup(train_set), args.iterations, options.get("supervised", False), known_map, prior, ablate,
+                       progress=progress, workers=workers)
+        results = evaluate(test, result.model, args.radius, known_map, prior, args.seed, progress=progress,
+                           workers=workers)
     return summary(results)
 
 
@@ -95,39 +103,71 @@ def run(args) -> int:
         print(f"langmap bench corpus: --radius must be a positive number of metres, got {args.radius:g}",
               file=sys.stderr)
         return 2
+    if args.iterations < 1 or args.trials < 1 or args.directions < 2:
+        print("langmap bench corpus: --iterations and --trials must be at least 1, --directions at least 2",
+              file=sys.stderr)
+        return 2
     corpora = [load_corpus(p) for p in sorted(Path(args.corpus_dir).glob("*.corpus.yaml"))]
     if not corpora:
         print(f"langmap bench corpus: no *.corpus.yaml in {args.corpus_dir}", file=sys.stderr)
         return 2
+    try:
+        workers = rollouts.from_args(args)
+    except rollouts.BackendError as exc:
+        print(f"langmap bench corpus: {exc}", file=sys.stderr)
+        return 2
     rng = np.random.default_rng(args.seed)
     pool = directions(corpora, args.directions, rng)
+    ablations = ABLATIONS if args.ablations == [] else (args.ablations or [])
     rows: dict[str, list[dict]] = {}
     started = time.monotonic()
     trials = 1 if args.regime == "fixed" else args.trials
-    jobs = [(c, []) for c in args.configs] + [("full", a.split("+")) for a in args.ablations]
-    for t in range(trials):
-        train_set, test_set = split(pool, args.regime, rng)
-        for name, ablate in jobs:
-            label = name if not ablate else "no " + "+".join(ablate)
-            print(f"[trial {t + 1}/{trials}] {label}: train {len(train_set)}, test {len(test_set)} directions",
-                  file=sys.stderr, flush=True)
-            rows.setdefault(label, []).append(run_config(name, ablate, train_set, test_set, args))
+    jobs = [(c, []) for c in args.configs] + [("full", a.split("+")) for a in ablations]
+    with Progress("bench corpus", wanted(args.quiet, args.json)) as progress:
+        for t in range(trials):
+            train_set, test_set = split(pool, args.regime, rng)
+            for name, ablate in jobs:
+                label = name if not ablate else "no " + "+".join(ablate)
+                progress.stage(f"trial {t + 1}/{trials} {label}")
+                try:
+                    rows.setdefault(label, []).append(run_config(name, ablate, train_set, test_set, args, workers,
+                                                                 progress))
+                except rollouts.BackendError as exc:
+                    print(f"langmap bench corpus: {exc}", file=sys.stderr)
+                    return 2
     table = {label: {"mean_error_m": float(np.mean([r["mean_error_m"] for r in rs])),
-                     "success_rate": float(np.mean([r["success_rate"] for r in rs])), "trials": len(rs)}
+                     "mean_error_sd": float(np.std([r["mean_error_m"] for r in rs])),
+                     "success_rate": float(np.mean([r["success_rate"] for r in rs])),
+                     "success_sd": float(np.std([r["success_rate"] for r in rs])), "trials": len(rs)}
              for label, rs in rows.items()}
-    report = {"regime": args.regime, "directions": len(pool), "radius_m": args.radius, "table": table,
+    report = {"regime": args.regime, "directions": len(pool), "train": len(train_set), "test": len(test_set),
+              "iterations": args.iterations, "radius_m": args.radius, "table": table,
               "thesis_table_4_1": THESIS_TABLE_4_1, "thesis_table_4_2": THESIS_TABLE_4_2,
               "wall_time_s": round(time.monotonic() - started, 1)}
     if args.json:
         print(json.dumps(report, indent=1))
         return 0
-    print(f"thesis Table 4.1/4.2 layout, {args.regime} regime, {len(pool)} office-floor directions, "
-          f"success within {args.radius:g} m or in a goal region")
-    print(f"{'configuration':<26} {'mean error (m)':>15} {'success (%)':>12}   thesis")
-    for label, row in table.items():
-        key = label.replace("no ", "") if label.startswith("no ") and label != "no-language-prior" else label
+    print(format_table(report))
+    return 0
+
+
+def format_table(report: dict) -> str:
+    """Tables 4.1/4.2 beside the thesis'; over several random-regime trials, mean ± sd (Fig 4.5/4.6)."""
+    trials = max(r["trials"] for r in report["table"].values())
+    lines = [f"thesis Table 4.1/4.2 layout, {report['regime']} regime, {report['directions']} office-floor directions "
+             f"({report['train']} train, {report['test']} test), {report['iterations']} DAgger iterations, "
+             f"success within {report['radius_m']:g} m or in a goal region"
+             + (f", mean ± sd over {trials} trials" if trials > 1 else ""),
+             f"{'configuration':<26} {'mean error (m)':>16} {'success (%)':>13}   thesis"]
+    for label, row in report["table"].items():
+        key = label[3:] if label.startswith("no ") and label != "no-language-prior" else label
         ref = THESIS_TABLE_4_1.get(key) or THESIS_TABLE_4_2.get(key)
         thesis = f"{ref[0]:.2f} m, {ref[1]}%" if ref else "-"
-        print(f"{label:<26} {row['mean_error_m']:15.2f} {100 * row['success_rate']:12.0f}   {thesis}")
-    print(f"({report['wall_time_s']:.0f} s)")
-    return 0
+        if trials > 1:
+            error = f"{row['mean_error_m']:.2f} ± {row['mean_error_sd']:.2f}"
+            success = f"{100 * row['success_rate']:.0f} ± {100 * row['success_sd']:.0f}"
+        else:
+            error, success = f"{row['mean_error_m']:.2f}", f"{100 * row['success_rate']:.0f}"
+        lines.append(f"{label:<26} {error:>16} {success:>13}   {thesis}")
+    lines.append(f"({report['wall_time_s']:.0f} s)")
+    return "\n".join(lines)

@@ -15,7 +15,6 @@ import math
 import statistics
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
 from typing import Optional, Union
 
@@ -23,6 +22,9 @@ from bridge.sim.worlds import hydrant_cone, office_kitchen
 from bridge.sim.worlds.hydrant_cone import COMMANDS
 
 from ..decision import Policy
+from ..learning import rollouts
+from ..learning.progress import Progress, quiet_argument, wanted
+from ..learning.rollouts import Workers
 from ..runs.episode import run_episode
 from ..runs.record import SUCCESS_RADIUS_M, Run, Step, reached, score_against
 
@@ -76,7 +78,8 @@ def configure(parser, command: str) -> None:
         parser.add_argument("--sweep-runs", type=int, default=None,
                             help="runs per point of the Fig 7.9 range sweep (default: --runs / 5, at least 5; 0 skips it)")
         parser.add_argument("--plot", default="fig7_9.png", help="where to write the Fig 7.9 sweep (PNG)")
-    parser.add_argument("--jobs", type=int, default=2, help="worker processes (default %(default)s)")
+    rollouts.add_arguments(parser)
+    quiet_argument(parser)
     parser.add_argument("--seed", type=int, default=0,
                         help="first seed: the environments are seeds SEED..SEED+9, run i's noise seed is SEED+i")
     parser.add_argument("--model", default=None, help="policy model file (default: the packaged model)")
@@ -160,52 +163,23 @@ def _policy(model):
     return _POLICIES[model]
 
 
-def run_groups(groups: dict[str, list[Trial]], jobs: int, label: str) -> dict[str, list[Result]]:
-    """Every trial of every group through one pool of `jobs` workers (each loads the policy
-    once); results come back per group, in order. Progress on stderr."""
+def run_groups(groups: dict[str, list[Trial]], workers: Workers, label: str, progress: bool = True
+               ) -> dict[str, list[Result]]:
+    """Every trial of every group through one set of `workers` (each loads the policy once);
+    results come back per group, in order, with a progress bar when `progress`."""
     names = [name for name, trials in groups.items() for _ in trials]
     flat = [trial for trials in groups.values() for trial in trials]
-    bar = Progress(len(flat), label)
     results: dict[str, list[Result]] = {name: [] for name in groups}
-    if jobs <= 1:
-        outcomes = map(run_trial, flat)
-        for name, result in zip(names, outcomes):
+    with Progress(label, progress, len(flat)) as bar, workers.open() as backend:
+        for name, result in zip(names, backend.map(_run_trial, flat)):
             results[name].append(result)
-            bar.step(name)
-    else:
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
-            for name, result in zip(names, pool.map(run_trial, flat, chunksize=1)):
-                results[name].append(result)
-                bar.step(name)
-    bar.done()
+            bar.stage(name)
+            bar.step(isinstance(result, Run) and bool(reached(result)))
     return results
 
 
-class Progress:
-    """A progress bar on stderr: redrawn in place on a terminal, a line per 10% otherwise."""
-
-    def __init__(self, total: int, label: str, stream=sys.stderr):
-        self.total, self.label, self.count, self.stream = total, label, 0, stream
-        self.started = time.monotonic()
-        self.tty = stream.isatty()
-        self.shown = -1
-
-    def step(self, detail: str = "") -> None:
-        self.count += 1
-        tenth = 10 * self.count // max(1, self.total)
-        if not self.tty and tenth == self.shown:
-            return
-        self.shown = tenth
-        width = 30
-        filled = width * self.count // max(1, self.total)
-        elapsed = time.monotonic() - self.started
-        line = (f"{self.label} [{'#' * filled}{'.' * (width - filled)}] {self.count}/{self.total} "
-                f"{elapsed:4.0f} s  {detail}")
-        print(f"\r{line:<100}" if self.tty else line, end="" if self.tty else "\n", file=self.stream, flush=True)
-
-    def done(self) -> None:
-        if self.tty:
-            print(file=self.stream, flush=True)
+def _run_trial(_context, trial: Trial) -> Result:
+    return run_trial(trial)
 
 
 # ---------------------------------------------------------------- statistics
@@ -259,7 +233,7 @@ def table_7_4(args, sweep_runs: int) -> dict:
     sweep = [(world, relation, rng) for world, relation in SWEEP_SCENARIOS for rng in SWEEP_RANGES] if sweep_runs else []
     for world, relation, rng in sweep:
         _add_hydrant_groups(groups, ("sweep", world, rng, relation), sweep_runs, args)
-    results = run_groups(groups, args.jobs, "table7.4")
+    results = run_groups(groups, rollouts.from_args(args), "table7.4", wanted(args.quiet, args.json))
 
     def measured(key):
         return {"ours": summarize(results[_group(key, "ours")]), "known": summarize(results[_group(key, "known")])}
@@ -344,7 +318,7 @@ def table_7_5(args) -> dict:
                            run_seed=args.seed + i, known_map=known_map, language_prior=language_prior,
                            model=args.model, max_steps=args.max_steps) for i in range(args.runs)]
               for name, known_map, language_prior in CONDITIONS_7_5}
-    results = run_groups(groups, args.jobs, "table7.5")
+    results = run_groups(groups, rollouts.from_args(args), "table7.5", wanted(args.quiet, args.json))
     return {"rows": [{"algorithm": name, **summarize(results[name]), "thesis": THESIS_TABLE_7_5[name]}
                      for name, _, _ in CONDITIONS_7_5]}
 
@@ -367,6 +341,11 @@ def format_7_5(result: dict) -> str:
 def run(args) -> int:
     if args.runs < 1 or args.jobs < 1 or (args.max_steps is not None and args.max_steps < 1):
         print(f"langmap {args.command}: --runs, --jobs and --max-steps must be at least 1", file=sys.stderr)
+        return 2
+    try:
+        rollouts.from_args(args)
+    except rollouts.BackendError as exc:
+        print(f"langmap {args.command}: {exc}", file=sys.stderr)
         return 2
     started = time.monotonic()
     if args.command.endswith("table7.4"):

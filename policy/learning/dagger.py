@@ -10,9 +10,8 @@ action, and training on the aggregate.
 
 from __future__ import annotations
 
-import sys
 from dataclasses import dataclass, field
-from typing import Callable, Iterable, Optional, Sequence
+from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
@@ -104,49 +103,49 @@ class DaggerResult:
     model: Model
     examples: list[Example] = field(default_factory=list)
     reports: list[IterationReport] = field(default_factory=list)
+    rollouts: int = 0               # training SDCs solved over all iterations,
+    replayed: int = 0               # of which replayed from their previous run rather than run again
 
 
-Rollout = Callable[[object, Model, bool], tuple[list[Example], int]]
+@dataclass
+class Outcome:
+    """One rollout: its labelled states, how many of them the policy disagreed with the expert on,
+    and whether it ended where the expert stops."""
+
+    examples: list[Example]
+    wrong: int
+    reached: bool
 
 
-def dagger(tasks: Iterable, model: Model, rollout: Rollout, iterations: int, gamma: float = 0.7,
-           regularization: float = 1e-4, passes: int = 2, seed: int = 0, supervised: bool = False,
-           progress: Optional[Callable[[IterationReport], None]] = None) -> DaggerResult:
-    """Algorithm 2. `rollout(task, model, follow_expert)` runs one training SDC and returns its
-    examples and the number of states where the policy disagreed with the expert.
+# collect(model, iteration, follow_expert) → the outcome of every training SDC, in task order
+Collect = Callable[[Model, int, bool], Iterable[Outcome]]
+
+
+def dagger(collect: Collect, model: Model, iterations: int, gamma: float = 0.7, regularization: float = 1e-4,
+           passes: int = 2, seed: int = 0, supervised: bool = False, progress=None) -> DaggerResult:
+    """Algorithm 2: run the current policy on every training SDC (`collect`), label each visited
+    state with the expert's action, aggregate, train on the aggregate.
 
     The first iteration follows the expert (π_1 = π*); later ones follow the current policy.
     `supervised` follows the expert in every iteration (the thesis' supervised baseline, Table 4.1).
+    `progress` (a `progress.Progress`) hears of every rollout.
     """
-    tasks = list(tasks)
     rng = np.random.default_rng(seed)
     learner = Learner(model, gamma, regularization)
     result = DaggerResult(model)
     for it in range(1, iterations + 1):
+        if progress:
+            progress.stage(f"iteration {it}/{iterations}")
         fresh, disagreements = [], 0
-        for task in tasks:
-            examples, wrong = rollout(task, model, supervised or it == 1)
-            fresh += examples
-            disagreements += wrong
+        for outcome in collect(model, it, supervised or it == 1):
+            fresh += outcome.examples
+            disagreements += outcome.wrong
+            if progress:
+                progress.step(outcome.reached)
         result.examples += fresh
         before = learner.mean_hinge(result.examples)
         for _ in range(passes):
             learner.epoch(result.examples, rng)
-        report = IterationReport(it, len(result.examples), before, learner.mean_hinge(result.examples),
-                                 disagreements / max(len(fresh), 1), sum(e.recovery for e in fresh))
-        result.reports.append(report)
-        if progress:
-            progress(report)
+        result.reports.append(IterationReport(it, len(result.examples), before, learner.mean_hinge(result.examples),
+                                              disagreements / max(len(fresh), 1), sum(e.recovery for e in fresh)))
     return result
-
-
-def progress_bar(total: int, stream=sys.stderr) -> Callable[[IterationReport], None]:
-    """A one-line progress bar for `dagger(progress=...)`."""
-    def show(r: IterationReport) -> None:
-        done = int(20 * r.iteration / total)
-        stream.write(f"\r[{'#' * done}{'.' * (20 - done)}] iteration {r.iteration}/{total}  "
-                     f"examples {r.examples}  hinge {r.hinge_after:.3f}  disagree {r.disagreement:.0%}  ")
-        if r.iteration == total:
-            stream.write("\n")
-        stream.flush()
-    return show

@@ -24,7 +24,10 @@ from ..decision import Policy
 from ..model import ModelError
 from ..runs.episode import run_episode, with_start
 from ..runs.record import SUCCESS_RADIUS_M, Run, at_goal, goal_error, reached, score_against
+from . import rollouts
 from .corpus import Corpus, CorpusError, Direction, load_corpus
+from .progress import Progress, quiet_argument, wanted
+from .rollouts import Workers
 
 
 @dataclass
@@ -78,17 +81,55 @@ def random_destination(corpus: Corpus, radius: float) -> list[DirectionResult]:
     return out
 
 
-def evaluate(corpora: Sequence[Corpus], policy, radius: float = SUCCESS_RADIUS_M, known_map: bool = False,
+@dataclass
+class EvalSetup:
+    """What every episode of one evaluation shares; each worker gets it once (`rollouts.Workers`)."""
+
+    corpora: list[Corpus]
+    model: object                   # a Policy, a Model, a model file, or None for the shipped default
+    radius: float
+    known_map: bool
+    language_prior: bool
+    seed: int
+    max_steps: Optional[int]
+
+    def __getstate__(self):
+        state = {k: v for k, v in self.__dict__.items() if k != "_policy"}
+        if isinstance(self.model, Policy):           # a worker builds its own policy around the model
+            state["model"] = self.model.model
+        return state
+
+    def policy(self) -> Policy:
+        if "_policy" not in self.__dict__:
+            self._policy = self.model if isinstance(self.model, Policy) else Policy(self.model)
+        return self._policy
+
+
+def follow_direction(setup: EvalSetup, item: tuple[int, int]) -> DirectionResult:
+    """Direction `item` = (corpus, direction) followed from its start and scored."""
+    corpus = setup.corpora[item[0]]
+    d = corpus.directions[item[1]]
+    run = run_episode(with_start(corpus.world, d.start), d.text, setup.policy(), seed=setup.seed,
+                      known_map=setup.known_map, language_prior=setup.language_prior, max_steps=setup.max_steps)
+    return score_direction(run, corpus, d, setup.radius)
+
+
+def evaluate(corpora: Sequence[Corpus], model=None, radius: float = SUCCESS_RADIUS_M, known_map: bool = False,
              language_prior: bool = True, seed: int = 0, max_steps: Optional[int] = None,
-             progress=None) -> list[DirectionResult]:
+             progress=None, workers: Workers = Workers()) -> list[DirectionResult]:
+    """Every direction followed with `model` (a Policy, a Model, a file or None), spread over `workers`;
+    the results are in corpus order and the same for any number of workers."""
+    setup = EvalSetup(list(corpora), model, radius, known_map, language_prior, seed, max_steps)
+    setup.policy()                    # a bad model file fails here, before any worker starts
+    items = [(c, d) for c, corpus in enumerate(setup.corpora) for d in range(len(corpus.directions))]
+    if progress:
+        progress.add(len(items))
     results = []
-    for corpus in corpora:
-        for d in corpus.directions:
-            run = run_episode(with_start(corpus.world, d.start), d.text, policy, seed=seed, known_map=known_map,
-                              language_prior=language_prior, max_steps=max_steps)
-            results.append(score_direction(run, corpus, d, radius))
+    with workers.open(setup) as backend:
+        for result in backend.map(follow_direction, items):
+            results.append(result)
             if progress:
-                progress(len(results))
+                progress.step(result.success)
     return results
 
 
@@ -117,6 +158,8 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--max-steps", type=int, default=None)
     parser.add_argument("--json", action="store_true", help="print per-direction results and the summary as JSON")
+    rollouts.add_arguments(parser)
+    quiet_argument(parser)
 
 
 def run(args) -> int:
@@ -128,21 +171,16 @@ def run(args) -> int:
     except CorpusError as exc:
         print(f"langmap eval: {exc}", file=sys.stderr)
         return 2
-    total = sum(len(c.directions) for c in corpora)
     if args.random:
         results = [r for c in corpora for r in random_destination(c, args.radius)]
     else:
         try:
-            policy = Policy(args.model)
-        except ModelError as exc:
+            with Progress("eval", wanted(args.quiet, args.json)) as progress:
+                results = evaluate(corpora, args.model, args.radius, args.known_map, not args.no_language_prior,
+                                   args.seed, args.max_steps, progress, rollouts.from_args(args))
+        except (ModelError, rollouts.BackendError) as exc:
             print(f"langmap eval: {exc}", file=sys.stderr)
             return 2
-
-        def progress(i):
-            print(f"\r{i}/{total} directions", end="" if i < total else "\n", file=sys.stderr, flush=True)
-
-        results = evaluate(corpora, policy, args.radius, args.known_map, not args.no_language_prior, args.seed,
-                           args.max_steps, progress)
     stats = summary(results)
     if args.json:
         print(json.dumps({"summary": stats, "directions": [asdict(r) for r in results]}, indent=1))

@@ -17,8 +17,9 @@ import time
 from ..model import ModelError
 from ..settings import settings
 from .corpus import CorpusError, load_corpus
-from .dagger import progress_bar
+from . import rollouts
 from .demonstrations import write_corpora
+from .progress import Progress, quiet_argument, wanted
 from .training import train
 
 
@@ -35,6 +36,8 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--known-map", action="store_true", help="baseline: the simulator reveals everything")
     parser.add_argument("--ablate", nargs="*", default=[], metavar="GROUP",
                         help="feature groups to turn off: similarity geometric combinations stop verbs relations")
+    rollouts.add_arguments(parser)
+    quiet_argument(parser)
 
 
 def run(args) -> int:
@@ -54,9 +57,10 @@ def run(args) -> int:
     command = "langmap train " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "langmap train"
     started = time.monotonic()
     try:
-        result = train(corpora, iterations, args.supervised, args.known_map, not args.no_language_prior,
-                       args.ablate, progress=progress_bar(iterations),
-                       provenance={"command": command, "corpora": [str(p) for p in args.corpus] + args.generate})
+        with Progress("train", wanted(args.quiet)) as progress:
+            result = train(corpora, iterations, args.supervised, args.known_map, not args.no_language_prior,
+                           args.ablate, progress=progress, workers=rollouts.from_args(args),
+                           provenance={"command": command, "corpora": [str(p) for p in args.corpus] + args.generate})
     except (ModelError, ValueError) as exc:
         print(f"langmap train: {exc}", file=sys.stderr)
         return 2
@@ -66,5 +70,6 @@ def run(args) -> int:
     last = result.reports[-1]
     print(f"wrote {args.out}: {len(corpora)} corpora, {result.model.provenance['tasks']} SDCs, "
           f"{last.examples} examples, hinge {result.reports[0].hinge_before:.3f} → {last.hinge_after:.3f}, "
-          f"last disagreement {last.disagreement:.0%}, {time.monotonic() - started:.0f} s")
+          f"last disagreement {last.disagreement:.0%}, {result.replayed} of {result.rollouts} rollouts replayed, "
+          f"{time.monotonic() - started:.0f} s")
     return 0

@@ -9,10 +9,12 @@ features of the demonstrated segments per verb (§3.4, "Features of the stop act
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 import math
 import sys
 from dataclasses import dataclass
-from typing import Optional, Sequence
+from typing import Iterator, Optional, Sequence
 
 import numpy as np
 
@@ -20,14 +22,15 @@ import language
 from bridge.messages import PlaceNode, Places, Parse
 
 from ..actions import PlaceGraph
-from ..decision import Policy
+from ..decision import Decision, Policy
 from ..features import Featurizer, SdcStart, Similarity
 from ..model import Model, word_keys
 from ..runs.episode import run_episode, with_start
 from ..settings import settings
 from .corpus import Corpus, CorpusError, landmark_label, sdc_segments
-from .dagger import DaggerResult, Example, dagger, make_example
+from .dagger import DaggerResult, Example, Outcome, dagger, make_example
 from .expert import Expert
+from .rollouts import Workers
 
 
 @dataclass
@@ -92,45 +95,145 @@ def vocabulary(tasks: Sequence[SdcTask]) -> list[str]:
     return sorted({k for t in tasks for k in word_keys(t.parse.sdcs[t.index])})
 
 
+@dataclass
+class RolloutSetup:
+    """What every rollout of one training run shares; each worker gets it once (`rollouts.Workers`)."""
+
+    tasks: list[SdcTask]
+    model: Model                   # layout, vocabulary, canonical paths, ablation; the weights come per item
+    features: dict                 # configs/policy.yaml `features`
+    known_map: bool
+    language_prior: bool
+    mapper_config: Optional[dict]
+    cap: int                       # actions kept per example (`dagger.make_example`)
+    max_steps: int                 # decisions per SDC
+
+    def __getstate__(self):
+        return {k: v for k, v in self.__dict__.items() if k != "_policy"}
+
+    def policy(self) -> Policy:
+        """This process's policy over a copy of the model (the learner's model stays the learner's)."""
+        if "_policy" not in self.__dict__:
+            self._policy = Policy(copy.deepcopy(self.model), similarity=Similarity(), config=self.features)
+        return self._policy
+
+
+@dataclass(frozen=True)
+class RolloutItem:
+    index: int                     # into RolloutSetup.tasks
+    weights: np.ndarray            # the current policy's
+    follow_expert: bool
+    seed: tuple[int, int, int]     # (learning seed, iteration, task index): the example subsampling's
+
+
+@dataclass
+class TracedStep:
+    decision: Decision
+    expert: int
+    recovery: bool
+    executed: int
+
+
+@dataclass
+class Trace:
+    """A rollout's decisions, enough to replay it without re-running the episode (`replay`)."""
+
+    steps: list[TracedStep]
+    reached: bool
+
+
+def run_rollout(setup: RolloutSetup, item: RolloutItem) -> tuple[Outcome, Trace]:
+    """One training SDC through `run_episode` (the mapper, language and simulator `follow` runs),
+    each state labelled with the expert's action (§4.4); the expert's action is executed when
+    `follow_expert`, the policy's otherwise."""
+    policy = setup.policy()
+    policy.model.weights[...] = item.weights
+    task = setup.tasks[item.index]
+    rng = np.random.default_rng(item.seed)
+    expert = Expert(task.segment, task.landmark, positions=task.world.places.nodes)
+    examples: list[Example] = []
+    steps: list[TracedStep] = []
+
+    def observe(decision, distribution, k, robot):
+        robot_place = distribution.places.visited
+        expert.visit(robot.place)
+        known = {c.target for c in decision.candidates if c.target} | {robot_place}
+        index = expert.choose(decision.candidates, robot_place, known)
+        recovery = not expert.on_path(robot.place)
+        examples.append(make_example(decision, index, rng, setup.cap, recovery))
+        executed = index if item.follow_expert else decision.chosen
+        steps.append(TracedStep(decision, index, recovery, executed))
+        return index if item.follow_expert else None
+
+    run_episode(task.world, task.parse.text, policy, setup.mapper_config, seed=task.seed,
+                known_map=setup.known_map, language_prior=setup.language_prior, max_steps=setup.max_steps,
+                parse=task.parse, sdc_range=(task.index, task.index + 1), observer=observe)
+    trace = Trace(steps, _reached(steps))
+    return Outcome(examples, sum(int(s.expert != s.decision.chosen) for s in steps), trace.reached), trace
+
+
+def _reached(steps: Sequence[TracedStep]) -> bool:
+    """The rollout stopped where the expert stops."""
+    last = steps[-1] if steps else None
+    return bool(last and last.decision.candidates[last.executed].kind == "stop"
+                and last.decision.candidates[last.expert].kind == "stop")
+
+
+def replay(trace: Trace, task: SdcTask, model: Model, follow_expert: bool, rng: np.random.Generator,
+           cap: int) -> Optional[Outcome]:
+    """The rollout's outcome without running it, when the current policy executes the same action at
+    every traced state: the episode is seeded and its states depend only on the actions executed, so
+    a run would see the same states. None as soon as an action would differ (then run it)."""
+    blocks = model.active_blocks(task.parse.sdcs[task.index])
+    examples, wrong = [], 0
+    for step in trace.steps:
+        costs = model.costs(step.decision.features, blocks)
+        chosen = int(np.argmin(costs))
+        if (step.expert if follow_expert else chosen) != step.executed:
+            return None
+        decision = dataclasses.replace(step.decision, blocks=blocks, costs=costs, chosen=chosen)
+        examples.append(make_example(decision, step.expert, rng, cap, step.recovery))
+        wrong += int(step.expert != chosen)
+    return Outcome(examples, wrong, trace.reached)
+
+
 class Rollouts:
-    """`dagger`'s rollout: run one task with the current policy, label states with the expert."""
+    """`dagger`'s collect: every training SDC with the current weights, spread over `backend`'s
+    workers; an SDC whose last rollout the policy would repeat action for action is replayed here."""
 
-    def __init__(self, policy: Policy, known_map: bool = False, language_prior: bool = True,
-                 mapper_config=None, config: Optional[dict] = None):
-        self.policy = policy
-        self.known_map = known_map
-        self.language_prior = language_prior
-        self.mapper_config = mapper_config
-        self.config = config or settings("learning")
-        self.max_steps = int(settings("episode")["training_max_steps"])
-        self.rng = np.random.default_rng(self.config["seed"])
+    def __init__(self, setup: RolloutSetup, backend, seed: int):
+        self.setup, self.backend, self.seed = setup, backend, int(seed)
+        self.traces: dict[int, Trace] = {}
+        self.ran = self.replayed = 0
 
-    def __call__(self, task: SdcTask, model: Model, follow_expert: bool) -> tuple[list[Example], int]:
-        expert = Expert(task.segment, task.landmark, positions=task.world.places.nodes)
-        examples: list[Example] = []
-        wrong = [0]
-
-        def observe(decision, distribution, k, robot):
-            robot_place = distribution.places.visited
-            expert.visit(robot.place)
-            known = {c.target for c in decision.candidates if c.target} | {robot_place}
-            index = expert.choose(decision.candidates, robot_place, known)
-            examples.append(make_example(decision, index, self.rng, int(self.config["max_actions_per_example"]),
-                                         recovery=not expert.on_path(robot.place)))
-            wrong[0] += int(index != decision.chosen)
-            return index if follow_expert else None
-
-        run_episode(task.world, task.parse.text, self.policy, self.mapper_config, seed=task.seed,
-                    known_map=self.known_map, language_prior=self.language_prior, max_steps=self.max_steps,
-                    parse=task.parse, sdc_range=(task.index, task.index + 1), observer=observe)
-        return examples, wrong[0]
+    def __call__(self, model: Model, iteration: int, follow_expert: bool) -> Iterator[Outcome]:
+        replayed: dict[int, Outcome] = {}
+        live = []
+        for i, task in enumerate(self.setup.tasks):
+            seed = (self.seed, iteration, i)
+            trace = self.traces.get(i)
+            outcome = replay(trace, task, model, follow_expert, np.random.default_rng(seed), self.setup.cap) if trace else None
+            if outcome is not None:
+                replayed[i] = outcome
+            else:
+                live.append(RolloutItem(i, model.weights.copy(), follow_expert, seed))
+        self.ran += len(live)
+        self.replayed += len(replayed)
+        results = self.backend.map(run_rollout, live)
+        for i in range(len(self.setup.tasks)):
+            if i in replayed:
+                yield replayed[i]
+            else:
+                outcome, self.traces[i] = next(results)
+                yield outcome
 
 
 def train(corpora: Sequence[Corpus], iterations: Optional[int] = None, supervised: bool = False,
           known_map: bool = False, language_prior: bool = True, ablate: Sequence[str] = (),
           similarity: Optional[Similarity] = None, mapper_config=None, progress=None,
-          provenance: Optional[dict] = None) -> DaggerResult:
-    """Learn a model from demonstration corpora with DAgger (or supervised) in belief space."""
+          provenance: Optional[dict] = None, workers: Workers = Workers()) -> DaggerResult:
+    """Learn a model from demonstration corpora with DAgger (or supervised) in belief space,
+    the rollouts spread over `workers`; the model is the same for any number of them."""
 
     cfg = settings("learning")
     similarity = similarity or Similarity()
@@ -145,7 +248,14 @@ def train(corpora: Sequence[Corpus], iterations: Optional[int] = None, supervise
     canonical = canonical_paths(tasks, Featurizer(similarity, features_cfg))
     model = Model(similarity.names, vocabulary(tasks), int(features_cfg["moments"]), canonical=canonical,
                   provenance=dict(provenance or {}, tasks=len(tasks)), ablate=ablate)
-    policy = Policy(model, similarity=similarity, config=features_cfg)
-    rollout = Rollouts(policy, known_map, language_prior, mapper_config, cfg)
-    return dagger(tasks, model, rollout, int(iterations or cfg["iterations"]), cfg["gamma"], cfg["regularization"],
-                  int(cfg["passes"]), int(cfg["seed"]), supervised, progress)
+    setup = RolloutSetup(tasks, model, features_cfg, known_map, language_prior, mapper_config,
+                         int(cfg["max_actions_per_example"]), int(settings("episode")["training_max_steps"]))
+    n = int(iterations or cfg["iterations"])
+    with workers.open(setup) as backend:
+        rollouts = Rollouts(setup, backend, int(cfg["seed"]))
+        if progress:
+            progress.add(n * len(tasks))
+        result = dagger(rollouts, model, n, cfg["gamma"], cfg["regularization"], int(cfg["passes"]),
+                        int(cfg["seed"]), supervised, progress)
+    result.rollouts, result.replayed = rollouts.ran + rollouts.replayed, rollouts.replayed
+    return result
