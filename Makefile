@@ -12,7 +12,7 @@ setup: $(STAMP) $(WORDNET_STAMP)
 
 $(STAMP): pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[test]'
+	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[test,cluster]'
 	@touch $@
 
 # WordNet 3.0 comes from Debian (no network hub is reachable); see DESIGN.md, WordNet.

@@ -13,6 +13,9 @@ learning:
   passes: 3               # subgradient sweeps over the aggregated data per DAgger iteration
   max_actions_per_example: 48   # expert, stop, and the hardest/random rest kept per state
   seed: 0
+  rollout_particles: 10   # map particles in DAgger's rollouts (the mapper's own default, 50, in eval and follow):
+                          # the same mapper code at half the cost per rollout (0.41 vs 0.81 CPU s for 14 office-floor
+                          # expert rollouts); the learned weights only need the moments of the particles' features
 episode:
   max_steps: 40           # decisions before a run gives up
   training_max_steps: 12  # decisions per SDC during DAgger data collection
