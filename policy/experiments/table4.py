@@ -5,9 +5,11 @@ start x train, the rest test); *random* draws a fresh half/half split per trial.
 configuration is trained with DAgger on the training half and followed on the test half from
 its start pose; reported are the mean ending-distance error and the success rate within 5 m
 (Table 4.1's metric, scored as `langmap eval` scores: a region goal counts anywhere inside),
-for the full policy, supervised learning (expert states only), no language prior, the known
-map and a random destination, and the feature ablations of Table 4.2. `--directions`
-subsamples the corpus so that a run fits the time at hand.
+for the rows of Table 4.1 (the full policy, supervised learning on the expert's states only, the
+full semantic map revealed, a random destination; `--configs no-language-prior` adds the mapper
+without the direction's hypotheses) and with `--ablations` the feature ablations of Table 4.2;
+over `--trials` of the random regime, mean ± sd (Fig 4.5/4.6). Rollouts and test runs are spread
+over `--jobs` processes or `--ray`, with the same numbers for any number of workers.
 """
 
 from __future__ import annotations
