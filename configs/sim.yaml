@@ -15,6 +15,17 @@ noise:                 # sigma = base + per_m * metres (+ per_rad * radians turn
   detection:
     base: [0.05, 0.05]
     per_m: [0.02, 0.02]
+  faults:              # the object detector's faults (bridge/detection.py); all zero: a perfect detector
+    miss_rate: 0.0     # mean p(miss) of an object the camera could see (more far away and at the fov's edge)
+    range_gain: 1.0    # p(miss) at full range is (1 + range_gain) times that under the robot's nose
+    edge_gain: 1.0     # ... and at the fov's edge (1 + edge_gain) times that straight ahead
+    false_rate: 0.0    # false detections per observation (Poisson mean), at spots with nothing
+    false_labels: null # labels they carry, uniformly; null: the labels of the world's objects
+    confusion: {}      # {true label: {reported label: probability}}: a cone seen as a barrel
+
+detector:              # how the simulator draws the faults above (bridge/sim/detector.py)
+  false_clearance: 1.0 # a false detection lands at least this far from every real object
+  false_tries: 20      # spots drawn for one false detection before it is given up
 
 motion:                # the simulated clock that stamps observations
   speed: 0.5           # m/s

@@ -19,9 +19,10 @@ from bridge import keys
 from bridge.messages import Action, Observation
 from bridge.session import Peer
 
+from . import detector
 from .config import load_config
 from .robot import SimRobot
-from .world import World, WorldError, load_world
+from .world import World, load_world
 
 
 class SimServer:
@@ -104,12 +105,13 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--no-noise", action="store_true", help="exact odometry and detections")
     parser.add_argument("--trajectory-out", default=None, metavar="FILE.json",
                         help="on exit, write the true path by SDC (for langmap render --trajectory)")
+    detector.add_arguments(parser)
 
 
 def run(args) -> int:
     try:
-        world = load_world(args.world)
-    except WorldError as exc:
+        world = detector.with_faults(load_world(args.world), detector.faults_from_args(args))
+    except ValueError as exc:   # a WorldError, or a bad detector flag
         print(f"langmap robot-sim: {exc}", file=sys.stderr)
         return 2
     done = threading.Event()

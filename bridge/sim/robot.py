@@ -26,6 +26,7 @@ from bridge.schema import WireError
 from . import geometry as geo
 from . import sensing
 from .config import load_config
+from .detector import FaultyDetector
 from .world import Region, World
 
 # The sensing range a revealed (known-map) observation reports: every point of any world is
@@ -43,6 +44,8 @@ class SimRobot:
         self.known_map = known_map
         self._config = config or load_config()
         self._rng = np.random.default_rng(seed)
+        detector = FaultyDetector(world, seed, self._config)
+        self._detector = None if detector.perfect else detector   # a perfect one draws nothing
         self._pose: geo.Pose = world.robot
         self._odom: geo.Pose = (0.0, 0.0, 0.0)
         self._place = world.start_place
@@ -179,7 +182,9 @@ class SimRobot:
         pose = self._pose
         objects = [o for o in (self.world.objects if reveal else sensing.visible_objects(self.world, pose))
                    if math.hypot(o.x - pose[0], o.y - pose[1]) >= self._config["sensor"]["min_range"]]
-        detections = [self._detection(o.label, o.x, o.y, noisy=not reveal) for o in objects]
+        seen = [(o.label, o.x, o.y) for o in objects] if reveal or self._detector is None else \
+            self._detector.report(pose, objects)   # a known map reveals the truth; a camera has faults
+        detections = [self._detection(label, x, y, noisy=not reveal) for label, x, y in seen]
         places = self.world.places.nodes if reveal else sensing.visible_places(self.world, pose)
         for pid in places:
             self._learn_place(pid)
