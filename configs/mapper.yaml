@@ -29,6 +29,22 @@ negative_information:
   miss_likelihood: 0.08         # p(no detection | hypothesized object in range, fov, line of sight)
   region_miss_likelihood: 0.2   # a hypothesized region of another label where the robot stands
   prune_floor: 0.01             # a hypothesized node whose existence drops below this is pruned
+  region_overlap_likelihood: 0.1  # a new region lying over regions already traversed (§5.3) ...
+  region_overlap_fraction: 0.5    # ... by at least this share of its extent
+
+# What the robot's object detector gets wrong (bridge/detection.py; docs/contracts.md, "The
+# detector model"), the same model the simulator draws its faults from. Every rate zero is a
+# perfect detector: association and negative information as in §5.3 alone. Give a robot's
+# characterization here (or `langmap bench perception` does) and the mapper expects its misses,
+# false detections and wrong labels.
+detector:
+  miss_rate: 0.0                # mean p(miss) of an object in the footprint, more far away and at the fov's edge
+  range_gain: 1.0               # p(miss) at full range is (1 + range_gain) times that under the robot's nose
+  edge_gain: 1.0                # ... and at the edge of the fov (1 + edge_gain) times that straight ahead
+  min_range: 0.3                # nothing nearer than this is detected (its miss costs nothing)
+  false_rate: 0.0               # false detections per observation ...
+  false_labels: []              # ... carrying one of these labels, uniformly
+  confusion: {}                 # {true label: {reported label: probability}}
 
 placement:
   max_tries: 40                 # samples per new node before the proposal gives up

@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any, Mapping, Optional
 
 from bridge.config import config_path, load_yaml, merged
+from bridge.detection import DetectorModel
 
 DEFAULT_PATH = config_path("mapper.yaml")
 
@@ -38,4 +39,8 @@ def check(config: dict) -> None:
     neg = config["negative_information"]
     for key in ("miss_likelihood", "region_miss_likelihood", "prune_floor"):
         need(0 < neg[key] <= 1, f"negative_information.{key}", "must be in (0, 1]")
+    need(0 < neg["region_overlap_likelihood"] <= 1, "negative_information.region_overlap_likelihood",
+         "must be in (0, 1]")
+    need(0 <= neg["region_overlap_fraction"] <= 1, "negative_information.region_overlap_fraction", "must be in [0, 1]")
     need(config["default_relation"] in config["relations"], "default_relation", "must name a relation model")
+    DetectorModel.from_dict(config["detector"], "mapper config detector")   # raises naming the field

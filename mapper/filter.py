@@ -21,9 +21,9 @@ from scipy.spatial import ConvexHull, QhullError
 
 from . import grounding
 from .footprint import Footprint, ObservedSpace
-from .observe import (HYPOTHESIZED, NEW, OBSERVED, Assignment, associate, bearing_range_noise,
-                      CURRENT, Motion, detections_in_map, extent_in_map, negative_information,
-                      observed_candidates, predict_pose, region_cases)
+from .observe import (FALSE, HYPOTHESIZED, NEW, OBSERVED, Assignment, associate, bearing_range_noise,
+                      CURRENT, Motion, detections_in_map, detector_of, expectations, extent_in_map,
+                      negative_information, observed_candidates, overlap_likelihood, predict_pose, region_cases)
 from .particles import Node, Particle, Track, tag
 
 
@@ -39,25 +39,30 @@ class Proposal:
 
     def signature(self) -> tuple:
         """Equal for particles whose observed structure gets the same factors (they share a solve)."""
-        dets = tuple(a.key if a.kind == OBSERVED else NEW for a in self.assignments)
+        dets = tuple(a.key if a.kind == OBSERVED else FALSE if a.kind == FALSE else (NEW, tag(a.label))
+                     for a in self.assignments)
         return id(self.particle.track), dets, self.regions
 
 
 def propose(particles: list[Particle], obs, config: dict, rng: np.random.Generator) -> list[Proposal]:
-    """Eq. 5.10/5.12: the motion node, then a sampled association per detection and the region case."""
+    """Eq. 5.10/5.12: the motion node, then a sampled association per detection and the region case
+    (with its overlap likelihood, §5.3), under the detector model (mapper/observe.py)."""
     gate = config["association"]["gate_chi2"]
     motion = Motion.of(obs)
+    model = detector_of(config)
+    expected = expectations(obs, model)
     per_track: dict[int, tuple] = {}
     out = []
     for p in particles:
         if id(p.track) not in per_track:   # what depends on the observed structure only: once per Track
             pose, cov = predict_pose(p.track, motion)
             dets = detections_in_map(pose, cov, motion)
-            observed = [observed_candidates(p.track, z, z_cov, label, gate) for label, z, z_cov in dets]
-            per_track[id(p.track)] = (pose, dets, observed, region_cases(p.track, pose, obs))
-        pose, dets, observed, regions = per_track[id(p.track)]
-        assignments, log_lik = associate(p, dets, observed, config, rng)
-        out.append(Proposal(p, assignments, regions, log_lik, pose))
+            observed = [observed_candidates(p.track, z, z_cov, label, gate, model) for label, z, z_cov in dets]
+            cases = region_cases(p.track, pose, obs)
+            per_track[id(p.track)] = (pose, dets, observed, cases, overlap_likelihood(p.track, pose, obs, cases, config))
+        pose, dets, observed, regions, overlap = per_track[id(p.track)]
+        assignments, log_lik = associate(p, dets, observed, config, rng, model, expected)
+        out.append(Proposal(p, assignments, regions, log_lik + overlap, pose))
     return out
 
 
@@ -167,10 +172,13 @@ def _object_keys(track: Track, proposal: Proposal, obs) -> ObjectKeys:
     on from the Track's landmarks."""
     keys, new, tags = [], {}, dict(track.objects)
     for det, a in zip(obs.detections, proposal.assignments):
+        if a.kind == FALSE:   # no object: no landmark, no factor
+            keys.append(None)
+            continue
         key = a.key if a.kind == OBSERVED else L(track.landmarks + len(new))
         if a.kind != OBSERVED:
             new[key] = proposal.pose.transformFrom(np.array([det.x, det.y]))
-            tags[key] = tag(det.label)
+            tags[key] = tag(a.label)
         keys.append(key)
     return ObjectKeys(keys, new, tags)
 
@@ -182,6 +190,8 @@ def _detection_factors(frame: Keyframe, keys: list[int], obs, measured: dict, ma
     `max_views` (bounded growth)."""
     measured, out = dict(measured), []
     for det, key in zip(obs.detections, keys):
+        if key is None:   # a false detection
+            continue
         views = measured.get((frame.index, key), 0)
         if views < max_views:
             measured[(frame.index, key)] = views + 1
@@ -252,7 +262,7 @@ def _apply(proposal: Proposal, track: Track, det_keys, new_regions, obs) -> tupl
             node.key, node.anchor, node.offset, node.existence = key, None, None, 1.0
             observed_now.append(node.id)
         elif a.kind == NEW:
-            q.nodes[f"L{gtsam.Symbol(key).index()}"] = Node(f"L{gtsam.Symbol(key).index()}", "object", det.label, key)
+            q.nodes[f"L{gtsam.Symbol(key).index()}"] = Node(f"L{gtsam.Symbol(key).index()}", "object", a.label, key)
     for index, key in new_regions:
         region = _region(obs, index)
         centroid = track.point(key)
@@ -303,7 +313,8 @@ def observe(particles: list[Particle], space: ObservedSpace, obs, ctx: grounding
             ) -> tuple[list[Particle], ObservedSpace]:
     """One observation: propose, update metric, negative information, re-place dependents, reweight."""
     config = ctx.config
-    updated = update_metric(propose(particles, obs, config, ctx.rng), obs, config)
+    proposals = propose(particles, obs, config, ctx.rng)
+    updated = update_metric(proposals, obs, config)
     best = max(updated, key=lambda u: u[0].log_weight + u[2])[0]
     footprint = footprint_of(best.track, obs)
     if footprint is not None and best.track.keyframed:   # on a keyframe the robot sees what it saw there
@@ -315,11 +326,13 @@ def observe(particles: list[Particle], space: ObservedSpace, obs, ctx: grounding
             space = space.with_region(polygon)
             region_extent = polygon if region is obs.region else region_extent
     ctx.space = space
+    model = detector_of(config)
     out = []
-    for q, observed_now, log_lik in updated:
+    for (q, observed_now, log_lik), proposal in zip(updated, proposals):
         matched = set(observed_now)
+        detected = frozenset(a.key for a in proposal.assignments if a.kind == OBSERVED)
         log_lik += negative_information(q, footprint, region_extent, obs.region.label if obs.region else None,
-                                        matched, config)
+                                        matched, config, model, detected)
         for node_id in observed_now:
             log_lik += grounding.replace_dependents(q, node_id, ctx)
         q.log_weight += log_lik

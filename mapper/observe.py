@@ -5,6 +5,15 @@ likelihood of Eq. 5.13: a detection is associated by label and Mahalanobis gatin
 observed nodes, then with hypothesized ones (which then become observed at the measured place),
 else it is a new object; a hypothesized object inside the sensor footprint that was not
 detected lowers the particle by the miss likelihood.
+
+The detector model (`detector` in configs/mapper.yaml, bridge/detection.py) makes each of these
+expect a real detector's faults: every object option is weighted by p(detect) at the detection
+and by p(reported label | the node's label), a detection may also be a false one (density
+false rate / footprint area), a new object's label is drawn from the labels that could have been
+reported so, a miss costs the footprint test's own `miss_likelihood` or the detector's miss,
+whichever happened, and, when the detector makes false detections, an observed object the
+robot looks at and does not see lowers its particle too (so a false object fades). A perfect
+detector (every rate zero) leaves all of it as in §5.3 alone.
 """
 
 from __future__ import annotations
@@ -17,19 +26,50 @@ import gtsam
 import numpy as np
 from matplotlib.path import Path as Polygon
 
+from bridge.detection import DetectorModel
+
 from .footprint import Footprint
 from .particles import HYPOTHESIZED, OBSERVED, Particle, Track, rotation, same_label, tag
 
 NEW = "new"
+FALSE = "false"
 
 
 @dataclass(frozen=True)
 class Assignment:
-    """What one detection is in one particle: an observed node (by key), a hypothesized node, or new."""
+    """What one detection is in one particle: an observed node (by key), a hypothesized node, a new
+    object (of `label`, the reported one unless the detector confuses labels), or a false detection."""
 
-    kind: str                  # OBSERVED | HYPOTHESIZED | NEW
+    kind: str                  # OBSERVED | HYPOTHESIZED | NEW | FALSE
     node_id: Optional[str] = None
     key: Optional[int] = None
+    label: Optional[str] = None
+
+
+def detector_of(config: dict) -> DetectorModel:
+    return DetectorModel.from_dict(config["detector"], "mapper config detector")
+
+
+@dataclass(frozen=True)
+class Expected:
+    """What the detector model says of one detection, the same in every particle: p(detect) where
+    it was seen, and the density (per m²) of false detections of its label."""
+
+    detect: float
+    false_density: float
+
+
+def expectations(obs, model: DetectorModel) -> Optional[list[Expected]]:
+    """Per detection of `obs`, or None for a perfect detector (nothing to weigh)."""
+    if model.perfect:
+        return None
+    sensor = obs.sensor
+    area = None if sensor is None else sensor.fov / 2 * max(sensor.range ** 2 - model.min_range ** 2, 1e-9)
+    out = []
+    for d in obs.detections:
+        miss = model.miss_rate if sensor is None else float(model.miss(d.x, d.y, sensor.range, sensor.fov))
+        out.append(Expected(1.0 - miss, 0.0 if area is None else model.false_rate_of(d.label) / area))
+    return out
 
 
 @dataclass(frozen=True)
@@ -92,48 +132,77 @@ def _densities(means: np.ndarray, covs: np.ndarray, z: np.ndarray, z_cov: np.nda
             for q, det in zip(d2, dets)]
 
 
-def observed_candidates(track: Track, z: np.ndarray, z_cov: np.ndarray, label: str, gate: float
-                        ) -> list[tuple[int, float]]:
-    """(key, density) of the observed objects of `label` gating a detection: shared by a Track's particles."""
-    keys, means, covs = track.objects_of(tag(label))
-    return [(key, density) for key, density in zip(keys, _densities(means, covs, z, z_cov, gate))
-            if density is not None]
+def observed_candidates(track: Track, z: np.ndarray, z_cov: np.ndarray, label: str, gate: float,
+                        model: DetectorModel) -> list[tuple[int, float]]:
+    """(key, density) of the observed objects gating a detection of `label`: shared by a Track's
+    particles. Objects of a label the detector may report as `label` are candidates too, their
+    density times p(`label` reported | their label): a mislabel is a soft association."""
+    out = []
+    for source in model.sources(label):
+        keys, means, covs = track.objects_of(source)
+        p = model.reported(source, label)
+        out += [(key, density * p) for key, density in zip(keys, _densities(means, covs, z, z_cov, gate))
+                if density is not None]
+    return out
 
 
 def associate(particle: Particle, detections: list[tuple], observed: list[list[tuple[int, float]]],
-              config: dict, rng: np.random.Generator) -> tuple[list[Assignment], float]:
+              config: dict, rng: np.random.Generator, model: DetectorModel,
+              expected: Optional[list[Expected]] = None) -> tuple[list[Assignment], float]:
     """Sample an association per detection (observed first, then hypothesized); log p(z | S).
 
-    `detections` are (label, z, z_cov) in the map frame, `observed` their observed candidates.
-    Each association is sampled in proportion to its density (§5.3: a grounding is sampled per
-    observation), and the particle is weighted by the sum of the densities.
+    `detections` are (label, z, z_cov) in the map frame, `observed` their observed candidates,
+    `expected` the detector model's terms per detection (None: a perfect detector). Each
+    association is sampled in proportion to its density (§5.3: a grounding is sampled per
+    observation), a false detection among them when the detector makes any, and the particle is
+    weighted by the sum of the densities.
     """
     gate = config["association"]["gate_chi2"]
     sigma = config["noise"]["hypothesis_sigma"]
     taken: set = set()
     out, log_lik = [], 0.0
-    for (label, z, z_cov), candidates in zip(detections, observed):
+    for j, ((label, z, z_cov), candidates) in enumerate(zip(detections, observed)):
         options = [(Assignment(OBSERVED, key=key), d) for key, d in candidates if key not in taken]
         if not options:
-            t = tag(label)
+            sources = model.sources(label)
             hyps = [node for node in particle.nodes.values()
-                    if node.key is None and node.kind == "object" and node.tag == t and node.id not in taken]
+                    if node.key is None and node.kind == "object" and node.tag in sources and node.id not in taken]
             if hyps:
                 marginals = [particle.marginal(node.id, sigma) for node in hyps]
                 densities = _densities(np.array([m for m, _ in marginals]), np.array([c for _, c in marginals]),
                                        z, z_cov, gate)
-                options = [(Assignment(HYPOTHESIZED, node_id=node.id), node.existence * density)
+                options = [(Assignment(HYPOTHESIZED, node_id=node.id, label=node.label),
+                            node.existence * density * model.reported(node.tag, label))
                            for node, density in zip(hyps, densities) if density is not None]
+        if expected is not None:   # the object options need the detector to have seen it; or it is a false one
+            detect, false_density = expected[j].detect, expected[j].false_density
+            options = [(a, detect * d) for a, d in options] or \
+                [(Assignment(NEW), detect * config["association"]["new_object_density"])]
+            options += [(Assignment(FALSE), false_density)] if false_density > 0 else []
         if options:
             dens = np.array([d for _, d in options])
             chosen = options[int(rng.choice(len(options), p=dens / dens.sum()))][0]
-            taken.add(chosen.key if chosen.kind == OBSERVED else chosen.node_id)
+            if chosen.kind in (OBSERVED, HYPOTHESIZED):
+                taken.add(chosen.key if chosen.kind == OBSERVED else chosen.node_id)
             out.append(chosen)
             log_lik += math.log(dens.sum())
         else:
             out.append(Assignment(NEW))
             log_lik += math.log(config["association"]["new_object_density"])
-    return out, log_lik
+    return [_labelled(a, label, model, rng) for a, (label, _, _) in zip(out, detections)], log_lik
+
+
+def _labelled(assignment: Assignment, reported: str, model: DetectorModel, rng: np.random.Generator) -> Assignment:
+    """A new object's label: the reported one, or one the detector confuses with it, drawn in
+    proportion to p(reported | label) (each label equally likely a priori)."""
+    if assignment.kind != NEW:
+        return assignment
+    sources = model.sources(reported)
+    if len(sources) == 1:
+        return Assignment(NEW, label=reported)
+    p = np.array([model.reported(s, reported) for s in sources])
+    index = int(rng.choice(len(sources), p=p / p.sum()))
+    return Assignment(NEW, label=reported if index == 0 else sources[index])
 
 
 CURRENT = -1   # index of the region the robot is in, among a step's region observations
@@ -177,23 +246,67 @@ def region_cases(track: Track, pose: gtsam.Pose2, obs) -> tuple:
     return tuple(out)
 
 
+def miss_factor(base: float, footprint: Footprint, mean: np.ndarray, model: DetectorModel) -> float:
+    """p(no detection | an object at `mean` inside the footprint): the footprint test was wrong
+    (`base`, the pose and line of sight are estimates) or the detector missed it."""
+    if model.perfect:
+        return base
+    c, s = math.cos(footprint.theta), math.sin(footprint.theta)
+    dx, dy = mean[0] - footprint.x, mean[1] - footprint.y
+    miss = float(model.miss(c * dx + s * dy, c * dy - s * dx, footprint.range, footprint.fov))
+    return base + (1.0 - base) * miss
+
+
+def overlap_likelihood(track: Track, pose: gtsam.Pose2, obs, cases: tuple, config: dict) -> float:
+    """§5.3 region observations: "a low likelihood to new regions that overlap with a previously
+    traversed region". log `region_overlap_likelihood` for each new region of this step whose
+    extent lies at least `region_overlap_fraction` inside the extents already traversed (a share,
+    so the sliver two neighbouring rooms share under pose error does not count)."""
+    neg = config["negative_information"]
+    old = [Polygon(extent) for _, extent in track.regions.values() if extent is not None]
+    log_lik = 0.0
+    for index, case in cases if old else ():
+        region = obs.region if index == CURRENT else obs.regions[index]
+        if case[0] != "new" or not region.extent:
+            continue
+        polygon = extent_in_map(pose, region.extent)
+        (x0, y0), (x1, y1) = polygon.min(axis=0), polygon.max(axis=0)
+        grid = np.stack(np.meshgrid(np.linspace(x0, x1, 16), np.linspace(y0, y1, 16)), axis=-1).reshape(-1, 2)
+        inside = grid[Polygon(polygon).contains_points(grid)]
+        if len(inside) and np.mean(np.any([o.contains_points(inside) for o in old], axis=0)) \
+                >= neg["region_overlap_fraction"]:
+            log_lik += math.log(neg["region_overlap_likelihood"])
+    return log_lik
+
+
 def negative_information(particle: Particle, footprint: Optional[Footprint], region_extent: Optional[np.ndarray],
-                         region_label: Optional[str], matched: set, config: dict) -> float:
+                         region_label: Optional[str], matched: set, config: dict,
+                         model: Optional[DetectorModel] = None, detected: frozenset = frozenset()) -> float:
     """Eq. 5.13 negative information: misses lower the weight; nodes below the floor are pruned.
 
     An object is missed when its mean is inside this step's footprint (range, fov, line of
-    sight) and no detection was associated with it; a hypothesized region of another label is
-    missed when its mean lies inside the region the robot observes itself to be in.
+    sight) and no detection was associated with it (`matched` node ids, `detected` keys of
+    observed ones); a hypothesized region of another label is missed when its mean lies inside
+    the region the robot observes itself to be in. With a detector that makes false detections,
+    an observed object missed so lowers the particle too: it may be a false one.
     """
     neg = config["negative_information"]
     sigma = config["noise"]["hypothesis_sigma"]
+    model = model or detector_of(config)
     log_lik = 0.0
+    if model.false_rate > 0 and footprint is not None:
+        for node in [n for n in particle.nodes.values() if n.key is not None and n.kind == "object"
+                     and n.key not in detected and n.id not in matched]:
+            mean = particle.track.point(node.key)
+            if footprint.contains(mean[None])[0]:
+                log_lik += math.log(miss_factor(neg["miss_likelihood"], footprint, mean, model))
     for node in [n for n in particle.nodes.values() if n.key is None and n.id not in matched]:
         if node.id not in particle.nodes:   # pruned earlier in this loop
             continue
         mean, _ = particle.marginal(node.id, sigma)
         if node.kind == "object":
-            missed, factor = footprint is not None and bool(footprint.contains(mean[None])[0]), neg["miss_likelihood"]
+            missed = footprint is not None and bool(footprint.contains(mean[None])[0])
+            factor = miss_factor(neg["miss_likelihood"], footprint, mean, model) if missed else 1.0
         else:
             missed = (region_extent is not None and not same_label(node.label, region_label)
                       and Polygon(region_extent).contains_point(mean))
