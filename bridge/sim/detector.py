@@ -125,3 +125,14 @@ def with_faults(world: World, faults: dict) -> World:
         return world
     return World(world.name, world.robot, world.sensor, noise, world.walls, world.objects, world.regions,
                  world.places, world.goal, world.command, world.raw)
+
+
+def characterization(world: World, config: dict) -> dict:
+    """The world's detector as the mapper's `detector` config section describes a robot's
+    (configs/mapper.yaml): its faults, with the labels false detections carry and the camera's
+    minimum range (`config`: the simulator's) filled in."""
+    model = DetectorModel.from_dict(world.noise.get("faults"), "sensor.noise.faults").to_dict()
+    if model["false_labels"] is None:
+        model["false_labels"] = sorted({o.label for o in world.objects})
+    model["min_range"] = float(config["sensor"]["min_range"])
+    return model

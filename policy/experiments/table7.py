@@ -18,6 +18,8 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from typing import Optional
 
+from bridge.sim import detector
+from bridge.sim.config import load_config as sim_config
 from bridge.sim.worlds import hydrant_cone, office_kitchen
 from bridge.sim.worlds.hydrant_cone import COMMANDS
 
@@ -82,6 +84,9 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--max-steps", type=int, default=None,
                         help="decision bound per run (default: episode.max_steps of configs/policy.yaml)")
     parser.add_argument("--json", action="store_true", help="print the results as one JSON object")
+    detector.add_arguments(parser)
+    parser.add_argument("--no-detector-model", action="store_true",
+                        help="the mapper assumes a perfect detector whatever the simulated one does")
 
 
 # ---------------------------------------------------------------- one run
@@ -101,15 +106,25 @@ class Trial:
     language_prior: bool = True
     model: Optional[str] = None
     max_steps: Optional[int] = None  # None: configs/policy.yaml
+    faults: tuple = ()               # the simulated detector's faults, (field, value) pairs (sensor.noise.faults)
+    detector_model: bool = True      # the mapper expects those faults (False: it assumes a perfect detector)
 
 
 def make_world(trial: Trial):
     """The trial's generated world (goal chosen by the generator per the command's meaning)."""
 
     if trial.generator == "hydrant-cone":
-        return hydrant_cone.generate(trial.config, seed=trial.env_seed, sensor_range=trial.range,
-                                     relation=trial.relation)
-    return office_kitchen.generate(seed=trial.env_seed, sensor_range=trial.range)
+        world = hydrant_cone.generate(trial.config, seed=trial.env_seed, sensor_range=trial.range,
+                                      relation=trial.relation)
+    else:
+        world = office_kitchen.generate(seed=trial.env_seed, sensor_range=trial.range)
+    return detector.with_faults(world, dict(trial.faults))
+
+
+def detector_fields(args) -> dict:
+    """The Trial fields for the detector flags (`--miss-rate`, `--false-rate`, `--confusion`)."""
+    return {"faults": tuple(sorted(detector.faults_from_args(args).items())),
+            "detector_model": not args.no_detector_model}
 
 
 def run_trial(trial: Trial) -> dict:
@@ -120,8 +135,9 @@ def run_trial(trial: Trial) -> dict:
     """
 
     world = make_world(trial)
+    mapper_config = {"detector": detector.characterization(world, sim_config())} if trial.detector_model else None
     try:
-        episode = run_episode(world, trial.text, _policy(trial.model), seed=trial.run_seed,
+        episode = run_episode(world, trial.text, _policy(trial.model), mapper_config, seed=trial.run_seed,
                               known_map=trial.known_map, language_prior=trial.language_prior,
                               max_steps=trial.max_steps)
     except Exception as exc:  # noqa: BLE001 - reported per run, see the docstring
@@ -232,7 +248,8 @@ def crash_notes(summaries: list[dict]) -> list[str]:
 def hydrant_trials(world: str, rng: float, relation, runs: int, known_map: bool, args) -> list[Trial]:
     """`runs` episodes over the thesis' ten sampled environments (run i in environment i mod 10)."""
     return [Trial("hydrant-cone", world, rng, relation, COMMANDS[relation], env_seed=args.seed + i % ENVIRONMENTS,
-                  run_seed=args.seed + i, known_map=known_map, model=args.model, max_steps=args.max_steps)
+                  run_seed=args.seed + i, known_map=known_map, model=args.model, max_steps=args.max_steps,
+                  **detector_fields(args))
             for i in range(runs)]
 
 
@@ -327,7 +344,8 @@ CONDITIONS_7_5 = (("known map", True, True), ("with language", False, True), ("w
 def table_7_5(args) -> dict:
     groups = {name: [Trial("office-kitchen", "", None, None, KITCHEN_COMMAND, env_seed=args.seed + i % ENVIRONMENTS,
                            run_seed=args.seed + i, known_map=known_map, language_prior=language_prior,
-                           model=args.model, max_steps=args.max_steps) for i in range(args.runs)]
+                           model=args.model, max_steps=args.max_steps, **detector_fields(args))
+                     for i in range(args.runs)]
               for name, known_map, language_prior in CONDITIONS_7_5}
     results = run_groups(groups, args.jobs, "table7.5")
     return {"rows": [{"algorithm": name, **summarize(results[name]), "thesis": THESIS_TABLE_7_5[name]}
@@ -352,6 +370,11 @@ def format_7_5(result: dict) -> str:
 def run(args) -> int:
     if args.runs < 1 or args.jobs < 1 or (args.max_steps is not None and args.max_steps < 1):
         print(f"langmap {args.command}: --runs, --jobs and --max-steps must be at least 1", file=sys.stderr)
+        return 2
+    try:
+        detector.faults_from_args(args)
+    except ValueError as exc:
+        print(f"langmap {args.command}: {exc}", file=sys.stderr)
         return 2
     started = time.monotonic()
     if args.command.endswith("table7.4"):
