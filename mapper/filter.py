@@ -330,7 +330,8 @@ def observe(particles: list[Particle], space: ObservedSpace, obs, ctx: grounding
     out = []
     for (q, observed_now, log_lik), proposal in zip(updated, proposals):
         matched = set(observed_now)
-        detected = frozenset(a.key for a in proposal.assignments if a.kind == OBSERVED)
+        detected = frozenset(a.key for a in proposal.assignments if a.kind == OBSERVED) | \
+            (q.track.objects.keys() - proposal.particle.track.objects.keys())   # seen now, or made from a detection now
         log_lik += negative_information(q, footprint, region_extent, obs.region.label if obs.region else None,
                                         matched, config, model, detected)
         for node_id in observed_now:

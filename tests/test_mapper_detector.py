@@ -1,0 +1,171 @@
+"""The mapper under a detector that errs (mapper/observe.py, bridge/detection.py): its likelihoods
+on hand-computed cases, a missed look that does not kill a hypothesis, a false detection that
+makes no certain object and fades when looked at again, a mislabel as a soft association, and
+§5.3's overlap likelihood for new regions."""
+
+import math
+
+import numpy as np
+import pytest
+
+from bridge.detection import DetectorModel
+from mapper import Mapper
+from mapper.footprint import Footprint
+from mapper.observe import (FALSE, NEW, OBSERVED, Expected, associate, expectations, miss_factor,
+                            negative_information, overlap_likelihood, region_cases)
+from mapper.particles import Node
+from mapper.scripted import ScriptedRobot
+
+FOV = math.radians(120)
+MODEL = {"miss_rate": 0.2, "range_gain": 1.0, "edge_gain": 1.0, "min_range": 0.3, "false_rate": 0.05,
+         "false_labels": ["cone", "hydrant"]}
+
+
+def mapper_with(detector=None, particles=20, seed=1, **config):
+    return Mapper({"particles": particles, "resample_ess_fraction": 0.0, **config,
+                   **({"detector": detector} if detector else {})}, seed=seed)
+
+
+def test_expectations_hand_computed():
+    robot = ScriptedRobot([("cone", 1.5, 0.0)], sensor_range=3.0, fov=FOV)
+    obs = robot.move((0.0, 0.0, 0.0))
+    (e,) = expectations(obs, DetectorModel.from_dict(MODEL))
+    # p_miss = 0.2 · (1 + (1.5/3)²) · (1 + 0) / ((1 + 1/2)(1 + 1/5)) = 0.2 · 1.25 / 1.8
+    assert e.detect == pytest.approx(1 - 0.2 * 1.25 / 1.8)
+    # a cone is one of two labels: 0.025 per observation over the sector (π/3)(3² - 0.3²) m²
+    assert e.false_density == pytest.approx(0.025 / (math.pi / 3 * (9 - 0.09)))
+    assert expectations(obs, DetectorModel()) is None            # a perfect detector weighs nothing
+
+
+def test_a_detection_with_nothing_mapped_is_a_new_object_or_a_false_one():
+    mapper = mapper_with(MODEL)
+    p = mapper.particles[0]
+    z = np.array([2.0, 0.0])
+    expected = [Expected(0.9, 0.003)]
+    model = DetectorModel.from_dict(MODEL)
+    kinds = []
+    for seed in range(400):
+        (a,), log_lik = associate(p, [("hydrant", z, 0.01 * np.eye(2))], [[]], mapper.config,
+                                  np.random.default_rng(seed), model, expected)
+        kinds.append(a.kind)
+        assert log_lik == pytest.approx(math.log(0.9 * 0.01 + 0.003))    # new_object_density 0.01 per m²
+    share = kinds.count(FALSE) / len(kinds)
+    assert abs(share - 0.003 / 0.012) < 4 * math.sqrt(0.25 * 0.75 / 400)
+    assert set(kinds) == {NEW, FALSE}
+    (a,), log_lik = associate(p, [("hydrant", z, 0.01 * np.eye(2))], [[]], mapper.config,
+                              np.random.default_rng(0), DetectorModel(), None)
+    assert a.kind == NEW and log_lik == pytest.approx(math.log(0.01))   # a perfect detector: today's
+
+
+def test_miss_factor_composes_the_footprint_test_and_the_detector():
+    footprint = Footprint(1.0, 0.0, math.pi / 2, 3.0, FOV, np.zeros((0, 4)))
+    model = DetectorModel.from_dict(MODEL)
+    # the object 1.5 m straight ahead of a robot at (1, 0) facing +y
+    p_miss = 0.2 * 1.25 / 1.8
+    assert miss_factor(0.08, footprint, np.array([1.0, 1.5]), model) == pytest.approx(0.08 + 0.92 * p_miss)
+    assert miss_factor(0.08, footprint, np.array([1.0, 0.2]), model) == 1.0     # under its nose: no miss
+    assert miss_factor(0.08, footprint, np.array([1.0, 1.5]), DetectorModel()) == 0.08
+
+
+def hydrant_hypothesis(mapper, at, every=1):
+    """A hypothesized hydrant at `at` in every `every`-th particle; returns its id."""
+    for p in mapper.particles[::every]:
+        node = Node(p.hypothesis_id(), "object", "hydrant", anchor="X0", offset=np.asarray(at, dtype=float))
+        p.nodes[node.id] = node
+    return node.id
+
+
+def test_a_single_missed_look_does_not_kill_a_hypothesis():
+    """A hypothesized hydrant 2 m ahead, not seen: its existence and the particle's weight take
+    p(no detection) = 0.08 + 0.92 · p_miss(2 m, straight ahead) once, not today's 0.08."""
+    for detector, expected in ((None, 0.08), (MODEL, 0.08 + 0.92 * 0.2 * (1 + 4 / 9) / 1.8)):
+        mapper = mapper_with(detector)
+        robot = ScriptedRobot([], sensor_range=3.0, fov=FOV)
+        mapper.fold_observation(robot.move((0.0, 0.0, 0.0)))
+        node_id = hydrant_hypothesis(mapper, (2.0, 0.0), every=2)     # in the even particles only
+        mapper.fold_observation(robot.move((0.0, 0.0, 0.0)))
+        w = mapper.weights()
+        for i, p in enumerate(mapper.particles[::2]):
+            assert p.nodes[node_id].existence == pytest.approx(expected, rel=1e-3)
+            assert w[2 * i] / w[2 * i + 1] == pytest.approx(expected, rel=1e-3)
+
+
+def observed_share(mapper, spot, label="hydrant"):
+    w = mapper.weights()
+    return sum(wi for wi, p in zip(w, mapper.particles)
+               if any(n.status == OBSERVED and n.label == label and
+                      np.hypot(*(p.marginal(n.id, 0.5)[0] - spot)) < 0.5 for n in p.nodes.values()))
+
+
+def test_a_false_detection_is_no_certain_object_and_fades_when_looked_at_again():
+    spot = np.array([2.0, 0.0])
+    mapper = mapper_with(MODEL, particles=60)
+    robot = ScriptedRobot([("hydrant", *spot)], sensor_range=3.0, fov=FOV)
+    mapper.fold_observation(robot.move((0.0, 0.0, 0.0)))            # the detector reports a hydrant there
+    first = observed_share(mapper, spot)
+    assert 0.5 < first < 1.0                                         # most particles take it, not all
+    robot.objects = []                                               # there was nothing
+    mapper.fold_observation(robot.move((0.2, 0.0, 0.0)))             # looked at it again: not seen
+    second = observed_share(mapper, spot)
+    assert second < first - 0.2
+    perfect = mapper_with(None)
+    robot = ScriptedRobot([("hydrant", *spot)], sensor_range=3.0, fov=FOV)
+    perfect.fold_observation(robot.move((0.0, 0.0, 0.0)))
+    robot.objects = []
+    perfect.fold_observation(robot.move((0.2, 0.0, 0.0)))
+    assert observed_share(perfect, spot) == pytest.approx(1.0)       # a perfect detector's object stays
+
+
+def test_an_observed_object_missed_lowers_its_particle_only_when_false_detections_happen():
+    mapper = mapper_with({**MODEL}, particles=1)
+    robot = ScriptedRobot([("cone", 2.0, 0.0)], sensor_range=3.0, fov=FOV)
+    mapper.fold_observation(robot.move((0.0, 0.0, 0.0)))
+    p = mapper.particles[0]
+    if not any(n.status == OBSERVED for n in p.nodes.values()):     # this particle took it for a false one
+        pytest.skip("seeded particle made no object")
+    footprint = Footprint(0.0, 0.0, 0.0, 3.0, FOV, np.zeros((0, 4)))
+    mean = p.marginal(next(iter(p.nodes)), 0.5)[0]
+    log_lik = negative_information(p.copy(), footprint, None, None, set(), mapper.config)
+    assert log_lik == pytest.approx(math.log(miss_factor(0.08, footprint, mean, DetectorModel.from_dict(MODEL))))
+    no_false = {**mapper.config, "detector": {**MODEL, "false_rate": 0.0}}
+    assert negative_information(p.copy(), footprint, None, None, set(), no_false) == 0.0
+
+
+def test_a_mislabel_is_a_soft_association():
+    """A cone observed; then a "barrel" where it stands. With cone → barrel confusions the detection
+    is the cone (density × p(barrel | cone)); without, it is a new barrel."""
+    for confusion, kind in (({"cone": {"barrel": 0.2}}, OBSERVED), ({}, NEW)):
+        detector = {**MODEL, "false_rate": 0.0, "miss_rate": 0.0, "confusion": confusion} if confusion else None
+        mapper = mapper_with(detector, particles=5)
+        robot = ScriptedRobot([("cone", 2.0, 0.0)], sensor_range=3.0, fov=FOV)
+        mapper.fold_observation(robot.move((0.0, 0.0, 0.0)))
+        robot.objects = [("barrel", 2.0, 0.0)]
+        mapper.fold_observation(robot.move((0.1, 0.0, 0.0)))
+        for p in mapper.particles:
+            labels = sorted(n.label for n in p.nodes.values() if n.status == OBSERVED)
+            assert labels == (["cone"] if kind == OBSERVED else ["barrel", "cone"])
+
+
+def test_a_new_region_over_regions_already_traversed_is_unlikely():
+    """§5.3: a hallway entered where the robot already saw a kitchen costs region_overlap_likelihood;
+    one beside it (sharing an edge, as neighbours do) costs nothing."""
+    mapper = mapper_with(None, particles=1)
+    kitchen = [(-1.0, -2.0), (3.0, -2.0), (3.0, 2.0), (-1.0, 2.0)]
+    robot = ScriptedRobot([], sensor_range=3.0, fov=FOV)
+    mapper.fold_observation(robot.move((0.0, 0.0, 0.0), region=("kitchen", True, kitchen)))
+    track = mapper.particles[0].track
+    for polygon, expected in (([(0.0, -1.5), (2.5, -1.5), (2.5, 1.5), (0.0, 1.5)], math.log(0.1)),
+                              ([(3.0, -2.0), (6.0, -2.0), (6.0, 2.0), (3.0, 2.0)], 0.0)):
+        obs = ScriptedRobot([], sensor_range=3.0, fov=FOV).move((0.0, 0.0, 0.0), region=("hallway", True, polygon))
+        cases = region_cases(track, track.pose(), obs)
+        assert cases[0][1] == ("new",)
+        assert overlap_likelihood(track, track.pose(), obs, cases, mapper.config) == pytest.approx(expected)
+
+
+def test_bad_detector_config_is_refused_naming_the_field():
+    with pytest.raises(ValueError, match="detector.false_labels"):
+        Mapper({"detector": {"false_rate": 0.1}})
+    with pytest.raises(ValueError, match="detector.miss_rate"):
+        Mapper({"detector": {"miss_rate": -0.1}})
+    with pytest.raises(ValueError, match="region_overlap_likelihood"):
+        Mapper({"negative_information": {"region_overlap_likelihood": 0.0}})
