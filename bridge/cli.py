@@ -22,7 +22,7 @@ BENCHES: dict[str, tuple[str, str]] = {
     "corpus": ("policy.experiments.table4", "thesis Table 4.1/4.2: direction following on office-floor corpora"),
     "table7.4": ("policy.experiments.table7", "thesis Table 7.4: hydrant/cone worlds, ours vs known map vs thesis"),
     "table7.5": ("policy.experiments.table7", "thesis Table 7.5: kitchen down the hallway, with and without language"),
-    "perception": ("policy.experiments.perception", "Table 7.4 rows and 7.5 under detector misses and false detections, mapper model on/off"),
+    "perception": ("policy.experiments.perception", "Table 7.4 rows and 7.5 with detector misses and false detections"),
     "soak": ("mapper.bench", "20,000 observations into a 100-particle mapper: latency and memory"),
     "loop": ("policy.experiments.loop", "per-stage timing of the decision loop against its floors"),
 }

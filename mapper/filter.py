@@ -59,7 +59,8 @@ def propose(particles: list[Particle], obs, config: dict, rng: np.random.Generat
             dets = detections_in_map(pose, cov, motion)
             observed = [observed_candidates(p.track, z, z_cov, label, gate, model) for label, z, z_cov in dets]
             cases = region_cases(p.track, pose, obs)
-            per_track[id(p.track)] = (pose, dets, observed, cases, overlap_likelihood(p.track, pose, obs, cases, config))
+            overlap = overlap_likelihood(p.track, pose, obs, cases, config)
+            per_track[id(p.track)] = (pose, dets, observed, cases, overlap)
         pose, dets, observed, regions, overlap = per_track[id(p.track)]
         assignments, log_lik = associate(p, dets, observed, config, rng, model, expected)
         out.append(Proposal(p, assignments, regions, log_lik + overlap, pose))

@@ -84,7 +84,8 @@ def test_misses_are_at_the_configured_rate_and_grow_with_range_and_towards_the_e
     model = DetectorModel(0.2, range_gain=2.0, edge_gain=3.0)
     fov = math.radians(120)
     near, far = model.miss(0.5, 0.0, 4.0, fov), model.miss(3.9, 0.0, 4.0, fov)
-    centre, edge = model.miss(2.0, 0.0, 4.0, fov), model.miss(*(2.0 * np.array([math.cos(1.0), math.sin(1.0)])), 4.0, fov)
+    centre = model.miss(2.0, 0.0, 4.0, fov)
+    edge = model.miss(2.0 * math.cos(1.0), 2.0 * math.sin(1.0), 4.0, fov)
     assert near < far and centre < edge
     # the mean over the footprint's area is the miss rate (before the clip at 1)
     rng = np.random.default_rng(0)
@@ -132,7 +133,7 @@ def test_bad_faults_are_refused_naming_the_field():
         DetectorModel.from_dict({"misses": 0.2})
     parser = argparse.ArgumentParser()
     add_arguments(parser)
-    with pytest.raises(ValueError, match="false_rate"):
+    with pytest.raises(ValueError, match="--false-rate: must be a number"):
         faults_from_args(parser.parse_args(["--false-rate", "-1"]))
     assert faults_from_args(parser.parse_args([])) == {}
 

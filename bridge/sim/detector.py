@@ -112,7 +112,15 @@ def faults_from_args(args) -> dict:
             faults["confusion"] = load_yaml(Path(args.confusion))
         except (OSError, ValueError) as exc:
             raise ValueError(f"--confusion {args.confusion}: {exc}") from exc
-    DetectorModel.from_dict(faults, "flags")   # refuse a bad flag before anything starts
+    try:   # refuse a bad flag before anything starts, by its name
+        DetectorModel.from_dict(faults, "flag")
+    except ValueError as exc:
+        names = {"flag.miss_rate": "--miss-rate", "flag.false_rate": "--false-rate",
+                 "flag.confusion": f"--confusion {getattr(args, 'confusion', '')}"}
+        message = str(exc)
+        for field_name, flag in names.items():
+            message = message.replace(field_name, flag)
+        raise ValueError(message) from None
     return faults
 
 

@@ -23,7 +23,9 @@ from bridge import keys
 from bridge.messages import Action, Command, MapDistribution, Parse, Status
 from bridge.schema import WireError
 from bridge.session import Peer, free_tcp_endpoint
+from bridge.sim import detector
 from bridge.sim import peer as sim_peer
+from bridge.sim.config import load_config as sim_config
 from bridge.sim.world import load_world
 from language import peer as language_peer
 from mapper import daemon as mapper_daemon
@@ -58,6 +60,7 @@ def configure(parser, command: str) -> None:
     add_run_arguments(parser)
     parser.add_argument("--story", action="store_true", help="also print the story of the run, step by step")
     parser.add_argument("--render", metavar="PNG", help="draw the run: path by SDC and the map distribution at chosen steps")
+    detector.add_arguments(parser)   # the simulated camera's faults; the mapper expects them
 
 
 def add_run_arguments(parser) -> None:
@@ -77,7 +80,7 @@ def add_run_arguments(parser) -> None:
 
 @contextlib.contextmanager
 def local_peers(world, robot: str = keys.DEFAULT_ROBOT, *, seed: int = 0, model=None, known_map: bool = False,
-                language_prior: bool = True, max_steps: Optional[int] = None, config=None):
+                language_prior: bool = True, max_steps: Optional[int] = None, config=None, mapper_config=None):
     """Open the four peers on a private hub and `serve` each; yields (endpoint, simulator).
 
     The mapper listens on the hub (as `langmap mapper` does); the others connect to it.
@@ -93,7 +96,7 @@ def local_peers(world, robot: str = keys.DEFAULT_ROBOT, *, seed: int = 0, model=
         language = open_peer("language", connect=[endpoint])
         policy = open_peer("policy", connect=[endpoint])
         robot_peer = open_peer("robot-sim", connect=[endpoint])
-        served = [mapper_daemon.serve(mapper, seed=seed, language_prior=language_prior),
+        served = [mapper_daemon.serve(mapper, mapper_config, seed=seed, language_prior=language_prior),
                   language_peer.serve(language),
                   policy_peer.serve(policy, model=model, seed=seed, max_steps=max_steps)]
         for handle in served:
@@ -304,10 +307,10 @@ def _pose_in(detail: dict) -> Optional[tuple]:
 
 def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int = 0, model=None,
                  known_map: bool = False, language_prior: bool = True, max_steps: Optional[int] = None,
-                 timeout: float = 300.0, config=None) -> tuple[Run, object]:
+                 timeout: float = 300.0, config=None, mapper_config=None) -> tuple[Run, object]:
     """Run the four peers here, follow `text` through `world`; returns the run and the simulator."""
     with local_peers(world, robot, seed=seed, model=model, known_map=known_map, language_prior=language_prior,
-                     max_steps=max_steps, config=config) as (endpoint, sim):
+                     max_steps=max_steps, config=config, mapper_config=mapper_config) as (endpoint, sim):
         with Peer("follow", robot, config=config, connect=[endpoint]) as observer:
             run = follow(observer, text, max_steps=max_steps, timeout=timeout,
                          robot_pose=lambda: sim.robot.pose)
@@ -335,19 +338,20 @@ def run(args) -> int:
 
 
 def _in_process(args) -> Run:
-    world = load_world(args.world)
+    world = detector.with_faults(load_world(args.world), detector.faults_from_args(args))
     result, sim = follow_world(world, args.text, robot=args.robot, seed=args.seed, model=args.model,
                                known_map=args.known_map, language_prior=not args.no_language_prior,
-                               max_steps=args.max_steps, timeout=args.timeout, config=args.config)
+                               max_steps=args.max_steps, timeout=args.timeout, config=args.config,
+                               mapper_config={"detector": detector.characterization(world, sim_config())})
     if args.render:
         draw_run(world, result, args.render)
     return result
 
 
 def _attach(args) -> Run:
-    if args.known_map or args.no_language_prior or args.model:
-        raise FollowError("--known-map, --no-language-prior and --model configure the peers this process "
-                          "starts; with --connect, pass them to the running daemons instead")
+    if args.known_map or args.no_language_prior or args.model or detector.faults_from_args(args):
+        raise FollowError("--known-map, --no-language-prior, --model and the detector's faults configure "
+                          "the peers this process starts; with --connect, pass them to the running daemons instead")
     if args.render and not args.world:
         raise FollowError("--render with --connect needs --world FILE to draw the run on")
     with Peer.from_args("follow", args) as observer:
