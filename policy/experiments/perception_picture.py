@@ -115,29 +115,32 @@ def draw(path: str, seed: int = 0, model=None) -> str:
         world = with_faults(hydrant_cone.generate("1H2C", seed=k % 10, sensor_range=3.0, relation="behind"), FAULTS)
         hydrant = next(o for o in world.objects if o.label == "hydrant")
         looks, episode = _looks(world, k, model)
-        miss = next((i for i, lk in enumerate(looks) if (hydrant.x, hydrant.y) in lk.missed), None)
+        at_hydrant = [share_near(lk.distribution, world.robot, (hydrant.x, hydrant.y), "hydrant") for lk in looks]
+        miss = next((i for i, lk in enumerate(looks) if i and (hydrant.x, hydrant.y) in lk.missed
+                     and at_hydrant[i - 1] >= 0.1), None)   # missed where the map expected it
         false = next((i for i, lk in enumerate(looks) if lk.invented), None)
-        if miss is not None and false is not None and episode.reached is not False:
+        if miss is not None and false is not None and episode.reached:
             break
     else:
         raise RuntimeError(f"no run among seeds {seed}..{seed + SEEDS - 1} shows both a miss and a false detection")
     origin, spot = world.robot, looks[false].invented[0]
     later = min(len(looks) - 1, false + 2)
-    hyp = share_near(looks[miss].distribution, origin, (hydrant.x, hydrant.y), "hydrant")
+    hyp = at_hydrant[miss - 1: miss + 1]
     fade = [share_near(looks[i].distribution, origin, spot[1:], spot[0], "observed") for i in (false, later)]
     panels = [(miss, f"decision {miss}: the hydrant in view is missed (x);\n"
-                     f"{hyp:.0%} of the weight keeps a hydrant there"),
+                     f"a hydrant there in {hyp[0]:.0%} of the weight before, {hyp[1]:.0%} after"),
               (false, f"decision {false}: a false {spot[0]} (+);\n{fade[0]:.0%} of the weight holds it"),
               (later, f"decision {later}: looked again;\nthe false {spot[0]} is held by {fade[1]:.0%}"),
               (len(looks) - 1, f"decision {len(looks) - 1}: the last; "
                                f"{'reached' if episode.reached else 'missed'} the hydrant")]
     fig, axes = plt.subplots(1, 4, figsize=(16, 4.4))
-    for ax, (i, title) in zip(axes, panels):
+    for ax, (i, title) in zip(axes, sorted(panels, key=lambda panel: panel[0])):
         _panel(ax, world, looks[i], title)
     fig.suptitle(f'"{COMMANDS["behind"]}", {world.name}, run seed {k}: camera missing {FAULTS["miss_rate"]:.0%} '
                  f'and inventing {FAULTS["false_rate"]:g} objects per look; the mapper expects it', fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
-    return (f"run seed {k}: the hydrant missed at decision {miss} kept {hyp:.0%} of the weight; the false "
+    return (f"run seed {k}: the hydrant missed at decision {miss} had {hyp[0]:.0%} of the weight, {hyp[1]:.0%} "
+            f"after; the false "
             f"{spot[0]} at decision {false} held {fade[0]:.0%}, {fade[1]:.0%} two decisions later")

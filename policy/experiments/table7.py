@@ -124,7 +124,7 @@ def make_world(trial: Trial):
 def detector_fields(args) -> dict:
     """The Trial fields for the detector flags (`--miss-rate`, `--false-rate`, `--confusion`)."""
     return {"faults": tuple(sorted(detector.faults_from_args(args).items())),
-            "detector_model": not args.no_detector_model}
+            "detector_model": not getattr(args, "no_detector_model", False)}
 
 
 def run_trial(trial: Trial) -> dict:
