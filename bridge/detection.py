@@ -85,8 +85,9 @@ class DetectorModel:
 
     # ------------------------------------------------------------ misses
 
-    def miss(self, x, y, sensor_range: float, fov: float) -> np.ndarray:
-        """p_miss of objects at robot-frame (x, y) inside the footprint (arrays broadcast)."""
+    def miss(self, x, y, sensor_range: float, fov: float, near: bool = True) -> np.ndarray:
+        """p_miss of objects at robot-frame (x, y) inside the footprint (arrays broadcast);
+        `near=False` leaves out `min_range` (for a detection that was made, wherever it was measured)."""
         x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
         r = np.hypot(x, y)
         shape = 1.0 + self.range_gain * np.square(r / sensor_range)
@@ -94,7 +95,8 @@ class DetectorModel:
         if fov < 2 * math.pi - 1e-9:   # an all-round sensor has no edge
             shape = shape * (1.0 + self.edge_gain * (np.abs(np.arctan2(y, x)) / (fov / 2)) ** 4)
             norm *= 1.0 + self.edge_gain / 5
-        return np.where(r < self.min_range, 1.0, np.minimum(1.0, self.miss_rate * shape / norm))
+        miss = np.minimum(1.0, self.miss_rate * shape / norm)
+        return np.where(r < self.min_range, 1.0, miss) if near else miss
 
     # ------------------------------------------------------------ false detections
 

@@ -33,6 +33,7 @@ from .particles import HYPOTHESIZED, OBSERVED, Particle, Track, rotation, same_l
 
 NEW = "new"
 FALSE = "false"
+MIN_DETECT = 1e-3   # p(detect) of a detection that was made, at least (a model's clip at 1 is no certainty)
 
 
 @dataclass(frozen=True)
@@ -66,9 +67,9 @@ def expectations(obs, model: DetectorModel) -> Optional[list[Expected]]:
     sensor = obs.sensor
     area = None if sensor is None else sensor.fov / 2 * max(sensor.range ** 2 - model.min_range ** 2, 1e-9)
     out = []
-    for d in obs.detections:
-        miss = model.miss_rate if sensor is None else float(model.miss(d.x, d.y, sensor.range, sensor.fov))
-        out.append(Expected(1.0 - miss, 0.0 if area is None else model.false_rate_of(d.label) / area))
+    for d in obs.detections:   # it was detected: p(detect) is not zero there, whatever the model's clip says
+        miss = model.miss_rate if sensor is None else float(model.miss(d.x, d.y, sensor.range, sensor.fov, near=False))
+        out.append(Expected(max(1.0 - miss, MIN_DETECT), 0.0 if area is None else model.false_rate_of(d.label) / area))
     return out
 
 

@@ -53,10 +53,10 @@ class FaultyDetector:
             if self._rng.random() < float(self.model.miss(rx, ry, sensor.range, sensor.fov)):
                 continue
             out.append((self._label(obj.label), obj.x, obj.y))
-        for _ in range(int(self._rng.poisson(self.model.false_rate))):
+        labels = self.model.false_labels or self.labels   # a world without objects: nothing to mistake
+        for _ in range(int(self._rng.poisson(self.model.false_rate)) if labels else 0):
             spot = self._empty_spot(pose)
             if spot is not None:
-                labels = self.model.false_labels or self.labels
                 out.append((labels[int(self._rng.integers(len(labels)))], *spot))
         return out
 
@@ -142,5 +142,7 @@ def characterization(world: World, config: dict) -> dict:
     model = DetectorModel.from_dict(world.noise.get("faults"), "sensor.noise.faults").to_dict()
     if model["false_labels"] is None:
         model["false_labels"] = sorted({o.label for o in world.objects})
+    if not model["false_labels"]:   # no label to give a false detection: the simulator makes none
+        model["false_rate"] = 0.0
     model["min_range"] = float(config["sensor"]["min_range"])
     return model
