@@ -42,6 +42,7 @@ def configure(parser, command: str) -> None:
                         help="decision bound per run (default: episode.max_steps of configs/policy.yaml)")
     parser.add_argument("--picture", default=None, metavar="PNG",
                         help="also draw one run with a missed look and a false detection (Fig 7.6 layout)")
+    parser.add_argument("--no-sweep", action="store_true", help="only the picture (with --picture)")
     parser.add_argument("--json", action="store_true", help="print the results as one JSON object")
 
 
@@ -147,8 +148,11 @@ def run(args) -> int:
         print(f"langmap {args.command}: --runs and --jobs must be at least 1, miss rates in [0, 1] and false "
               "rates at least 0", file=sys.stderr)
         return 2
+    if args.no_sweep and not args.picture:
+        print(f"langmap {args.command}: --no-sweep draws the picture only: give --picture PNG", file=sys.stderr)
+        return 2
     started = time.monotonic()
-    result = sweep(args)
+    result = {"cells": []} if args.no_sweep else sweep(args)
     result.update(runs=args.runs, seed=args.seed)
     if args.picture:
         result["picture"] = draw(args.picture, seed=args.seed, model=args.model)
@@ -156,7 +160,8 @@ def run(args) -> int:
     if args.json:
         print(json.dumps(result))
     else:
-        print(format_sweep(result, args))
+        if not args.no_sweep:
+            print(format_sweep(result, args))
         if args.picture:
             print(f"picture: {args.picture} ({result['picture']})")
         print(f"wall time {result['wall_time_s']:.0f} s")
