@@ -7,6 +7,7 @@ import json
 from bridge.cli import main
 from policy.experiments import perception
 from policy.experiments.table7 import hydrant_trials, run_trial
+from policy.runs.record import reached
 
 
 def flags(**kw):
@@ -19,7 +20,11 @@ def test_zero_rates_give_the_runs_of_a_perfect_detector_with_the_model_on_or_off
     zero, = hydrant_trials("1H2C", 3.0, "behind", 1, False, flags(seed=2, miss_rate=0.0, false_rate=0.0))
     off, = hydrant_trials("1H2C", 3.0, "behind", 1, False, flags(seed=2, miss_rate=0.0, no_detector_model=True))
     assert zero.faults == (("false_rate", 0.0), ("miss_rate", 0.0)) and not off.detector_model
-    results = [run_trial(t) for t in (plain, zero, off)]
+    def seen(run):  # what the run did, without its name (each episode gets its own command id) or wall time
+        return (run.end_event, run.end_pose, run.distance, reached(run),
+                [(s.action.kind, s.action.target, s.action.path, s.action.cost, s.pose) for s in run.steps])
+
+    results = [seen(run_trial(t)) for t in (plain, zero, off)]
     assert results[0] == results[1] == results[2]
 
 
