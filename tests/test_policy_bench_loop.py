@@ -55,3 +55,32 @@ def test_bad_lists_are_refused_with_the_flag_named(capsys):
     assert "--particles" in capsys.readouterr().err
     assert bench_loop.run(parse(["--places", "0"])) == 2
     assert "--places" in capsys.readouterr().err
+
+
+def test_any_world_file_gets_the_same_stage_table(capsys):
+    world = "configs/worlds/office_kitchen.yaml"
+    assert bench_loop.run(parse(["--world", world, "--particles", "3", "--steps", "2", "--floor-updates", "2",
+                                 "--json"])) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["world"] == world and len(out["rows"]) == 1
+    row = out["rows"][0]
+    assert row["particles"] == 3 and row["places"] > 0 and row["stages"]["step"]["n"] == 2
+    assert row["floors"]["bare_gtsam"]["n"] >= 1 and row["ratio_to_floor_p50"]["mapper_update"] > 0
+
+
+def test_world_directions_name_what_the_world_holds():
+    from bridge.sim.world import load_world
+    world = load_world("configs/worlds/office_kitchen.yaml")
+    texts = bench_loop.world_directions(world, seed=0)
+    labels = {o.label for o in world.objects} | {r.label for r in world.regions}
+    assert texts and all(t == world.command or t.removeprefix("go to the ") in labels for t in texts)
+    assert texts == bench_loop.world_directions(world, seed=0)
+
+
+def test_a_bad_world_file_is_refused_with_the_flag_named(capsys, tmp_path):
+    assert bench_loop.run(parse(["--world", str(tmp_path / "missing.yaml")])) == 2
+    assert "--world" in capsys.readouterr().err
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: bad\nrobot: {x: 0}\n")
+    assert bench_loop.run(parse(["--world", str(bad)])) == 2
+    assert "--world" in capsys.readouterr().err

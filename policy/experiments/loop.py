@@ -34,6 +34,7 @@ from bridge.messages import MapDistribution
 from bridge.session import Peer, free_tcp_endpoint, open_hub
 from bridge.sim.config import load_config
 from bridge.sim.robot import SimRobot
+from bridge.sim.world import load_world
 from bridge.sim.worlds import floor_directions, office_floor
 import language
 from mapper import Mapper
@@ -54,6 +55,9 @@ _COMMANDS = itertools.count()   # every followed direction its own command id (t
 def configure(parser, command: str) -> None:
     parser.add_argument("--particles", default="10,50,100,200", help="map particle counts, comma-separated (default %(default)s)")
     parser.add_argument("--places", default="50,200,800", help="world sizes in places, comma-separated (default %(default)s)")
+    parser.add_argument("--world", default=None, metavar="FILE",
+                        help="time follows on this world file instead of generated office floors (--places is then "
+                             "ignored); the directions go to its command, its object labels and its region labels")
     parser.add_argument("--steps", type=int, default=6, help="measured decisions per (world, particles) row (default %(default)s)")
     parser.add_argument("--budget", type=float, default=30.0,
                         help="seconds per row after which it stops at MIN_STEPS decisions or more (default %(default)s)")
@@ -96,6 +100,33 @@ def floor_world(places: int, seed: int):
     except ValueError as exc:
         raise ValueError(f"no {width} x {height} m office floor for {places} places (seed {seed}): {exc}") from None
     return world, directions
+
+
+WORLD_DIRECTIONS = 3             # directions followed on a --world file, cycled until the row has its steps
+
+
+def world_directions(world, seed: int) -> list[str]:
+    """Directions any world affords: its own command, then "go to the L" for labels of its objects
+    and regions (a seeded choice), so a world file with no corpus is timed as readily as a floor."""
+    labels = sorted({o.label for o in world.objects} | {r.label for r in world.regions})
+    if not labels and not world.command:
+        raise ValueError(f"--world: {world.name} has no command, objects or regions to give directions to")
+    rng = np.random.default_rng(seed)
+    chosen = [labels[i] for i in rng.permutation(len(labels))[:WORLD_DIRECTIONS]]
+    return ([world.command] if world.command else []) + [f"go to the {label}" for label in chosen]
+
+
+def worlds(args):
+    """(places target, world, directions) per row group: the --world file, or a floor per --places."""
+    if args.world:
+        try:
+            world = load_world(args.world)
+        except OSError as exc:
+            raise ValueError(f"--world: cannot read {args.world}: {exc.strerror or exc}") from None
+        except ValueError as exc:
+            raise ValueError(f"--world: {exc}") from None
+        return [(len(world.places.nodes), world, world_directions(world, args.seed))]
+    return [(target, *floor_world(target, args.seed)) for target in int_list(args.places, "places")]
 
 
 # ---------------------------------------------------------------- the wire
@@ -316,17 +347,16 @@ def scaling(rows: list[dict]) -> dict:
 
 def measure(args, keep_decisions: bool = False) -> dict:
     particle_counts = int_list(args.particles, "particles")
-    place_targets = int_list(args.places, "places")
     if args.steps < 1 or args.budget <= 0:
         raise ValueError("--steps and --budget: need at least one measured decision and a positive budget")
+    groups = worlds(args)
     policy = Policy()
     wire = Wire()
     rows, raw = [], []
     try:
-        for i, target in enumerate(place_targets):
-            world, directions = floor_world(target, args.seed)
+        for i, (target, world, directions) in enumerate(groups):
             progress(f"world {world.name} sized for {target} places: {len(world.places.nodes)} places, "
-                     f"{len(world.objects)} objects")
+                     f"{len(world.objects)} objects, {len({o.label for o in world.objects})} object labels")
             # load what loads lazily (WordNet synsets, similarity caches) before memory and time are measured
             for text in directions:
                 language.read(text, "bench-warm-up")
@@ -347,6 +377,7 @@ def measure(args, keep_decisions: bool = False) -> dict:
     finally:
         wire.close()
     return {"schema": "langmap.bench.loop/1", "known_map": not args.unknown_map, "steps": args.steps,
+            "world": args.world,
             "seed": args.seed, "rows": rows, "scaling": scaling(rows), "_raw": raw}
 
 
