@@ -25,6 +25,7 @@ BENCHES: dict[str, tuple[str, str]] = {
     "perception": ("policy.experiments.perception", "Table 7.4 rows and 7.5 with detector misses and false detections"),
     "soak": ("mapper.bench", "20,000 observations into a 100-particle mapper: latency and memory"),
     "loop": ("policy.experiments.loop", "per-stage timing of the decision loop against its floors"),
+    "startup": ("policy.experiments.startup", "whole-process start-up of parse, say and demo (median of runs)"),
 }
 
 # name → (module, one-line help)

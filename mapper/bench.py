@@ -31,6 +31,8 @@ def configure(parser, command: str) -> None:
     if command == "soak":
         parser.add_argument("--observations", type=int, default=20_000, help="observations to fold (default %(default)s)")
         parser.add_argument("--particles", type=int, default=100, help="particles (default %(default)s)")
+        parser.add_argument("--places", type=int, default=200,
+                            help="objects along the corridor, about 4 per metre (default %(default)s)")
         parser.add_argument("--keyframe-radius", type=float, default=1.0,
                             help="keyframes.radius in metres, 0 for a pose per observation (default %(default)s)")
     else:
@@ -158,13 +160,16 @@ CHECKPOINTS = (1000, 5000, 10_000, 20_000)
 
 
 def bench_soak(args) -> int:
-    """Back and forth along a 51 m corridor of 200 objects; latency (p50/p95 of the 500 updates
-    before each checkpoint) and resident memory at 1k, 5k, 10k, 20k observations."""
+    """Back and forth along a corridor of `--places` objects (51 m for 200); latency (p50/p95 of the
+    500 updates before each checkpoint) and resident memory at 1k, 5k, 10k, 20k observations."""
+    if args.places < 1 or args.observations < 1 or args.particles < 1:
+        print("langmap bench soak: --places, --observations and --particles must be positive", file=sys.stderr)
+        return 2
     rng = np.random.default_rng(args.seed)
-    world = corridor_world(200, rng)
+    world = corridor_world(args.places, rng)
     robot = ScriptedRobot(world, sensor_range=5.0)
     mapper = Mapper({"particles": args.particles, "keyframes": {"radius": args.keyframe_radius}}, seed=args.seed)
-    length = 1.0 + 200 * 0.25
+    length = 1.0 + args.places * 0.25
     latencies, rows = [], []
     checkpoints = sorted({c for c in CHECKPOINTS if c <= args.observations} | {args.observations})
     x, direction = 0.0, 1.0
@@ -185,9 +190,10 @@ def bench_soak(args) -> int:
             rows.append({"observations": i, "p50_ms": p50, "p95_ms": p95, "rss_mb": rss_mb(),
                          "poses": max(p.track.poses for p in mapper.particles)})
     if args.json:
-        print(json.dumps({"particles": args.particles, "keyframe_radius": args.keyframe_radius, "rows": rows}))
+        print(json.dumps({"particles": args.particles, "places": args.places, "keyframe_radius": args.keyframe_radius,
+                          "rows": rows}))
         return 0
-    print(f"soak: {args.particles} particles, keyframe radius {args.keyframe_radius:g} m; "
+    print(f"soak: {args.particles} particles, {args.places} objects, keyframe radius {args.keyframe_radius:g} m; "
           f"latency of the 500 updates before each point")
     print(f"{'observations':>12} {'p50':>9} {'p95':>9} {'RSS':>8} {'poses':>6}")
     for r in rows:
