@@ -17,6 +17,7 @@ from typing import NamedTuple, Optional
 import gtsam
 import numpy as np
 from gtsam.symbol_shorthand import L, R, X
+from scipy.spatial import ConvexHull, QhullError
 
 from . import grounding
 from .footprint import Footprint, ObservedSpace
@@ -70,25 +71,11 @@ def _merge_extent(old: Optional[np.ndarray], new: np.ndarray) -> np.ndarray:
     """A region's extent grows as the robot sees more of it: the convex hull of both."""
     if old is None:
         return new
-    hull = _convex_hull(np.vstack([old, new]))
-    return hull if len(hull) >= 3 else new
-
-
-def _convex_hull(points: np.ndarray) -> np.ndarray:
-    """The convex hull's vertices, counter-clockwise (Andrew's monotone chain): a region's extent
-    has tens of points, where Qhull's set-up costs 4x the whole chain, once per Track and fold."""
-    ordered = sorted(map(tuple, points.tolist()))
-
-    def half(seq: list) -> list:
-        out: list = []
-        for p in seq:
-            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
-                                     - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])) <= 0:
-                out.pop()
-            out.append(p)
-        return out[:-1]
-
-    return np.array(half(ordered) + half(ordered[::-1]), dtype=float).reshape(-1, 2)
+    points = np.vstack([old, new])
+    try:
+        return points[ConvexHull(points).vertices]
+    except QhullError:
+        return new
 
 
 def _solve(track: Track, proposal: Proposal, obs, motion: Motion, config: dict, hand_over: bool
@@ -125,7 +112,7 @@ def _solve(track: Track, proposal: Proposal, obs, motion: Motion, config: dict, 
     # the ISAM2 update, on a copy of the Track's solver or on the solver handed over (Track.extended)
     new = track.extended(graph, values, track.poses + frame.new, track.landmarks + len(objects.new) + len(regions.new),
                          objects.tags, regions.tracked, regions.current, measured, frame.at, hand_over)
-    _carry_over(track, new, {key for key, *_ in detections}, regions.seen, config["noise"]["covariance_refresh"])
+    _carry_over(track, new, objects.keys, regions.seen, config["noise"]["covariance_refresh"])
     return new, [key if key in objects.new else None for key in objects.keys], regions.new
 
 
@@ -243,11 +230,11 @@ def _region_keys(track: Track, proposal: Proposal, obs, landmarks: int) -> Regio
     return RegionKeys(seen, new, centroids, tracked, current)
 
 
-def _carry_over(parent: Track, track: Track, measured: set[int], seen: list[tuple], refresh: int) -> None:
-    """What the new Track takes from its parent: the covariances of the landmarks no factor
-    measured (each recomputed every `refresh` updates, a share of them per fold:
-    Track.inherit_covariances), and each seen region's extent, grown."""
-    track.inherit_covariances(parent, measured, refresh)
+def _carry_over(parent: Track, track: Track, measured: list[int], seen: list[tuple], refresh: int) -> None:
+    """What the new Track takes from its parent: the covariances of the landmarks not measured
+    (but all are recomputed every `refresh` updates), and each seen region's extent, grown."""
+    if (parent.updates + 1) % refresh:
+        track.inherit_covariances(parent, set(measured))
     for region, key in seen:
         if region.extent:
             label, old = track.regions[key]

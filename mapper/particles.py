@@ -26,10 +26,6 @@ from gtsam.symbol_shorthand import X
 OBSERVED, HYPOTHESIZED = "observed", "hypothesized"
 POSE_CHR = gtsam.Symbol(X(0)).chr()
 SYMBOL_INDEX_BITS = 56                # a gtsam Symbol key is chr << 56 | index
-SYMBOL_INDEX = (1 << SYMBOL_INDEX_BITS) - 1
-# ISAM2 checks for relinearization at every update (GTSAM's default skips to every 10th): the
-# particles' solvers descend from one, so with a skip they would all relinearize in the same fold
-RELINEARIZE_SKIP = 1
 
 
 def tag(label: str) -> str:
@@ -86,7 +82,7 @@ class Track:
 
     def __init__(self, isam: gtsam.ISAM2, poses: int, landmarks: int, objects: dict[int, str],
                  regions: dict[int, tuple[str, Optional[np.ndarray]]], current_region: Optional[int],
-                 relinearize: float, estimate: Optional[gtsam.Values] = None):
+                 relinearize: float):
         self._isam: Optional[gtsam.ISAM2] = isam
         self._handed: Optional[tuple[gtsam.ISAM2, int]] = None   # (the ISAM2 given away, our factor count)
         self.relinearize = relinearize      # ISAM2 relinearization threshold (to rebuild the solver)
@@ -95,14 +91,13 @@ class Track:
         self.objects = objects              # L key → label tag
         self.regions = regions              # R key → (label, extent polygon in map frame or None)
         self.current_region = current_region
-        self.estimate = isam.calculateEstimate() if estimate is None else estimate
+        self.estimate = isam.calculateEstimate()
         # where the robot is: keyframe X(base) composed with `offset` (identity when it is X(base));
         # `measured[(k, key)]` counts the detection factors from keyframe k on landmark `key`
         self.base, self.offset, self.offset_cov = poses - 1, gtsam.Pose2(), np.zeros((3, 3))
         self.measured: dict[tuple[int, int], int] = {}
         self.updates = 0
         self.keyframed = True               # this update made a new keyframe (so a new footprint)
-        self.solved = True                  # this update added factors (else its solver is its parent's)
         self._cov: dict[int, np.ndarray] = {}
         self._of_tag: dict[str, tuple] = {}
         self.views: dict = {}               # cache for read-only views of observed nodes (core.Mapper)
@@ -146,20 +141,14 @@ class Track:
         copy (copying and freeing it cost more than the update; the result is the same). This
         Track keeps its estimate and cached marginals, so what it shows is unchanged; only if it
         is extended or queried for a new marginal again (a fold that failed after its solves) is
-        its solver rebuilt from its factors, equal to the original to round-off (as on restore).
-        With no new factors (the robot on a keyframe whose detections are saturated) there is nothing
-        to solve: the new Track has this one's estimate and every marginal it computed."""
+        its solver rebuilt from its factors, equal to the original to round-off (as on restore)."""
         if hand_over:
             isam = self.isam
             self._handed, self._isam = (isam, isam.getFactorsUnsafe().size()), None
         else:
             isam = gtsam.ISAM2(self.isam)
-        solved = graph.size() > 0 or values.size() > 0
-        if solved:
-            isam.update(graph, values)
-        new = Track(isam, poses, landmarks, objects, regions, current_region, self.relinearize,
-                    None if solved else self.estimate)
-        new.solved = solved
+        isam.update(graph, values)
+        new = Track(isam, poses, landmarks, objects, regions, current_region, self.relinearize)
         new.measured, new.updates, new.keyframed = measured, self.updates + 1, at is None
         if at is not None:
             new.base, new.offset, new.offset_cov = at
@@ -192,22 +181,15 @@ class Track:
         self.__dict__.update({"_of_tag": {}, **state})
         self._isam, self._handed = _rebuilt(graph, self.estimate, self.relinearize), None
 
-    def inherit_covariances(self, parent: "Track", measured: set, refresh: int) -> None:
+    def inherit_covariances(self, parent: "Track", measured: set) -> None:
         """Take the parent's landmark covariances for landmarks not measured in this update.
 
         An approximation (information elsewhere changes them, if little): a marginal costs more
-        as the pose chain grows. The measured ones are recomputed every time, and each of the
-        others every `refresh` updates, landmark j in the updates ≡ -j (mod refresh), so a fold
-        recomputes a tenth of them (at the default 10) rather than every Track all at once. What
-        is dropped is recomputed when a reader asks for it (`point_cov`), and kept. After an
-        update that solved nothing the pose marginals are still exact, and are kept too.
+        as the pose chain grows, and the mapper recomputes all of them every
+        `noise.covariance_refresh` updates and the measured ones every time.
         """
-        phase = self.updates % refresh
         for key, cov in parent._cov.items():
-            if key >> SYMBOL_INDEX_BITS == POSE_CHR:                  # gtsam.Symbol(key).chr()
-                if not self.solved:
-                    self._cov[key] = cov
-            elif key not in measured and (phase + (key & SYMBOL_INDEX)) % refresh:
+            if key not in measured and key >> SYMBOL_INDEX_BITS != POSE_CHR:   # gtsam.Symbol(key).chr()
                 self._cov[key] = cov
 
     def pose(self, k: Optional[int] = None) -> gtsam.Pose2:
@@ -247,7 +229,6 @@ class Track:
 def _solver(relinearize: float) -> gtsam.ISAM2:
     params = gtsam.ISAM2Params()
     params.setRelinearizeThreshold(relinearize)
-    params.relinearizeSkip = RELINEARIZE_SKIP
     return gtsam.ISAM2(params)
 
 
