@@ -169,3 +169,21 @@ generators:
       flower carpet: {adjectives: [flowered, flower-carpeted, flowery], nouns: [flower carpet, flowered carpet, flowers]}
       yellow tile floor: {adjectives: [yellow-tiled, yellow tile, yellow], nouns: [yellow tiles, yellow tile floor]}
       black stone floor: {adjectives: [black stone, stone, dark stone], nouns: [black stone floor, black stones, stone floor]}
+  town:                # thesis Ch. 8: an outdoor town of buildings, cars and street objects
+    size: [44.0, 44.0]           # x (away from the start) by y, metres
+    start_area: 6.0              # open concrete apron at x < this, the robot at its middle
+    main_building: [[6.0, 9.0], [5.0, 8.0]]   # x and y extent ranges of the building ahead
+    main_x: [15.0, 19.0]         # its centre's x
+    main_y: 3.0                  # its centre's |y| at most
+    side_building: [[5.0, 7.0], [4.0, 6.0]]   # the building behind the car
+    l_shaped: 0.5                # chance a building is L-shaped (a corner cut out)
+    car: [4.2, 1.8]              # footprint length and width
+    car_offset: [5.5, 7.5]       # |y| of the car beside the route
+    behind_gap: [2.0, 3.0]       # a thing "behind" or "left of" another: this far past its edge
+    object_clearance: 1.5        # objects keep this far from buildings and each other
+    spacing: 1.5                 # place lattice (a town is large: 1.5 m keeps sensing cheap)
+    sensor_range: 8.0
+    fov_deg: 180.0
+    terrain: [grass, asphalt, concrete]
+    terrain_tiles: [4, 3]        # x by y tiles beyond the start area, each one terrain
+    max_tries: 200

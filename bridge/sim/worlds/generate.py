@@ -5,6 +5,7 @@
     langmap worlds hydrant-cone --config 1H2C --count 10 -o worlds/   # seeds 0..9
     langmap worlds office-floor --floors 10 --directions 24 -o floors/  # worlds + corpus files
     langmap worlds hallways --seed 3 -o hall.yaml
+    langmap worlds town --seed 3 -o town.yaml
     langmap worlds hallways --corpus --count 5 --directions 30 -o halls/   # worlds + corpus files
 """
 
@@ -18,7 +19,7 @@ from typing import Optional
 
 import networkx as nx
 
-from . import floor_directions, hallway_directions, hallways, hydrant_cone, office_floor, office_kitchen
+from . import floor_directions, hallway_directions, hallways, hydrant_cone, office_floor, office_kitchen, town
 from ..world import World, dump_world
 
 
@@ -44,7 +45,10 @@ def configure(parser, command: str) -> None:
     hw.add_argument("--corpus", action="store_true",
                     help="also write a corpus of directions per world; -o is then a directory")
     hw.add_argument("--directions", type=int, default=30, help="directions per world with --corpus (default %(default)s)")
-    for p in (hc, ok, hw):
+    tw = sub.add_parser("town", help="outdoor town: buildings, cars, barrels, hydrants, gas pumps, terrain "
+                                     "(thesis Ch. 8)")
+    tw.add_argument("--range", type=float, default=None, help="sensing range in m (default configs/sim.yaml)")
+    for p in (hc, ok, hw, tw):
         p.add_argument("--seed", type=int, default=0, help="world seed (default %(default)s)")
         p.add_argument("--count", type=int, default=1, help="worlds for seeds SEED..SEED+COUNT-1; -o is then a directory")
         p.add_argument("-o", "--out", required=True, help="world file to write (a directory with --count > 1)")
@@ -71,6 +75,8 @@ def make(args, seed: int) -> World:
         return hydrant_cone.generate(args.layout, seed=seed, sensor_range=args.range, relation=args.relation)
     if args.generator == "hallways":
         return hallways.generate(seed=seed, sensor_range=args.range)
+    if args.generator == "town":
+        return town.generate(seed=seed, sensor_range=args.range)
     return office_kitchen.generate(seed=seed, sensor_range=args.range)
 
 

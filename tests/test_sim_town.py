@@ -1,0 +1,62 @@
+"""The town generator (thesis Ch. 8): seeded, and every Table 8.1 shape means one thing in it."""
+
+import math
+
+import numpy as np
+import pytest
+
+from bridge.cli import main
+from bridge.sim import geometry as geo
+from bridge.sim.world import load_world
+from bridge.sim.worlds import town
+
+
+@pytest.fixture(scope="module")
+def towns():
+    return [town.generate(seed=s) for s in (0, 1, 2)]
+
+
+def test_deterministic_per_seed(towns):
+    assert town.generate(seed=1).raw == towns[1].raw
+    assert towns[0].raw != towns[1].raw
+
+
+def test_contents(towns):
+    for w in towns:
+        labels = sorted(o.label for o in w.objects)
+        assert labels.count("building") == 2 and labels.count("car") == 2
+        assert {"traffic barrel", "fire hydrant", "gas pump"} <= set(labels)
+        assert {r.label for r in w.regions} <= {"grass", "asphalt", "concrete"}
+        assert w.region_at(*w.robot[:2]).id == "apron"
+
+
+def test_buildings_block_sight_and_places(towns):
+    for w in towns:
+        for b in (o for o in w.objects if o.label == "building"):
+            west = (min(x for x, _ in b.footprint) - 1.0, b.y)
+            east = (max(x for x, _ in b.footprint) + 1.0, b.y)
+            assert not geo.line_of_sight(west, east, w.segments)
+            assert not any(geo.point_in_polygon(x, y, b.footprint) for x, y in w.places.nodes.values())
+
+
+def test_meanings_hold(towns):
+    for w in towns:
+        obj = {o.id: o for o in w.objects}
+        start = np.array(w.robot[:2])
+        b1, barrel1, hydrant1 = obj["building1"], obj["barrel1"], obj["hydrant1"]
+        ray = np.array([b1.x, b1.y]) - start
+        # behind the building: beyond it along the start's line of sight; left of it: +y side
+        assert np.dot(ray, np.array([barrel1.x - b1.x, barrel1.y - b1.y])) > 0
+        assert hydrant1.y > max(y for _, y in b1.footprint)
+        # the car near a hydrant is car2, not car1
+        near = {c: min(math.dist((obj[c].x, obj[c].y), (h.x, h.y)) for h in obj.values() if h.label == "fire hydrant")
+                for c in ("car1", "car2")}
+        assert near["car2"] < near["car1"]
+        shapes = {t["shape"] for t in w.raw["tasks"]}
+        assert len(shapes) == 6 and {t["mode"] for t in w.raw["tasks"]} == {"quickly", "covertly"}
+
+
+def test_cli_writes_a_loadable_town(tmp_path):
+    out = tmp_path / "town.yaml"
+    assert main(["worlds", "town", "--seed", "4", "-o", str(out)]) == 0
+    assert load_world(out).raw == town.generate(seed=4).raw
