@@ -1,0 +1,57 @@
+"""Where a clause's path ends on the grid: the goal point of a relation and the cells that reach it.
+
+"to a traffic barrel" ends at the barrel; "to the building" at any free cell beside it (a
+building's own cells are blocked); "to the right of the building" at a point past the
+building's edge on the right of the line from the route's start to it (Table 8.1's last
+command). The same rules serve the truth (demonstrations, scoring) and the robot's estimate.
+"""
+
+from __future__ import annotations
+
+from typing import Optional
+
+import numpy as np
+
+from .features import Point, Scene
+
+SIDE_DIRECTIONS = {"right of": -1.0, "left of": 1.0}
+MAX_MARCH_M = 30.0   # a building's edge lies within this of its centre
+
+
+def side_point(scene: Scene, start: Point, landmark: Point, relation: str, gap: float) -> Point:
+    """The point `gap` past the landmark's blocked cells on its `relation` side, as seen from `start`."""
+    ray = np.subtract(landmark, start)
+    ray = ray / max(float(np.hypot(*ray)), 1e-9)
+    sign = SIDE_DIRECTIONS[relation]
+    direction = sign * np.array([-ray[1], ray[0]])
+    g = scene.grid
+    steps = np.arange(0.0, MAX_MARCH_M, g.cell / 2)
+    samples = np.asarray(landmark) + steps[:, None] * direction
+    rc = g.index(samples)
+    blocked = scene.blocked[rc[:, 0], rc[:, 1]]
+    inside = np.nonzero(blocked)[0]
+    edge = steps[inside[-1]] if inside.size else 0.0
+    # only the run of blocked cells that starts at the landmark is its body
+    if inside.size:
+        gaps = np.nonzero(np.diff(inside) > 1)[0]
+        edge = steps[inside[gaps[0]]] if gaps.size else edge
+    return tuple(np.asarray(landmark) + (edge + gap) * direction)
+
+
+def goal_cells(scene: Scene, point: Point, radius: float) -> np.ndarray:
+    """Flat indices of the free cells within `radius` of the free space nearest `point` (so a goal
+    inside a footprint is reached beside it)."""
+    g = scene.grid
+    free = ~scene.blocked
+    d = np.linalg.norm(g.centres() - np.asarray(point, dtype=float), axis=-1)
+    if not free.any():
+        return np.zeros(0, dtype=int)
+    nearest = float(d[free].min())
+    return np.flatnonzero(free & (d <= nearest + radius))
+
+
+def relation_goal(scene: Scene, start: Point, landmark: Point, relation: Optional[str], gap: float) -> Point:
+    """The goal point of "to the <relation> of <landmark>"; the landmark itself for any other relation."""
+    if relation in SIDE_DIRECTIONS:
+        return side_point(scene, start, landmark, relation, gap)
+    return tuple(map(float, landmark))
