@@ -41,6 +41,8 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "parse": ("language.cli", "parse a direction into SDCs and annotations"),
     "follow": ("policy.runs.follow", "follow a direction through a world, every part as a Zenoh peer"),
     "train": ("policy.learning.train", "learn policy weights from demonstration corpora (DAgger)"),
+    "train-costmaps": ("policy.costmaps.train", "learn cost maps per path constraint and mode from town "
+                                                "demonstrations (thesis Ch. 8, MMP)"),
     "eval": ("policy.learning.evaluate", "evaluate a policy model on corpora"),
     "bench": ("", "run a named benchmark: " + ", ".join(BENCHES)),
     "worlds": ("bridge.sim.worlds.generate", "generate world files (hydrant-cone, office-kitchen, ...)"),

@@ -60,6 +60,11 @@ def policy_action(robot: str = DEFAULT_ROBOT) -> str:
     return _key(robot, "policy", "action")
 
 
+def policy_costmap(robot: str = DEFAULT_ROBOT) -> str:
+    """The cost map a constrained clause is planned on, with its plan (langmap.costmap/1)."""
+    return _key(robot, "policy", "costmap")
+
+
 def policy_decision(robot: str = DEFAULT_ROBOT) -> str:
     """Not a key anyone puts on: the name under which the policy reports its own failures on
     `errors` (a decision it could not make), apart from the inputs it refused."""

@@ -668,6 +668,73 @@ class Action(Message):
               "must be within ±2π radians")
 
 
+MAX_COSTMAP_CELLS = 1_000_000   # a 500 m square at 0.5 m
+MAX_COSTMAP_SIDE = 4000
+BLOCKED_COST = -1.0             # a cost-map cell the planner may not enter
+
+
+@dataclass
+class CostMap(Message):
+    """The cost map a constrained clause is planned on (thesis §8.1, Fig. 8.6), with the plan.
+
+    `cost` is base64 of little-endian float32, row-major from the cell centred at (x0, y0), rows
+    along +y: the expected cost per metre of each cell, or -1 where it is blocked."""
+
+    SCHEMA = "langmap.costmap/1"
+    command_id: Optional[Ident]
+    sdc_index: int
+    terms: list[str]      # the clause's terms: base, mode:<mode>, constraint:[not ]<relation>
+    x0: float
+    y0: float
+    cell: float
+    nx: int
+    ny: int
+    cost: str
+    path: list[Point] = field(default_factory=list)
+    goal: Optional[Point] = None
+
+    def validate(self) -> None:
+        _need(self.sdc_index >= 0, "sdc_index", "must not be negative")
+        _need(len(self.terms) <= MAX_CONSTRAINTS + 2, "terms", f"at most {MAX_CONSTRAINTS + 2} terms")
+        for i, term in enumerate(self.terms):
+            kind, _, word = term.partition(":")
+            _need(term == "base" or (kind in ("mode", "constraint") and is_label(word.removeprefix("not "))),
+                  f"terms[{i}]", f"must be base, mode:<label> or constraint:[not ]<label>, got {term[:40]!r}")
+        _need(0 < self.cell <= 100, "cell", "must be in (0, 100] metres")
+        _need(1 <= self.nx <= MAX_COSTMAP_SIDE, "nx", f"must be 1..{MAX_COSTMAP_SIDE}")
+        _need(1 <= self.ny <= MAX_COSTMAP_SIDE, "ny", f"must be 1..{MAX_COSTMAP_SIDE}")
+        _need(self.nx * self.ny <= MAX_COSTMAP_CELLS, "nx", f"nx × ny must be at most {MAX_COSTMAP_CELLS}")
+        _coordinates((self.x0, self.y0), "x0/y0")
+        for i, q in enumerate(self.path):
+            _coordinates(q, f"path[{i}]")
+        if self.goal is not None:
+            _coordinates(self.goal, "goal")
+        values = self.values()
+        _need(bool(np.isfinite(values).all()), "cost", "every cell must be a finite number")
+        _need(bool(((values >= 0) | (values == BLOCKED_COST)).all()), "cost",
+              f"a cell must cost at least 0, or {BLOCKED_COST:g} for blocked")
+
+    def values(self) -> np.ndarray:
+        """(ny, nx) float32 costs; WireError naming `cost` for bad base64 or the wrong size."""
+        try:
+            data = base64.b64decode(self.cost, validate=True)
+        except ValueError:
+            raise WireError("cost", "is not valid base64") from None
+        _need(len(data) == 4 * self.nx * self.ny, "cost",
+              f"must hold nx × ny = {self.nx * self.ny} float32 values, got {len(data)} bytes")
+        return np.frombuffer(data, dtype="<f4").reshape(self.ny, self.nx)
+
+    @classmethod
+    def of_grid(cls, command_id, sdc_index: int, terms, x0: float, y0: float, cell: float, cost: np.ndarray,
+                path=(), goal=None) -> "CostMap":
+        cost = np.asarray(cost, dtype="<f4")
+        return cls(command_id=command_id, sdc_index=sdc_index, terms=list(terms), x0=float(x0), y0=float(y0),
+                   cell=float(cell), nx=int(cost.shape[1]), ny=int(cost.shape[0]),
+                   cost=base64.b64encode(np.ascontiguousarray(cost).tobytes()).decode("ascii"),
+                   path=[(float(a), float(b)) for a, b in path],
+                   goal=None if goal is None else (float(goal[0]), float(goal[1])))
+
+
 # ---------------------------------------------------------------- status and errors
 
 @dataclass

@@ -1,0 +1,282 @@
+"""Planning a constrained clause in a world the robot has not seen (thesis §8.1, Fig. 8.7).
+
+The goal and the constraint landmarks come from the mapper's distribution: every particle
+grounds them to its own nodes (observed or hypothesized from the direction), so a barrel
+"behind the building" that nobody has seen is a weighted set of hypotheses, not one guess.
+Per distinct hypothesis the clause's cost map (Σ terms of w_σᵀφ) is computed on the robot's
+estimate of the world (known places are free; near a visited place but with no place, blocked;
+the rest unknown and planned through optimistically); the expected cost map is their weighted
+sum. The destination is the hypothesis with the least expected cost of going there first and
+then on to wherever the goal turns out to be. The robot executes the plan's first metres over
+known places and replans after the move's observations; once the goal it heads for is
+observed, that plan is the one it keeps (it commits), and it stops beside it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Optional
+
+import numpy as np
+from matplotlib.path import Path as MplPath
+from scipy.spatial import cKDTree
+
+from bridge.messages import Action, CostMap, MapDistribution, MapNode, Particle, SDC
+
+from ..actions import PlaceGraph
+from .features import Grid, Point, Scene, cell_features, settings
+from .goals import goal_cells, relation_goal
+from .learning import combined_cost
+from .model import CostModel, terms_of
+from .planner import trees
+
+GOAL_KEY_M = 0.5   # hypotheses whose goal and landmarks agree to this are one hypothesis
+
+
+@dataclass
+class Hypothesis:
+    """One reading of the clause in some particles: where it ends, what its terms refer to."""
+
+    weight: float
+    goal: Point
+    observed: bool
+    landmarks: dict[str, Optional[Point]]       # term → its grounded landmark
+    scene_landmarks: dict[str, list[Point]]
+
+
+@dataclass
+class ClauseState:
+    """What a clause's planning keeps between decisions."""
+
+    start: Point
+    plans: int = 0
+    replans: int = 0            # decisions whose destination moved by more than a cell
+    committed: bool = False
+    last_goal: Optional[Point] = None
+    costmap: Optional[CostMap] = None
+    history: list[dict] = field(default_factory=list)   # per decision: goal, path (for pictures)
+
+
+def _same_label(a: str, b: str) -> bool:
+    a, b = a.lower().strip(), b.lower().strip()
+    return a == b or a.rstrip("s") == b.rstrip("s")
+
+
+def _ground_node(particle: Particle, figure_label: str, relation: Optional[str], ground_label: Optional[str],
+                 start: Point) -> Optional[MapNode]:
+    """The particle's node for "the <figure> <relation> the <ground>": the figure the mapper linked
+    to a ground by that relation, else the geometrically best figure, else any (observed first)."""
+    figures = [n for n in particle.nodes if _same_label(n.label, figure_label)]
+    if not figures:
+        return None
+    if relation and ground_label:
+        by_id = {n.id: n for n in particle.nodes}
+        linked = [by_id[f] for f, g, r in particle.edges
+                  if f in by_id and g in by_id and _same_label(by_id[f].label, figure_label)
+                  and _same_label(by_id[g].label, ground_label) and r == relation]
+        if linked:
+            return max(linked, key=lambda n: n.status == "observed")
+        grounds = [n for n in particle.nodes if _same_label(n.label, ground_label)]
+        if grounds:
+            return min(figures, key=lambda f: min(_misfit(f.mean, g.mean, relation, start) for g in grounds))
+    return min(figures, key=lambda n: (n.status != "observed", math.dist(n.mean, start)))
+
+
+def _misfit(figure: Point, ground: Point, relation: str, start: Point) -> float:
+    """How badly `figure` fits "<relation> the ground" as seen from `start` (metres-like)."""
+    ray = np.subtract(ground, start)
+    ray = ray / max(float(np.hypot(*ray)), 1e-9)
+    rel = np.subtract(figure, ground)
+    along, lateral = float(rel @ ray), float(ray[0] * rel[1] - ray[1] * rel[0])
+    if relation == "behind":
+        return abs(lateral) + max(0.0, -along) * 3
+    if relation in ("left of", "right of"):
+        sign = 1.0 if relation == "left of" else -1.0
+        return abs(along) + max(0.0, -sign * lateral) * 3
+    return float(np.hypot(*rel))
+
+
+def _nearest_to_route(particle: Particle, label: str, start: Point, goal: Point) -> Optional[Point]:
+    """The particle's node of `label` nearest the straight route from start to goal."""
+    nodes = [n for n in particle.nodes if _same_label(n.label, label)]
+    if not nodes:
+        return None
+    a, b = np.asarray(start), np.asarray(goal)
+    ab = b - a
+    t = lambda p: np.clip(((np.asarray(p) - a) @ ab) / max(float(ab @ ab), 1e-9), 0.0, 1.0)
+    return tuple(min((n.mean for n in nodes), key=lambda p: float(np.hypot(*(a + t(p) * ab - np.asarray(p))))))
+
+
+def estimate_scene(distribution: MapDistribution, points: np.ndarray) -> Scene:
+    """The world as the robot knows it, on a grid covering its places and every hypothesis."""
+    g, p = settings("grid"), settings("planner")
+    terrains = settings("features")["terrains"]
+    nodes = distribution.places.nodes
+    xy = np.array([[n.x, n.y] for n in nodes], dtype=float).reshape(-1, 2)
+    visited = np.array([[n.x, n.y] for n in nodes if not n.frontier], dtype=float).reshape(-1, 2)
+    grid = Grid.covering(np.vstack([xy, points]), g["cell"], g["margin"])
+    centres = grid.centres().reshape(-1, 2)
+    d_place = cKDTree(xy).query(centres)[0] if len(xy) else np.full(len(centres), np.inf)
+    d_visit = cKDTree(visited).query(centres)[0] if len(visited) else np.full(len(centres), np.inf)
+    free = d_place <= p["place_radius"]
+    blocked = ~free & (d_visit <= p["seen_radius"])
+    terrain = np.full(len(centres), -1)
+    for node in (distribution.particles[0].nodes if distribution.particles else []):
+        if node.kind == "region" and node.extent and len(node.extent) >= 3 and node.label in terrains:
+            terrain[MplPath(node.extent).contains_points(centres)] = terrains.index(node.label)
+    shape = (grid.ny, grid.nx)
+    return Scene(grid, blocked.reshape(shape), (~free & ~blocked).reshape(shape), terrain.reshape(shape), {})
+
+
+def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Point) -> list[Hypothesis]:
+    """The clause's distinct readings over the particles, heaviest first, weights summing to 1."""
+    p = settings("planner")
+    classes = settings("features")["landmark_classes"]
+    terms = terms_of(sdc)
+    merged: dict[tuple, Hypothesis] = {}
+    for particle in distribution.particles:
+        if particle.weight <= 0 or not sdc.landmark:
+            continue
+        node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start)
+        if node is None:
+            continue
+        goal = relation_goal(scene, start, node.mean, sdc.relation, p["beside_gap"])
+        landmarks = {t: (None if lm is None else _nearest_to_route(particle, lm, start, goal)) for t, lm in terms}
+        key = (round(goal[0] / GOAL_KEY_M), round(goal[1] / GOAL_KEY_M),
+               *(None if v is None else (round(v[0] / GOAL_KEY_M), round(v[1] / GOAL_KEY_M))
+                 for v in landmarks.values()))
+        if key in merged:
+            merged[key].weight += particle.weight
+            continue
+        seen = {c: [tuple(n.mean) for n in particle.nodes if n.kind == "object" and _same_label(n.label, c)]
+                for c in classes}
+        merged[key] = Hypothesis(particle.weight, goal, node.status == "observed", landmarks, seen)
+    out = sorted(merged.values(), key=lambda h: -h.weight)[:int(p["particles"])]
+    total = sum(h.weight for h in out)
+    for h in out:
+        h.weight /= total
+    return out
+
+
+def expected_cost(model: CostModel, scene: Scene, start: Point, hyps: list[Hypothesis]) -> np.ndarray:
+    """Σ_k w_k · (Σ_σ w_σᵀφ_σ under hypothesis k), plus the price of unknown space."""
+    p = settings("planner")
+    total = np.zeros(scene.blocked.shape)
+    for h in hyps:
+        s = Scene(scene.grid, scene.blocked, scene.unknown, scene.terrain, h.scene_landmarks)
+        phi = {t: cell_features(s, start, h.goal, lm) for t, lm in h.landmarks.items()}
+        total += h.weight * combined_cost(model.weights, phi, p["min_cost"])
+    return total + p["unknown_cost"] * scene.unknown
+
+
+def choose(cost: np.ndarray, scene: Scene, robot: Point, hyps: list[Hypothesis]) -> tuple[int, list[int]]:
+    """The hypothesis to head for and the cell path there: least cost of reaching it first and
+    then the goal wherever it is (the other hypotheses, weighted)."""
+    g = scene.grid
+    radius = settings("planner")["goal_radius"]
+    ends = [goal_cells(scene, h.goal, radius) for h in hyps]
+    anchors = [int(e[np.argmin(np.linalg.norm(g.point(e) - h.goal, axis=1))]) if e.size else -1
+               for e, h in zip(ends, hyps)]
+    blocked = scene.blocked.copy()
+    source = int(g.flat(robot))
+    blocked.ravel()[source] = False
+    sources = [source] + [a for a in anchors if a >= 0]
+    forest = trees(cost, blocked, g.cell, sources)
+    from_robot, from_goal = forest[0], dict(zip([a for a in anchors if a >= 0], forest[1:]))
+    best, best_cost, best_cell = 0, math.inf, -1
+    for k, (e, a) in enumerate(zip(ends, anchors)):
+        if a < 0 or not np.isfinite(from_robot.dist[e]).any():
+            continue
+        cell = int(e[np.argmin(from_robot.dist[e])])
+        onward = sum(h.weight * from_goal[anchors[j]].dist[cell] for j, h in enumerate(hyps)
+                     if anchors[j] >= 0 and j != k)
+        total = from_robot.dist[cell] + onward
+        if total < best_cost:
+            best, best_cost, best_cell = k, total, cell
+    return best, (from_robot.path_to(best_cell) if best_cell >= 0 else [])
+
+
+def place_path(cells: list[int], scene: Scene, distribution: MapDistribution, step_length: float) -> list[str]:
+    """The plan's first `step_length` metres as known places (the robot moves on places only),
+    stopping where the plan leaves known space; consecutive places joined through the place graph."""
+    p = settings("planner")
+    places = distribution.places
+    graph = PlaceGraph(places)
+    tree = cKDTree(graph.xy)
+    current = places.visited
+    route = [current]
+    travelled = 0.0
+    pts = scene.grid.point(cells)
+    for a, b in zip(pts[:-1], pts[1:]):
+        d, i = tree.query(b)
+        if d > p["place_radius"]:
+            break
+        travelled += float(np.hypot(*(b - a)))
+        pid = graph.ids[i]
+        if pid != route[-1]:
+            route += _join(graph, route[-1], pid)
+        if travelled >= step_length:
+            break
+    return route
+
+
+def _join(graph: PlaceGraph, a: str, b: str) -> list[str]:
+    """The places after `a` up to `b` along the place graph's shortest path ([b] when adjacent)."""
+    dist, pred = graph.tree(a)
+    j = graph.index[b]
+    if not np.isfinite(dist[j]):
+        return []
+    out = [b]
+    while pred[graph.index[out[-1]]] >= 0 and graph.ids[pred[graph.index[out[-1]]]] != a:
+        out.append(graph.ids[pred[graph.index[out[-1]]]])
+    return out[::-1]
+
+
+def _nearest_frontier(cells: list[int], scene: Scene, distribution: MapDistribution) -> Optional[list[str]]:
+    """When the plan leaves known space at once: the frontier place nearest the plan's next metres."""
+    graph = PlaceGraph(distribution.places)
+    frontier = np.flatnonzero(graph.frontier)
+    if not frontier.size:
+        return None
+    ahead = scene.grid.point(cells[: max(2, int(3.0 / scene.grid.cell))])
+    d = np.linalg.norm(graph.xy[frontier][:, None, :] - ahead[None, :, :], axis=-1).min(axis=1)
+    target = graph.ids[frontier[int(np.argmin(d))]]
+    route = [distribution.places.visited] + _join(graph, distribution.places.visited, target)
+    return route if len(route) > 1 else None
+
+
+def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distribution: MapDistribution,
+                state: ClauseState, model: CostModel) -> Action:
+    """One decision of a constrained clause: stop beside the observed goal, or move along the plan."""
+    p = settings("planner")
+    robot = (distribution.robot.x, distribution.robot.y)
+    points = [robot] + [tuple(n.mean) for part in distribution.particles for n in part.nodes]
+    scene = estimate_scene(distribution, np.asarray(points, dtype=float))
+    hyps = hypotheses(sdc, distribution, scene, state.start)
+    if not hyps:
+        raise ValueError(f"no particle holds a {sdc.landmark!r} to go to")
+    cost = expected_cost(model, scene, state.start, hyps)
+    k, cells = choose(cost, scene, robot, hyps)
+    goal = hyps[k]
+    state.plans += 1
+    if state.last_goal is not None and math.dist(state.last_goal, goal.goal) > scene.grid.cell:
+        state.replans += 1
+    state.last_goal, state.committed = goal.goal, goal.observed and goal.weight >= 0.5
+    state.costmap = CostMap.of_grid(command_id, sdc_index, [t for t, _ in terms_of(sdc)], scene.grid.x0,
+                                    scene.grid.y0, scene.grid.cell, np.where(scene.blocked, -1.0, cost),
+                                    [tuple(map(float, q)) for q in scene.grid.point(cells)], goal.goal)
+    state.history.append({"goal": goal.goal, "observed": goal.observed, "robot": robot,
+                          "path": scene.grid.point(cells).tolist()})
+    near_goal = goal_cells(scene, goal.goal, p["goal_radius"])
+    at_goal = near_goal.size and float(np.linalg.norm(scene.grid.point(near_goal) - robot, axis=1).min()) <= p["arrive"]
+    if state.committed and (at_goal or len(cells) <= 1):
+        return Action(command_id=command_id, sdc_index=sdc_index, kind="stop", landmark=sdc.landmark,
+                      cost=0.0)
+    route = place_path(cells, scene, distribution, p["step_length"])
+    if len(route) < 2:
+        route = _nearest_frontier(cells, scene, distribution)
+        if route is None:
+            return Action(command_id=command_id, sdc_index=sdc_index, kind="stop", landmark=sdc.landmark)
+    return Action(command_id=command_id, sdc_index=sdc_index, kind="explore", target=route[-1], path=route,
+                  landmark=sdc.landmark, cost=float(cost.ravel()[cells].sum() * scene.grid.cell))

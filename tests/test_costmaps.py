@@ -1,0 +1,168 @@
+"""Cost maps of path constraints and modes (thesis Ch. 8): features, planner, MMP, expected cost, wire."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from bridge.messages import (SDC, CostMap, MapDistribution, MapNode, Particle, PathConstraint, PlaceNode,
+                             Places, RobotEstimate)
+from bridge.schema import WireError
+from policy.costmaps import learning
+from policy.costmaps.expert import Demo
+from policy.costmaps.features import Grid, Scene, cell_features, feature_names, settings
+from policy.costmaps.model import BASE, CostModel, terms_of
+from policy.costmaps.plan import ClauseState, plan_action
+from policy.costmaps.planner import path_counts, shortest_path, trees
+
+NAMES = feature_names()
+COL = {n: i for i, n in enumerate(NAMES)}
+
+
+def hand_scene(blocked_cells=(), unknown_cells=(), landmarks=None):
+    grid = Grid(0.0, 0.0, 1.0, 7, 5)      # cells centred at x 0..6, y 0..4
+    blocked = np.zeros((5, 7), dtype=bool)
+    for r, c in blocked_cells:
+        blocked[r, c] = True
+    unknown = np.zeros_like(blocked)
+    for r, c in unknown_cells:
+        unknown[r, c] = True
+    terrain = np.full((5, 7), -1)
+    terrain[:, :2] = settings("features")["terrains"].index("grass")
+    return Scene(grid, blocked, unknown, terrain, landmarks or {})
+
+
+def test_feature_values_on_a_hand_built_grid():
+    scene = hand_scene(blocked_cells=[(2, 3)], unknown_cells=[(0, 6)], landmarks={"car": [(6.0, 2.0)]})
+    phi = cell_features(scene, start=(0.0, 2.0), goal=(6.0, 2.0), landmark=(3.0, 2.0))
+    assert phi.shape == (5, 7, len(NAMES))
+    assert np.all(phi[..., COL["one"]] == 1.0)
+    # one cell from the blocked cell (3, 2): obstacle_near = 1 - 1/1.5
+    assert phi[2, 2, COL["obstacle_near"]] == pytest.approx(1 - 1 / settings("features")["obstacle_near"])
+    assert phi[0, 0, COL["obstacle_near"]] == 0.0
+    # near:car is exp(-d/3) to the car at (6, 2); no hydrant anywhere
+    assert phi[2, 0, COL["near:car"]] == pytest.approx(math.exp(-6 / 3))
+    assert np.all(phi[..., COL["near:fire hydrant"]] == 0.0)
+    # route along +x: y > 2 is left of the landmark at (3, 2), y < 2 its right
+    assert phi[4, 3, COL["left_side"]] > 0.85 and phi[4, 3, COL["right_side"]] < 0.15
+    assert phi[0, 3, COL["right_side"]] > 0.85
+    assert phi[2, 3, COL["left_side"]] == pytest.approx(0.5)
+    assert phi[0, 0, COL["terrain:grass"]] == 1.0 and phi[0, 4, COL["terrain:grass"]] == 0.0
+    assert phi[0, 6, COL["unknown"]] == 1.0 and phi[..., COL["unknown"]].sum() == 1.0
+    # without a grounded landmark its three features vanish
+    free = cell_features(scene, (0.0, 2.0), (6.0, 2.0), None)
+    assert np.all(free[..., [COL["landmark_near"], COL["left_side"], COL["right_side"]]] == 0.0)
+
+
+def test_planner_avoids_blocked_cells_and_counts_match_its_cost():
+    scene = hand_scene(blocked_cells=[(r, 3) for r in range(4)])   # a wall with a gap at the top row
+    cost = np.ones((5, 7))
+    start, goal = 2 * 7 + 0, 2 * 7 + 6
+    path = shortest_path(cost, scene.blocked, 1.0, start, [goal])
+    assert path[0] == start and path[-1] == goal
+    assert all(not scene.blocked.ravel()[c] for c in path) and any(c // 7 == 4 for c in path)
+    dist = trees(cost, scene.blocked, 1.0, [start])[0].dist[goal]
+    assert path_counts(path, cost[..., None], 1.0)[0] == pytest.approx(dist)
+
+
+def toy_demo():
+    """Straight across costs the same as a detour, but the demonstrator kept off the grass."""
+    grid = Grid(0.0, 0.0, 1.0, 9, 5)
+    blocked = np.zeros((5, 9), dtype=bool)
+    terrain = np.full((5, 9), -1)
+    terrain[1:4, 2:7] = settings("features")["terrains"].index("grass")
+    scene = Scene(grid, blocked, np.zeros_like(blocked), terrain, {})
+    path = [2 * 9, 1 * 9 + 1, 0 * 9 + 2, 3, 4, 5, 6, 1 * 9 + 7, 2 * 9 + 8]   # over the top, around the grass
+    phi = {BASE: cell_features(scene, (0.0, 2.0), (8.0, 2.0))}
+    return Demo("toy", {"id": "toy"}, scene, 2 * 9, np.array([2 * 9 + 8]), path, phi)
+
+
+def test_an_mmp_step_lowers_the_loss_on_a_toy_demonstration():
+    item = learning.prepare(toy_demo(), settings("learning"))
+    weights = learning.initial_weights([BASE])
+    p = settings("learning")
+    before = learning.loss_and_step(weights, item, p, 0.05, rate=0.05)
+    after = learning.loss_and_step(weights, item, p, 0.05)
+    assert after < before
+    assert weights[BASE][COL["terrain:grass"]] > 0.0     # the step priced the grass the demonstrator avoided
+    _, history = learning.learn([toy_demo()], params={**p, "epochs": 20})
+    assert history.train[-1] < history.train[0]
+
+
+def two_particle_distribution(weight_east: float) -> MapDistribution:
+    """A robot at the origin of a 13 x 9 m lattice of known places; a barrel either east or west."""
+    nodes, edges = [], []
+    ids = {}
+    for i in range(-6, 7):
+        for j in range(-4, 5):
+            ids[(i, j)] = f"p{i + 6}_{j + 4}"
+            nodes.append(PlaceNode(id=ids[(i, j)], x=float(i), y=float(j), frontier=abs(i) == 6 or abs(j) == 4))
+    for (i, j), pid in ids.items():
+        for di, dj in ((1, 0), (0, 1), (1, 1), (1, -1)):
+            if (i + di, j + dj) in ids:
+                edges.append((pid, ids[(i + di, j + dj)]))
+    cov = ((0.1, 0.0), (0.0, 0.1))
+    east = MapNode(id="b1", kind="object", label="traffic barrel", status="hypothesized", mean=(5.0, 0.0), cov=cov)
+    west = MapNode(id="b2", kind="object", label="traffic barrel", status="hypothesized", mean=(-5.0, 0.0), cov=cov)
+    return MapDistribution(seq=1, observation_seq=0, stamp=0.0, ess=2.0, robot=RobotEstimate(0.0, 0.0, 0.0),
+                           places=Places(visited=ids[(0, 0)], nodes=nodes, edges=edges),
+                           particles=[Particle(weight_east, [east]), Particle(1 - weight_east, [west])])
+
+
+@pytest.mark.parametrize("weight_east, heading", [(0.8, 1.0), (0.2, -1.0)])
+def test_the_expected_cost_planner_heads_for_the_heavier_particle(weight_east, heading):
+    model = CostModel(learning.initial_weights([BASE]))
+    sdc = SDC(verb="navigate", relation="to", landmark="traffic barrel", mode="quickly")
+    state = ClauseState(start=(0.0, 0.0))
+    action = plan_action(sdc, 0, "c1", two_particle_distribution(weight_east), state, model)
+    assert action.kind == "explore"
+    target_x = float(action.target.split("_")[0][1:]) - 6
+    assert np.sign(target_x) == heading
+    assert state.costmap.goal[0] == pytest.approx(5.0 * heading)
+    assert not state.committed    # neither barrel has been seen
+
+
+def test_terms_of_a_clause():
+    sdc = SDC(landmark="barrel", mode="covertly",
+              constraints=[PathConstraint(relation="left of", landmark="building", side="left"),
+                           PathConstraint(relation="near", landmark="car", negated=True)])
+    assert terms_of(sdc) == [(BASE, None), ("mode:covertly", None), ("constraint:left of", "building"),
+                             ("constraint:not near", "car")]
+
+
+def costmap_json(**change):
+    m = CostMap.of_grid("c1", 0, ["base", "mode:quickly", "constraint:left of"], 1.0, -2.0, 0.5,
+                        np.array([[1.0, -1.0, 0.5], [2.0, 0.0, 3.0]]), [(1.0, -2.0), (1.5, -1.5)], (1.5, -1.5))
+    data = json.loads(m.to_json())
+    data.update(change)
+    return json.dumps(data)
+
+
+def test_costmap_message_round_trips():
+    m = CostMap.from_json(costmap_json())
+    assert m.values().shape == (2, 3) and m.values()[0, 1] == -1.0
+    assert m.path == [(1.0, -2.0), (1.5, -1.5)] and m.goal == (1.5, -1.5) and m.terms[2] == "constraint:left of"
+
+
+@pytest.mark.parametrize("change, field", [
+    ({"nx": 4}, "cost"),
+    ({"cost": "!!!"}, "cost"),
+    ({"cell": 0.0}, "cell"),
+    ({"nx": 0}, "nx"),
+    ({"terms": ["mode:go fast!"]}, "terms[0]"),
+    ({"sdc_index": -1}, "sdc_index"),
+    ({"goal": [1e9, 0.0]}, "goal[0]"),
+])
+def test_costmap_message_refuses_bad_fields(change, field):
+    with pytest.raises(WireError) as err:
+        CostMap.from_json(costmap_json(**change))
+    assert err.value.field == field
+
+
+@pytest.mark.parametrize("bad", [np.nan, -0.5])
+def test_costmap_message_refuses_bad_costs(bad):
+    m = CostMap.of_grid("c1", 0, ["base"], 0.0, 0.0, 0.5, np.array([[1.0, bad]]))
+    with pytest.raises(WireError) as err:
+        CostMap.from_json(m.to_json())
+    assert err.value.field == "cost"
