@@ -22,6 +22,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "corpus": ("policy.experiments.table4", "thesis Table 4.1/4.2: direction following on office-floor corpora"),
     "table7.4": ("policy.experiments.table7", "thesis Table 7.4: hydrant/cone worlds, ours vs known map vs thesis"),
     "table7.5": ("policy.experiments.table7", "thesis Table 7.5: kitchen down the hallway, with and without language"),
+    "ch8": ("policy.experiments.ch8", "thesis Ch. 8: Table 8.1's constrained commands in held-out towns, "
+                                      "with constraints ignored and with the known map"),
     "soak": ("mapper.bench", "20,000 observations into a 100-particle mapper: latency and memory"),
     "loop": ("policy.experiments.loop", "per-stage timing of the decision loop against its floors"),
 }

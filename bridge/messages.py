@@ -671,6 +671,7 @@ class Action(Message):
 MAX_COSTMAP_CELLS = 1_000_000   # a 500 m square at 0.5 m
 MAX_COSTMAP_SIDE = 4000
 BLOCKED_COST = -1.0             # a cost-map cell the planner may not enter
+COSTMAP_CHUNK = 4096            # base64 characters per chunk of a cost map (bridge.schema.MAX_STRING)
 
 
 @dataclass
@@ -678,7 +679,8 @@ class CostMap(Message):
     """The cost map a constrained clause is planned on (thesis §8.1, Fig. 8.6), with the plan.
 
     `cost` is base64 of little-endian float32, row-major from the cell centred at (x0, y0), rows
-    along +y: the expected cost per metre of each cell, or -1 where it is blocked."""
+    along +y: the expected cost per metre of each cell, or -1 where it is blocked; sent as chunks of
+    at most `COSTMAP_CHUNK` characters (the wire's longest string), to be joined."""
 
     SCHEMA = "langmap.costmap/1"
     command_id: Optional[Ident]
@@ -689,7 +691,7 @@ class CostMap(Message):
     cell: float
     nx: int
     ny: int
-    cost: str
+    cost: list[str]
     path: list[Point] = field(default_factory=list)
     goal: Optional[Point] = None
 
@@ -717,7 +719,7 @@ class CostMap(Message):
     def values(self) -> np.ndarray:
         """(ny, nx) float32 costs; WireError naming `cost` for bad base64 or the wrong size."""
         try:
-            data = base64.b64decode(self.cost, validate=True)
+            data = base64.b64decode("".join(self.cost), validate=True)
         except ValueError:
             raise WireError("cost", "is not valid base64") from None
         _need(len(data) == 4 * self.nx * self.ny, "cost",
@@ -728,9 +730,10 @@ class CostMap(Message):
     def of_grid(cls, command_id, sdc_index: int, terms, x0: float, y0: float, cell: float, cost: np.ndarray,
                 path=(), goal=None) -> "CostMap":
         cost = np.asarray(cost, dtype="<f4")
+        text = base64.b64encode(np.ascontiguousarray(cost).tobytes()).decode("ascii")
         return cls(command_id=command_id, sdc_index=sdc_index, terms=list(terms), x0=float(x0), y0=float(y0),
                    cell=float(cell), nx=int(cost.shape[1]), ny=int(cost.shape[0]),
-                   cost=base64.b64encode(np.ascontiguousarray(cost).tobytes()).decode("ascii"),
+                   cost=[text[i:i + COSTMAP_CHUNK] for i in range(0, len(text), COSTMAP_CHUNK)],
                    path=[(float(a), float(b)) for a, b in path],
                    goal=None if goal is None else (float(goal[0]), float(goal[1])))
 

@@ -11,5 +11,6 @@ writers:
   map/distribution: [mapper]
   map/compact: [mapper]
   policy/action: [policy]
+  policy/costmap: [policy]
   status: [operator, follow, language, mapper, policy, robot]
   errors: [language, mapper, policy, robot]

@@ -20,11 +20,14 @@ planner:
   min_cost: 0.05         # per metre: every path costs something, so Dijkstra stays valid
   unknown_cost: 0.3      # per metre through space the robot has not seen (optimistic: it may be free)
   step_length: 4.0       # metres of the plan executed before replanning
-  place_radius: 0.9      # a cell is known free when a known place lies this close
+  edge_radius: 0.55      # a cell is known free this near a known place or an edge between two
   seen_radius: 6.0       # a cell this near a visited place with no place near it is an obstacle
   beside_gap: 2.5        # "to the right of X": this far past X's edge along the side's direction
   arrive: 1.0            # stop when the committed goal is this near
   goal_radius: 1.0       # a goal with a footprint is reached at any free cell this near it
+  searched_radius: 2.0   # a hypothesis this near a place searched in vain is dropped
+  fit: 4.0               # metres of misfit an observed pair may have and still fit the relation
+  keep: 0.3             # the last plan's destination costs this fraction less (no dithering)
   particles: 8           # the heaviest distinct (goal, landmark) hypotheses the expected cost sums
 
 learning:                # Maximum Margin Planning (Eq. 8.4, with loss augmentation)

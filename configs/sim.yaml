@@ -182,7 +182,7 @@ generators:
     behind_gap: [2.0, 3.0]       # a thing "behind" or "left of" another: this far past its edge
     object_clearance: 1.5        # objects keep this far from buildings and each other
     spacing: 1.5                 # place lattice (a town is large: 1.5 m keeps sensing cheap)
-    sensor_range: 8.0
+    sensor_range: 12.0           # outdoors a camera sees a building across the street
     fov_deg: 180.0
     terrain: [grass, asphalt, concrete]
     terrain_tiles: [4, 3]        # x by y tiles beyond the start area, each one terrain

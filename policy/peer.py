@@ -21,6 +21,7 @@ from bridge.messages import MapDistribution, Parse, Status
 from bridge.schema import MAX_INT, WireError
 from bridge.session import Peer
 
+from .costmaps.clauses import ConstrainedClauses
 from .decision import Policy
 from .settings import settings
 
@@ -35,6 +36,7 @@ class PolicyPeer:
         self.policy = policy
         self.config = config or settings("peer")
         self.max_steps = int(max_steps or settings("episode")["max_steps"])
+        self.clauses = ConstrainedClauses()        # clauses with a mode or path constraints (thesis Ch. 8)
         self.events: queue.Queue = queue.Queue()
         self.parse: Optional[Parse] = None
         self.latest: Optional[MapDistribution] = None
@@ -100,6 +102,7 @@ class PolicyPeer:
                 return                                  # the same command again: keep following it
             self.parse, self.sdc, self.decisions = message, 0, 0
             self.policy.reset()
+            self.clauses.reset()
             try:
                 self.policy.prepare(message, self.latest)
             except ValueError as exc:
@@ -132,12 +135,18 @@ class PolicyPeer:
 
     def _decide(self) -> None:
         parse, d = self.parse, self.latest
-        decision = self.policy.evaluate(parse.sdcs, self.sdc, d)
-        action = decision.action(parse.command_id, self.sdc)
+        sdc = parse.sdcs[self.sdc]
+        if self.clauses.handles(sdc):
+            action, costmap = self.clauses.decide(parse.command_id, self.sdc, sdc, d)
+            self.peer.put(keys.policy_costmap(self.peer.robot), costmap)
+            alternatives = []
+        else:
+            decision = self.policy.evaluate(parse.sdcs, self.sdc, d)
+            action = decision.action(parse.command_id, self.sdc)
+            alternatives = [{"kind": c.kind, "target": c.target, "landmark": c.landmark, "cost": round(cost, 4)}
+                            for c, cost in decision.ranked(int(self.config["top_alternatives"]) + 1)[1:]]
         self.decisions += 1
         self.peer.put(keys.policy_action(self.peer.robot), action)
-        alternatives = [{"kind": c.kind, "target": c.target, "landmark": c.landmark, "cost": round(cost, 4)}
-                        for c, cost in decision.ranked(int(self.config["top_alternatives"]) + 1)[1:]]
         self.peer.status("decision", command_id=parse.command_id, sdc=self.sdc + 1, of=len(parse.sdcs),
                          kind=action.kind, target=action.target, landmark=action.landmark,
                          cost=round(action.cost, 4), alternatives=alternatives, decisions=self.decisions,

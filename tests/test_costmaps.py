@@ -140,6 +140,9 @@ def costmap_json(**change):
 
 
 def test_costmap_message_round_trips():
+    big = CostMap.of_grid("c1", 0, ["base"], 0.0, 0.0, 0.5, np.arange(100 * 90, dtype=float).reshape(90, 100))
+    again = CostMap.from_json(big.to_json())
+    assert len(again.cost) > 1 and np.array_equal(again.values(), big.values())
     m = CostMap.from_json(costmap_json())
     assert m.values().shape == (2, 3) and m.values()[0, 1] == -1.0
     assert m.path == [(1.0, -2.0), (1.5, -1.5)] and m.goal == (1.5, -1.5) and m.terms[2] == "constraint:left of"
@@ -147,7 +150,7 @@ def test_costmap_message_round_trips():
 
 @pytest.mark.parametrize("change, field", [
     ({"nx": 4}, "cost"),
-    ({"cost": "!!!"}, "cost"),
+    ({"cost": ["!!!"]}, "cost"),
     ({"cell": 0.0}, "cell"),
     ({"nx": 0}, "nx"),
     ({"terms": ["mode:go fast!"]}, "terms[0]"),

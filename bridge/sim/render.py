@@ -17,13 +17,14 @@ from pathlib import Path
 from typing import Optional, Sequence
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
 from bridge import keys  # noqa: E402
-from bridge.messages import MapDistribution  # noqa: E402
+from bridge.messages import CostMap, MapDistribution  # noqa: E402
 from bridge.schema import WireError  # noqa: E402
 from bridge.session import Peer  # noqa: E402
 
@@ -158,6 +159,51 @@ def picture(world: Optional[World], path: str | Path, distribution: Optional[Map
         fig.savefig(path, dpi=dpi)
     finally:
         plt.close(fig)
+
+
+def draw_costmap(ax, costmap: CostMap, vmax: Optional[float] = None) -> None:
+    """A cost map as an image (blocked cells grey), its plan in black, its goal a star (Fig. 8.6)."""
+    values = costmap.values().astype(float)
+    shown = np.ma.masked_less(values, 0.0)
+    half = costmap.cell / 2
+    extent = [costmap.x0 - half, costmap.x0 + costmap.cell * costmap.nx - half,
+              costmap.y0 - half, costmap.y0 + costmap.cell * costmap.ny - half]
+    ax.imshow(np.where(values < 0, 1.0, np.nan), origin="lower", extent=extent, cmap="Greys", vmin=0, vmax=2,
+              zorder=0)
+    image = ax.imshow(shown, origin="lower", extent=extent, cmap="magma_r", zorder=0.5,
+                      vmax=vmax if vmax is not None else float(np.percentile(shown.compressed(), 98))
+                      if shown.count() else None)
+    plt.colorbar(image, ax=ax, fraction=0.04, pad=0.02, label="cost per metre")
+    if costmap.path:
+        xs, ys = zip(*costmap.path)
+        ax.plot(xs, ys, "-", color="black", lw=1.8, zorder=5)
+        ax.plot(xs[0], ys[0], "+", color="deeppink", ms=14, mew=3, zorder=6)
+    if costmap.goal:
+        ax.plot(*costmap.goal, "*", color="gold", mec="black", ms=16, zorder=6)
+
+
+def costmap_picture(world: Optional[World], costmaps: Sequence[CostMap], path: str | Path,
+                    titles: Sequence[str] = (), trajectory: Optional[Sequence[Sequence[float]]] = None,
+                    size: tuple[int, int] = (1200, 600)) -> None:
+    """One panel per cost map, over the world's walls and objects; the travelled path in blue."""
+    n = max(1, len(costmaps))
+    fig, axes = plt.subplots(1, n, figsize=(size[0] / 100, size[1] / 100), dpi=100, squeeze=False)
+    for k, (ax, cm) in enumerate(zip(axes[0], costmaps)):
+        draw_costmap(ax, cm)
+        if world is not None:
+            for w in world.walls:
+                xs, ys = zip(*w)
+                ax.plot(xs, ys, color="red", lw=1.2, zorder=3)
+            for o in world.objects:
+                ax.plot(o.x, o.y, marker(o.label), color=color(o.label), mec="black", ms=7, zorder=4)
+        if trajectory:
+            xs, ys = zip(*[(p[0], p[1]) for p in trajectory])
+            ax.plot(xs, ys, "-", color="tab:blue", lw=2.5, alpha=0.8, zorder=4.5)
+        ax.set_aspect("equal")
+        ax.set_title(titles[k] if k < len(titles) else " + ".join(cm.terms), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
 
 
 def read_trajectory(path: str | Path) -> dict:

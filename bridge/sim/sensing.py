@@ -27,12 +27,23 @@ def in_view(pose: geo.Pose, x: float, y: float, rng: float, fov: float) -> bool:
     return d < 1e-9 or fov >= 2 * math.pi - 1e-9 or abs(math.atan2(dy, dx)) <= fov / 2 + 1e-9
 
 
+FOOTPRINT_SIGHT_MARGIN_M = 0.3  # a footprint corner counts as seen past its own wall this thick
+
+
 def visible_objects(world: World, pose: geo.Pose) -> list[WorldObject]:
-    """Objects the camera detects from `pose`."""
+    """Objects the camera detects from `pose`: its centre or, for an object with a footprint (a
+    walled building), any corner of it in view and in line of sight."""
     here = (pose[0], pose[1])
-    return [o for o in world.objects
-            if in_view(pose, o.x, o.y, world.sensor.range, world.sensor.fov)
-            and geo.line_of_sight(here, (o.x, o.y), world.segments)]
+    rng, fov = world.sensor.range, world.sensor.fov
+
+    def seen(o: WorldObject) -> bool:
+        if in_view(pose, o.x, o.y, rng, fov) and geo.line_of_sight(here, (o.x, o.y), world.segments):
+            return True
+        return any(in_view(pose, x, y, rng, fov)
+                   and geo.line_of_sight(here, (x, y), world.segments, FOOTPRINT_SIGHT_MARGIN_M)
+                   for x, y in o.footprint or ())
+
+    return [o for o in world.objects if seen(o)]
 
 
 def visible_places(world: World, pose: geo.Pose) -> list[str]:

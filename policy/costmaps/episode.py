@@ -51,11 +51,14 @@ def run_clause(world: World, sdc: SDC, model: CostModel, *, seed: int = 0, known
     robot = SimRobot(world, seed=seed, known_map=known_map)
     mapper.fold_observation(robot.initial_observation())
     mapper.fold_annotations(clause_annotations(sdc, command_id))
-    state = ClauseState(start=tuple(world.robot[:2]))
+    state = ClauseState()
     poses = [tuple(robot.pose)]
     end, decisions = "gave_up", 0
     while decisions < max_steps:
-        action = plan_action(sdc, 0, command_id, mapper.distribution(), state, model)
+        try:
+            action = plan_action(sdc, 0, command_id, mapper.distribution(), state, model)
+        except ValueError:          # nothing left to look for: the run gives up, as the peer reports
+            break
         decisions += 1
         if action.kind == "stop":
             end = "arrived"

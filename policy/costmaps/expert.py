@@ -121,7 +121,7 @@ def truth(world: World) -> Truth:
     return Truth(world, scene, exposure / max(float(exposure.max()), 1e-9), wall_distance)
 
 
-def _extent_along(world: World, landmark_id: str, direction: np.ndarray) -> float:
+def extent_along(world: World, landmark_id: str, direction: np.ndarray) -> float:
     o = world.object(landmark_id)
     if not o.footprint:
         return POINT_EXTENT_M
@@ -145,7 +145,7 @@ def true_cost(t: Truth, task: dict, start: Point, goal: Point) -> np.ndarray:
         o = t.world.object(c["landmark"])
         rel = centres - [o.x, o.y]
         lateral = d[0] * rel[..., 1] - d[1] * rel[..., 0]
-        alongside = np.abs(rel @ d) <= _extent_along(t.world, o.id, d) + SIDE_MARGIN_M
+        alongside = np.abs(rel @ d) <= extent_along(t.world, o.id, d) + SIDE_MARGIN_M
         wrong = lateral < 0 if c["relation"] == "left of" else lateral > 0
         cost = cost + WRONG_SIDE * (wrong & alongside)
     return cost

@@ -14,27 +14,26 @@ import numpy as np
 
 from .features import Point, Scene
 
-SIDE_DIRECTIONS = {"right of": -1.0, "left of": 1.0}
+# (along, left) of the ray from the route's start to the landmark, per relation
+DIRECTIONS = {"behind": (1.0, 0.0), "in front of": (-1.0, 0.0), "left of": (0.0, 1.0), "right of": (0.0, -1.0)}
 MAX_MARCH_M = 30.0   # a building's edge lies within this of its centre
 
 
-def side_point(scene: Scene, start: Point, landmark: Point, relation: str, gap: float) -> Point:
-    """The point `gap` past the landmark's blocked cells on its `relation` side, as seen from `start`."""
+def beyond_point(scene: Scene, start: Point, landmark: Point, relation: str, gap: float) -> Point:
+    """The point `gap` past the landmark's blocked cells in the `relation` direction, as seen from
+    `start` ("to the right of the building", "a barrel behind the building" not yet seen)."""
     ray = np.subtract(landmark, start)
     ray = ray / max(float(np.hypot(*ray)), 1e-9)
-    sign = SIDE_DIRECTIONS[relation]
-    direction = sign * np.array([-ray[1], ray[0]])
+    along, left = DIRECTIONS[relation]
+    direction = along * ray + left * np.array([-ray[1], ray[0]])
     g = scene.grid
     steps = np.arange(0.0, MAX_MARCH_M, g.cell / 2)
-    samples = np.asarray(landmark) + steps[:, None] * direction
-    rc = g.index(samples)
-    blocked = scene.blocked[rc[:, 0], rc[:, 1]]
-    inside = np.nonzero(blocked)[0]
-    edge = steps[inside[-1]] if inside.size else 0.0
-    # only the run of blocked cells that starts at the landmark is its body
-    if inside.size:
-        gaps = np.nonzero(np.diff(inside) > 1)[0]
-        edge = steps[inside[gaps[0]]] if gaps.size else edge
+    rc = g.index(np.asarray(landmark) + steps[:, None] * direction)
+    inside = np.flatnonzero(scene.blocked[rc[:, 0], rc[:, 1]])
+    edge = 0.0
+    if inside.size:      # only the run of blocked cells that starts at the landmark is its body
+        breaks = np.flatnonzero(np.diff(inside) > 1)
+        edge = steps[inside[breaks[0]] if breaks.size else inside[-1]]
     return tuple(np.asarray(landmark) + (edge + gap) * direction)
 
 
@@ -52,6 +51,6 @@ def goal_cells(scene: Scene, point: Point, radius: float) -> np.ndarray:
 
 def relation_goal(scene: Scene, start: Point, landmark: Point, relation: Optional[str], gap: float) -> Point:
     """The goal point of "to the <relation> of <landmark>"; the landmark itself for any other relation."""
-    if relation in SIDE_DIRECTIONS:
-        return side_point(scene, start, landmark, relation, gap)
+    if relation in ("left of", "right of"):
+        return beyond_point(scene, start, landmark, relation, gap)
     return tuple(map(float, landmark))

@@ -20,15 +20,16 @@ from typing import Optional
 
 import numpy as np
 from matplotlib.path import Path as MplPath
+from scipy import ndimage
 from scipy.spatial import cKDTree
 
 from bridge.messages import Action, CostMap, MapDistribution, MapNode, Particle, SDC
 
 from ..actions import PlaceGraph
 from .features import Grid, Point, Scene, cell_features, settings
-from .goals import goal_cells, relation_goal
+from .goals import DIRECTIONS, beyond_point, goal_cells, relation_goal
 from .learning import combined_cost
-from .model import CostModel, terms_of
+from .model import BASE, CostModel, terms_of
 from .planner import trees
 
 GOAL_KEY_M = 0.5   # hypotheses whose goal and landmarks agree to this are one hypothesis
@@ -47,13 +48,15 @@ class Hypothesis:
 
 @dataclass
 class ClauseState:
-    """What a clause's planning keeps between decisions."""
+    """What a clause's planning keeps between decisions; `start` (map frame) is where the robot
+    stood at the clause's first decision: "left of X" is relative to the line from it to the goal."""
 
-    start: Point
+    start: Optional[Point] = None
     plans: int = 0
     replans: int = 0            # decisions whose destination moved by more than a cell
     committed: bool = False
     last_goal: Optional[Point] = None
+    searched: list[Point] = field(default_factory=list)  # hypotheses reached and found empty
     costmap: Optional[CostMap] = None
     history: list[dict] = field(default_factory=list)   # per decision: goal, path (for pictures)
 
@@ -64,23 +67,35 @@ def _same_label(a: str, b: str) -> bool:
 
 
 def _ground_node(particle: Particle, figure_label: str, relation: Optional[str], ground_label: Optional[str],
-                 start: Point) -> Optional[MapNode]:
-    """The particle's node for "the <figure> <relation> the <ground>": the figure the mapper linked
-    to a ground by that relation, else the geometrically best figure, else any (observed first)."""
-    figures = [n for n in particle.nodes if _same_label(n.label, figure_label)]
+                 start: Point, searched: list[Point]) -> Optional[MapNode]:
+    """The particle's node for "the <figure> <relation> the <ground>": an observed figure that fits
+    the relation to an observed ground, else the hypothesis the mapper linked to a ground by it,
+    else the best-fitting figure; hypotheses already searched in vain are left out."""
+    p = settings("planner")
+    figures = [n for n in particle.nodes if _same_label(n.label, figure_label) and
+               (n.status == "observed" or all(math.dist(n.mean, q) > p["searched_radius"] for q in searched))]
     if not figures:
         return None
-    if relation and ground_label:
-        by_id = {n.id: n for n in particle.nodes}
-        linked = [by_id[f] for f, g, r in particle.edges
-                  if f in by_id and g in by_id and _same_label(by_id[f].label, figure_label)
-                  and _same_label(by_id[g].label, ground_label) and r == relation]
-        if linked:
-            return max(linked, key=lambda n: n.status == "observed")
-        grounds = [n for n in particle.nodes if _same_label(n.label, ground_label)]
-        if grounds:
-            return min(figures, key=lambda f: min(_misfit(f.mean, g.mean, relation, start) for g in grounds))
-    return min(figures, key=lambda n: (n.status != "observed", math.dist(n.mean, start)))
+    if not (relation and ground_label):
+        return min(figures, key=lambda n: (n.status != "observed", math.dist(n.mean, start)))
+    grounds = [n for n in particle.nodes if _same_label(n.label, ground_label)]
+
+    def misfit(f: MapNode, pool) -> float:
+        return min((_misfit(f.mean, g.mean, relation, start) for g in pool), default=math.inf)
+
+    seen_grounds = [g for g in grounds if g.status == "observed"]
+    fitting = [f for f in figures if f.status == "observed" and misfit(f, seen_grounds) <= p["fit"]]
+    if fitting:
+        return min(fitting, key=lambda f: misfit(f, seen_grounds))
+    # an observed figure that fits no observed ground is not the one meant, whatever it was linked to
+    open_figures = [f for f in figures if f.status != "observed" or not seen_grounds]
+    by_id = {n.id: n for n in particle.nodes}
+    linked = [by_id[f] for f, g, r in particle.edges if f in by_id and g in by_id and by_id[f] in open_figures
+              and _same_label(by_id[g].label, ground_label) and r == relation]
+    if linked:
+        return linked[0]
+    hypothesized = [f for f in open_figures if f.status != "observed"]
+    return min(hypothesized, key=lambda f: misfit(f, grounds)) if grounds and hypothesized else None
 
 
 def _misfit(figure: Point, ground: Point, relation: str, start: Point) -> float:
@@ -108,6 +123,23 @@ def _nearest_to_route(particle: Particle, label: str, start: Point, goal: Point)
     return tuple(min((n.mean for n in nodes), key=lambda p: float(np.hypot(*(a + t(p) * ab - np.asarray(p))))))
 
 
+def known_free(distribution: MapDistribution, grid: Grid) -> np.ndarray:
+    """(ny, nx) bool: cells on the known place graph: within `edge_radius` of a known place or of an
+    edge between two (edges keep clear of walls and footprints, so a car between places stays out)."""
+    places = distribution.places
+    xy = {n.id: (n.x, n.y) for n in places.nodes}
+    segments = [(xy[a], xy[b]) for a, b in places.edges if a in xy and b in xy]
+    samples = [np.asarray(list(xy.values()), dtype=float).reshape(-1, 2)]
+    if segments:
+        ends = np.asarray(segments, dtype=float)                    # (E, 2, 2)
+        t = np.linspace(0.0, 1.0, 9)[None, :, None]
+        samples.append((ends[:, :1] + t * (ends[:, 1:] - ends[:, :1])).reshape(-1, 2))
+    on = np.zeros((grid.ny, grid.nx), dtype=bool)
+    rc = grid.index(np.vstack(samples))
+    on[rc[:, 0], rc[:, 1]] = True
+    return ndimage.distance_transform_edt(~on) * grid.cell <= settings("planner")["edge_radius"]
+
+
 def estimate_scene(distribution: MapDistribution, points: np.ndarray) -> Scene:
     """The world as the robot knows it, on a grid covering its places and every hypothesis."""
     g, p = settings("grid"), settings("planner")
@@ -117,9 +149,8 @@ def estimate_scene(distribution: MapDistribution, points: np.ndarray) -> Scene:
     visited = np.array([[n.x, n.y] for n in nodes if not n.frontier], dtype=float).reshape(-1, 2)
     grid = Grid.covering(np.vstack([xy, points]), g["cell"], g["margin"])
     centres = grid.centres().reshape(-1, 2)
-    d_place = cKDTree(xy).query(centres)[0] if len(xy) else np.full(len(centres), np.inf)
     d_visit = cKDTree(visited).query(centres)[0] if len(visited) else np.full(len(centres), np.inf)
-    free = d_place <= p["place_radius"]
+    free = known_free(distribution, grid).ravel()
     blocked = ~free & (d_visit <= p["seen_radius"])
     terrain = np.full(len(centres), -1)
     for node in (distribution.particles[0].nodes if distribution.particles else []):
@@ -129,7 +160,25 @@ def estimate_scene(distribution: MapDistribution, points: np.ndarray) -> Scene:
     return Scene(grid, blocked.reshape(shape), (~free & ~blocked).reshape(shape), terrain.reshape(shape), {})
 
 
-def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Point) -> list[Hypothesis]:
+def _predictions(particle: Particle, sdc: SDC, scene: Scene, start: Point, searched) -> list[Point]:
+    """Where "the <figure> <relation> the <ground>" would be, from each of the particle's grounds,
+    leaving out places already searched."""
+    if not (sdc.nav_relation and sdc.nav_landmark):
+        return []
+    gap = settings("planner")["beside_gap"]
+    radius = settings("planner")["searched_radius"]
+    out = []
+    for g in particle.nodes:
+        if _same_label(g.label, sdc.nav_landmark):
+            point = (beyond_point(scene, start, g.mean, sdc.nav_relation, gap) if sdc.nav_relation in DIRECTIONS
+                     else tuple(g.mean))
+            if all(math.dist(point, q) > radius for q in searched):
+                out.append(point)
+    return out
+
+
+def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Point,
+               searched: list[Point] = ()) -> list[Hypothesis]:
     """The clause's distinct readings over the particles, heaviest first, weights summing to 1."""
     p = settings("planner")
     classes = settings("features")["landmark_classes"]
@@ -138,25 +187,40 @@ def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Poi
     for particle in distribution.particles:
         if particle.weight <= 0 or not sdc.landmark:
             continue
-        node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start)
-        if node is None:
-            continue
-        goal = relation_goal(scene, start, node.mean, sdc.relation, p["beside_gap"])
-        landmarks = {t: (None if lm is None else _nearest_to_route(particle, lm, start, goal)) for t, lm in terms}
-        key = (round(goal[0] / GOAL_KEY_M), round(goal[1] / GOAL_KEY_M),
-               *(None if v is None else (round(v[0] / GOAL_KEY_M), round(v[1] / GOAL_KEY_M))
-                 for v in landmarks.values()))
-        if key in merged:
-            merged[key].weight += particle.weight
-            continue
+        node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start, list(searched))
+        if node is not None:
+            readings = [(particle.weight, node.mean, node.status == "observed")]
+        else:   # nothing fits yet: predict where the figure would be from each ground (thesis Fig. 8.5)
+            readings = [(particle.weight / len(grounds), point, False) for grounds in
+                        [_predictions(particle, sdc, scene, start, searched)] for point in grounds]
         seen = {c: [tuple(n.mean) for n in particle.nodes if n.kind == "object" and _same_label(n.label, c)]
                 for c in classes}
-        merged[key] = Hypothesis(particle.weight, goal, node.status == "observed", landmarks, seen)
+        for weight, where, observed in readings:
+            goal = relation_goal(scene, start, where, sdc.relation, p["beside_gap"])
+            landmarks = {t: (None if lm is None else _nearest_to_route(particle, lm, start, goal)) for t, lm in terms}
+            key = (round(goal[0] / GOAL_KEY_M), round(goal[1] / GOAL_KEY_M),
+                   *(None if v is None else (round(v[0] / GOAL_KEY_M), round(v[1] / GOAL_KEY_M))
+                     for v in landmarks.values()))
+            if key in merged:
+                merged[key].weight += weight
+            else:
+                merged[key] = Hypothesis(weight, goal, observed, landmarks, seen)
     out = sorted(merged.values(), key=lambda h: -h.weight)[:int(p["particles"])]
     total = sum(h.weight for h in out)
     for h in out:
         h.weight /= total
     return out
+
+
+def frontier_hypotheses(distribution: MapDistribution, searched) -> list[Hypothesis]:
+    """When no particle can say where the goal is: the nearest frontier places not yet searched,
+    equally likely (the robot explores until it sees what the clause names)."""
+    radius = settings("planner")["searched_radius"]
+    robot = (distribution.robot.x, distribution.robot.y)
+    points = sorted(((n.x, n.y) for n in distribution.places.nodes
+                     if n.frontier and all(math.dist((n.x, n.y), q) > radius for q in searched)),
+                    key=lambda q: math.dist(q, robot))[:int(settings("planner")["particles"])]
+    return [Hypothesis(1.0 / len(points), q, False, {BASE: None}, {}) for q in points]
 
 
 def expected_cost(model: CostModel, scene: Scene, start: Point, hyps: list[Hypothesis]) -> np.ndarray:
@@ -170,9 +234,12 @@ def expected_cost(model: CostModel, scene: Scene, start: Point, hyps: list[Hypot
     return total + p["unknown_cost"] * scene.unknown
 
 
-def choose(cost: np.ndarray, scene: Scene, robot: Point, hyps: list[Hypothesis]) -> tuple[int, list[int]]:
+def choose(cost: np.ndarray, scene: Scene, robot: Point, hyps: list[Hypothesis],
+           previous: Optional[Point] = None) -> tuple[int, list[int]]:
     """The hypothesis to head for and the cell path there: least cost of reaching it first and
-    then the goal wherever it is (the other hypotheses, weighted)."""
+    then the goal wherever it is (the other hypotheses, weighted). The destination of the last
+    plan keeps a `keep` discount, so resampled particles of equal weight do not make it dither."""
+    keep = settings("planner")["keep"]
     g = scene.grid
     radius = settings("planner")["goal_radius"]
     ends = [goal_cells(scene, h.goal, radius) for h in hyps]
@@ -192,30 +259,36 @@ def choose(cost: np.ndarray, scene: Scene, robot: Point, hyps: list[Hypothesis])
         onward = sum(h.weight * from_goal[anchors[j]].dist[cell] for j, h in enumerate(hyps)
                      if anchors[j] >= 0 and j != k)
         total = from_robot.dist[cell] + onward
+        if previous is not None and math.dist(previous, hyps[k].goal) <= radius:
+            total *= 1.0 - keep
         if total < best_cost:
             best, best_cost, best_cell = k, total, cell
     return best, (from_robot.path_to(best_cell) if best_cell >= 0 else [])
 
 
 def place_path(cells: list[int], scene: Scene, distribution: MapDistribution, step_length: float) -> list[str]:
-    """The plan's first `step_length` metres as known places (the robot moves on places only),
-    stopping where the plan leaves known space; consecutive places joined through the place graph."""
-    p = settings("planner")
+    """The plan's first `step_length` metres as known places (the robot moves on places only): the
+    place nearest each cell while it is a neighbour of the last one, stopping where the plan
+    leaves the known place graph."""
     places = distribution.places
     graph = PlaceGraph(places)
+    neighbours: dict[str, set] = {}
+    for a, b in places.edges:
+        neighbours.setdefault(a, set()).add(b)
+        neighbours.setdefault(b, set()).add(a)
     tree = cKDTree(graph.xy)
-    current = places.visited
-    route = [current]
+    route = [places.visited]
     travelled = 0.0
     pts = scene.grid.point(cells)
+    radius = settings("planner")["edge_radius"] * 2
     for a, b in zip(pts[:-1], pts[1:]):
         d, i = tree.query(b)
-        if d > p["place_radius"]:
+        pid = graph.ids[i]
+        if d > radius or (pid != route[-1] and pid not in neighbours.get(route[-1], ())):
             break
         travelled += float(np.hypot(*(b - a)))
-        pid = graph.ids[i]
         if pid != route[-1]:
-            route += _join(graph, route[-1], pid)
+            route.append(pid)
         if travelled >= step_length:
             break
     return route
@@ -239,6 +312,8 @@ def _nearest_frontier(cells: list[int], scene: Scene, distribution: MapDistribut
     frontier = np.flatnonzero(graph.frontier)
     if not frontier.size:
         return None
+    if not cells:
+        return None
     ahead = scene.grid.point(cells[: max(2, int(3.0 / scene.grid.cell))])
     d = np.linalg.norm(graph.xy[frontier][:, None, :] - ahead[None, :, :], axis=-1).min(axis=1)
     target = graph.ids[frontier[int(np.argmin(d))]]
@@ -251,14 +326,24 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
     """One decision of a constrained clause: stop beside the observed goal, or move along the plan."""
     p = settings("planner")
     robot = (distribution.robot.x, distribution.robot.y)
+    if state.start is None:
+        state.start = robot
     points = [robot] + [tuple(n.mean) for part in distribution.particles for n in part.nodes]
     scene = estimate_scene(distribution, np.asarray(points, dtype=float))
-    hyps = hypotheses(sdc, distribution, scene, state.start)
-    if not hyps:
-        raise ValueError(f"no particle holds a {sdc.landmark!r} to go to")
-    cost = expected_cost(model, scene, state.start, hyps)
-    k, cells = choose(cost, scene, robot, hyps)
-    goal = hyps[k]
+    while True:
+        hyps = hypotheses(sdc, distribution, scene, state.start, state.searched) or \
+            frontier_hypotheses(distribution, state.searched)
+        if not hyps:
+            raise ValueError(f"no particle holds a {sdc.landmark!r} and no frontier is left to look at")
+        cost = expected_cost(model, scene, state.start, hyps)
+        k, cells = choose(cost, scene, robot, hyps, state.last_goal)
+        goal = hyps[k]
+        near_goal = goal_cells(scene, goal.goal, p["goal_radius"])
+        at_goal = bool(near_goal.size) and \
+            float(np.linalg.norm(scene.grid.point(near_goal) - robot, axis=1).min()) <= p["arrive"]
+        if goal.observed or not (at_goal or len(cells) <= 1):
+            break
+        state.searched.append(goal.goal)       # stood where it would be, and it is not there
     state.plans += 1
     if state.last_goal is not None and math.dist(state.last_goal, goal.goal) > scene.grid.cell:
         state.replans += 1
@@ -268,8 +353,6 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
                                     [tuple(map(float, q)) for q in scene.grid.point(cells)], goal.goal)
     state.history.append({"goal": goal.goal, "observed": goal.observed, "robot": robot,
                           "path": scene.grid.point(cells).tolist()})
-    near_goal = goal_cells(scene, goal.goal, p["goal_radius"])
-    at_goal = near_goal.size and float(np.linalg.norm(scene.grid.point(near_goal) - robot, axis=1).min()) <= p["arrive"]
     if state.committed and (at_goal or len(cells) <= 1):
         return Action(command_id=command_id, sdc_index=sdc_index, kind="stop", landmark=sdc.landmark,
                       cost=0.0)

@@ -1,0 +1,184 @@
+"""`langmap bench ch8`: Table 8.1's commands in held-out towns, with and without their constraints.
+
+For every town (seeds 0..N-1; `train-costmaps` learns on seeds from 100) and every command
+shape of Table 8.1 in both modes, three runs of `policy.costmaps.episode.run_clause`: ours (the
+town unknown, the learned cost maps), the same clause with its constraints and mode ignored
+(only the `base` term), and ours with the known map. Each run is scored on the true world:
+success (stopped within `SUCCESS_RADIUS_M` of the goal, of a footprint's edge for a car or a
+building), the constraint (the fraction of the travelled path alongside the landmark that is on
+the commanded side; satisfied at `SIDE_SATISFIED`), the path's mean exposure to the open areas
+(policy/costmaps/expert.py), distance and replans. Covert runs are compared with the quick run of
+the same shape in the same town. The thesis' robot: 35 of 46 runs successful (76%), Table 8.2.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import statistics
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from typing import Optional
+
+import numpy as np
+from matplotlib.path import Path as MplPath
+
+from bridge.messages import SDC
+from bridge.sim import geometry as geo
+from bridge.sim.worlds import town
+
+from ..costmaps import expert
+from ..costmaps.episode import run_clause
+from ..costmaps.model import DEFAULT_MODEL, CostModel
+from ..runs.record import SUCCESS_RADIUS_M
+
+SIDE_SATISFIED = 0.95        # a run obeys "left of X" when this much of its path alongside X is on X's left
+SAMPLE_M = 0.25              # the travelled path is scored at this spacing
+CONDITIONS = ("ours", "ignored", "known")
+THESIS = {"runs": 46, "successful": 35, "distance": (21.0, 14.3)}   # thesis Table 8.2 (real robot)
+
+
+def densify(poses) -> np.ndarray:
+    pts = np.asarray([p[:2] for p in poses], dtype=float)
+    out = [pts[:1]]
+    for a, b in zip(pts[:-1], pts[1:]):
+        n = max(1, int(np.ceil(np.hypot(*(b - a)) / SAMPLE_M)))
+        out.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
+    return np.vstack(out)
+
+
+def goal_distance(world, task: dict, goal: tuple, end) -> float:
+    """Metres from where the run stopped to its goal (to a footprint's edge when it has one)."""
+    if "object" in task["goal"]:
+        o = world.object(task["goal"]["object"])
+        if o.footprint:
+            if MplPath(o.footprint).contains_point(end):
+                return 0.0
+            return float(geo.point_segment_distance(tuple(end), geo.polygon_edges(o.footprint)).min())
+    return float(np.hypot(end[0] - goal[0], end[1] - goal[1]))
+
+
+def side_fraction(world, task: dict, path: np.ndarray, goal: tuple) -> Optional[float]:
+    """The fraction of the path alongside each constraint landmark that is on its commanded side
+    (the lowest over the constraints); None when the clause has none or never passes its landmark."""
+    fractions = []
+    start = path[0]
+    route = np.subtract(goal, start)
+    d = route / max(float(np.hypot(*route)), 1e-9)
+    for c in task["constraints"]:
+        o = world.object(c["landmark"])
+        rel = path - [o.x, o.y]
+        lateral = d[0] * rel[:, 1] - d[1] * rel[:, 0]
+        alongside = np.abs(rel @ d) <= expert.extent_along(world, o.id, d) + expert.SIDE_MARGIN_M
+        if alongside.any():
+            right_side = lateral[alongside] > 0 if c["relation"] == "left of" else lateral[alongside] < 0
+            fractions.append(float(right_side.mean()))
+    return min(fractions) if fractions else None
+
+
+def exposure(truth: expert.Truth, path: np.ndarray) -> float:
+    rc = truth.scene.grid.index(path)
+    return float(truth.exposure[rc[:, 0], rc[:, 1]].mean())
+
+
+def town_runs(args) -> list[dict]:
+    """Every task of one town under every condition, scored."""
+    seed, model_path, max_steps = args
+    world = town.generate(seed=seed)
+    truth = expert.truth(world)
+    model = CostModel.load(model_path)
+    start = tuple(world.robot[:2])
+    rows = []
+    for task in world.raw["tasks"]:
+        goal = expert.goal_point(truth, task, start)
+        sdc = expert.task_sdc(task, world)
+        for condition in CONDITIONS:
+            clause = sdc if condition != "ignored" else dataclasses.replace(sdc, constraints=[], mode=None)
+            started = time.monotonic()
+            run = run_clause(world, clause, model, seed=seed, known_map=condition == "known", max_steps=max_steps)
+            path = densify(run.poses)
+            end = run.poses[-1][:2]
+            miss = goal_distance(world, task, goal, end)
+            rows.append({"town": seed, "task": task["id"], "shape": task["shape"], "mode": task["mode"],
+                         "condition": condition, "success": run.end == "arrived" and miss <= SUCCESS_RADIUS_M,
+                         "miss": round(miss, 2), "side": side_fraction(world, task, path, goal),
+                         "exposure": round(exposure(truth, path), 4), "distance": round(run.distance, 2),
+                         "replans": run.state.replans, "decisions": run.decisions,
+                         "seconds": round(time.monotonic() - started, 2)})
+    return rows
+
+
+def summary(rows: list[dict]) -> dict:
+    """Per condition, shape and mode: success, constraint satisfied, distance, replans; covert/quick exposure."""
+    out = {}
+    for condition in CONDITIONS:
+        mine = [r for r in rows if r["condition"] == condition]
+        groups = {}
+        for r in mine:
+            groups.setdefault((r["shape"], r["mode"]), []).append(r)
+        table = {}
+        for (shape, mode), rs in sorted(groups.items()):
+            sides = [r["side"] for r in rs if r["side"] is not None]
+            table[f"{shape}/{mode}"] = {
+                "runs": len(rs), "success": sum(r["success"] for r in rs) / len(rs),
+                "constraint": (sum(s >= SIDE_SATISFIED for s in sides) / len(sides)) if sides else None,
+                "distance": statistics.mean(r["distance"] for r in rs),
+                "replans": statistics.mean(r["replans"] for r in rs)}
+        quick = {(r["town"], r["shape"]): r["exposure"] for r in mine if r["mode"] == "quickly"}
+        ratios = [r["exposure"] / quick[(r["town"], r["shape"])] for r in mine
+                  if r["mode"] == "covertly" and quick.get((r["town"], r["shape"]))]
+        sides = [r["side"] for r in mine if r["side"] is not None]
+        out[condition] = {
+            "rows": table, "runs": len(mine), "success": sum(r["success"] for r in mine) / max(len(mine), 1),
+            "constraint": (sum(s >= SIDE_SATISFIED for s in sides) / len(sides)) if sides else None,
+            "covert_exposure_ratio": statistics.median(ratios) if ratios else None,
+            "covert_at_most_half": (sum(x <= 0.5 for x in ratios) / len(ratios)) if ratios else None}
+    return out
+
+
+def configure(parser, command: str) -> None:
+    parser.add_argument("--towns", type=int, default=6, help="held-out towns, seeds 0..N-1 (default %(default)s)")
+    parser.add_argument("--model", default=str(DEFAULT_MODEL), help="cost-map model (default the shipped one)")
+    parser.add_argument("--max-steps", type=int, default=40, help="decisions per run before giving up")
+    parser.add_argument("--jobs", type=int, default=2, help="worker processes, one town each (default %(default)s)")
+    parser.add_argument("--json", action="store_true", help="print the summary and every run as JSON")
+
+
+def _pct(x: Optional[float]) -> str:
+    return "  -  " if x is None else f"{100 * x:5.1f}%"
+
+
+def run(args) -> int:
+    if args.towns < 1 or args.jobs < 1:
+        print("langmap bench ch8: --towns and --jobs must be at least 1", file=sys.stderr)
+        return 2
+    CostModel.load(args.model)        # refuse a bad model before starting workers
+    started = time.monotonic()
+    work = [(s, args.model, args.max_steps) for s in range(args.towns)]
+    rows = []
+    with ProcessPoolExecutor(args.jobs) as pool:
+        for town_rows in pool.map(town_runs, work):
+            rows += town_rows
+            if not args.json:
+                print(f"town {town_rows[0]['town']}: {sum(r['success'] for r in town_rows)}/{len(town_rows)} "
+                      f"runs successful ({time.monotonic() - started:.0f} s)", flush=True)
+    result = summary(rows)
+    wall = time.monotonic() - started
+    if args.json:
+        print(json.dumps({"summary": result, "runs": rows, "wall_seconds": round(wall, 1)}, indent=1))
+        return 0
+    for condition in CONDITIONS:
+        s = result[condition]
+        ratio = s["covert_exposure_ratio"]
+        print(f"\n{condition}: {s['runs']} runs, success {_pct(s['success'])}, constraint satisfied "
+              f"{_pct(s['constraint'])}, covert/quick exposure (median) {'-' if ratio is None else f'{ratio:.2f}'}, "
+              f"covert runs at most half the quick exposure {_pct(s['covert_at_most_half'])}")
+        print(f"  {'shape/mode':<40} {'runs':>4} {'success':>8} {'constr.':>8} {'dist m':>7} {'replans':>7}")
+        for name, r in s["rows"].items():
+            print(f"  {name:<40} {r['runs']:>4} {_pct(r['success']):>8} {_pct(r['constraint']):>8} "
+                  f"{r['distance']:>7.1f} {r['replans']:>7.1f}")
+    print(f"\nthesis Table 8.2 (real robot): {THESIS['successful']}/{THESIS['runs']} successful "
+          f"({100 * THESIS['successful'] / THESIS['runs']:.0f}%), {THESIS['distance'][0]} ± {THESIS['distance'][1]} m per run")
+    print(f"wall time {wall:.0f} s")
+    return 0
