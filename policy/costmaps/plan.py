@@ -58,7 +58,7 @@ class ClauseState:
     last_goal: Optional[Point] = None
     searched: list[Point] = field(default_factory=list)  # hypotheses reached and found empty
     costmap: Optional[CostMap] = None
-    history: list[dict] = field(default_factory=list)   # per decision: goal, path (for pictures)
+    frames: list[CostMap] = field(default_factory=list)   # every decision's cost map (Fig. 8.7)
 
 
 def _same_label(a: str, b: str) -> bool:
@@ -67,7 +67,7 @@ def _same_label(a: str, b: str) -> bool:
 
 
 def _ground_node(particle: Particle, figure_label: str, relation: Optional[str], ground_label: Optional[str],
-                 start: Point, searched: list[Point]) -> Optional[MapNode]:
+                 start: Point, searched: list[Point], body) -> Optional[MapNode]:
     """The particle's node for "the <figure> <relation> the <ground>": an observed figure that fits
     the relation to an observed ground, else the hypothesis the mapper linked to a ground by it,
     else the best-fitting figure; hypotheses already searched in vain are left out."""
@@ -81,7 +81,9 @@ def _ground_node(particle: Particle, figure_label: str, relation: Optional[str],
     grounds = [n for n in particle.nodes if _same_label(n.label, ground_label)]
 
     def misfit(f: MapNode, pool) -> float:
-        return min((_misfit(f.mean, g.mean, relation, start) for g in pool), default=math.inf)
+        return min((_misfit(f.mean, g.mean, relation, start) - (body(f.mean) + body(g.mean)
+                                                                  if relation not in DIRECTIONS else 0.0)
+                    for g in pool), default=math.inf)
 
     seen_grounds = [g for g in grounds if g.status == "observed"]
     fitting = [f for f in figures if f.status == "observed" and misfit(f, seen_grounds) <= p["fit"]]
@@ -184,10 +186,17 @@ def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Poi
     classes = settings("features")["landmark_classes"]
     terms = terms_of(sdc)
     merged: dict[tuple, Hypothesis] = {}
+    depth = ndimage.distance_transform_edt(scene.blocked) * scene.grid.cell
+
+    def body(point) -> float:
+        """How far inside blocked cells a landmark's centre lies: "near a building" is near its walls."""
+        r, c = scene.grid.index(point)
+        return float(depth[r, c])
+
     for particle in distribution.particles:
         if particle.weight <= 0 or not sdc.landmark:
             continue
-        node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start, list(searched))
+        node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start, list(searched), body)
         if node is not None:
             readings = [(particle.weight, node.mean, node.status == "observed")]
         else:   # nothing fits yet: predict where the figure would be from each ground (thesis Fig. 8.5)
@@ -347,12 +356,11 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
     state.plans += 1
     if state.last_goal is not None and math.dist(state.last_goal, goal.goal) > scene.grid.cell:
         state.replans += 1
-    state.last_goal, state.committed = goal.goal, goal.observed and goal.weight >= 0.5
+    state.last_goal, state.committed = goal.goal, goal.observed
     state.costmap = CostMap.of_grid(command_id, sdc_index, [t for t, _ in terms_of(sdc)], scene.grid.x0,
                                     scene.grid.y0, scene.grid.cell, np.where(scene.blocked, -1.0, cost),
                                     [tuple(map(float, q)) for q in scene.grid.point(cells)], goal.goal)
-    state.history.append({"goal": goal.goal, "observed": goal.observed, "robot": robot,
-                          "path": scene.grid.point(cells).tolist()})
+    state.frames.append(state.costmap)
     if state.committed and (at_goal or len(cells) <= 1):
         return Action(command_id=command_id, sdc_index=sdc_index, kind="stop", landmark=sdc.landmark,
                       cost=0.0)

@@ -31,6 +31,7 @@ from bridge.sim.worlds import town
 from ..costmaps import expert
 from ..costmaps.episode import run_clause
 from ..costmaps.model import DEFAULT_MODEL, CostModel
+from ..costmaps.pictures import figure_8_6, figure_8_7
 from ..runs.record import SUCCESS_RADIUS_M
 
 SIDE_SATISFIED = 0.95        # a run obeys "left of X" when this much of its path alongside X is on X's left
@@ -137,12 +138,25 @@ def summary(rows: list[dict]) -> dict:
     return out
 
 
+def pictures(prefix: str, model: CostModel, max_steps: int) -> None:
+    """Fig. 8.6 and Fig. 8.7 for town 0."""
+    world = town.generate(seed=0)
+    figure_8_6(world, model, f"{prefix}_fig8_6.png")
+    task = next(t for t in world.raw["tasks"] if t["shape"] == "left-building-barrel-behind")
+    run = run_clause(world, expert.task_sdc(task, world), model, max_steps=max_steps)
+    figure_8_7(world, run, task["text"], f"{prefix}_fig8_7.png")
+    print(f"wrote {prefix}_fig8_6.png and {prefix}_fig8_7.png", flush=True)
+
+
 def configure(parser, command: str) -> None:
     parser.add_argument("--towns", type=int, default=6, help="held-out towns, seeds 0..N-1 (default %(default)s)")
     parser.add_argument("--model", default=str(DEFAULT_MODEL), help="cost-map model (default the shipped one)")
-    parser.add_argument("--max-steps", type=int, default=40, help="decisions per run before giving up")
+    parser.add_argument("--max-steps", type=int, default=30, help="decisions per run before giving up")
     parser.add_argument("--jobs", type=int, default=2, help="worker processes, one town each (default %(default)s)")
     parser.add_argument("--json", action="store_true", help="print the summary and every run as JSON")
+    parser.add_argument("--pictures", default="ch8", metavar="PREFIX",
+                        help="write PREFIX_fig8_6.png (learned cost maps of town 0) and PREFIX_fig8_7.png (its "
+                             "'left of' run with replans); '' skips them (default %(default)s)")
 
 
 def _pct(x: Optional[float]) -> str:
@@ -164,6 +178,8 @@ def run(args) -> int:
                 print(f"town {town_rows[0]['town']}: {sum(r['success'] for r in town_rows)}/{len(town_rows)} "
                       f"runs successful ({time.monotonic() - started:.0f} s)", flush=True)
     result = summary(rows)
+    if args.pictures:
+        pictures(args.pictures, CostModel.load(args.model), args.max_steps)
     wall = time.monotonic() - started
     if args.json:
         print(json.dumps({"summary": result, "runs": rows, "wall_seconds": round(wall, 1)}, indent=1))
