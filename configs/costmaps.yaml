@@ -23,8 +23,9 @@ planner:
   edge_radius: 0.55      # a cell is known free this near a known place or an edge between two
   seen_radius: 6.0       # a cell this near a visited place with no place near it is an obstacle
   beside_gap: 2.5        # "to the right of X": this far past X's edge along the side's direction
-  arrive: 1.0            # stop when the committed goal is this near
-  goal_radius: 1.0       # a goal with a footprint is reached at any free cell this near it
+  arrive: 0.6            # stop when the committed goal's cells are this near ...
+  arrive_place: 1.2      # ... or the robot stands on the known place nearest the goal, this near its cells
+  goal_radius: 0.5       # a goal in blocked cells is reached at any free cell this near the nearest one
   searched_radius: 2.0   # a hypothesis this near a place searched in vain is dropped
   fit: 4.0               # metres of misfit an observed pair may have and still fit the relation
   keep: 0.3             # the last plan's destination costs this fraction less (no dithering)

@@ -330,6 +330,24 @@ def _nearest_frontier(cells: list[int], scene: Scene, distribution: MapDistribut
     return route if len(route) > 1 else None
 
 
+def _at_goal(distribution: MapDistribution, scene: Scene, robot: Point, goal: Point, cells: np.ndarray) -> bool:
+    """Beside the goal: within `arrive` of its cells, or on the known place nearest to it when
+    that is within `arrive_place` (the robot stands on places, which need not come closer)."""
+    p = settings("planner")
+    if cells.size and float(np.linalg.norm(scene.grid.point(cells) - robot, axis=1).min()) <= p["arrive"]:
+        return True
+    places = distribution.places
+    nearest = min(places.nodes, key=lambda n: math.dist((n.x, n.y), goal))
+    return nearest.id == places.visited and math.dist(robot, cells_nearest(scene, cells, goal)) <= p["arrive_place"]
+
+
+def cells_nearest(scene: Scene, cells: np.ndarray, goal: Point) -> Point:
+    if not cells.size:
+        return goal
+    pts = scene.grid.point(cells)
+    return tuple(pts[int(np.argmin(np.linalg.norm(pts - goal, axis=1)))])
+
+
 def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distribution: MapDistribution,
                 state: ClauseState, model: CostModel) -> Action:
     """One decision of a constrained clause: stop beside the observed goal, or move along the plan."""
@@ -348,8 +366,7 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
         k, cells = choose(cost, scene, robot, hyps, state.last_goal)
         goal = hyps[k]
         near_goal = goal_cells(scene, goal.goal, p["goal_radius"])
-        at_goal = bool(near_goal.size) and \
-            float(np.linalg.norm(scene.grid.point(near_goal) - robot, axis=1).min()) <= p["arrive"]
+        at_goal = _at_goal(distribution, scene, robot, goal.goal, near_goal)
         if goal.observed or not (at_goal or len(cells) <= 1):
             break
         state.searched.append(goal.goal)       # stood where it would be, and it is not there
