@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 from hypothesis import strategies as st
 
 from bridge import messages as m
@@ -108,5 +109,20 @@ status = st.builds(m.Status, component=robot_id, event=ident, stamp=finite,
 error_report = st.builds(m.ErrorReport, component=robot_id, key=label, field=label, reason=label, stamp=finite,
                          excerpt=st.text(max_size=30))
 
+
+
+@st.composite
+def costmap(draw):
+    ny, nx = draw(st.integers(1, 6)), draw(st.integers(1, 6))
+    cost = draw(st.lists(st.just(m.BLOCKED_COST) | st.floats(0.0, 1e6, width=32), min_size=nx * ny, max_size=nx * ny))
+    term = st.just("base") | label.map(lambda w: f"mode:{w}") | label.map(lambda w: f"constraint:not {w}")
+    point = st.tuples(finite, finite)
+    return m.CostMap.of_grid(draw(st.none() | ident), draw(st.integers(0, 10)), draw(st.lists(term, max_size=4)),
+                             draw(finite), draw(finite), draw(st.floats(0.01, 100.0)),
+                             np.asarray(cost, dtype=float).reshape(ny, nx), draw(st.lists(point, max_size=4)),
+                             draw(st.none() | point))
+
+
 ALL = {m.Command: command, m.Observation: observation, m.Annotations: annotations(), m.Parse: parse,
-       m.MapDistribution: map_distribution(), m.Action: action, m.Status: status, m.ErrorReport: error_report}
+       m.MapDistribution: map_distribution(), m.Action: action, m.Status: status, m.ErrorReport: error_report,
+       m.CostMap: costmap()}
