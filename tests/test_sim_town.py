@@ -7,6 +7,7 @@ import pytest
 
 from bridge.cli import main
 from bridge.sim import geometry as geo
+from bridge.sim import sensing
 from bridge.sim.world import load_world
 from bridge.sim.worlds import town
 
@@ -60,3 +61,14 @@ def test_cli_writes_a_loadable_town(tmp_path):
     out = tmp_path / "town.yaml"
     assert main(["worlds", "town", "--seed", "4", "-o", str(out)]) == 0
     assert load_world(out).raw == town.generate(seed=4).raw
+
+
+def test_a_walled_building_is_seen_by_its_corners(towns):
+    w = towns[0]
+    b = w.object("building1")
+    xmin = min(x for x, _ in b.footprint)
+    here = (xmin - 3.0, b.y, 0.0)                   # facing its west wall from 3 m
+    assert not geo.line_of_sight(here[:2], (b.x, b.y), w.segments)
+    assert "building1" in [o.id for o in sensing.visible_objects(w, here)]
+    away = (xmin - 3.0, b.y, math.pi)               # the same place, facing away
+    assert "building1" not in [o.id for o in sensing.visible_objects(w, away)]
