@@ -98,7 +98,3 @@ def path_counts(path: list[int], phi: np.ndarray, cell: float) -> np.ndarray:
     step = np.hypot(np.diff(p // nx), np.diff(p % nx)) * cell
     return (step[:, None] * 0.5 * (flat[p[:-1]] + flat[p[1:]])).sum(axis=0)
 
-
-def path_length(path: list[int], nx: int, cell: float) -> float:
-    p = np.asarray(path)
-    return float(np.hypot(np.diff(p // nx), np.diff(p % nx)).sum() * cell) if len(p) > 1 else 0.0
