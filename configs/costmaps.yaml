@@ -26,6 +26,7 @@ planner:
   arrive: 0.6            # stop when the committed goal's cells are this near ...
   arrive_place: 1.2      # ... or the robot stands on the known place nearest the goal, this near its cells
   goal_radius: 0.5       # a goal in blocked cells is reached at any free cell this near the nearest one
+  searches: 3            # hypotheses found empty per decision before moving on anyway
   searched_radius: 2.0   # a hypothesis this near a place searched in vain is dropped
   fit: 4.0               # metres of misfit an observed pair may have and still fit the relation
   keep: 0.3             # the last plan's destination costs this fraction less (no dithering)

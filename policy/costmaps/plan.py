@@ -357,7 +357,7 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
         state.start = robot
     points = [robot] + [tuple(n.mean) for part in distribution.particles for n in part.nodes]
     scene = estimate_scene(distribution, np.asarray(points, dtype=float))
-    while True:
+    for _ in range(int(p["searches"])):
         hyps = hypotheses(sdc, distribution, scene, state.start, state.searched) or \
             frontier_hypotheses(distribution, state.searched)
         if not hyps:
