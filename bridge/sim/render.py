@@ -230,6 +230,9 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--corpus", default=None, metavar="FILE.yaml",
                         help="draw a corpus direction's demonstration (its world, its path by SDC)")
     parser.add_argument("--direction", default=None, metavar="ID", help="which direction of --corpus (default: the first)")
+    parser.add_argument("--costmap", action="append", default=None, metavar="FILE.json",
+                        help="a langmap.costmap/1 message (as put on policy/costmap) to draw, one panel each "
+                             "(repeatable; with --world, its walls and objects on top)")
     parser.add_argument("--size", default="800x800", help="picture size in pixels, WxH (default %(default)s)")
     parser.add_argument("--title", default=None)
 
@@ -287,6 +290,7 @@ def run(args) -> int:
         if args.corpus:
             world, trajectory, text = read_demonstration(args.corpus, args.direction)
             title = title or text
+        costmaps = [CostMap.from_json(Path(f).read_bytes()) for f in args.costmap or ()]
         dist = None
         if args.distribution:
             dist = MapDistribution.from_json(Path(args.distribution).read_bytes())
@@ -295,8 +299,12 @@ def run(args) -> int:
     except (WorldError, WireError, ValueError, OSError) as exc:
         print(f"langmap render: {exc}", file=sys.stderr)
         return 2
+    if costmaps:
+        costmap_picture(world, costmaps, args.out, [title] * len(costmaps) if title else (), size=size)
+        print(f"wrote {args.out} ({size[0]}x{size[1]}): {len(costmaps)} cost map(s)")
+        return 0
     if world is None and dist is None:
-        print("langmap render: give --world, --corpus, --distribution or --live", file=sys.stderr)
+        print("langmap render: give --world, --corpus, --distribution, --costmap or --live", file=sys.stderr)
         return 2
     picture(world, args.out, dist, trajectory, size, title)
     print(f"wrote {args.out} ({size[0]}x{size[1]})")
