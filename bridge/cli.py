@@ -23,6 +23,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "table7.4": ("policy.experiments.table7", "thesis Table 7.4: hydrant/cone worlds, ours vs known map vs thesis"),
     "table7.5": ("policy.experiments.table7", "thesis Table 7.5: kitchen down the hallway, with and without language"),
     "perception": ("policy.experiments.perception", "Table 7.4 rows and 7.5 with detector misses and false detections"),
+    "ch8": ("policy.experiments.ch8", "thesis Ch. 8: Table 8.1's constrained commands in held-out towns, "
+                                      "with constraints ignored and with the known map"),
     "soak": ("mapper.bench", "20,000 observations into a 100-particle mapper: latency and memory"),
     "loop": ("policy.experiments.loop", "per-stage timing of the decision loop against its floors"),
     "startup": ("policy.experiments.startup", "whole-process start-up of parse, say and demo (median of runs)"),
@@ -43,6 +45,8 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "parse": ("language.cli", "parse a direction into SDCs and annotations"),
     "follow": ("policy.runs.follow", "follow a direction through a world, every part as a Zenoh peer"),
     "train": ("policy.learning.train", "learn policy weights from demonstration corpora (DAgger)"),
+    "train-costmaps": ("policy.costmaps.train", "learn cost maps per path constraint and mode from town "
+                                                "demonstrations (thesis Ch. 8, MMP)"),
     "eval": ("policy.learning.evaluate", "evaluate a policy model on corpora"),
     "bench": ("", "run a named benchmark: " + ", ".join(BENCHES)),
     "worlds": ("bridge.sim.worlds.generate", "generate world files (hydrant-cone, office-kitchen, ...)"),

@@ -17,13 +17,14 @@ from pathlib import Path
 from typing import Optional, Sequence
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
 from bridge import keys  # noqa: E402
-from bridge.messages import MapDistribution  # noqa: E402
+from bridge.messages import CostMap, MapDistribution  # noqa: E402
 from bridge.schema import WireError  # noqa: E402
 from bridge.session import Peer  # noqa: E402
 
@@ -160,6 +161,51 @@ def picture(world: Optional[World], path: str | Path, distribution: Optional[Map
         plt.close(fig)
 
 
+def draw_costmap(ax, costmap: CostMap, vmax: Optional[float] = None) -> None:
+    """A cost map as an image (blocked cells grey), its plan in black, its goal a star (Fig. 8.6)."""
+    values = costmap.values().astype(float)
+    shown = np.ma.masked_less(values, 0.0)
+    half = costmap.cell / 2
+    extent = [costmap.x0 - half, costmap.x0 + costmap.cell * costmap.nx - half,
+              costmap.y0 - half, costmap.y0 + costmap.cell * costmap.ny - half]
+    ax.imshow(np.where(values < 0, 1.0, np.nan), origin="lower", extent=extent, cmap="Greys", vmin=0, vmax=2,
+              zorder=0)
+    image = ax.imshow(shown, origin="lower", extent=extent, cmap="magma_r", zorder=0.5,
+                      vmax=vmax if vmax is not None else float(np.percentile(shown.compressed(), 98))
+                      if shown.count() else None)
+    plt.colorbar(image, ax=ax, fraction=0.04, pad=0.02, label="cost per metre")
+    if costmap.path:
+        xs, ys = zip(*costmap.path)
+        ax.plot(xs, ys, "-", color="black", lw=1.8, zorder=5)
+        ax.plot(xs[0], ys[0], "+", color="deeppink", ms=14, mew=3, zorder=6)
+    if costmap.goal:
+        ax.plot(*costmap.goal, "*", color="gold", mec="black", ms=16, zorder=6)
+
+
+def costmap_picture(world: Optional[World], costmaps: Sequence[CostMap], path: str | Path,
+                    titles: Sequence[str] = (), trajectory: Optional[Sequence[Sequence[float]]] = None,
+                    size: tuple[int, int] = (1200, 600)) -> None:
+    """One panel per cost map, over the world's walls and objects; the travelled path in blue."""
+    n = max(1, len(costmaps))
+    fig, axes = plt.subplots(1, n, figsize=(size[0] / 100, size[1] / 100), dpi=100, squeeze=False)
+    for k, (ax, cm) in enumerate(zip(axes[0], costmaps)):
+        draw_costmap(ax, cm)
+        if world is not None:
+            for w in world.walls:
+                xs, ys = zip(*w)
+                ax.plot(xs, ys, color="red", lw=1.2, zorder=3)
+            for o in world.objects:
+                ax.plot(o.x, o.y, marker(o.label), color=color(o.label), mec="black", ms=7, zorder=4)
+        if trajectory:
+            xs, ys = zip(*[(p[0], p[1]) for p in trajectory])
+            ax.plot(xs, ys, "-", color="tab:blue", lw=2.5, alpha=0.8, zorder=4.5)
+        ax.set_aspect("equal")
+        ax.set_title(titles[k] if k < len(titles) else " + ".join(cm.terms), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
 def read_trajectory(path: str | Path) -> dict:
     """`{"points": [[x, y, theta?], ...], "sdc_breaks": [i, ...]}` or a bare list of points."""
     data = json.loads(Path(path).read_text(encoding="utf-8"))
@@ -184,6 +230,9 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--corpus", default=None, metavar="FILE.yaml",
                         help="draw a corpus direction's demonstration (its world, its path by SDC)")
     parser.add_argument("--direction", default=None, metavar="ID", help="which direction of --corpus (default: the first)")
+    parser.add_argument("--costmap", action="append", default=None, metavar="FILE.json",
+                        help="a langmap.costmap/1 message (as put on policy/costmap) to draw, one panel each "
+                             "(repeatable; with --world, its walls and objects on top)")
     parser.add_argument("--size", default="800x800", help="picture size in pixels, WxH (default %(default)s)")
     parser.add_argument("--title", default=None)
 
@@ -241,6 +290,7 @@ def run(args) -> int:
         if args.corpus:
             world, trajectory, text = read_demonstration(args.corpus, args.direction)
             title = title or text
+        costmaps = [CostMap.from_json(Path(f).read_bytes()) for f in args.costmap or ()]
         dist = None
         if args.distribution:
             dist = MapDistribution.from_json(Path(args.distribution).read_bytes())
@@ -249,8 +299,12 @@ def run(args) -> int:
     except (WorldError, WireError, ValueError, OSError) as exc:
         print(f"langmap render: {exc}", file=sys.stderr)
         return 2
+    if costmaps:
+        costmap_picture(world, costmaps, args.out, [title] * len(costmaps) if title else (), size=size)
+        print(f"wrote {args.out} ({size[0]}x{size[1]}): {len(costmaps)} cost map(s)")
+        return 0
     if world is None and dist is None:
-        print("langmap render: give --world, --corpus, --distribution or --live", file=sys.stderr)
+        print("langmap render: give --world, --corpus, --distribution, --costmap or --live", file=sys.stderr)
         return 2
     picture(world, args.out, dist, trajectory, size, title)
     print(f"wrote {args.out} ({size[0]}x{size[1]})")
