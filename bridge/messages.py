@@ -418,7 +418,9 @@ class RobotEstimate:
     cov: list[list[float]] = field(default_factory=lambda: [[0.0] * 3 for _ in range(3)])
 
     def validate(self) -> None:
-        _coordinates((self.x, self.y), "x/y")
+        for name in ("x", "y"):   # each named: a report must say which coordinate is wrong
+            value = getattr(self, name)
+            _need(abs(value) <= MAX_COORDINATE, name, f"|{value:g}| exceeds the {MAX_COORDINATE:g} m limit")
         _need(abs(self.theta) <= MAX_COORDINATE, "theta", f"must be within ±{MAX_COORDINATE:g} radians")
         _need(len(self.cov) == 3, "cov", "must be 3x3")
         _covariance(self.cov, "cov")

@@ -33,6 +33,7 @@ DEFAULT_ZENOH_CONFIG = config_path("zenoh.json5")
 HUB_ENDPOINT = "tcp/127.0.0.1:7447"
 QUEUE_DEPTH = 10_000
 POLL_S = 0.02       # how often the wait_* loops look again
+REPORT_CHARS = 1000  # of a field name or reason in an error report (well inside the schema's string limit)
 
 
 def free_tcp_endpoint(host: str = "127.0.0.1") -> str:
@@ -98,6 +99,10 @@ def _refusal(sample, key: Optional[str]) -> tuple[str, Optional[WireError]]:
     if size > MAX_PAYLOAD_BYTES:
         return got, WireError("", f"payload of {size} bytes exceeds the {MAX_PAYLOAD_BYTES}-byte limit")
     return got, None
+
+
+def _clipped(text: str, limit: int = REPORT_CHARS) -> str:
+    return text if len(text) <= limit else text[:limit - 1] + "\u2026"
 
 
 class Reply(NamedTuple):
@@ -185,6 +190,8 @@ class Peer:
         excerpt = payload[:200].decode("utf-8", "replace") if isinstance(payload, bytes) else str(payload)[:200]
         field = error.field if isinstance(error, WireError) else ""
         reason = error.reason if isinstance(error, WireError) else str(error)
+        # a reason quoting a huge value must not make the report itself one every reader refuses
+        field, reason = _clipped(field), _clipped(reason)
         report = ErrorReport(component=self.component, key=key, field=field, reason=reason,
                              stamp=time.time(), excerpt=excerpt)
         log.warning("rejected %s: %s%s", key, f"{field}: " if field else "", reason)

@@ -54,8 +54,9 @@ class PolicyPeer:
         self._thread.start()
 
     def _on_compact(self, key, payload) -> None:
+        message = MapDistribution.from_json(payload)   # only a map that decodes retires the v1 stream
         self._compact_seen = True
-        self.events.put(("map", MapDistribution.from_json(payload)))
+        self.events.put(("map", message))
 
     def _on_v1(self, key, payload) -> None:
         """The v1 stream only until the mapper's compact stream shows up (a mapper that publishes

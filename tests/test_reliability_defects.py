@@ -97,7 +97,7 @@ def test_a_seq_beyond_2_to_the_53_is_refused(seq):
     ({"node": {"cov": [[1e300, 0.0], [0.0, 1e300]]}}, "particles[0].nodes[0].cov[0][0]"),   # 1e300 m²
     ({"node": {"mean": [1e300, 0.0]}}, "particles[0].nodes[0].mean[0]"),
     ({"particles": []}, "particles"),
-    ({"robot": {"x": 1e300, "y": 0.0, "theta": 0.0}}, "robot.x/y[0]"),
+    ({"robot": {"x": 1e300, "y": 0.0, "theta": 0.0}}, "robot.x"),
     ({"robot": {"x": 0.0, "y": 0.0, "theta": 0.0, "cov": [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}}, "robot.cov[2][2]"),
     ({"robot": {"x": 0.0, "y": 0.0, "theta": 0.0, "cov": [[1, 2, 0], [2, 1, 0], [0, 0, 1]]}}, "robot.cov"),
     ({"ess": 5.0}, "ess"),
