@@ -18,4 +18,5 @@ episode:
   training_max_steps: 12  # decisions per SDC during DAgger data collection
 peer:
   map_timeout: 5.0        # s without a matching distribution before a "waiting" status
+  give_up_after: 60.0     # s of one wait (for a map, a move, an observation) before the command is given up
   top_alternatives: 3     # alternatives (with costs) in each decision status

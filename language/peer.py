@@ -4,7 +4,9 @@ Each command put on `langmap/<robot>/command` (plain text or JSON `{"text", "id"
 read into a `Parse`, published on `language/parse`, and its annotations on `annotations`,
 both under the command's id (a counter id when the user gave none). A command that cannot
 be read is reported on `errors` (Peer.subscribe reports what a handler raises) and the
-peer keeps serving.
+peer keeps serving. The last command it read stays open until the policy reports it `arrived` or
+`gave_up`; a policy that (re)starts meanwhile, saying `ready`, is sent its parse again, so a
+policy killed mid-command picks the command up where the robot stands (docs/reliability.md).
 """
 
 from __future__ import annotations
@@ -13,9 +15,10 @@ import itertools
 import signal
 import sys
 import threading
+from typing import Optional
 
 from bridge import keys
-from bridge.messages import Command, Parse
+from bridge.messages import Command, Parse, Status
 from bridge.schema import WireError
 from bridge.session import Peer
 
@@ -23,6 +26,8 @@ from .reading import read
 from .wordnet import wordnet
 
 COMPONENT = "language"
+ENDED = ("arrived", "gave_up")     # the policy's events that close a command
+RESEND_WAIT_S = 5.0                # for the restarted policy's parse subscription to reach us
 
 
 def decode_command(payload: bytes | str) -> Command:
@@ -42,7 +47,9 @@ class LanguageService:
         self.peer = peer
         self._ids = itertools.count(1)
         self._closed = threading.Event()
+        self.open: Optional[Parse] = None    # the last command read, until the policy ends it
         peer.subscribe(keys.command(peer.robot), self.handle)
+        peer.subscribe(keys.status(peer.robot), self.on_status)
 
     def handle(self, key: str, payload: bytes) -> None:
         if self._closed.is_set():
@@ -53,10 +60,23 @@ class LanguageService:
         if not parse.sdcs:
             raise WireError("text", "; ".join(parse.warnings))
         Parse.from_json(parse.to_json())   # what every receiver will check: refused here, named, if it fails
+        self.open = parse
         self.peer.put(keys.language_parse(self.peer.robot), parse)
         self.peer.put(keys.annotations(self.peer.robot), parse.annotations)
         self.peer.status("parsed", command_id=command_id, sdcs=len(parse.sdcs),
                          entities=len(parse.annotations.entities), warnings=parse.warnings)
+
+    def on_status(self, key: str, payload: bytes) -> None:
+        """Close the open command when the policy ends it; send it again to a policy that starts."""
+        status = Status.from_json(payload)
+        parse = self.open
+        if self._closed.is_set() or status.component != "policy" or parse is None:
+            return
+        if status.event in ENDED and status.detail.get("command_id") == parse.command_id:
+            self.open = None
+        elif status.event == "ready":
+            self.peer.put_when_read(keys.language_parse(self.peer.robot), parse, RESEND_WAIT_S)
+            self.peer.status("resent", command_id=parse.command_id)
 
     def close(self) -> None:
         self._closed.set()

@@ -5,6 +5,9 @@ thread runs the loop: on a parse, wait for a distribution carrying its command i
 put the action; after a move wait for the robot's `action_done` and a distribution that
 has folded that observation; a stop advances the SDC, a stop on the last one is "arrived".
 A new parse preempts the current command. A silent mapper is asked through its queryable; if that fails too, a "waiting" status, not a crash.
+A command never hangs silently (docs/reliability.md): it ends `gave_up`, saying why, when the robot
+starts again mid-command (its observations restart at seq 0) or when a peer stays silent for
+`give_up_after` seconds.
 """
 
 from __future__ import annotations
@@ -42,7 +45,8 @@ class PolicyPeer:
         self.decisions = 0
         self.waiting_for: Optional[str] = None     # "map" | "action_done" | "observation"
         self.need_seq = -1
-        self.since = time.monotonic()
+        self.since = time.monotonic()          # of the last wait or "waiting" status
+        self.stalled_since = self.since        # of the current wait
         self._stop = threading.Event()
         robot = peer.robot
         peer.subscribe(keys.language_parse(robot), lambda k, p: self.events.put(("parse", Parse.from_json(p))))
@@ -112,6 +116,9 @@ class PolicyPeer:
                 self._finish("gave_up", reason="the direction has no SDC to follow")
         elif kind == "map":
             self.latest = message
+        elif kind == "status" and self.parse is not None and restarted_robot(message):
+            self._finish("gave_up", reason=f"the robot ({message.component}) started again mid-command, "
+                                           "its observations from seq 0: send the direction again")
         elif kind == "status" and self.waiting_for == "action_done" and message.event == "action_done":
             cid = message.detail.get("command_id")
             if cid is None or self.parse is None or cid == self.parse.command_id:
@@ -157,6 +164,7 @@ class PolicyPeer:
 
     def _wait(self, what: str) -> None:
         self.waiting_for, self.since = what, time.monotonic()
+        self.stalled_since = self.since
 
     def _ask_mapper(self) -> bool:
         """Retry a silent stream with the mapper's queryable, in the compact encoding (each shared
@@ -180,8 +188,17 @@ class PolicyPeer:
                   "action_done": f"the robot has not reported action_done after {timeout:g} s: is it running?",
                   "observation": f"no distribution with observation_seq >= {self.need_seq} after {timeout:g} s: "
                                  "is the mapper running?"}[self.waiting_for]
+        give_up = float(self.config["give_up_after"])
+        if time.monotonic() - self.stalled_since > give_up:
+            self._finish("gave_up", reason=f"{reason} Gave up after {give_up:g} s.")
+            return
         self.peer.status("waiting", command_id=cid, reason=reason)
         self.since = time.monotonic()
+
+
+def restarted_robot(status: Status) -> bool:
+    """A robot's `started` status (contracts.md, the follow loop step 1): its observations begin at 0."""
+    return status.event == "started" and status.detail.get("observation_seq") == 0
 
 
 def observation_seq(detail: dict) -> int:
