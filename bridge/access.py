@@ -14,8 +14,10 @@ from .config import config_path, load_yaml
 from .keys import PREFIX
 
 DEFAULT_ACCESS = config_path("access.yaml")
+ACCESS_OFF = "off"   # `--access off`: authenticate, but leave who writes what to the router (fleet_section)
 READ_MESSAGES = ["declare_subscriber", "query", "reply", "declare_queryable",
                  "liveliness_token", "liveliness_query", "declare_liveliness_subscriber"]
+ALL_MESSAGES = ["put", "delete", *READ_MESSAGES]
 
 
 def load_writers(path: str | Path = DEFAULT_ACCESS) -> dict[str, list[str]]:
@@ -65,5 +67,20 @@ def acl_section(writers: dict[str, list[str]], users: list[str]) -> dict:
                       "key_exprs": [f"{PREFIX}/*/{key}"]})
         subjects.append({"id": f"writers of {key}", "usernames": allowed})
         policies.append({"rules": [rule_id], "subjects": [f"writers of {key}"]})
+    return {"enabled": True, "default_permission": "deny", "rules": rules, "subjects": subjects,
+            "policies": policies}
+
+
+def fleet_section(robots: list[str]) -> dict:
+    """The router's `access_control` for a fleet: each robot id is a user that may send and
+    receive only under `langmap/<robot>/`, so no robot's messages reach another robot's peers
+    (docs/reliability.md, "A fleet"). Default deny: a robot's put on another's key, its
+    subscription there and the router's forwarding of it to the other robot are all refused."""
+    rules, subjects, policies = [], [], []
+    for robot in robots:
+        rules.append({"id": f"own {robot}", "permission": "allow", "flows": ["ingress", "egress"],
+                      "messages": ALL_MESSAGES, "key_exprs": [f"{PREFIX}/{robot}/**"]})
+        subjects.append({"id": f"robot {robot}", "usernames": [robot]})
+        policies.append({"rules": [f"own {robot}"], "subjects": [f"robot {robot}"]})
     return {"enabled": True, "default_permission": "deny", "rules": rules, "subjects": subjects,
             "policies": policies}

@@ -32,6 +32,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "language": ("language.peer", "run the language peer: directions → SDCs and annotations"),
     "policy": ("policy.peer", "run the belief-space policy peer"),
     "robot-sim": ("bridge.sim.peer", "run a simulated robot in a world file"),
+    "router": ("bridge.router", "run a Zenoh router a fleet of robots connects through, each confined to its keys"),
     "say": ("bridge.client", "send a direction to the robot (a Zenoh put on its command key)"),
     "watch": ("bridge.client", "print the map-distribution stream, one line per update"),
     "status": ("bridge.client", "list the live peers of a robot and the mapper's summary"),
@@ -65,7 +66,8 @@ def add_wire_arguments(parser: argparse.ArgumentParser) -> None:
     access.add_argument("--credentials", default=None, metavar="FILE",
                         help="'user:password' lines of every peer allowed to connect")
     access.add_argument("--access", default=str(DEFAULT_ACCESS), metavar="YAML",
-                        help="who may write which key (default configs/access.yaml)")
+                        help="who may write which key (default configs/access.yaml); 'off' behind "
+                             "`langmap router --fleet-credentials`, which confines each robot to its keys")
     parser.add_argument("--log-level", default="WARNING", choices=["DEBUG", "INFO", "WARNING", "ERROR"])
 
 

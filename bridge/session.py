@@ -22,7 +22,7 @@ from typing import Callable, Iterable, NamedTuple, Optional
 import zenoh
 
 from . import keys
-from .access import DEFAULT_ACCESS, acl_section, credential_users, load_writers, read_password
+from .access import ACCESS_OFF, DEFAULT_ACCESS, acl_section, credential_users, load_writers, read_password
 from .config import config_path
 from .messages import ErrorReport, Status
 from .schema import MAX_PAYLOAD_BYTES, Message, WireError
@@ -54,8 +54,10 @@ class Credentials:
 
 
 def make_config(path: Optional[str | Path] = None, listen: Optional[Iterable[str]] = None,
-                connect: Optional[Iterable[str]] = None, credentials: Optional[Credentials] = None) -> zenoh.Config:
-    """Config from the json5 file, with endpoints and access control overridden when given."""
+                connect: Optional[Iterable[str]] = None, credentials: Optional[Credentials] = None,
+                access: Optional[dict] = None) -> zenoh.Config:
+    """Config from the json5 file, with endpoints and access control overridden when given
+    (`access`: an `access_control` section instead of the one of `credentials.access_file`)."""
     path = Path(path) if path else DEFAULT_ZENOH_CONFIG
     if not path.exists():
         raise FileNotFoundError(f"zenoh config {path} does not exist")
@@ -69,7 +71,11 @@ def make_config(path: Optional[str | Path] = None, listen: Optional[Iterable[str
         conf.insert_json5("transport/auth/usrpwd", json.dumps({
             "user": credentials.user, "password": credentials.password,
             "dictionary_file": str(Path(credentials.credentials_file).resolve())}))
-        conf.insert_json5("access_control", json.dumps(acl_section(load_writers(credentials.access_file), users)))
+        if access is None:    # behind a router that confines each robot (bridge/router.py), "off" here
+            access = ({"enabled": False} if credentials.access_file == ACCESS_OFF
+                      else acl_section(load_writers(credentials.access_file), users))
+    if access is not None:
+        conf.insert_json5("access_control", json.dumps(access))
     return conf
 
 
@@ -82,8 +88,8 @@ def credentials_from_args(args) -> Optional[Credentials]:
     return Credentials(args.user, read_password(args.password_file), args.credentials, args.access)
 
 
-def _open_session(config_path=None, listen=None, connect=None, credentials=None) -> zenoh.Session:
-    return zenoh.open(make_config(config_path, listen, connect, credentials))
+def _open_session(config_path=None, listen=None, connect=None, credentials=None, access=None) -> zenoh.Session:
+    return zenoh.open(make_config(config_path, listen, connect, credentials, access))
 
 
 def _payload(message: Message | str | bytes) -> str | bytes:
@@ -122,10 +128,11 @@ class Peer:
     """
 
     def __init__(self, component: str, robot: str = keys.DEFAULT_ROBOT, *, config=None,
-                 listen=None, connect=None, credentials: Optional[Credentials] = None, token: bool = True):
+                 listen=None, connect=None, credentials: Optional[Credentials] = None, token: bool = True,
+                 access: Optional[dict] = None):
         self.component = keys.check_robot(component)
         self.robot = keys.check_robot(robot)
-        self._session = _open_session(config, listen, connect, credentials)
+        self._session = _open_session(config, listen, connect, credentials, access)
         self._token = None
         self._subscribers = []
         self._queryables = []
