@@ -23,6 +23,7 @@ BENCHES: dict[str, tuple[str, str]] = {
     "table7.4": ("policy.experiments.table7", "thesis Table 7.4: hydrant/cone worlds, ours vs known map vs thesis"),
     "table7.5": ("policy.experiments.table7", "thesis Table 7.5: kitchen down the hallway, with and without language"),
     "soak": ("mapper.bench", "20,000 observations into a 100-particle mapper: latency and memory"),
+    "fleet": ("policy.experiments.fleet", "N robots following directions at once through one router: latency, success"),
     "loop": ("policy.experiments.loop", "per-stage timing of the decision loop against its floors"),
 }
 
