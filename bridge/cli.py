@@ -69,6 +69,11 @@ def add_wire_arguments(parser: argparse.ArgumentParser) -> None:
     access.add_argument("--access", default=str(DEFAULT_ACCESS), metavar="YAML",
                         help="who may write which key (default configs/access.yaml); 'off' behind "
                              "`langmap router --fleet-credentials`, which confines each robot to its keys")
+    tls = parser.add_argument_group("TLS", "mutual TLS on every link, on top of access control; "
+                                           "endpoints then are tls/HOST:PORT")
+    tls.add_argument("--tls-cert", default=None, metavar="PEM", help="this peer's certificate")
+    tls.add_argument("--tls-key", default=None, metavar="PEM", help="its private key")
+    tls.add_argument("--tls-ca", default=None, metavar="PEM", help="the CA every peer's certificate must chain to")
     parser.add_argument("--log-level", default="WARNING", choices=["DEBUG", "INFO", "WARNING", "ERROR"])
 
 

@@ -16,12 +16,12 @@ import threading
 
 from .access import credential_users, fleet_section
 from .config import config_path
-from .session import Credentials, Peer
+from .session import Credentials, Peer, tls_from_args
 
 DEFAULT_CONFIG = config_path("router.json5")
 
 
-def open_router(listen=None, fleet_credentials=None, config=None) -> Peer:
+def open_router(listen=None, fleet_credentials=None, config=None, tls=None) -> Peer:
     """The router as a tokenless Peer; with `fleet_credentials`, authenticated and isolating robots."""
     credentials = access = None
     if fleet_credentials:
@@ -30,7 +30,7 @@ def open_router(listen=None, fleet_credentials=None, config=None) -> Peer:
         credentials = Credentials("router", secrets.token_hex(16), str(fleet_credentials))
         access = fleet_section(robots)
     return Peer("router", config=config or DEFAULT_CONFIG, listen=listen, connect=[], credentials=credentials,
-                access=access, token=False)
+                access=access, token=False, tls=tls)
 
 
 def configure(parser, command: str) -> None:
@@ -42,7 +42,7 @@ def run(args) -> int:
     done = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: done.set())
     try:
-        router = open_router(args.listen, args.fleet_credentials, args.config)
+        router = open_router(args.listen, args.fleet_credentials, args.config, tls_from_args(args))
     except (OSError, ValueError) as exc:
         print(f"langmap router: {exc}", file=sys.stderr)
         return 2

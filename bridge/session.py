@@ -53,10 +53,33 @@ class Credentials:
     access_file: str = str(DEFAULT_ACCESS)
 
 
+@dataclass
+class Tls:
+    """This peer's certificate and key, and the CA every other peer's certificate must chain to.
+
+    Mutual TLS (zenoh's `transport/link/tls`, 1.x key names): a peer presents `cert` both when it
+    listens and when it connects, and accepts only peers whose certificate `ca` signed; only
+    `tls/` links are opened, so a peer without a valid certificate never connects. It sits under
+    user/password and the ACL, which still apply (docs/reliability.md, "TLS").
+    """
+
+    cert: str
+    key: str
+    ca: str
+
+    def section(self) -> dict:
+        for name in ("cert", "key", "ca"):
+            if not Path(getattr(self, name)).is_file():
+                raise FileNotFoundError(f"--tls-{name} {getattr(self, name)} is not a file")
+        cert, key, ca = (str(Path(p).resolve()) for p in (self.cert, self.key, self.ca))
+        return {"root_ca_certificate": ca, "listen_certificate": cert, "listen_private_key": key,
+                "connect_certificate": cert, "connect_private_key": key, "enable_mtls": True}
+
+
 def make_config(path: Optional[str | Path] = None, listen: Optional[Iterable[str]] = None,
                 connect: Optional[Iterable[str]] = None, credentials: Optional[Credentials] = None,
-                access: Optional[dict] = None) -> zenoh.Config:
-    """Config from the json5 file, with endpoints and access control overridden when given
+                access: Optional[dict] = None, tls: Optional[Tls] = None) -> zenoh.Config:
+    """Config from the json5 file, with endpoints, access control and TLS overridden when given
     (`access`: an `access_control` section instead of the one of `credentials.access_file`)."""
     path = Path(path) if path else DEFAULT_ZENOH_CONFIG
     if not path.exists():
@@ -76,6 +99,9 @@ def make_config(path: Optional[str | Path] = None, listen: Optional[Iterable[str
                       else acl_section(load_writers(credentials.access_file), users))
     if access is not None:
         conf.insert_json5("access_control", json.dumps(access))
+    if tls is not None:
+        conf.insert_json5("transport/link/tls", json.dumps(tls.section()))
+        conf.insert_json5("transport/link/protocols", json.dumps(["tls"]))
     return conf
 
 
@@ -88,8 +114,19 @@ def credentials_from_args(args) -> Optional[Credentials]:
     return Credentials(args.user, read_password(args.password_file), args.credentials, args.access)
 
 
-def _open_session(config_path=None, listen=None, connect=None, credentials=None, access=None) -> zenoh.Session:
-    return zenoh.open(make_config(config_path, listen, connect, credentials, access))
+def tls_from_args(args) -> Optional[Tls]:
+    """The --tls-cert/--tls-key/--tls-ca flags (all three or none), or None when TLS is off."""
+    given = [getattr(args, f"tls_{n}", None) for n in ("cert", "key", "ca")]
+    if not any(given):
+        return None
+    if not all(given):
+        raise ValueError("--tls-cert, --tls-key and --tls-ca go together")
+    return Tls(*given)
+
+
+def _open_session(config_path=None, listen=None, connect=None, credentials=None, access=None,
+                  tls=None) -> zenoh.Session:
+    return zenoh.open(make_config(config_path, listen, connect, credentials, access, tls))
 
 
 def _payload(message: Message | str | bytes) -> str | bytes:
@@ -129,10 +166,10 @@ class Peer:
 
     def __init__(self, component: str, robot: str = keys.DEFAULT_ROBOT, *, config=None,
                  listen=None, connect=None, credentials: Optional[Credentials] = None, token: bool = True,
-                 access: Optional[dict] = None):
+                 access: Optional[dict] = None, tls: Optional[Tls] = None):
         self.component = keys.check_robot(component)
         self.robot = keys.check_robot(robot)
-        self._session = _open_session(config, listen, connect, credentials, access)
+        self._session = _open_session(config, listen, connect, credentials, access, tls)
         self._token = None
         self._subscribers = []
         self._queryables = []
@@ -334,7 +371,7 @@ class Peer:
     def from_args(cls, component: str, args, **overrides) -> "Peer":
         """A Peer configured by the shared CLI wire flags (bridge.cli.add_wire_arguments)."""
         options = dict(config=args.config, listen=args.listen, connect=args.connect,
-                       credentials=credentials_from_args(args))
+                       credentials=credentials_from_args(args), tls=tls_from_args(args))
         options.update(overrides)
         return cls(component, args.robot, **options)
 
