@@ -22,7 +22,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "corpus": ("policy.experiments.table4", "thesis Table 4.1/4.2: direction following on office-floor corpora"),
     "table7.4": ("policy.experiments.table7", "thesis Table 7.4: hydrant/cone worlds, ours vs known map vs thesis"),
     "table7.5": ("policy.experiments.table7", "thesis Table 7.5: kitchen down the hallway, with and without language"),
-    "soak": ("mapper.bench", "20,000 observations into a 100-particle mapper: latency and memory"),
+    "soak": ("policy.experiments.soak", "20,000 observations into a 100-particle mapper, or --system: "
+                                        "the whole loop for --commands directions; latency and memory"),
     "fleet": ("policy.experiments.fleet", "N robots following directions at once through one router: latency, success"),
     "loop": ("policy.experiments.loop", "per-stage timing of the decision loop against its floors"),
 }
