@@ -39,18 +39,16 @@ def field_name(path) -> str:
 
 
 def replaced(doc, path, value):
+    """A copy of `doc` with the value at `path` replaced by `value`, or removed when `value` is KeyError."""
     doc = json.loads(json.dumps(doc))
     node = doc
     for p in path[:-1]:
         node = node[p]
-    if value is _DELETE:
+    if value is KeyError:
         del node[path[-1]]
     else:
         node[path[-1]] = value
     return doc
-
-
-_DELETE = object()
 
 
 def wrong_values(value):
@@ -71,7 +69,7 @@ def wrong_values(value):
 def field_mutation(draw, doc):
     """(payload, field name): one field of `doc` replaced by a wrong value, or removed."""
     path, value = draw(st.sampled_from(list(paths(doc))))
-    bad = draw(st.just(_DELETE) | wrong_values(value)) if isinstance(path[-1], str) else draw(wrong_values(value))
+    bad = draw(st.just(KeyError) | wrong_values(value)) if isinstance(path[-1], str) else draw(wrong_values(value))
     return json.dumps(replaced(doc, path, bad), allow_nan=True).encode(), field_name(path)
 
 

@@ -12,6 +12,7 @@ from bridge import keys
 from bridge.messages import Annotations, Entity, ErrorReport, MapDistribution, Relation
 from mapper.daemon import serve
 from mapper.scripted import ScriptedRobot, behind
+from tests.adversarial import replaced
 from tests.conftest import wait_until
 
 CONE_A, CONE_B = (4.0, 2.0), (4.0, -2.0)
@@ -97,16 +98,7 @@ def bad_payloads(valid_obs: dict, valid_ann: dict, folded: int, count: int, seed
         elif isinstance(value, (int, float)) and not isinstance(value, bool):
             yield path
 
-    def with_value(doc, path, value):
-        doc = json.loads(json.dumps(doc))
-        node = doc
-        for p in path[:-1]:
-            node = node[p]
-        if value is KeyError:
-            del node[path[-1]]
-        else:
-            node[path[-1]] = value
-        return doc
+    with_value = replaced
 
     obs_numbers = list(numeric_paths(valid_obs))
     required_obs = [("seq",), ("stamp",), ("odometry",), ("odometry", "dx"), ("detections", 0, "x"),
