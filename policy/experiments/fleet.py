@@ -78,7 +78,7 @@ def follow_as_robot(robot: str, endpoint: str, credentials: str, password: str, 
             sim = sim_peer.serve(opened["robot-sim"], world, seed=seed + i)
             stack.callback(sim.close)
             observer = stack.enter_context(peer("follow"))
-            observer.subscribe(keys.status(robot), lambda k, p: cues.append(_cue(p)))
+            observer.subscribe(keys.status(robot), lambda k, p: cues.append(status_cue(p)))
             run = follow(observer, TEXT, command_id=f"{robot}-{i}", timeout=timeout,
                          robot_pose=lambda: sim.robot.pose)
         score_against(run, world)
@@ -89,7 +89,7 @@ def follow_as_robot(robot: str, endpoint: str, credentials: str, password: str, 
     return result
 
 
-def _cue(payload: bytes) -> tuple[float, str, str]:
+def status_cue(payload: bytes) -> tuple[float, str, str]:
     status = Status.from_json(payload)
     return time.monotonic(), status.component, status.event
 

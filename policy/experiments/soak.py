@@ -31,7 +31,7 @@ from mapper import daemon as mapper_daemon
 from policy.runs.follow import follow, wait_alive
 from policy.runs.record import reached, score_against
 
-from .fleet import _cue, decision_latencies
+from .fleet import status_cue, decision_latencies
 from .table7 import KITCHEN_COMMAND
 
 HYDRANT_COMMANDS = {"behind": "go to the hydrant behind the cone", "nearest": "go to the hydrant nearest the cone"}
@@ -94,7 +94,7 @@ def one_command(endpoint: str, world, text: str, command_id: str, seed: int, tim
         sim = sim_peer.serve(robot, world, seed=seed)
         stack.callback(sim.close)
         observer = stack.enter_context(Peer("follow", connect=[endpoint], token=False))
-        observer.subscribe(keys.status(), lambda k, p: cues.append(_cue(p)))
+        observer.subscribe(keys.status(), lambda k, p: cues.append(status_cue(p)))
         run = follow(observer, text, command_id=command_id, timeout=timeout, robot_pose=lambda: sim.robot.pose)
     score_against(run, world)
     return {"reached": bool(reached(run)), "end": run.end_event, "latencies": decision_latencies(cues)}
