@@ -25,7 +25,9 @@ BENCHES: dict[str, tuple[str, str]] = {
     "perception": ("policy.experiments.perception", "Table 7.4 rows and 7.5 with detector misses and false detections"),
     "ch8": ("policy.experiments.ch8", "thesis Ch. 8: Table 8.1's constrained commands in held-out towns, "
                                       "with constraints ignored and with the known map"),
-    "soak": ("mapper.bench", "20,000 observations into a 100-particle mapper: latency and memory"),
+    "soak": ("policy.experiments.soak", "20,000 observations into a 100-particle mapper, or --system: "
+                                        "the whole loop for --commands directions; latency and memory"),
+    "fleet": ("policy.experiments.fleet", "N robots following directions at once through one router: latency, success"),
     "loop": ("policy.experiments.loop", "per-stage timing of the decision loop against its floors"),
     "startup": ("policy.experiments.startup", "whole-process start-up of parse, say and demo (median of runs)"),
 }
@@ -36,6 +38,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "language": ("language.peer", "run the language peer: directions → SDCs and annotations"),
     "policy": ("policy.peer", "run the belief-space policy peer"),
     "robot-sim": ("bridge.sim.peer", "run a simulated robot in a world file"),
+    "router": ("bridge.router", "run a Zenoh router a fleet of robots connects through, each confined to its keys"),
     "say": ("bridge.client", "send a direction to the robot (a Zenoh put on its command key)"),
     "watch": ("bridge.client", "print the map-distribution stream, one line per update"),
     "status": ("bridge.client", "list the live peers of a robot and the mapper's summary"),
@@ -71,7 +74,13 @@ def add_wire_arguments(parser: argparse.ArgumentParser) -> None:
     access.add_argument("--credentials", default=None, metavar="FILE",
                         help="'user:password' lines of every peer allowed to connect")
     access.add_argument("--access", default=str(DEFAULT_ACCESS), metavar="YAML",
-                        help="who may write which key (default configs/access.yaml)")
+                        help="who may write which key (default configs/access.yaml); 'off' behind "
+                             "`langmap router --fleet-credentials`, which confines each robot to its keys")
+    tls = parser.add_argument_group("TLS", "mutual TLS on every link, on top of access control; "
+                                           "endpoints then are tls/HOST:PORT")
+    tls.add_argument("--tls-cert", default=None, metavar="PEM", help="this peer's certificate")
+    tls.add_argument("--tls-key", default=None, metavar="PEM", help="its private key")
+    tls.add_argument("--tls-ca", default=None, metavar="PEM", help="the CA every peer's certificate must chain to")
     parser.add_argument("--log-level", default="WARNING", choices=["DEBUG", "INFO", "WARNING", "ERROR"])
 
 

@@ -22,7 +22,7 @@ from typing import Callable, Iterable, NamedTuple, Optional
 import zenoh
 
 from . import keys
-from .access import DEFAULT_ACCESS, acl_section, credential_users, load_writers, read_password
+from .access import ACCESS_OFF, DEFAULT_ACCESS, acl_section, credential_users, load_writers, read_password
 from .config import config_path
 from .messages import ErrorReport, Status
 from .schema import MAX_PAYLOAD_BYTES, Message, WireError
@@ -33,6 +33,7 @@ DEFAULT_ZENOH_CONFIG = config_path("zenoh.json5")
 HUB_ENDPOINT = "tcp/127.0.0.1:7447"
 QUEUE_DEPTH = 10_000
 POLL_S = 0.02       # how often the wait_* loops look again
+REPORT_CHARS = 1000  # of a field name or reason in an error report (well inside the schema's string limit)
 
 
 def free_tcp_endpoint(host: str = "127.0.0.1") -> str:
@@ -52,9 +53,34 @@ class Credentials:
     access_file: str = str(DEFAULT_ACCESS)
 
 
+@dataclass
+class Tls:
+    """This peer's certificate and key, and the CA every other peer's certificate must chain to.
+
+    Mutual TLS (zenoh's `transport/link/tls`, 1.x key names): a peer presents `cert` both when it
+    listens and when it connects, and accepts only peers whose certificate `ca` signed; only
+    `tls/` links are opened, so a peer without a valid certificate never connects. It sits under
+    user/password and the ACL, which still apply (docs/reliability.md, "TLS").
+    """
+
+    cert: str
+    key: str
+    ca: str
+
+    def section(self) -> dict:
+        for name in ("cert", "key", "ca"):
+            if not Path(getattr(self, name)).is_file():
+                raise FileNotFoundError(f"--tls-{name} {getattr(self, name)} is not a file")
+        cert, key, ca = (str(Path(p).resolve()) for p in (self.cert, self.key, self.ca))
+        return {"root_ca_certificate": ca, "listen_certificate": cert, "listen_private_key": key,
+                "connect_certificate": cert, "connect_private_key": key, "enable_mtls": True}
+
+
 def make_config(path: Optional[str | Path] = None, listen: Optional[Iterable[str]] = None,
-                connect: Optional[Iterable[str]] = None, credentials: Optional[Credentials] = None) -> zenoh.Config:
-    """Config from the json5 file, with endpoints and access control overridden when given."""
+                connect: Optional[Iterable[str]] = None, credentials: Optional[Credentials] = None,
+                access: Optional[dict] = None, tls: Optional[Tls] = None) -> zenoh.Config:
+    """Config from the json5 file, with endpoints, access control and TLS overridden when given
+    (`access`: an `access_control` section instead of the one of `credentials.access_file`)."""
     path = Path(path) if path else DEFAULT_ZENOH_CONFIG
     if not path.exists():
         raise FileNotFoundError(f"zenoh config {path} does not exist")
@@ -68,7 +94,14 @@ def make_config(path: Optional[str | Path] = None, listen: Optional[Iterable[str
         conf.insert_json5("transport/auth/usrpwd", json.dumps({
             "user": credentials.user, "password": credentials.password,
             "dictionary_file": str(Path(credentials.credentials_file).resolve())}))
-        conf.insert_json5("access_control", json.dumps(acl_section(load_writers(credentials.access_file), users)))
+        if access is None:    # behind a router that confines each robot (bridge/router.py), "off" here
+            access = ({"enabled": False} if credentials.access_file == ACCESS_OFF
+                      else acl_section(load_writers(credentials.access_file), users))
+    if access is not None:
+        conf.insert_json5("access_control", json.dumps(access))
+    if tls is not None:
+        conf.insert_json5("transport/link/tls", json.dumps(tls.section()))
+        conf.insert_json5("transport/link/protocols", json.dumps(["tls"]))
     return conf
 
 
@@ -81,8 +114,19 @@ def credentials_from_args(args) -> Optional[Credentials]:
     return Credentials(args.user, read_password(args.password_file), args.credentials, args.access)
 
 
-def _open_session(config_path=None, listen=None, connect=None, credentials=None) -> zenoh.Session:
-    return zenoh.open(make_config(config_path, listen, connect, credentials))
+def tls_from_args(args) -> Optional[Tls]:
+    """The --tls-cert/--tls-key/--tls-ca flags (all three or none), or None when TLS is off."""
+    given = [getattr(args, f"tls_{n}", None) for n in ("cert", "key", "ca")]
+    if not any(given):
+        return None
+    if not all(given):
+        raise ValueError("--tls-cert, --tls-key and --tls-ca go together")
+    return Tls(*given)
+
+
+def _open_session(config_path=None, listen=None, connect=None, credentials=None, access=None,
+                  tls=None) -> zenoh.Session:
+    return zenoh.open(make_config(config_path, listen, connect, credentials, access, tls))
 
 
 def _payload(message: Message | str | bytes) -> str | bytes:
@@ -98,6 +142,10 @@ def _refusal(sample, key: Optional[str]) -> tuple[str, Optional[WireError]]:
     if size > MAX_PAYLOAD_BYTES:
         return got, WireError("", f"payload of {size} bytes exceeds the {MAX_PAYLOAD_BYTES}-byte limit")
     return got, None
+
+
+def _clipped(text: str, limit: int = REPORT_CHARS) -> str:
+    return text if len(text) <= limit else text[:limit - 1] + "\u2026"
 
 
 class Reply(NamedTuple):
@@ -117,10 +165,11 @@ class Peer:
     """
 
     def __init__(self, component: str, robot: str = keys.DEFAULT_ROBOT, *, config=None,
-                 listen=None, connect=None, credentials: Optional[Credentials] = None, token: bool = True):
+                 listen=None, connect=None, credentials: Optional[Credentials] = None, token: bool = True,
+                 access: Optional[dict] = None, tls: Optional[Tls] = None):
         self.component = keys.check_robot(component)
         self.robot = keys.check_robot(robot)
-        self._session = _open_session(config, listen, connect, credentials)
+        self._session = _open_session(config, listen, connect, credentials, access, tls)
         self._token = None
         self._subscribers = []
         self._queryables = []
@@ -185,6 +234,8 @@ class Peer:
         excerpt = payload[:200].decode("utf-8", "replace") if isinstance(payload, bytes) else str(payload)[:200]
         field = error.field if isinstance(error, WireError) else ""
         reason = error.reason if isinstance(error, WireError) else str(error)
+        # a reason quoting a huge value must not make the report itself one every reader refuses
+        field, reason = _clipped(field), _clipped(reason)
         report = ErrorReport(component=self.component, key=key, field=field, reason=reason,
                              stamp=time.time(), excerpt=excerpt)
         log.warning("rejected %s: %s%s", key, f"{field}: " if field else "", reason)
@@ -320,7 +371,7 @@ class Peer:
     def from_args(cls, component: str, args, **overrides) -> "Peer":
         """A Peer configured by the shared CLI wire flags (bridge.cli.add_wire_arguments)."""
         options = dict(config=args.config, listen=args.listen, connect=args.connect,
-                       credentials=credentials_from_args(args))
+                       credentials=credentials_from_args(args), tls=tls_from_args(args))
         options.update(overrides)
         return cls(component, args.robot, **options)
 
