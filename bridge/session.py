@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import logging
 import queue
+import signal
 import socket
 import threading
 import time
@@ -34,6 +35,21 @@ HUB_ENDPOINT = "tcp/127.0.0.1:7447"
 QUEUE_DEPTH = 10_000
 POLL_S = 0.02       # how often the wait_* loops look again
 REPORT_CHARS = 1000  # of a field name or reason in an error report (well inside the schema's string limit)
+
+
+class StopSignal:
+    """What ends a peer's daemon: SIGTERM (handled from the moment this is made, before the peer
+    opens) or Ctrl-C. The shell waits on it, then closes its service, so both stop cleanly, rc 0."""
+
+    def __init__(self):
+        self._stop = threading.Event()
+        signal.signal(signal.SIGTERM, lambda *_: self._stop.set())
+
+    def wait(self) -> None:
+        try:
+            self._stop.wait()
+        except KeyboardInterrupt:
+            pass
 
 
 def free_tcp_endpoint(host: str = "127.0.0.1") -> str:

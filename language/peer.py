@@ -12,7 +12,6 @@ policy killed mid-command picks the command up where the robot stands (docs/reli
 from __future__ import annotations
 
 import itertools
-import signal
 import sys
 import threading
 from typing import Optional
@@ -20,7 +19,7 @@ from typing import Optional
 from bridge import keys
 from bridge.messages import Command, Parse, Status
 from bridge.schema import WireError
-from bridge.session import Peer
+from bridge.session import Peer, StopSignal
 
 from .reading import read
 from .wordnet import wordnet
@@ -99,8 +98,7 @@ def configure(parser, command: str) -> None:
 
 
 def run(args) -> int:
-    done = threading.Event()
-    signal.signal(signal.SIGTERM, lambda *_: done.set())
+    stop = StopSignal()
     wordnet()
     # alive only once subscribed: a command put by anyone who sees "language" alive is read
     with Peer.from_args(COMPONENT, args, token=False) as peer:
@@ -111,9 +109,7 @@ def run(args) -> int:
               f"{keys.language_parse(args.robot)}, annotations on {keys.annotations(args.robot)}"
               + ("" if wordnet() else " (no WordNet: string matching only)"), file=sys.stderr, flush=True)
         try:
-            done.wait()
-        except KeyboardInterrupt:
-            pass
+            stop.wait()
         finally:
             service.close()
     return 0

@@ -13,14 +13,13 @@ from __future__ import annotations
 
 import json
 import logging
-import signal
 import threading
 import time
 from typing import Optional
 
 from bridge import keys
 from bridge.schema import WireError
-from bridge.session import HUB_ENDPOINT, Peer
+from bridge.session import HUB_ENDPOINT, Peer, StopSignal
 
 from .checks import admitted
 from .config import load_config
@@ -226,8 +225,7 @@ def run(args) -> int:
     if args.snapshot_every is not None:
         config["persistence"]["snapshot_every"] = args.snapshot_every
     listen = args.listen if args.listen is not None else [HUB_ENDPOINT]
-    done = threading.Event()
-    signal.signal(signal.SIGTERM, lambda *_: done.set())
+    stop = StopSignal()
     # alive only once it can serve: after the state dir is restored and the queryable is up
     with Peer.from_args("mapper", args, listen=listen, token=False) as peer:
         service = serve(peer, config, args.seed, not args.no_language_prior, args.state_dir)
@@ -240,9 +238,7 @@ def run(args) -> int:
         print(f"mapper: {len(service.mapper.particles)} particles, listening on {', '.join(listen)}; "
               f"stream {service.out_key}{restored}; Ctrl-C to stop", flush=True)
         try:
-            done.wait()
-        except KeyboardInterrupt:
-            pass
+            stop.wait()
         finally:
             service.close()
     return 0

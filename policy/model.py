@@ -36,6 +36,19 @@ def word_keys(sdc: SDC) -> list[str]:
     return [f"{name}:{getattr(sdc, name) or '<none>'}" for name in WORD_FIELDS]
 
 
+
+def read_model_file(path: Path, schema: str, what: str, error: type[Exception], hint: str = "") -> dict:
+    """A model file's JSON object, its schema tag checked; `error` says what is wrong with it."""
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise error(f"{what} file {path} does not exist{hint}") from None
+    except json.JSONDecodeError as exc:
+        raise error(f"{what} file {path} is not JSON: {exc}") from None
+    if not isinstance(data, dict) or data.get("schema") != schema:
+        raise error(f"{path} is not a langmap {what} (schema {schema})")
+    return data
+
 class ModelError(ValueError):
     """A model file that this code cannot use (version, layout or vocabulary mismatch)."""
 
@@ -120,14 +133,7 @@ class Model:
     def load(cls, path: str | Path, similarity_names: Optional[Sequence[str]] = None) -> "Model":
         """Read a model file; raise ModelError naming what does not match this code."""
         path = Path(path)
-        try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise ModelError(f"model file {path} does not exist") from None
-        except json.JSONDecodeError as exc:
-            raise ModelError(f"model file {path} is not JSON: {exc}") from None
-        if not isinstance(data, dict) or data.get("schema") != MODEL_SCHEMA:
-            raise ModelError(f"{path} is not a langmap policy model (schema {MODEL_SCHEMA})")
+        data = read_model_file(path, MODEL_SCHEMA, "policy model", ModelError)
         if data.get("version") != MODEL_VERSION:
             raise ModelError(f"{path} is model version {data.get('version')}, this code reads {MODEL_VERSION}; retrain it")
         if similarity_names is not None and list(similarity_names) != data.get("similarity_features"):

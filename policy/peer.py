@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import logging
 import queue
-import signal
 import threading
 import time
 from typing import Optional
@@ -22,7 +21,7 @@ from typing import Optional
 from bridge import keys
 from bridge.messages import MapDistribution, Parse, Status
 from bridge.schema import MAX_INT, WireError
-from bridge.session import Peer
+from bridge.session import Peer, StopSignal
 
 from .costmaps.clauses import ConstrainedClauses
 from .decision import Policy
@@ -240,15 +239,12 @@ def configure(parser, command: str) -> None:
 
 def run(args) -> int:
     """Serve until Ctrl-C or SIGTERM; both end cleanly (token withdrawn, session closed, rc 0)."""
-    done = threading.Event()
-    signal.signal(signal.SIGTERM, lambda *_: done.set())
+    stop = StopSignal()
     with Peer.from_args("policy", args) as peer:
         served = serve(peer, args.model, args.seed, max_steps=args.max_steps)
         print(f"policy peer for {args.robot} ready (Ctrl-C to stop)", flush=True)
         try:
-            done.wait()
-        except KeyboardInterrupt:
-            pass
+            stop.wait()
         finally:
             served.close()
             peer.status("stopped")

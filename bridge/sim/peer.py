@@ -9,7 +9,6 @@ observations out on `langmap/<robot>/observations`, actions in from
 from __future__ import annotations
 
 import json
-import signal
 import sys
 import threading
 from pathlib import Path
@@ -17,7 +16,7 @@ from typing import Optional
 
 from bridge import keys
 from bridge.messages import Action, Observation
-from bridge.session import Peer
+from bridge.session import Peer, StopSignal
 
 from . import detector
 from .config import load_config
@@ -114,17 +113,14 @@ def run(args) -> int:
     except ValueError as exc:   # a WorldError, or a bad detector flag
         print(f"langmap robot-sim: {exc}", file=sys.stderr)
         return 2
-    done = threading.Event()
-    signal.signal(signal.SIGTERM, lambda *_: done.set())
+    stop = StopSignal()
     with Peer.from_args("robot-sim", args) as peer:
         server = serve(peer, world, seed=args.seed, known_map=args.known_map, noise=not args.no_noise)
         print(f"robot-sim: world {world.name!r} ({len(world.places.nodes)} places, {len(world.objects)} objects); "
               f"observations on {keys.observations(args.robot)}, actions from {keys.policy_action(args.robot)}",
               flush=True)
         try:
-            done.wait()
-        except KeyboardInterrupt:
-            pass
+            stop.wait()
         finally:
             server.close()
             if args.trajectory_out:

@@ -18,6 +18,7 @@ import numpy as np
 
 from bridge.messages import SDC
 
+from ..model import read_model_file
 from .features import feature_names
 
 SCHEMA = "langmap.costmap-model/1"
@@ -76,14 +77,7 @@ class CostModel:
     @classmethod
     def load(cls, path: str | Path = DEFAULT_MODEL) -> "CostModel":
         path = Path(path)
-        try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise CostModelError(f"cost-map model {path} does not exist (langmap train-costmaps writes one)") from None
-        except json.JSONDecodeError as exc:
-            raise CostModelError(f"cost-map model {path} is not JSON: {exc}") from None
-        if not isinstance(data, dict) or data.get("schema") != SCHEMA:
-            raise CostModelError(f"{path} is not a langmap cost-map model (schema {SCHEMA})")
+        data = read_model_file(path, SCHEMA, "cost-map model", CostModelError, " (langmap train-costmaps writes one)")
         if data.get("features") != list(feature_names()):
             raise CostModelError(f"{path} was trained on features {data.get('features')}, the code computes "
                                  f"{list(feature_names())}; retrain it")
