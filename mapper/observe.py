@@ -29,7 +29,7 @@ from matplotlib.path import Path as Polygon
 from bridge.detection import DetectorModel
 
 from .footprint import Footprint
-from .particles import HYPOTHESIZED, OBSERVED, Particle, Track, rotation, same_label, tag
+from .particles import HYPOTHESIZED, OBSERVED, Particle, Track, rotation, same_label
 
 NEW = "new"
 FALSE = "false"

@@ -24,7 +24,6 @@ from typing import Optional
 import numpy as np
 from matplotlib.path import Path as MplPath
 
-from bridge.messages import SDC
 from bridge.sim import geometry as geo
 from bridge.sim.worlds import town
 

@@ -17,10 +17,10 @@ import sys
 import time
 
 from ..learning import rollouts
-from ..learning.progress import quiet_argument, wanted
+from ..learning.progress import wanted
 from .perception_picture import draw
-from .table7 import (ENVIRONMENTS, KITCHEN_COMMAND, THESIS_TABLE_7_4, Trial, crash_notes, hydrant_trials,
-                     run_groups, summarize)
+from .table7 import (ENVIRONMENTS, KITCHEN_COMMAND, THESIS_TABLE_7_4, Trial, add_trial_arguments, crash_notes,
+                     hydrant_trials, run_groups, summarize)
 
 MISS_RATES = (0.0, 0.1, 0.2, 0.3)
 FALSE_RATES = (0.0, 0.05, 0.2)
@@ -36,13 +36,7 @@ def configure(parser, command: str) -> None:
                         help="miss rates to sweep (default %(default)s)")
     parser.add_argument("--false-rates", type=float, nargs="+", default=list(FALSE_RATES), metavar="F",
                         help="false detections per observation to sweep (default %(default)s)")
-    rollouts.add_arguments(parser)
-    quiet_argument(parser)
-    parser.add_argument("--seed", type=int, default=0,
-                        help="first seed: environments SEED..SEED+9, run i's seed SEED+i (as table7.4)")
-    parser.add_argument("--model", default=None, help="policy model file (default: the packaged model)")
-    parser.add_argument("--max-steps", type=int, default=None,
-                        help="decision bound per run (default: episode.max_steps of configs/policy.yaml)")
+    add_trial_arguments(parser)
     parser.add_argument("--picture", default=None, metavar="PNG",
                         help="also draw one run with a missed look and a false detection (Fig 7.6 layout)")
     parser.add_argument("--no-sweep", action="store_true", help="only the picture (with --picture)")

@@ -11,7 +11,6 @@ The thesis' published numbers are printed beside ours as reference data only.
 from __future__ import annotations
 
 import json
-import math
 import statistics
 import sys
 import time
@@ -80,6 +79,15 @@ def configure(parser, command: str) -> None:
         parser.add_argument("--sweep-runs", type=int, default=None,
                             help="runs per point of the Fig 7.9 range sweep (default: --runs / 5, at least 5; 0 skips it)")
         parser.add_argument("--plot", default="fig7_9.png", help="where to write the Fig 7.9 sweep (PNG)")
+    add_trial_arguments(parser)
+    parser.add_argument("--json", action="store_true", help="print the results as one JSON object")
+    detector.add_arguments(parser)
+    parser.add_argument("--no-detector-model", action="store_true",
+                        help="the mapper assumes a perfect detector whatever the simulated one does")
+
+
+def add_trial_arguments(parser) -> None:
+    """What every bench over hydrant-cone and kitchen trials shares: workers, seeds, model, bound."""
     rollouts.add_arguments(parser)
     quiet_argument(parser)
     parser.add_argument("--seed", type=int, default=0,
@@ -87,10 +95,6 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--model", default=None, help="policy model file (default: the packaged model)")
     parser.add_argument("--max-steps", type=int, default=None,
                         help="decision bound per run (default: episode.max_steps of configs/policy.yaml)")
-    parser.add_argument("--json", action="store_true", help="print the results as one JSON object")
-    detector.add_arguments(parser)
-    parser.add_argument("--no-detector-model", action="store_true",
-                        help="the mapper assumes a perfect detector whatever the simulated one does")
 
 
 # ---------------------------------------------------------------- one run
