@@ -25,6 +25,11 @@ def _root() -> Path:
     raise FileNotFoundError(f"no configs directory: looked in {', '.join(map(str, _ROOTS))}")
 
 
+# libyaml's safe loader where PyYAML was built with it: the language tables parse in a tenth
+# of the time, which every `langmap parse` pays at start.
+SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def config_path(*parts: str) -> Path:
     """The shipped file or directory `configs/<parts...>`; FileNotFoundError if it is missing."""
     root = _root()
@@ -37,7 +42,7 @@ def config_path(*parts: str) -> Path:
 def load_yaml(path: str | Path) -> dict:
     """A YAML file whose top level is a mapping (an empty file reads as {})."""
     with open(path, encoding="utf-8") as f:
-        data = yaml.safe_load(f)
+        data = yaml.load(f, Loader=SAFE_LOADER)
     if data is None:
         return {}
     if not isinstance(data, dict):

@@ -17,11 +17,24 @@ import typing
 from dataclasses import dataclass, field
 from typing import Any, Callable, Iterable, Literal, Optional
 
-import numpy as np
-
 from .names import Ident, Label, RobotId, is_ident, is_label
 from .schema import (MAX_LIST, Message, WireError, decode, dumps, dumps_fields, gc_paused, parse_json,
                      schema_of)
+
+
+class _Numpy:
+    """numpy, imported on first use: `langmap say` and `langmap parse` never need it, and
+    importing it was a third of their start-up."""
+
+    def __getattr__(self, name: str):
+        import numpy
+
+        value = getattr(numpy, name)
+        setattr(self, name, value)  # later lookups are plain attribute reads
+        return value
+
+
+np = _Numpy()
 
 MAX_DIRECTION_CHARS = 2000
 MAX_ORDINAL = 100          # "the 100th door": beyond that it is not a count a person gives

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from .wordnet import LOOKUP_LOCK, wordnet
+from .lexicon import lexicon
 
 
 def _rule_singular(word: str) -> str:
@@ -23,12 +23,11 @@ def _rule_singular(word: str) -> str:
 @lru_cache(maxsize=8192)
 def singular(word: str) -> str:
     """The singular form of the noun `word` ("stairs" → "stair", "couches" → "couch")."""
-    wn = wordnet()
-    if wn is None:
+    lex = lexicon()
+    if lex is None:
         return _rule_singular(word)
-    with LOOKUP_LOCK:
-        forms = [f for f in wn._morphy(word, "n") if f != word]  # every candidate, not just the first
-        known = bool(forms) or bool(wn.synsets(word, "n"))
+    forms = [f for f in lex.morphy(word, "n") if f != word]  # every candidate, not just the first
+    known = bool(forms) or lex.known(word, "n")
     if forms:
         return min(forms, key=len)
     return word if known or not word.endswith("s") else _rule_singular(word)

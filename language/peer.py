@@ -22,7 +22,7 @@ from bridge.schema import WireError
 from bridge.session import Peer, StopSignal
 
 from .reading import read
-from .wordnet import wordnet
+from .lexicon import lexicon
 
 COMPONENT = "language"
 ENDED = ("arrived", "gave_up")     # the policy's events that close a command
@@ -88,7 +88,7 @@ def serve(peer: Peer) -> LanguageService:
     in the queue instead of being missed.
     """
     service = LanguageService(peer)
-    wordnet()
+    lexicon()
     return service
 
 
@@ -99,7 +99,7 @@ def configure(parser, command: str) -> None:
 
 def run(args) -> int:
     stop = StopSignal()
-    wordnet()
+    lexicon()
     # alive only once subscribed: a command put by anyone who sees "language" alive is read
     with Peer.from_args(COMPONENT, args, token=False) as peer:
         service = serve(peer)
@@ -107,7 +107,7 @@ def run(args) -> int:
         peer.status("ready")
         print(f"language: reading commands on {keys.command(args.robot)}; parses on "
               f"{keys.language_parse(args.robot)}, annotations on {keys.annotations(args.robot)}"
-              + ("" if wordnet() else " (no WordNet: string matching only)"), file=sys.stderr, flush=True)
+              + ("" if lexicon() else " (no WordNet: string matching only)"), file=sys.stderr, flush=True)
         try:
             stop.wait()
         finally:

@@ -14,14 +14,14 @@ from functools import lru_cache
 from typing import Optional
 
 from .vocabulary import Vocabulary
-from .wordnet import LOOKUP_LOCK, wordnet
+from .lexicon import lexicon
 
 _LETTERS = "abcdefghijklmnopqrstuvwxyz"
 
 
 def corrected(tokens: list[str], vocab: Vocabulary) -> tuple[list[str], list[str]]:
     """The tokens with misspelt keywords replaced, and a note for each replacement."""
-    if wordnet() is None:
+    if lexicon() is None:
         return tokens, []
     out, notes = [], []
     for token in tokens:
@@ -48,6 +48,4 @@ def _correction(token: str, keywords: frozenset[str]) -> Optional[str]:
 
 
 def _known(word: str) -> bool:
-    wn = wordnet()
-    with LOOKUP_LOCK:
-        return bool(wn.synsets(word)) or any(wn._morphy(word, pos) for pos in "nvar")
+    return lexicon().known(word)

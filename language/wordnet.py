@@ -14,9 +14,6 @@ can be had the reason is logged loudly once and callers fall back to string matc
 from __future__ import annotations
 
 import logging
-import os
-import pickle
-import tempfile
 import threading
 import warnings
 from collections import defaultdict
@@ -26,6 +23,7 @@ from typing import Optional
 import nltk
 from nltk.corpus.reader.wordnet import ADJ, ADJ_SAT, WordNetCorpusReader
 
+from .stamped import files_stamp, read_stamped, write_stamped
 from .wordnet_setup import DEFAULT_CACHE, provision
 
 log = logging.getLogger(__name__)
@@ -42,32 +40,8 @@ LOOKUP_LOCK = threading.RLock()
 
 
 def stamp(root: Path) -> dict:
-    """What the tables were built from: every database file's size and modification time."""
-    files = sorted(p for p in Path(root).iterdir() if p.is_file())
-    return {"format": TABLES_FORMAT, "nltk": nltk.__version__, "root": str(Path(root).resolve()),
-            "files": [(p.name, p.stat().st_size, p.stat().st_mtime_ns) for p in files]}
-
-
-def read_tables(path: Path, expected: dict) -> Optional[dict]:
-    """The pickled tables when they were built from the same files, else None."""
-    try:
-        with open(path, "rb") as f:
-            saved = pickle.load(f)
-    except (OSError, pickle.PickleError, EOFError, AttributeError, ValueError):
-        return None
-    return saved["tables"] if isinstance(saved, dict) and saved.get("stamp") == expected else None
-
-
-def write_tables(path: Path, stamp_: dict, tables: dict) -> None:
-    """Atomically: processes opening WordNet at once each write a whole file, the last one wins."""
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-        with os.fdopen(fd, "wb") as f:
-            pickle.dump({"stamp": stamp_, "tables": tables}, f, protocol=pickle.HIGHEST_PROTOCOL)
-        os.replace(tmp, path)
-    except OSError as exc:  # a read-only home still gets WordNet, just not faster next time
-        log.info("WordNet tables not cached at %s: %s", path, exc)
+    """What the tables were built from: the database files, nltk's version, the pickled layout."""
+    return files_stamp(root, format=TABLES_FORMAT, nltk=nltk.__version__)
 
 
 class TablesReader(WordNetCorpusReader):
@@ -110,11 +84,11 @@ def open_wordnet(root: Path, tables_file: Path = TABLES_FILE):
     """A WordNet reader over the database directory `root`, or None (with a loud warning)."""
     try:
         expected = stamp(root)
-        tables = read_tables(tables_file, expected)
+        tables = read_stamped(tables_file, expected)
         reader = TablesReader(root, tables)
         reader.synsets("door")  # forces the index to load: fail here, not mid-parse
         if tables is None:
-            write_tables(tables_file, expected, reader.tables())
+            write_stamped(tables_file, expected, reader.tables())
         return reader
     except Exception as exc:  # any failure means "no WordNet", never a crash
         log.warning("*** WordNet unavailable (%s: %s) at %s: landmark similarity falls back to "

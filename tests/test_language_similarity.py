@@ -76,11 +76,12 @@ def test_empty_phrases_are_refused(bad):
 
 
 def test_parse_and_similarity_run_on_when_the_process_has_no_wordnet(monkeypatch):
-    from language import lemma
+    from language import lemma, spelling
     from language import word_similarity as similarity_mod
 
     monkeypatch.setattr(similarity_mod, "wordnet", lambda: None)
-    monkeypatch.setattr(lemma, "wordnet", lambda: None)
+    monkeypatch.setattr(lemma, "lexicon", lambda: None)
+    monkeypatch.setattr(spelling, "lexicon", lambda: None)
     similarity_mod._features.cache_clear()
     lemma.singular.cache_clear()
     try:

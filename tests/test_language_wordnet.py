@@ -9,7 +9,7 @@ import nltk
 import pytest
 from nltk.corpus.reader.wordnet import WordNetCorpusReader
 
-from language import wordnet as wordnet_mod
+from language import stamped, wordnet as wordnet_mod
 
 WORDS = ["door", "doors", "hydrant", "cone", "kitchen", "big", "better", "went", "sofa", "lab", "hallway"]
 
@@ -36,7 +36,7 @@ def test_a_second_open_reuses_the_tables_and_answers_as_nltk_does(database, tmp_
     tables = tmp_path / "tables.pickle"
     first = wordnet_mod.open_wordnet(database, tables)
     assert first is not None and first._tables is None            # built from the database text
-    assert wordnet_mod.read_tables(tables, wordnet_mod.stamp(database)) is not None
+    assert stamped.read_stamped(tables, wordnet_mod.stamp(database)) is not None
     second = wordnet_mod.open_wordnet(database, tables)
     assert second._tables is not None                             # read from the pickle
     with warnings.catch_warnings():
@@ -51,10 +51,10 @@ def test_a_changed_database_file_rebuilds_the_tables(database, tmp_path):
     index = database / "index.noun"
     stat = index.stat()
     os.utime(index, ns=(stat.st_atime_ns, stat.st_mtime_ns + 10**9))
-    assert wordnet_mod.read_tables(tables, wordnet_mod.stamp(database)) is None
+    assert stamped.read_stamped(tables, wordnet_mod.stamp(database)) is None
     reopened = wordnet_mod.open_wordnet(database, tables)
     assert reopened._tables is None                               # rebuilt, and cached again
-    assert wordnet_mod.read_tables(tables, wordnet_mod.stamp(database)) is not None
+    assert stamped.read_stamped(tables, wordnet_mod.stamp(database)) is not None
 
 
 def test_a_corrupt_tables_file_is_rebuilt_not_trusted(database, tmp_path):

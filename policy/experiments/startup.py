@@ -13,6 +13,7 @@ import json
 import os
 import queue
 import re
+import resource
 import statistics
 import subprocess
 import sys
@@ -47,19 +48,31 @@ def command_line(name: str, hub: str, importtime: bool = False) -> list[str]:
     return [sys.executable, *(["-X", "importtime"] if importtime else []), "-m", "bridge.cli", *argv, *extra]
 
 
-def wall(argv: list[str], cwd: str) -> float:
+def user_env() -> dict:
+    """The environment as a user's shell has it: bytecode is cached (a sandbox's
+    PYTHONDONTWRITEBYTECODE would make every run compile every module again)."""
+    return {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
+def timed(argv: list[str], cwd: str) -> tuple[float, float]:
+    """Wall seconds and CPU seconds (user + system) of one whole run of `argv`. On a loaded
+    machine the wall time waits for the cores; the CPU time is what the command itself costs."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
-    done = subprocess.run(argv, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    done = subprocess.run(argv, cwd=cwd, env=user_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                          text=True)
     seconds = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if done.returncode != 0:
         raise RuntimeError(f"{' '.join(argv[2:])} exited {done.returncode}: {done.stderr.strip()[-300:]}")
-    return seconds
+    return seconds, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def costliest_imports(argv: list[str], cwd: str, top: int) -> list[tuple[str, float]]:
     """The top-level imports (those the command's own modules pull in first) by cumulative
     import time, from `python -X importtime`."""
-    done = subprocess.run(argv, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    done = subprocess.run(argv, cwd=cwd, env=user_env(), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                          text=True)
     found = []
     for line in done.stderr.splitlines():
         m = IMPORT_LINE.match(line)
@@ -84,13 +97,13 @@ def measure(args) -> list[dict]:
     try:
         for name in names:
             argv = command_line(name, endpoint)
-            wall(argv, env_cwd)                               # warm the caches
+            timed(argv, env_cwd)                              # warm the caches
             runs = args.demo_runs if name == "demo" else args.runs
-            samples = [wall(argv, env_cwd) for _ in range(runs)]
+            samples, cpu = zip(*(timed(argv, env_cwd) for _ in range(runs)))
             target = TARGETS[name][1]
             median = statistics.median(samples)
             rows.append({"command": name, "runs": runs, "median_s": median, "min_s": min(samples),
-                         "max_s": max(samples), "target_s": target,
+                         "max_s": max(samples), "cpu_median_s": statistics.median(cpu), "target_s": target,
                          "met": None if target is None else median <= target,
                          "imports": costliest_imports(command_line(name, endpoint, True), env_cwd, args.top)})
             print(f"  {name}: median {median:.2f} s over {runs} runs", file=sys.stderr, flush=True)
@@ -109,11 +122,13 @@ def run(args) -> int:
     if args.json:
         print(json.dumps({"schema": "langmap.bench.startup/1", "load": os.getloadavg()[0], "rows": rows}))
         return 0
-    print(f"whole-process wall time, s (median of N runs after a warm-up; load average {os.getloadavg()[0]:.1f})")
-    print(f"{'command':>8} {'N':>3} {'median':>7} {'min':>6} {'max':>6} {'target':>7}  costliest imports (cumulative s)")
+    print(f"whole-process wall time, s (median of N runs after a warm-up; cpu: median user + system s; "
+          f"load average {os.getloadavg()[0]:.1f})")
+    print(f"{'command':>8} {'N':>3} {'median':>7} {'min':>6} {'max':>6} {'cpu':>6} {'target':>7}  "
+          "costliest imports (cumulative s)")
     for r in rows:
         target = "-" if r["target_s"] is None else f"{r['target_s']:.1f} {'ok' if r['met'] else 'MISS'}"
         imports = ", ".join(f"{m} {s:.2f}" for m, s in r["imports"])
         print(f"{r['command']:>8} {r['runs']:>3} {r['median_s']:>7.2f} {r['min_s']:>6.2f} {r['max_s']:>6.2f} "
-              f"{target:>7}  {imports}")
+              f"{r['cpu_median_s']:>6.2f} {target:>7}  {imports}")
     return 0
