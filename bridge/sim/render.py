@@ -21,6 +21,7 @@ import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
 from bridge import keys  # noqa: E402
@@ -59,20 +60,23 @@ def draw_world(ax, world: World, places: bool = True, labels: bool = True, truth
             ax.text(cx, cy, region.label, ha="center", va="center", fontsize=8, color="dimgray", zorder=1)
     if places:
         nodes = world.places.nodes
-        for a, b in world.places.edges:
-            ax.plot([nodes[a][0], nodes[b][0]], [nodes[a][1], nodes[b][1]], color="0.85", lw=0.5, zorder=1)
+        ax.add_collection(LineCollection([(nodes[a], nodes[b]) for a, b in world.places.edges],
+                                         colors="0.85", linewidths=0.5, zorder=1))
         xs, ys = zip(*nodes.values())
         ax.scatter(xs, ys, s=4, color="0.6", zorder=2)
-    for wall in world.walls:
-        xs, ys = zip(*wall)
-        ax.plot(xs, ys, color="black", lw=2.5, solid_capstyle="butt", zorder=3)
+    ax.add_collection(LineCollection([list(wall) for wall in world.walls], colors="black", linewidths=2.5,
+                                     capstyle="butt", zorder=3))
+    by_marker: dict[str, list] = {}  # one scatter call per marker shape: a floor has hundreds of objects
     for o in world.objects:
         if o.footprint:
             ax.add_patch(PolygonPatch(o.footprint, closed=True, facecolor=color(o.label), alpha=0.5, zorder=3))
-        ax.scatter([o.x], [o.y], s=60, marker=marker(o.label), color=color(o.label), edgecolor="black",
-                   linewidth=0.6, zorder=4, alpha=truth_alpha)
-        if labels:
-            ax.annotate(o.label, (o.x, o.y), xytext=(4, 4), textcoords="offset points", fontsize=7, zorder=5)
+        by_marker.setdefault(marker(o.label), []).append(o)
+    for shape, objects in by_marker.items():
+        ax.scatter([o.x for o in objects], [o.y for o in objects], s=60, marker=shape,
+                   color=[color(o.label) for o in objects], edgecolor="black", linewidth=0.6, zorder=4,
+                   alpha=truth_alpha)
+    for o in world.objects if labels else ():
+        ax.annotate(o.label, (o.x, o.y), xytext=(4, 4), textcoords="offset points", fontsize=7, zorder=5)
     if world.goal is not None:
         ax.scatter([world.goal.x], [world.goal.y], s=320, marker="*", facecolor="none", edgecolor="purple",
                    linewidth=1.2, zorder=5, label="goal")
@@ -101,23 +105,30 @@ def draw_distribution(ax, dist: MapDistribution, origin: Sequence[float] = (0.0,
     """
     origin = tuple(origin)
     observed = {}  # id → (weight, node): each observed entity once, from its heaviest particle
+    open_xy, open_size, open_edge = [], [], []  # hypothesized nodes: drawn in one scatter call
     for particle in dist.particles:
         for node in particle.nodes:
             if node.status == "observed":
                 if node.id not in observed or particle.weight > observed[node.id][0]:
                     observed[node.id] = (particle.weight, node)
                 continue
-            x, y = geo.from_frame(origin, *node.mean)
-            ax.scatter([x], [y], s=15 + 400 * particle.weight, marker="o", facecolor="none",
-                       edgecolor=color(node.label), linewidth=1.0, alpha=0.8, zorder=7)
+            open_xy.append(geo.from_frame(origin, *node.mean))
+            open_size.append(15 + 400 * particle.weight)
+            open_edge.append(color(node.label))
+    if open_xy:
+        ax.scatter([p[0] for p in open_xy], [p[1] for p in open_xy], s=open_size, marker="o",
+                   facecolor="none", edgecolors=open_edge, linewidth=1.0, alpha=0.8, zorder=7)
+    by_marker: dict[str, list] = {}  # observed objects: one scatter call per marker shape
     for _, node in observed.values():
         c = color(node.label)
         if node.kind == "region" and node.extent:
             poly = [geo.from_frame(origin, *p) for p in node.extent]
             ax.add_patch(PolygonPatch(poly, closed=True, facecolor=c, alpha=0.3, edgecolor=c, zorder=1))
         else:
-            x, y = geo.from_frame(origin, *node.mean)
-            ax.scatter([x], [y], s=70, marker=marker(node.label), color=c, edgecolor="black", zorder=7)
+            by_marker.setdefault(marker(node.label), []).append((*geo.from_frame(origin, *node.mean), c))
+    for shape, points in by_marker.items():
+        ax.scatter([p[0] for p in points], [p[1] for p in points], s=70, marker=shape,
+                   color=[p[2] for p in points], edgecolor="black", zorder=7)
     r = dist.robot
     draw_robot(ax, (*geo.from_frame(origin, r.x, r.y), geo.wrap_angle(origin[2] + r.theta)), color="tab:cyan")
 
