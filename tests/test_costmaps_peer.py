@@ -1,19 +1,18 @@
 """A constrained clause over real Zenoh: mapper, policy and simulated robot peers in a town.
 
-The parse is built here (the language peer fills `constraints` and `mode` on its own branch):
-"stay to the right of the car; navigate quickly to a traffic barrel that is behind the car".
+The language package reads "stay to the right of the car; navigate quickly to a traffic barrel
+that is behind the car" (its constraint and mode) and the test puts that parse on the wire.
 """
 
 import queue
 
+import language
 from bridge import keys
-from bridge.messages import CostMap, Parse, Status
+from bridge.messages import CostMap, Status
 from bridge.sim import peer as sim_peer
 from bridge.sim.worlds import town
 from conftest import wait_until
 from mapper import daemon as mapper_daemon
-from policy.costmaps import expert
-from policy.costmaps.episode import clause_annotations
 from policy.peer import serve
 from policy.runs.record import SUCCESS_RADIUS_M
 
@@ -23,8 +22,7 @@ TOWN_SEED, SHAPE = 3, "right-car-barrel-behind"
 def test_policy_peer_plans_a_constrained_clause_on_cost_maps(make_peer):
     world = town.generate(seed=TOWN_SEED)
     task = next(t for t in world.raw["tasks"] if t["shape"] == SHAPE and t["mode"] == "quickly")
-    sdc = expert.task_sdc(task, world)
-    mapper_p, policy_p, robot_p, language, user = (make_peer(n) for n in ("mapper", "policy", "robot-sim",
+    mapper_p, policy_p, robot_p, language_p, user = (make_peer(n) for n in ("mapper", "policy", "robot-sim",
                                                                           "language", "user"))
     costmaps, statuses = queue.Queue(), []
     user.subscribe(keys.policy_costmap(), lambda k, p: costmaps.put(CostMap.from_json(p)))
@@ -32,13 +30,14 @@ def test_policy_peer_plans_a_constrained_clause_on_cost_maps(make_peer):
     served = [mapper_daemon.serve(mapper_p, seed=0), serve(policy_p, seed=0)]
     sim = sim_peer.serve(robot_p, world, seed=0)
     try:
-        parse = Parse(command_id="ch8", text=task["text"], sdcs=[sdc], annotations=clause_annotations(sdc, "ch8"))
+        parse = language.read(task["text"], "ch8")
+        assert parse.sdcs[0].mode == "quickly" and parse.sdcs[0].constraints
 
         def taken():
             if served[1].parse is not None and served[1].parse.command_id == "ch8":
                 return True
-            language.put(keys.annotations(), parse.annotations)
-            language.put(keys.language_parse(), parse)
+            language_p.put(keys.annotations(), parse.annotations)
+            language_p.put(keys.language_parse(), parse)
             return False
 
         wait_until(taken, 10, interval=0.3)

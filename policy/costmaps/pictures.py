@@ -15,7 +15,6 @@ from bridge.sim.render import costmap_picture
 from bridge.sim.world import World
 
 from . import expert
-from .episode import ClauseRun
 from .features import cell_features, settings
 from .goals import goal_cells
 from .model import BASE, CostModel
@@ -53,12 +52,11 @@ def figure_8_6(world: World, model: CostModel, out: str | Path) -> None:
     costmap_picture(world, maps, out, titles)
 
 
-def figure_8_7(world: World, run: ClauseRun, text: str, out: str | Path, panels: int = 3) -> None:
-    """The run's cost maps at its first decision, its replans and its last, with the path travelled
-    (map frame: the world is drawn shifted to the robot's start)."""
-    frames = run.state.frames
+def figure_8_7(world: World, frames: list[CostMap], poses, text: str, out: str | Path, panels: int = 3) -> None:
+    """A clause's cost maps (`ClauseState.frames`) at its first decision, its replans and its last,
+    with the true poses travelled (map frame: the world is drawn shifted to the robot's start)."""
     picks = sorted({0, *np.linspace(0, len(frames) - 1, panels).round().astype(int).tolist()})[:panels]
     x0, y0 = world.robot[0], world.robot[1]
-    trail = [(p[0] - x0, p[1] - y0) for p in run.poses]
+    trail = [(p[0] - x0, p[1] - y0) for p in poses]
     costmap_picture(None, [frames[i] for i in picks], out,
                     [f"decision {i + 1} of {len(frames)}: {text[:50]}" for i in picks], trail)

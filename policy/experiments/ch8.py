@@ -1,9 +1,10 @@
 """`langmap bench ch8`: Table 8.1's commands in held-out towns, with and without their constraints.
 
 For every town (seeds 0..N-1; `train-costmaps` learns on seeds from 100) and every command
-shape of Table 8.1 in both modes, three runs of `policy.costmaps.episode.run_clause`: ours (the
-town unknown, the learned cost maps), the same clause with its constraints and mode ignored
-(only the `base` term), and ours with the known map. Each run is scored on the true world:
+shape of Table 8.1 in both modes, three runs of `policy.runs.episode.run_episode` (the language,
+mapper, simulator and the policy peer's decision code): ours (the command as the language
+package reads it, the town unknown, the learned cost maps), the same clause with its
+constraints and mode ignored (the same planner, only the `base` term), and ours with the known map. Each run is scored on the true world:
 success (stopped within `SUCCESS_RADIUS_M` of the goal, of a footprint's edge for a car or a
 building), the constraint (the fraction of the travelled path alongside the landmark that is on
 the commanded side; satisfied at `SIDE_SATISFIED`), the path's mean exposure to the open areas
@@ -27,11 +28,15 @@ from matplotlib.path import Path as MplPath
 from bridge.sim import geometry as geo
 from bridge.sim.worlds import town
 
+import language
+
 from ..costmaps import expert
-from ..costmaps.episode import run_clause
+from ..costmaps.clauses import ConstrainedClauses
 from ..costmaps.model import DEFAULT_MODEL, CostModel
 from ..costmaps.pictures import figure_8_6, figure_8_7
-from ..runs.record import SUCCESS_RADIUS_M
+from ..decision import Policy
+from ..runs.episode import run_episode
+from ..runs.record import SUCCESS_RADIUS_M, Run
 
 SIDE_SATISFIED = 0.95        # a run obeys "left of X" when this much of its path alongside X is on X's left
 SAMPLE_M = 0.25              # the travelled path is scored at this spacing
@@ -82,29 +87,45 @@ def exposure(truth: expert.Truth, path: np.ndarray) -> float:
     return float(truth.exposure[rc[:, 0], rc[:, 1]].mean())
 
 
+def poses(run: Run) -> list:
+    """The true poses of a run: its start, then after every decision."""
+    return [run.start_pose] + [s.pose for s in run.steps]
+
+
+def follow(world, task: dict, condition: str, model_path: str, policy: Policy, seed: int,
+           max_steps: int) -> tuple[Run, ConstrainedClauses]:
+    """One task under one condition through the episode loop; the clauses keep its planning state."""
+    parse = language.read(task["text"], f"ch8-{world.name}-{task['id']}-{condition}")
+    if condition == "ignored":
+        parse = dataclasses.replace(parse, sdcs=[dataclasses.replace(s, constraints=[], mode=None)
+                                                 for s in parse.sdcs])
+    clauses = ConstrainedClauses(model_path, every_clause=condition == "ignored")
+    run = run_episode(world, task["text"], policy, seed=seed, known_map=condition == "known", max_steps=max_steps,
+                      parse=parse, clauses=clauses)
+    return run, clauses
+
+
 def town_runs(args) -> list[dict]:
     """Every task of one town under every condition, scored."""
     seed, model_path, max_steps = args
     world = town.generate(seed=seed)
     truth = expert.truth(world)
-    model = CostModel.load(model_path)
+    policy = Policy()
     start = tuple(world.robot[:2])
     rows = []
     for task in world.raw["tasks"]:
         goal = expert.goal_point(truth, task, start)
-        sdc = expert.task_sdc(task, world)
         for condition in CONDITIONS:
-            clause = sdc if condition != "ignored" else dataclasses.replace(sdc, constraints=[], mode=None)
             started = time.monotonic()
-            run = run_clause(world, clause, model, seed=seed, known_map=condition == "known", max_steps=max_steps)
-            path = densify(run.poses)
-            end = run.poses[-1][:2]
-            miss = goal_distance(world, task, goal, end)
+            run, clauses = follow(world, task, condition, model_path, policy, seed, max_steps)
+            states = [clauses.state(run.command_id, k) for k in range(len(run.parse.sdcs))]
+            path = densify(poses(run))
+            miss = goal_distance(world, task, goal, run.end_pose[:2])
             rows.append({"town": seed, "task": task["id"], "shape": task["shape"], "mode": task["mode"],
-                         "condition": condition, "success": run.end == "arrived" and miss <= SUCCESS_RADIUS_M,
-                         "miss": round(miss, 2), "side": side_fraction(world, task, path, goal),
+                         "condition": condition, "success": run.end_event == "arrived" and miss <= SUCCESS_RADIUS_M,
+                         "end": run.end_event, "miss": round(miss, 2), "side": side_fraction(world, task, path, goal),
                          "exposure": round(exposure(truth, path), 4), "distance": round(run.distance, 2),
-                         "replans": run.state.replans, "decisions": run.decisions,
+                         "replans": sum(s.replans for s in states if s), "decisions": run.decisions,
                          "seconds": round(time.monotonic() - started, 2)})
     return rows
 
@@ -137,13 +158,13 @@ def summary(rows: list[dict]) -> dict:
     return out
 
 
-def pictures(prefix: str, model: CostModel, max_steps: int) -> None:
+def pictures(prefix: str, model_path: str, max_steps: int) -> None:
     """Fig. 8.6 and Fig. 8.7 for town 0."""
     world = town.generate(seed=0)
-    figure_8_6(world, model, f"{prefix}_fig8_6.png")
+    figure_8_6(world, CostModel.load(model_path), f"{prefix}_fig8_6.png")
     task = next(t for t in world.raw["tasks"] if t["shape"] == "left-building-barrel-behind")
-    run = run_clause(world, expert.task_sdc(task, world), model, max_steps=max_steps)
-    figure_8_7(world, run, task["text"], f"{prefix}_fig8_7.png")
+    run, clauses = follow(world, task, "ours", model_path, Policy(), 0, max_steps)
+    figure_8_7(world, clauses.state(run.command_id, 0).frames, poses(run), task["text"], f"{prefix}_fig8_7.png")
     print(f"wrote {prefix}_fig8_6.png and {prefix}_fig8_7.png", flush=True)
 
 
@@ -178,7 +199,7 @@ def run(args) -> int:
                       f"runs successful ({time.monotonic() - started:.0f} s)", flush=True)
     result = summary(rows)
     if args.pictures:
-        pictures(args.pictures, CostModel.load(args.model), args.max_steps)
+        pictures(args.pictures, args.model, args.max_steps)
     wall = time.monotonic() - started
     if args.json:
         print(json.dumps({"summary": result, "runs": rows, "wall_seconds": round(wall, 1)}, indent=1))

@@ -3,9 +3,12 @@
 The same loop as the wire's (docs/contracts.md, "The follow loop"): the language package
 reads the direction, the simulated robot senses, the mapper folds observations and the
 direction's annotations into its distribution, the policy decides on that distribution;
-a stop ends the SDC, a stop on the last one ends the run. Training, evaluation and the
-benches call this so that they all exercise what `langmap follow` runs, and get the same
-`Run` record as `follow`, scored by the same `record.score_against` / `record.reached`.
+a stop ends the SDC, a stop on the last one ends the run. As on the policy peer, a clause
+that says how to go (a mode or path constraints) is decided by the cost-map planner
+(policy/costmaps/clauses.py) and every other clause by the place-graph policy. Training,
+evaluation and the benches call this so that they all exercise what `langmap follow` runs,
+and get the same `Run` record as `follow`, scored by the same `record.score_against` /
+`record.reached`.
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ from bridge.schema import WireError
 from bridge.sim.robot import SimRobot
 from mapper import Mapper
 
+from ..costmaps.clauses import ConstrainedClauses
 from ..decision import Decision, Policy
 from ..settings import settings
 from .record import Run, Step
@@ -39,12 +43,15 @@ def with_start(world, pose: Pose):
 def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int = 0, known_map: bool = False,
                 language_prior: bool = True, max_steps: Optional[int] = None, *, noise: bool = True,
                 parse: Optional[Parse] = None, sdc_range: Optional[tuple[int, int]] = None,
-                observer: Optional[Observer] = None) -> Run:
+                observer: Optional[Observer] = None, clauses: Optional[ConstrainedClauses] = None) -> Run:
     """Follow `text` through `world` from its start pose; see the module docstring.
 
     `parse` skips the language step (training reuses one parse per direction); `sdc_range`
     follows only SDCs [first, last) (training solves SDCs from their own starts, §4.5.1);
-    `observer` sees every decision and may substitute the action executed (DAgger's expert).
+    `observer` sees every decision of the place-graph policy and may substitute the action
+    executed (DAgger's expert); `clauses` decides the clauses it handles (default: those with a
+    mode or constraints, on the shipped cost-map model) and keeps their planning state for the
+    caller to read. A clause the cost-map planner finds nothing left to look for gives the run up.
     The run is unscored: `record.score_against` relates it to the goal its caller means.
     Steps keep their distribution at the first, each stop and the last decision.
     """
@@ -54,6 +61,8 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     max_steps = int(max_steps or settings("episode")["max_steps"])
     first, last = sdc_range or (0, len(parse.sdcs))
     policy.reset()
+    clauses = clauses if clauses is not None else ConstrainedClauses()
+    clauses.reset()
     mapper = Mapper(mapper_config, seed=seed)
     mapper.config["language_prior"] = bool(language_prior)   # without it annotations only set command_id
     robot = SimRobot(world, seed=seed, noise=noise, known_map=known_map)
@@ -77,12 +86,19 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
         if distribution.places.visited is None:
             run.rejected.append("the mapper has no current place to decide from")
             break
-        decision = policy.evaluate(parse.sdcs, k, distribution)
-        if observer is not None:
-            override = observer(decision, distribution, k, robot)
-            if override is not None:
-                decision.chosen = override
-        action = decision.action(distribution.command_id, k)
+        if clauses.handles(parse.sdcs[k]):
+            try:
+                action, _ = clauses.decide(distribution.command_id, k, parse.sdcs[k], distribution)
+            except ValueError as exc:
+                run.rejected.append(f"SDC {k}: {exc}")
+                break
+        else:
+            decision = policy.evaluate(parse.sdcs, k, distribution)
+            if observer is not None:
+                override = observer(decision, distribution, k, robot)
+                if override is not None:
+                    decision.chosen = override
+            action = decision.action(distribution.command_id, k)
         keep = not steps or action.kind == "stop"
         steps.append(Step(action, distribution if keep else None, tuple(robot.pose)))
         if action.kind == "stop":
