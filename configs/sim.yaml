@@ -198,3 +198,7 @@ generators:
     terrain: [grass, asphalt, concrete]
     terrain_tiles: [4, 3]        # x by y tiles beyond the start area, each one terrain
     max_tries: 200
+    cover_buildings: 6           # smaller buildings on the open ground: somewhere to go covertly
+    cover_size: [[3.0, 6.0], [3.0, 6.0]]   # their x and y extent ranges
+    cover_street: 3.0            # m each keeps from every other footprint and street object
+    cover_tries: 300             # random placements tried per town

@@ -67,13 +67,15 @@ def _same_label(a: str, b: str) -> bool:
 
 
 def _ground_node(particle: Particle, figure_label: str, relation: Optional[str], ground_label: Optional[str],
-                 start: Point, searched: list[Point], body) -> Optional[MapNode]:
+                 start: Point, searched: list[Point], gap, open_at) -> Optional[MapNode]:
     """The particle's node for "the <figure> <relation> the <ground>": an observed figure that fits
     the relation to an observed ground, else the hypothesis the mapper linked to a ground by it,
-    else the best-fitting figure; hypotheses already searched in vain are left out."""
+    else the best-fitting figure; hypotheses already searched in vain, or lying where the robot
+    has seen open ground (it would have detected them there), are left out."""
     p = settings("planner")
     figures = [n for n in particle.nodes if _same_label(n.label, figure_label) and
-               (n.status == "observed" or all(math.dist(n.mean, q) > p["searched_radius"] for q in searched))]
+               (n.status == "observed" or (open_at(n.mean) and
+                                           all(math.dist(n.mean, q) > p["searched_radius"] for q in searched)))]
     if not figures:
         return None
     if not (relation and ground_label):
@@ -81,8 +83,7 @@ def _ground_node(particle: Particle, figure_label: str, relation: Optional[str],
     grounds = [n for n in particle.nodes if _same_label(n.label, ground_label)]
 
     def misfit(f: MapNode, pool) -> float:
-        return min((_misfit(f.mean, g.mean, relation, start) - (body(f.mean) + body(g.mean)
-                                                                  if relation not in DIRECTIONS else 0.0)
+        return min((gap(f, g) if relation not in DIRECTIONS else _misfit(f.mean, g.mean, relation, start)
                     for g in pool), default=math.inf)
 
     seen_grounds = [g for g in grounds if g.status == "observed"]
@@ -98,6 +99,40 @@ def _ground_node(particle: Particle, figure_label: str, relation: Optional[str],
         return linked[0]
     hypothesized = [f for f in open_figures if f.status != "observed"]
     return min(hypothesized, key=lambda f: misfit(f, grounds)) if grounds and hypothesized else None
+
+
+class Gaps:
+    """Metres between two landmarks' bodies on the robot's estimate: "the building near the barrel"
+    is near its walls, not its centre. A landmark of a class in `bodies` has for body the blocked
+    region nearest its position within `body_radius` (a building's walls, a car's footprint); any
+    other is a point."""
+
+    def __init__(self, scene: Scene):
+        self.scene = scene
+        self.labels, _ = ndimage.label(scene.blocked)
+        d, nearest = ndimage.distance_transform_edt(~scene.blocked, return_indices=True)
+        self.distance, self.nearest = d * scene.grid.cell, nearest
+        self.cells: dict[int, np.ndarray] = {}
+
+    def body(self, node: MapNode) -> int:
+        """The label of the node's body, 0 for none."""
+        p = settings("planner")
+        r, c = self.scene.grid.index(node.mean)
+        if not any(_same_label(node.label, b) for b in p["bodies"]) or self.distance[r, c] > p["body_radius"]:
+            return 0
+        return int(self.labels[self.nearest[0, r, c], self.nearest[1, r, c]])
+
+    def to_body(self, point: Point, label: int) -> float:
+        if label not in self.cells:
+            self.cells[label] = self.scene.grid.point(np.flatnonzero(self.labels.ravel() == label))
+        return float(np.linalg.norm(self.cells[label] - np.asarray(point), axis=1).min())
+
+    def __call__(self, figure: MapNode, ground: MapNode) -> float:
+        body = self.body(figure)
+        if body:
+            return self.to_body(ground.mean, body)
+        body = self.body(ground)
+        return self.to_body(figure.mean, body) if body else math.dist(figure.mean, ground.mean)
 
 
 def _misfit(figure: Point, ground: Point, relation: str, start: Point) -> float:
@@ -162,9 +197,9 @@ def estimate_scene(distribution: MapDistribution, points: np.ndarray) -> Scene:
     return Scene(grid, blocked.reshape(shape), (~free & ~blocked).reshape(shape), terrain.reshape(shape), {})
 
 
-def _predictions(particle: Particle, sdc: SDC, scene: Scene, start: Point, searched) -> list[Point]:
+def _predictions(particle: Particle, sdc: SDC, scene: Scene, start: Point, searched, open_at) -> list[Point]:
     """Where "the <figure> <relation> the <ground>" would be, from each of the particle's grounds,
-    leaving out places already searched."""
+    leaving out places already searched or seen empty."""
     if not (sdc.nav_relation and sdc.nav_landmark):
         return []
     gap = settings("planner")["beside_gap"]
@@ -174,7 +209,7 @@ def _predictions(particle: Particle, sdc: SDC, scene: Scene, start: Point, searc
         if _same_label(g.label, sdc.nav_landmark):
             point = (beyond_point(scene, start, g.mean, sdc.nav_relation, gap) if sdc.nav_relation in DIRECTIONS
                      else tuple(g.mean))
-            if all(math.dist(point, q) > radius for q in searched):
+            if open_at(point) and all(math.dist(point, q) > radius for q in searched):
                 out.append(point)
     return out
 
@@ -186,22 +221,22 @@ def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Poi
     classes = settings("features")["landmark_classes"]
     terms = terms_of(sdc)
     merged: dict[tuple, Hypothesis] = {}
-    depth = ndimage.distance_transform_edt(scene.blocked) * scene.grid.cell
+    gap = Gaps(scene)
+    seen_free = ~scene.blocked & ~scene.unknown
 
-    def body(point) -> float:
-        """How far inside blocked cells a landmark's centre lies: "near a building" is near its walls."""
+    def open_at(point) -> bool:
+        """Whether something not yet seen could be at `point`: it is not on ground seen free."""
         r, c = scene.grid.index(point)
-        return float(depth[r, c])
-
+        return not seen_free[r, c]
     for particle in distribution.particles:
         if particle.weight <= 0 or not sdc.landmark:
             continue
-        node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start, list(searched), body)
+        node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start, list(searched), gap, open_at)
         if node is not None:
             readings = [(particle.weight, node.mean, node.status == "observed")]
         else:   # nothing fits yet: predict where the figure would be from each ground (thesis Fig. 8.5)
             readings = [(particle.weight / len(grounds), point, False) for grounds in
-                        [_predictions(particle, sdc, scene, start, searched)] for point in grounds]
+                        [_predictions(particle, sdc, scene, start, searched, open_at)] for point in grounds]
         seen = {c: [tuple(n.mean) for n in particle.nodes if n.kind == "object" and _same_label(n.label, c)]
                 for c in classes}
         for weight, where, observed in readings:

@@ -11,6 +11,10 @@ Table 8.1 has exactly one meaning in it:
   hydrant to its left as seen from the start;
 - a car beside the route with a traffic barrel behind it and a second building behind that;
 - a second car far off with a fire hydrant next to it, and two gas pumps;
+- cover: smaller buildings on the open ground, streets apart, so that a path out of sight of the
+  open areas exists and differs from the quick one ("navigate covertly"); each keeps clear of
+  every meaning above (no street object lies behind or beside one, none is nearer a route than
+  the main building, none is behind a car);
 - terrain tiles (grass, asphalt, concrete) covering the ground, a fence around it all.
 
 Buildings are walls (closed polylines: they block sight and motion) plus a `building` object
@@ -32,6 +36,8 @@ from ..world import World, load_world
 
 FOOTPRINT_INSET = 0.15   # m: a building's footprint lies this far inside its walls
 PUMP_SPACING = 3.0       # m between the two gas pumps
+SIDE_BUILDING_GAP = 9.0  # m from the car to the building behind it: its barrel is not near that building
+COVER_MEANING_M = 6.0    # m of misfit a street object keeps from fitting "behind"/"beside" a cover building
 
 Box = tuple[float, float, float, float]   # xmin, ymin, xmax, ymax
 
@@ -138,7 +144,7 @@ def _attempt(rng, p) -> Optional[dict]:
     barrel2 = tuple(np.add(car1, ray * (car_len / 2 + rng.uniform(gap_lo, gap_hi))))
     side_poly, side_box = None, None
     size = [float(rng.uniform(*r)) for r in p["side_building"]]
-    c2 = np.add(car1, ray * (car_len / 2 + 7.0 + max(size) / 2))
+    c2 = np.add(car1, ray * (car_len / 2 + SIDE_BUILDING_GAP + max(size) / 2))
     side_poly, side_box = _building(rng, p, tuple(c2), [[s, s] for s in size])
     # "to the right of the building behind the car": right of the start→building line, past its side
     to_b2 = np.subtract(c2, start) / math.dist(c2, start)
@@ -198,7 +204,70 @@ def _attempt(rng, p) -> Optional[dict]:
         obj("hydrant1", "fire hydrant", hydrant1), obj("hydrant2", "fire hydrant", hydrant2),
         obj("pump1", "gas pump", pump1), obj("pump2", "gas pump", pump2),
     ]
-    return {"buildings": [main_poly, side_poly], "objects": objects, "tasks": _tasks(beside_b2)}
+    cover = _cover(rng, p, boxes, points, start, (car1, car2), main)
+    objects += [obj(f"building{3 + i}", "building", _inner_point(poly, box), _inset(poly, FOOTPRINT_INSET))
+                for i, (poly, box) in enumerate(cover)]
+    return {"buildings": [main_poly, side_poly] + [poly for poly, _ in cover], "objects": objects,
+            "tasks": _tasks(beside_b2)}
+
+
+def _seen_from(start, ground, figure) -> tuple[float, float]:
+    """(along, left) of `figure` from `ground`, on the ray from `start` through `ground`."""
+    ray = np.subtract(ground, start)
+    ray = ray / max(float(np.hypot(*ray)), 1e-9)
+    rel = np.subtract(figure, ground)
+    return float(rel @ ray), float(ray[0] * rel[1] - ray[1] * rel[0])
+
+
+def _stands_clear(centre, box: Box, start, points: dict, cars, main: Box, routes) -> bool:
+    """Whether a cover building at `centre` leaves every command one meaning: no barrel behind
+    it, near it or beside it and no hydrant beside it as seen from the start (the misfits
+    policy/costmaps/plan.py grounds by), it is not behind a car, and it is farther from each
+    route to a goal than the main building is."""
+    off = COVER_MEANING_M
+    for name in ("barrel1", "barrel2", "hydrant1", "hydrant2"):
+        along, left = _seen_from(start, centre, points[name])
+        if abs(along) < off or (name.startswith("barrel") and
+                                (abs(left) + 3 * max(0.0, -along) < off or _box_distance(points[name], box) < off)):
+            return False
+    for car in cars:
+        along, left = _seen_from(start, car, centre)
+        if abs(left) + 3 * max(0.0, -along) < off:
+            return False
+    main_centre = ((main[0] + main[2]) / 2, (main[1] + main[3]) / 2)
+    return all(_segment_distance(centre, start, goal) >= _segment_distance(main_centre, start, goal) + off
+               for goal in routes)
+
+
+def _segment_distance(pt, a, b) -> float:
+    ab, ap = np.subtract(b, a), np.subtract(pt, a)
+    t = float(np.clip(ap @ ab / max(float(ab @ ab), 1e-9), 0.0, 1.0))
+    return float(np.hypot(*(ap - t * ab)))
+
+
+def _cover(rng, p, boxes: list, points: dict, start, cars, main: Box) -> list[tuple[list[list[float]], Box]]:
+    """Up to `cover_buildings` rectangles on the open ground, a street from everything else."""
+    length, width = p["size"]
+    street = p["cover_street"]
+    routes = [points["barrel1"], points["hydrant1"]]
+    out, placed = [], list(boxes)
+    for _ in range(int(p["cover_tries"])):
+        if len(out) >= int(p["cover_buildings"]):
+            break
+        lx, ly = (float(rng.uniform(*r)) for r in p["cover_size"])
+        cx = float(rng.uniform(p["start_area"] + 3 + lx / 2, length - 3 - lx / 2))
+        cy = float(rng.uniform(-width / 2 + 3 + ly / 2, width / 2 - 3 - ly / 2))
+        box = (cx - lx / 2, cy - ly / 2, cx + lx / 2, cy + ly / 2)
+        if not all(_boxes_apart(box, b, street) for b in placed):
+            continue
+        if min(_box_distance(q, box) for q in points.values()) < street or \
+                _box_distance(start, box) < p["start_area"]:
+            continue
+        if not _stands_clear((cx, cy), box, start, points, cars, main, routes):
+            continue
+        out.append((_polygon(box, None), box))
+        placed.append(box)
+    return out
 
 
 def _inner_point(poly, box: Box) -> tuple[float, float]:
