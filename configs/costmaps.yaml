@@ -29,6 +29,9 @@ planner:
   searches: 3            # hypotheses found empty per decision before moving on anyway
   searched_radius: 2.0   # a hypothesis this near a place searched in vain is dropped
   fit: 4.0               # metres of misfit an observed pair may have and still fit the relation
+  solid: [car]            # observed landmarks that block the cells within solid_radius of them
+  solid_radius: 1.0
+  occluders: [building]  # "the building near the barrel" nobody has seen: the barrel may hide behind its walls
   bodies: [building, car]  # landmarks with a body: "near" them is measured from their walls or footprint ...
   body_radius: 4.5       # ... the blocked region this near their position (half a building's width)
   keep: 0.3             # the last plan's destination costs this fraction less (no dithering)

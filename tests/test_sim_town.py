@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from bridge.cli import main
+from bridge.sim.config import load_config
 from bridge.sim import geometry as geo
 from bridge.sim import sensing
 from bridge.sim.world import load_world
@@ -25,7 +26,7 @@ def test_deterministic_per_seed(towns):
 def test_contents(towns):
     for w in towns:
         labels = sorted(o.label for o in w.objects)
-        assert labels.count("building") == 2 and labels.count("car") == 2
+        assert labels.count("car") == 2 and {"building1", "building2"} <= {o.id for o in w.objects}
         assert {"traffic barrel", "fire hydrant", "gas pump"} <= set(labels)
         assert {r.label for r in w.regions} <= {"grass", "asphalt", "concrete"}
         assert w.region_at(*w.robot[:2]).id == "apron"
@@ -72,3 +73,23 @@ def test_a_walled_building_is_seen_by_its_corners(towns):
     assert "building1" in [o.id for o in sensing.visible_objects(w, here)]
     away = (xmin - 3.0, b.y, math.pi)               # the same place, facing away
     assert "building1" not in [o.id for o in sensing.visible_objects(w, away)]
+
+
+def footprint_distance(point, footprint) -> float:
+    return float(geo.point_segment_distance(tuple(point), geo.polygon_edges(footprint)).min())
+
+
+def test_cover_buildings_stand_apart_and_keep_every_meaning(towns):
+    street = load_config()["generators"]["town"]["cover_street"]
+    covers = 0
+    for w in towns:
+        main = w.object("building1")
+        barrels = [o for o in w.objects if o.label == "traffic barrel"]
+        for cover in (o for o in w.objects if o.label == "building" and o.id not in ("building1", "building2")):
+            covers += 1
+            for other in (o for o in w.objects if o.id != cover.id):
+                assert footprint_distance((other.x, other.y), cover.footprint) >= street - 0.5
+            # "the building near the traffic barrel" is still the main one
+            for b in barrels:
+                assert footprint_distance((b.x, b.y), cover.footprint) > footprint_distance((b.x, b.y), main.footprint)
+    assert covers >= len(towns)

@@ -67,15 +67,14 @@ def _same_label(a: str, b: str) -> bool:
 
 
 def _ground_node(particle: Particle, figure_label: str, relation: Optional[str], ground_label: Optional[str],
-                 start: Point, searched: list[Point], gap, open_at) -> Optional[MapNode]:
+                 start: Point, searched: list[Point], gap: "Gaps") -> Optional[MapNode]:
     """The particle's node for "the <figure> <relation> the <ground>": an observed figure that fits
-    the relation to an observed ground, else the hypothesis the mapper linked to a ground by it,
-    else the best-fitting figure; hypotheses already searched in vain, or lying where the robot
-    has seen open ground (it would have detected them there), are left out."""
+    the relation to an observed ground, else an observed figure that may hide its ground from view
+    (`_hiding`), else the hypothesis the mapper linked to a ground by it, else the best-fitting
+    figure; hypotheses already searched in vain are left out."""
     p = settings("planner")
     figures = [n for n in particle.nodes if _same_label(n.label, figure_label) and
-               (n.status == "observed" or (open_at(n.mean) and
-                                           all(math.dist(n.mean, q) > p["searched_radius"] for q in searched)))]
+               (n.status == "observed" or all(math.dist(n.mean, q) > p["searched_radius"] for q in searched))]
     if not figures:
         return None
     if not (relation and ground_label):
@@ -90,6 +89,9 @@ def _ground_node(particle: Particle, figure_label: str, relation: Optional[str],
     fitting = [f for f in figures if f.status == "observed" and misfit(f, seen_grounds) <= p["fit"]]
     if fitting:
         return min(fitting, key=lambda f: misfit(f, seen_grounds))
+    hiding = _hiding(figures, grounds, relation, gap, start)
+    if hiding is not None:
+        return hiding
     # an observed figure that fits no observed ground is not the one meant, whatever it was linked to
     open_figures = [f for f in figures if f.status != "observed" or not seen_grounds]
     by_id = {n.id: n for n in particle.nodes}
@@ -135,6 +137,22 @@ class Gaps:
         return self.to_body(figure.mean, body) if body else math.dist(figure.mean, ground.mean)
 
 
+def _hiding(figures: list[MapNode], grounds: list[MapNode], relation: str, gap: "Gaps",
+            start: Point) -> Optional[MapNode]:
+    """For "the <figure> near the <ground>" when no seen pair fits: a seen figure that blocks sight
+    (a building's walls) may hide its ground behind it, so the seen one nearest where the mapper
+    believes the ground is (its unseen hypotheses), else the one nearest the start; None for a
+    directional relation or a figure that hides nothing."""
+    occluders = settings("planner")["occluders"]
+    seen = [f for f in figures if f.status == "observed" and any(_same_label(f.label, c) for c in occluders)]
+    unseen = [g for g in grounds if g.status != "observed"]
+    if relation in DIRECTIONS or not seen:
+        return None
+    if not unseen:
+        return min(seen, key=lambda f: math.dist(f.mean, start))
+    return min(seen, key=lambda f: min(gap(f, g) for g in unseen))
+
+
 def _misfit(figure: Point, ground: Point, relation: str, start: Point) -> float:
     """How badly `figure` fits "<relation> the ground" as seen from `start` (metres-like)."""
     ray = np.subtract(ground, start)
@@ -178,7 +196,9 @@ def known_free(distribution: MapDistribution, grid: Grid) -> np.ndarray:
 
 
 def estimate_scene(distribution: MapDistribution, points: np.ndarray) -> Scene:
-    """The world as the robot knows it, on a grid covering its places and every hypothesis."""
+    """The world as the robot knows it, on a grid covering its places and every hypothesis; an
+    observed landmark of a `solid` class blocks the cells around it even before the places
+    around it show its footprint (a plan through a car's centre keeps to neither of its sides)."""
     g, p = settings("grid"), settings("planner")
     terrains = settings("features")["terrains"]
     nodes = distribution.places.nodes
@@ -193,13 +213,15 @@ def estimate_scene(distribution: MapDistribution, points: np.ndarray) -> Scene:
     for node in (distribution.particles[0].nodes if distribution.particles else []):
         if node.kind == "region" and node.extent and len(node.extent) >= 3 and node.label in terrains:
             terrain[MplPath(node.extent).contains_points(centres)] = terrains.index(node.label)
+        if node.status == "observed" and node.label in p["solid"]:     # a car seen before its sides are
+            blocked |= np.linalg.norm(centres - node.mean, axis=1) <= p["solid_radius"]
     shape = (grid.ny, grid.nx)
     return Scene(grid, blocked.reshape(shape), (~free & ~blocked).reshape(shape), terrain.reshape(shape), {})
 
 
-def _predictions(particle: Particle, sdc: SDC, scene: Scene, start: Point, searched, open_at) -> list[Point]:
+def _predictions(particle: Particle, sdc: SDC, scene: Scene, start: Point, searched) -> list[Point]:
     """Where "the <figure> <relation> the <ground>" would be, from each of the particle's grounds,
-    leaving out places already searched or seen empty."""
+    leaving out places already searched."""
     if not (sdc.nav_relation and sdc.nav_landmark):
         return []
     gap = settings("planner")["beside_gap"]
@@ -209,7 +231,7 @@ def _predictions(particle: Particle, sdc: SDC, scene: Scene, start: Point, searc
         if _same_label(g.label, sdc.nav_landmark):
             point = (beyond_point(scene, start, g.mean, sdc.nav_relation, gap) if sdc.nav_relation in DIRECTIONS
                      else tuple(g.mean))
-            if open_at(point) and all(math.dist(point, q) > radius for q in searched):
+            if all(math.dist(point, q) > radius for q in searched):
                 out.append(point)
     return out
 
@@ -222,21 +244,15 @@ def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Poi
     terms = terms_of(sdc)
     merged: dict[tuple, Hypothesis] = {}
     gap = Gaps(scene)
-    seen_free = ~scene.blocked & ~scene.unknown
-
-    def open_at(point) -> bool:
-        """Whether something not yet seen could be at `point`: it is not on ground seen free."""
-        r, c = scene.grid.index(point)
-        return not seen_free[r, c]
     for particle in distribution.particles:
         if particle.weight <= 0 or not sdc.landmark:
             continue
-        node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start, list(searched), gap, open_at)
+        node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start, list(searched), gap)
         if node is not None:
             readings = [(particle.weight, node.mean, node.status == "observed")]
         else:   # nothing fits yet: predict where the figure would be from each ground (thesis Fig. 8.5)
             readings = [(particle.weight / len(grounds), point, False) for grounds in
-                        [_predictions(particle, sdc, scene, start, searched, open_at)] for point in grounds]
+                        [_predictions(particle, sdc, scene, start, searched)] for point in grounds]
         seen = {c: [tuple(n.mean) for n in particle.nodes if n.kind == "object" and _same_label(n.label, c)]
                 for c in classes}
         for weight, where, observed in readings:

@@ -169,7 +169,8 @@ def pictures(prefix: str, model_path: str, max_steps: int) -> None:
 
 
 def configure(parser, command: str) -> None:
-    parser.add_argument("--towns", type=int, default=4, help="held-out towns, seeds 0..N-1 (default %(default)s)")
+    parser.add_argument("--towns", type=int, default=2, help="held-out towns, seeds 0..N-1 (default %(default)s: about 15 min "
+                        "with 2 jobs on this 2-core machine)")
     parser.add_argument("--model", default=str(DEFAULT_MODEL), help="cost-map model (default the shipped one)")
     parser.add_argument("--max-steps", type=int, default=30, help="decisions per run before giving up")
     parser.add_argument("--jobs", type=int, default=2, help="worker processes, one town each (default %(default)s)")
