@@ -37,11 +37,14 @@ def beyond_point(scene: Scene, start: Point, landmark: Point, relation: str, gap
     return tuple(np.asarray(landmark) + (edge + gap) * direction)
 
 
-def goal_cells(scene: Scene, point: Point, radius: float) -> np.ndarray:
+def goal_cells(scene: Scene, point: Point, radius: float, seen: bool = False) -> np.ndarray:
     """Flat indices of the free cells within `radius` of the free space nearest `point` (so a goal
-    inside a footprint is reached beside it)."""
+    inside a footprint is reached beside it). For a `seen` goal only known free space counts when
+    there is any: a building's unseen inside is not where the robot can stand beside it."""
     g = scene.grid
     free = ~scene.blocked
+    if seen and (free & ~scene.unknown).any():
+        free = free & ~scene.unknown
     d = np.linalg.norm(g.centres() - np.asarray(point, dtype=float), axis=-1)
     if not free.any():
         return np.zeros(0, dtype=int)

@@ -302,7 +302,7 @@ def choose(cost: np.ndarray, scene: Scene, robot: Point, hyps: list[Hypothesis],
     keep = settings("planner")["keep"]
     g = scene.grid
     radius = settings("planner")["goal_radius"]
-    ends = [goal_cells(scene, h.goal, radius) for h in hyps]
+    ends = [goal_cells(scene, h.goal, radius, h.observed) for h in hyps]
     anchors = [int(e[np.argmin(np.linalg.norm(g.point(e) - h.goal, axis=1))]) if e.size else -1
                for e, h in zip(ends, hyps)]
     blocked = scene.blocked.copy()
@@ -416,7 +416,7 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
         cost = expected_cost(model, scene, state.start, hyps)
         k, cells = choose(cost, scene, robot, hyps, state.last_goal)
         goal = hyps[k]
-        near_goal = goal_cells(scene, goal.goal, p["goal_radius"])
+        near_goal = goal_cells(scene, goal.goal, p["goal_radius"], goal.observed)
         at_goal = _at_goal(distribution, scene, robot, goal.goal, near_goal)
         if goal.observed or not (at_goal or len(cells) <= 1):
             break
