@@ -165,7 +165,7 @@ def pictures(prefix: str, model_path: str, max_steps: int) -> None:
     task = next(t for t in world.raw["tasks"] if t["shape"] == "left-building-barrel-behind")
     run, clauses = follow(world, task, "ours", model_path, Policy(), 0, max_steps)
     figure_8_7(world, clauses.state(run.command_id, 0).frames, poses(run), task["text"], f"{prefix}_fig8_7.png")
-    print(f"wrote {prefix}_fig8_6.png and {prefix}_fig8_7.png", flush=True)
+    print(f"wrote {prefix}_fig8_6.png and {prefix}_fig8_7.png", file=sys.stderr, flush=True)
 
 
 def configure(parser, command: str) -> None:
