@@ -9,7 +9,8 @@ success (stopped within `SUCCESS_RADIUS_M` of the goal, of a footprint's edge fo
 building), the constraint (the fraction of the travelled path alongside the landmark that is on
 the commanded side; satisfied at `SIDE_SATISFIED`), the path's mean exposure to the open areas
 (policy/costmaps/expert.py), distance and replans. Covert runs are compared with the quick run of
-the same shape in the same town. The thesis' robot: 35 of 46 runs successful (76%), Table 8.2.
+the same shape in the same town, and so are the demonstrator's own paths over the true costs of
+the whole town: what a covert path could gain there at best. The thesis' robot: 35 of 46 runs successful (76%), Table 8.2.
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ from ..runs.record import SUCCESS_RADIUS_M, Run
 SIDE_SATISFIED = 0.95        # a run obeys "left of X" when this much of its path alongside X is on X's left
 SAMPLE_M = 0.25              # the travelled path is scored at this spacing
 CONDITIONS = ("ours", "ignored", "known")
+DEMONSTRATED = "demonstrated"   # the demonstrator's path over the true costs: how much covertly can gain
 THESIS = {"runs": 46, "successful": 35, "distance": (21.0, 14.3)}   # thesis Table 8.2 (real robot)
 
 
@@ -112,7 +114,9 @@ def town_runs(args) -> list[dict]:
     truth = expert.truth(world)
     policy = Policy()
     start = tuple(world.robot[:2])
-    rows = []
+    rows = [{"town": seed, "task": d.task["id"], "shape": d.task["shape"], "mode": d.task["mode"],
+             "condition": DEMONSTRATED, "exposure": round(exposure(truth, truth.scene.grid.point(d.path)), 4)}
+            for d in expert.demonstrations(world, truth)]
     for task in world.raw["tasks"]:
         goal = expert.goal_point(truth, task, start)
         for condition in CONDITIONS:
@@ -146,16 +150,23 @@ def summary(rows: list[dict]) -> dict:
                 "constraint": (sum(s >= SIDE_SATISFIED for s in sides) / len(sides)) if sides else None,
                 "distance": statistics.mean(r["distance"] for r in rs),
                 "replans": statistics.mean(r["replans"] for r in rs)}
-        quick = {(r["town"], r["shape"]): r["exposure"] for r in mine if r["mode"] == "quickly"}
-        ratios = [r["exposure"] / quick[(r["town"], r["shape"])] for r in mine
-                  if r["mode"] == "covertly" and quick.get((r["town"], r["shape"]))]
+        ratios = covert_ratios(mine)
         sides = [r["side"] for r in mine if r["side"] is not None]
         out[condition] = {
             "rows": table, "runs": len(mine), "success": sum(r["success"] for r in mine) / max(len(mine), 1),
             "constraint": (sum(s >= SIDE_SATISFIED for s in sides) / len(sides)) if sides else None,
             "covert_exposure_ratio": statistics.median(ratios) if ratios else None,
             "covert_at_most_half": (sum(x <= 0.5 for x in ratios) / len(ratios)) if ratios else None}
+    demonstrated = covert_ratios([r for r in rows if r["condition"] == DEMONSTRATED])
+    out[DEMONSTRATED] = {"covert_exposure_ratio": statistics.median(demonstrated) if demonstrated else None}
     return out
+
+
+def covert_ratios(rows: list[dict]) -> list[float]:
+    """Per town and shape, the covert run's exposure over the quick run's."""
+    quick = {(r["town"], r["shape"]): r["exposure"] for r in rows if r["mode"] == "quickly"}
+    return [r["exposure"] / quick[(r["town"], r["shape"])] for r in rows
+            if r["mode"] == "covertly" and quick.get((r["town"], r["shape"]))]
 
 
 def pictures(prefix: str, model_path: str, max_steps: int) -> None:
@@ -195,8 +206,9 @@ def run(args) -> int:
     with ProcessPoolExecutor(args.jobs) as pool:
         for town_rows in pool.map(town_runs, work):
             rows += town_rows
+            runs = [r for r in town_rows if r["condition"] in CONDITIONS]
             if not args.json:
-                print(f"town {town_rows[0]['town']}: {sum(r['success'] for r in town_rows)}/{len(town_rows)} "
+                print(f"town {runs[0]['town']}: {sum(r['success'] for r in runs)}/{len(runs)} "
                       f"runs successful ({time.monotonic() - started:.0f} s)", flush=True)
     result = summary(rows)
     if args.pictures:
@@ -215,7 +227,10 @@ def run(args) -> int:
         for name, r in s["rows"].items():
             print(f"  {name:<40} {r['runs']:>4} {_pct(r['success']):>8} {_pct(r['constraint']):>8} "
                   f"{r['distance']:>7.1f} {r['replans']:>7.1f}")
-    print(f"\nthesis Table 8.2 (real robot): {THESIS['successful']}/{THESIS['runs']} successful "
+    ratio = result[DEMONSTRATED]["covert_exposure_ratio"]
+    print(f"\ndemonstrator over the true costs of the whole town: covert/quick exposure (median) "
+          f"{'-' if ratio is None else f'{ratio:.2f}'}")
+    print(f"thesis Table 8.2 (real robot): {THESIS['successful']}/{THESIS['runs']} successful "
           f"({100 * THESIS['successful'] / THESIS['runs']:.0f}%), {THESIS['distance'][0]} ± {THESIS['distance'][1]} m per run")
     print(f"wall time {wall:.0f} s")
     return 0
