@@ -67,10 +67,11 @@ def _same_label(a: str, b: str) -> bool:
 
 
 def _ground_node(particle: Particle, figure_label: str, relation: Optional[str], ground_label: Optional[str],
-                 start: Point, searched: list[Point], body) -> Optional[MapNode]:
+                 start: Point, searched: list[Point], gap: "Gaps") -> Optional[MapNode]:
     """The particle's node for "the <figure> <relation> the <ground>": an observed figure that fits
-    the relation to an observed ground, else the hypothesis the mapper linked to a ground by it,
-    else the best-fitting figure; hypotheses already searched in vain are left out."""
+    the relation to an observed ground, else an observed figure that may hide its ground from view
+    (`_hiding`), else the hypothesis the mapper linked to a ground by it, else the best-fitting
+    figure; hypotheses already searched in vain are left out."""
     p = settings("planner")
     figures = [n for n in particle.nodes if _same_label(n.label, figure_label) and
                (n.status == "observed" or all(math.dist(n.mean, q) > p["searched_radius"] for q in searched))]
@@ -81,14 +82,16 @@ def _ground_node(particle: Particle, figure_label: str, relation: Optional[str],
     grounds = [n for n in particle.nodes if _same_label(n.label, ground_label)]
 
     def misfit(f: MapNode, pool) -> float:
-        return min((_misfit(f.mean, g.mean, relation, start) - (body(f.mean) + body(g.mean)
-                                                                  if relation not in DIRECTIONS else 0.0)
+        return min((gap(f, g) if relation not in DIRECTIONS else _misfit(f.mean, g.mean, relation, start)
                     for g in pool), default=math.inf)
 
     seen_grounds = [g for g in grounds if g.status == "observed"]
     fitting = [f for f in figures if f.status == "observed" and misfit(f, seen_grounds) <= p["fit"]]
     if fitting:
         return min(fitting, key=lambda f: misfit(f, seen_grounds))
+    hiding = _hiding(figures, grounds, relation, gap, start)
+    if hiding is not None:
+        return hiding
     # an observed figure that fits no observed ground is not the one meant, whatever it was linked to
     open_figures = [f for f in figures if f.status != "observed" or not seen_grounds]
     by_id = {n.id: n for n in particle.nodes}
@@ -98,6 +101,56 @@ def _ground_node(particle: Particle, figure_label: str, relation: Optional[str],
         return linked[0]
     hypothesized = [f for f in open_figures if f.status != "observed"]
     return min(hypothesized, key=lambda f: misfit(f, grounds)) if grounds and hypothesized else None
+
+
+class Gaps:
+    """Metres between two landmarks' bodies on the robot's estimate: "the building near the barrel"
+    is near its walls, not its centre. A landmark of a class in `bodies` has for body the blocked
+    region nearest its position within `body_radius` (a building's walls, a car's footprint); any
+    other is a point."""
+
+    def __init__(self, scene: Scene):
+        self.scene = scene
+        self.labels, _ = ndimage.label(scene.blocked)
+        d, nearest = ndimage.distance_transform_edt(~scene.blocked, return_indices=True)
+        self.distance, self.nearest = d * scene.grid.cell, nearest
+        self.cells: dict[int, np.ndarray] = {}
+
+    def body(self, node: MapNode) -> int:
+        """The label of the node's body, 0 for none."""
+        p = settings("planner")
+        r, c = self.scene.grid.index(node.mean)
+        if not any(_same_label(node.label, b) for b in p["bodies"]) or self.distance[r, c] > p["body_radius"]:
+            return 0
+        return int(self.labels[self.nearest[0, r, c], self.nearest[1, r, c]])
+
+    def to_body(self, point: Point, label: int) -> float:
+        if label not in self.cells:
+            self.cells[label] = self.scene.grid.point(np.flatnonzero(self.labels.ravel() == label))
+        return float(np.linalg.norm(self.cells[label] - np.asarray(point), axis=1).min())
+
+    def __call__(self, figure: MapNode, ground: MapNode) -> float:
+        body = self.body(figure)
+        if body:
+            return self.to_body(ground.mean, body)
+        body = self.body(ground)
+        return self.to_body(figure.mean, body) if body else math.dist(figure.mean, ground.mean)
+
+
+def _hiding(figures: list[MapNode], grounds: list[MapNode], relation: str, gap: "Gaps",
+            start: Point) -> Optional[MapNode]:
+    """For "the <figure> near the <ground>" when no seen pair fits: a seen figure that blocks sight
+    (a building's walls) may hide its ground behind it, so the seen one nearest where the mapper
+    believes the ground is (its unseen hypotheses), else the one nearest the start; None for a
+    directional relation or a figure that hides nothing."""
+    occluders = settings("planner")["occluders"]
+    seen = [f for f in figures if f.status == "observed" and any(_same_label(f.label, c) for c in occluders)]
+    unseen = [g for g in grounds if g.status != "observed"]
+    if relation in DIRECTIONS or not seen:
+        return None
+    if not unseen:
+        return min(seen, key=lambda f: math.dist(f.mean, start))
+    return min(seen, key=lambda f: min(gap(f, g) for g in unseen))
 
 
 def _misfit(figure: Point, ground: Point, relation: str, start: Point) -> float:
@@ -143,7 +196,9 @@ def known_free(distribution: MapDistribution, grid: Grid) -> np.ndarray:
 
 
 def estimate_scene(distribution: MapDistribution, points: np.ndarray) -> Scene:
-    """The world as the robot knows it, on a grid covering its places and every hypothesis."""
+    """The world as the robot knows it, on a grid covering its places and every hypothesis; an
+    observed landmark of a `solid` class blocks the cells around it even before the places
+    around it show its footprint (a plan through a car's centre keeps to neither of its sides)."""
     g, p = settings("grid"), settings("planner")
     terrains = settings("features")["terrains"]
     nodes = distribution.places.nodes
@@ -158,6 +213,8 @@ def estimate_scene(distribution: MapDistribution, points: np.ndarray) -> Scene:
     for node in (distribution.particles[0].nodes if distribution.particles else []):
         if node.kind == "region" and node.extent and len(node.extent) >= 3 and node.label in terrains:
             terrain[MplPath(node.extent).contains_points(centres)] = terrains.index(node.label)
+        if node.status == "observed" and node.label in p["solid"]:     # a car seen before its sides are
+            blocked |= np.linalg.norm(centres - node.mean, axis=1) <= p["solid_radius"]
     shape = (grid.ny, grid.nx)
     return Scene(grid, blocked.reshape(shape), (~free & ~blocked).reshape(shape), terrain.reshape(shape), {})
 
@@ -186,17 +243,11 @@ def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Poi
     classes = settings("features")["landmark_classes"]
     terms = terms_of(sdc)
     merged: dict[tuple, Hypothesis] = {}
-    depth = ndimage.distance_transform_edt(scene.blocked) * scene.grid.cell
-
-    def body(point) -> float:
-        """How far inside blocked cells a landmark's centre lies: "near a building" is near its walls."""
-        r, c = scene.grid.index(point)
-        return float(depth[r, c])
-
+    gap = Gaps(scene)
     for particle in distribution.particles:
         if particle.weight <= 0 or not sdc.landmark:
             continue
-        node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start, list(searched), body)
+        node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start, list(searched), gap)
         if node is not None:
             readings = [(particle.weight, node.mean, node.status == "observed")]
         else:   # nothing fits yet: predict where the figure would be from each ground (thesis Fig. 8.5)
@@ -251,7 +302,7 @@ def choose(cost: np.ndarray, scene: Scene, robot: Point, hyps: list[Hypothesis],
     keep = settings("planner")["keep"]
     g = scene.grid
     radius = settings("planner")["goal_radius"]
-    ends = [goal_cells(scene, h.goal, radius) for h in hyps]
+    ends = [goal_cells(scene, h.goal, radius, h.observed) for h in hyps]
     anchors = [int(e[np.argmin(np.linalg.norm(g.point(e) - h.goal, axis=1))]) if e.size else -1
                for e, h in zip(ends, hyps)]
     blocked = scene.blocked.copy()
@@ -365,7 +416,7 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
         cost = expected_cost(model, scene, state.start, hyps)
         k, cells = choose(cost, scene, robot, hyps, state.last_goal)
         goal = hyps[k]
-        near_goal = goal_cells(scene, goal.goal, p["goal_radius"])
+        near_goal = goal_cells(scene, goal.goal, p["goal_radius"], goal.observed)
         at_goal = _at_goal(distribution, scene, robot, goal.goal, near_goal)
         if goal.observed or not (at_goal or len(cells) <= 1):
             break
