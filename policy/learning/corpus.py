@@ -2,8 +2,8 @@
 
 A corpus names its world (relative to the corpus file) and lists directions, each with a
 start (pose or place), the demonstrated place path, optionally the path index range of
-each SDC (`segments`, inclusive) and the landmark object of each SDC, and a goal (else the
-path's end). Bad input raises CorpusError naming the file and the field.
+each SDC (`segments`, inclusive), the landmark object and the final heading of each SDC, and a
+goal (else the path's end) with, optionally, the heading to end facing. Bad input raises CorpusError naming the file and the field.
 """
 
 from __future__ import annotations
@@ -33,6 +33,8 @@ class Direction:
     segments: Optional[list[tuple[int, int]]]
     landmarks: Optional[list[Optional[str]]]
     goal: tuple[float, float]
+    headings: Optional[list[Optional[float]]] = None   # map-frame heading when each SDC ends
+    goal_heading: Optional[float] = None               # where the robot must face at the end
 
 
 @dataclass
@@ -109,9 +111,28 @@ def _direction(raw, i, world, source) -> Direction:
         for j, lm in enumerate(landmarks):
             if lm is not None and lm not in ids:
                 _fail(source, f"{where}.landmarks[{j}]", f"unknown object or region {lm!r}")
+    headings = raw.get("headings")
+    if headings is not None:
+        if not isinstance(headings, list) or not all(h is None or _number(h) for h in headings):
+            _fail(source, f"{where}.headings", "must be a list of radians or null, one per SDC")
+        headings = [None if h is None else float(h) for h in headings]
     goal = raw.get("goal")
-    goal = (float(goal["x"]), float(goal["y"])) if isinstance(goal, dict) else tuple(nodes[route[-1]])
-    return Direction(str(raw.get("id", i)), text, start, route, segments, landmarks, goal)
+    goal_heading = None
+    if isinstance(goal, dict):
+        if not all(_number(goal.get(k)) for k in ("x", "y")):
+            _fail(source, f"{where}.goal", "must be {x, y, heading?} in metres and radians")
+        if goal.get("heading") is not None:
+            if not _number(goal["heading"]):
+                _fail(source, f"{where}.goal.heading", f"must be radians, got {goal['heading']!r}")
+            goal_heading = float(goal["heading"])
+        goal = (float(goal["x"]), float(goal["y"]))
+    else:
+        goal = tuple(nodes[route[-1]])
+    return Direction(str(raw.get("id", i)), text, start, route, segments, landmarks, goal, headings, goal_heading)
+
+
+def _number(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
 
 def _heading(nodes, route, default: float) -> float:

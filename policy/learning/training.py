@@ -1,7 +1,7 @@
 """Training on corpora: SDC tasks, canonical verb paths, and DAgger rollouts in belief space.
 
-Each SDC of each training direction is a task solved from its own start pose with a fresh
-mapper that has folded the direction's annotations (§4.5.1: SDCs are solved independently
+Each SDC of each training direction is a task solved from its own start pose (facing where
+the previous clause ended, turns in place included) with a fresh mapper that has folded the direction's annotations (§4.5.1: SDCs are solved independently
 so later ones get data too; §6.2: in belief space). The expert is the demonstration
 segment (`expert.Expert`). Canonical verb paths for the stop features are the mean path
 features of the demonstrated segments per verb (§3.4, "Features of the stop action").
@@ -19,7 +19,7 @@ from typing import Iterator, Optional, Sequence
 import numpy as np
 
 import language
-from bridge.messages import PlaceNode, Places, Parse
+from bridge.messages import SDC, PlaceNode, Places, Parse
 
 from ..actions import PlaceGraph
 from ..decision import Decision, Policy
@@ -27,7 +27,8 @@ from ..features import Featurizer, SdcStart, Similarity
 from ..model import Model, word_keys
 from ..runs.episode import run_episode, with_start
 from ..settings import settings
-from .corpus import Corpus, CorpusError, landmark_label, sdc_segments
+from ..turning import turned
+from .corpus import Corpus, CorpusError, Direction, landmark_label, sdc_segments
 from .dagger import DaggerResult, Example, Outcome, dagger, make_example
 from .expert import Expert
 from .rollouts import Workers
@@ -50,12 +51,12 @@ def world_graph(world) -> PlaceGraph:
 
 
 def sdc_tasks(corpora: Sequence[Corpus], parse_fn, skipped: Optional[list[str]] = None) -> list[SdcTask]:
-    """One task per SDC of every direction (parse_fn(text, id) → Parse). A direction whose parse
-    has a different number of SDCs than its demonstration has segments is skipped (and named
-    in `skipped`): its segments cannot be matched to the clauses."""
+    """One task per SDC of every direction (parse_fn(text, id) → Parse), each starting where and
+    facing how the previous clause ended (`clause_starts`). A direction whose parse has a
+    different number of SDCs than its demonstration has segments is skipped (and named in
+    `skipped`): its segments cannot be matched to the clauses."""
     tasks = []
     for c, corpus in enumerate(corpora):
-        nodes = corpus.world.places.nodes
         for d, direction in enumerate(corpus.directions):
             parse = parse_fn(direction.text, f"train-{c}-{direction.id}")
             try:
@@ -66,17 +67,42 @@ def sdc_tasks(corpora: Sequence[Corpus], parse_fn, skipped: Optional[list[str]] 
                 continue
             if not parse.sdcs:
                 continue
-            for i, segment in enumerate(segments):
-                if i == 0:
-                    pose = direction.start
-                else:
-                    (x0, y0), (x1, y1) = nodes[direction.path[direction.path.index(segment[0]) - 1]], nodes[segment[0]]
-                    heading = math.atan2(y1 - y0, x1 - x0) if (x1, y1) != (x0, y0) else direction.start[2]
-                    pose = (x1, y1, heading)
+            poses = clause_starts(direction, segments, parse.sdcs, corpus.world.places.nodes)
+            for i, (segment, pose) in enumerate(zip(segments, poses)):
                 label = landmark_label(direction, i, corpus.world, parse.sdcs[i].landmark)
                 tasks.append(SdcTask(f"{corpus.path.name}:{direction.id}:{i}", with_start(corpus.world, pose),
                                      parse, i, segment, label, seed=1000 * c + 10 * d + i))
     return tasks
+
+
+def clause_starts(direction: Direction, segments: Sequence[Sequence[str]], sdcs: Sequence[SDC],
+                  nodes: dict) -> list[tuple[float, float, float]]:
+    """The pose each clause starts from: at its segment's first place, facing the way the previous
+    clause left the robot, as `langmap follow` would (`Policy.sdc_start`): the heading of that
+    clause's last move, turned in place as its words say (`turning.turned`: "turn left" starts
+    the next clause facing left); a clause that faces a landmark without naming a heading ("face
+    the easel") ends at the demonstration's heading for it when the corpus gives one."""
+    heading = direction.start[2]
+    poses = []
+    for i, segment in enumerate(segments):
+        x, y = nodes[segment[0]]
+        poses.append((x, y, heading) if i else tuple(direction.start))
+        heading = _last_move(segment, nodes, heading)
+        commanded = turned(heading, sdcs[i])
+        if commanded is not None:
+            heading = commanded
+        elif direction.headings and i < len(direction.headings) and direction.headings[i] is not None:
+            heading = direction.headings[i]
+    return poses
+
+
+def _last_move(segment: Sequence[str], nodes: dict, heading: float) -> float:
+    """The heading of the segment's last move between two distinct places, else `heading`."""
+    for a, b in zip(segment[-2::-1], segment[:0:-1]):
+        (x0, y0), (x1, y1) = nodes[a], nodes[b]
+        if (x0, y0) != (x1, y1):
+            return math.atan2(y1 - y0, x1 - x0)
+    return heading
 
 
 def canonical_paths(tasks: Sequence[SdcTask], featurizer: Featurizer) -> dict[str, list[float]]:
