@@ -23,6 +23,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "table7.4": ("policy.experiments.table7", "thesis Table 7.4: hydrant/cone worlds, ours vs known map vs thesis"),
     "table7.5": ("policy.experiments.table7", "thesis Table 7.5: kitchen down the hallway, with and without language"),
     "perception": ("policy.experiments.perception", "Table 7.4 rows and 7.5 with detector misses and false detections"),
+    "hallways": ("policy.experiments.hallways", "directions as people write them in hallway worlds: trained on "
+                                                "generated ones, tested on held-out and hand-written ones"),
     "ch8": ("policy.experiments.ch8", "thesis Ch. 8: Table 8.1's constrained commands in held-out towns, "
                                       "with constraints ignored and with the known map"),
     "soak": ("policy.experiments.soak", "20,000 observations into a 100-particle mapper, or --system: "

@@ -21,6 +21,7 @@ import numpy as np
 from bridge.sim.world import Goal
 
 from ..decision import Policy
+from ..geometry import wrap
 from ..model import ModelError
 from ..runs.episode import run_episode, with_start
 from ..runs.record import SUCCESS_RADIUS_M, Run, at_goal, goal_error, reached, score_against
@@ -42,6 +43,8 @@ class DirectionResult:
     demo_length: float
     decisions: int
     end_event: str
+    near_last_place: bool = False            # stopped at the path's last place or a place next to it
+    heading_error: Optional[float] = None    # |end heading − goal heading| (rad), when the goal names one
 
 
 def demo_length(world, path: Sequence[str]) -> float:
@@ -62,9 +65,14 @@ def score_direction(run: Run, corpus: Corpus, direction: Direction,
     world = corpus.world
     score_against(run, with_start(world, direction.start), direction_goal(world, direction), radius)
     end_place = world.places.nearest(run.end_pose[0], run.end_pose[1])
+    last = direction.path[-1]
+    arrived = run.end_event == "arrived"
+    heading_error = (None if direction.goal_heading is None
+                     else abs(float(wrap(run.end_pose[2] - direction.goal_heading))))
     return DirectionResult(corpus.path.name, direction.id, direction.text, float(bool(reached(run))),
-                           run.end_event == "arrived" and end_place == direction.path[-1], float(goal_error(run)),
-                           float(run.distance), demo_length(world, direction.path), run.decisions, run.end_event)
+                           arrived and end_place == last, float(goal_error(run)),
+                           float(run.distance), demo_length(world, direction.path), run.decisions, run.end_event,
+                           arrived and (end_place == last or end_place in world.places.neighbors[last]), heading_error)
 
 
 def random_destination(corpus: Corpus, radius: float) -> list[DirectionResult]:
@@ -92,6 +100,7 @@ class EvalSetup:
     language_prior: bool
     seed: int
     max_steps: Optional[int]
+    mapper_config: Optional[dict] = None   # the mapper's own defaults when None
 
     def __getstate__(self):
         state = {k: v for k, v in self.__dict__.items() if k != "_policy"}
@@ -109,17 +118,17 @@ def follow_direction(setup: EvalSetup, item: tuple[int, int]) -> DirectionResult
     """Direction `item` = (corpus, direction) followed from its start and scored."""
     corpus = setup.corpora[item[0]]
     d = corpus.directions[item[1]]
-    run = run_episode(with_start(corpus.world, d.start), d.text, setup.policy(), seed=setup.seed,
+    run = run_episode(with_start(corpus.world, d.start), d.text, setup.policy(), setup.mapper_config, seed=setup.seed,
                       known_map=setup.known_map, language_prior=setup.language_prior, max_steps=setup.max_steps)
     return score_direction(run, corpus, d, setup.radius)
 
 
 def evaluate(corpora: Sequence[Corpus], model=None, radius: float = SUCCESS_RADIUS_M, known_map: bool = False,
              language_prior: bool = True, seed: int = 0, max_steps: Optional[int] = None,
-             progress=None, workers: Workers = Workers()) -> list[DirectionResult]:
+             progress=None, workers: Workers = Workers(), mapper_config: Optional[dict] = None) -> list[DirectionResult]:
     """Every direction followed with `model` (a Policy, a Model, a file or None), spread over `workers`;
     the results are in corpus order and the same for any number of workers."""
-    setup = EvalSetup(list(corpora), model, radius, known_map, language_prior, seed, max_steps)
+    setup = EvalSetup(list(corpora), model, radius, known_map, language_prior, seed, max_steps, mapper_config)
     setup.policy()                    # a bad model file fails here, before any worker starts
     items = [(c, d) for c, corpus in enumerate(setup.corpora) for d in range(len(corpus.directions))]
     if progress:

@@ -273,7 +273,8 @@ def train(corpora: Sequence[Corpus], iterations: Optional[int] = None, supervise
     features_cfg = settings("features")
     canonical = canonical_paths(tasks, Featurizer(similarity, features_cfg))
     model = Model(similarity.names, vocabulary(tasks), int(features_cfg["moments"]), canonical=canonical,
-                  provenance=dict(provenance or {}, tasks=len(tasks)), ablate=ablate)
+                  provenance=dict(provenance or {}, tasks=len(tasks), skipped_directions=len(skipped)),
+                  ablate=ablate)
     if mapper_config is None:
         mapper_config = {"particles": int(cfg["rollout_particles"])}
     setup = RolloutSetup(tasks, model, features_cfg, known_map, language_prior, mapper_config,

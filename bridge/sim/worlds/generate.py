@@ -80,9 +80,10 @@ def make(args, seed: int) -> World:
     return office_kitchen.generate(seed=seed, sensor_range=args.range)
 
 
-def write_pairs(out: Path, seeds: range, per_world: int, generator, composer, sensor_range=None) -> list[Path]:
+def write_pairs(out: Path, seeds: range, per_world: int, generator, composer, sensor_range=None,
+                quiet: bool = False) -> list[Path]:
     """Worlds from `generator.generate` with one corpus file each from `composer.compose`
-    (the same seed for both); returns the corpus paths."""
+    (the same seed for both); returns the corpus paths. Each pair is named on stdout unless `quiet`."""
     out.mkdir(parents=True, exist_ok=True)
     corpora = []
     for s in seeds:
@@ -92,8 +93,9 @@ def write_pairs(out: Path, seeds: range, per_world: int, generator, composer, se
         corpus_path = out / f"{world.name}.corpus.yaml"
         floor_directions.write_corpus(world, world_path, composer.compose(world, per_world, seed=s), corpus_path)
         corpora.append(corpus_path)
-        print(f"{corpus_path}: {per_world} directions on {world.name} ({len(world.places.nodes)} places, "
-              f"{len(world.objects)} objects, {len(world.regions)} regions)", flush=True)
+        if not quiet:
+            print(f"{corpus_path}: {per_world} directions on {world.name} ({len(world.places.nodes)} places, "
+                  f"{len(world.objects)} objects, {len(world.regions)} regions)", flush=True)
     return corpora
 
 
