@@ -35,7 +35,6 @@ from ..learning.corpus import Corpus, Direction, load_corpus
 from ..learning.evaluate import DirectionResult, evaluate, score_direction
 from ..learning.progress import Progress, quiet_argument, wanted
 from ..learning.training import train
-from ..model import ModelError
 from ..runs.record import Run
 
 HANDWRITTEN_DIR = config_path("worlds", "hallways")
@@ -143,25 +142,33 @@ def seeds_clash(args) -> str:
     return ""
 
 
-def run(args) -> int:
+def refusal(args) -> str:
+    """What is wrong with the arguments, or ""."""
     counts = {"--train-worlds": args.train_worlds, "--train-directions": args.train_directions,
               "--iterations": args.iterations, "--particles": args.particles, "--max-decisions": args.max_decisions}
     bad = [k for k, v in counts.items() if v < 1] + [k for k, v in (("--test-worlds", args.test_worlds),
                                                                    ("--test-directions", args.test_directions),
                                                                    ("--handwritten", args.handwritten)) if v < 0]
     if bad or not 0 < args.heading_tolerance <= 180:
-        print(f"langmap bench hallways: {', '.join(bad) or '--heading-tolerance'} out of range "
-              "(counts at least 1, --test-*/--handwritten at least 0, tolerance in (0, 180] degrees)", file=sys.stderr)
-        return 2
-    clash = seeds_clash(args)
-    if clash:
-        print(f"langmap bench hallways: {clash}", file=sys.stderr)
-        return 2
+        return (f"{', '.join(bad) or '--heading-tolerance'} out of range (counts at least 1, --test-* and "
+                "--handwritten at least 0, the tolerance in (0, 180] degrees)")
+    return seeds_clash(args)
+
+
+def run(args) -> int:
     try:
-        workers = rollouts.from_args(args)
-    except rollouts.BackendError as exc:
+        problem = refusal(args)
+        if problem:
+            raise ValueError(problem)
+        report = bench(args, rollouts.from_args(args))
+    except ValueError as exc:                 # bad arguments, a bad --model, an unusable backend
         print(f"langmap bench hallways: {exc}", file=sys.stderr)
         return 2
+    print(json.dumps(report, indent=1) if args.json else format_table(report))
+    return 0
+
+
+def bench(args, workers) -> dict:
     started = time.monotonic()
     out = Path(args.corpus_dir or tempfile.mkdtemp(prefix="langmap-hallways-"))
     mapper = {"particles": args.particles}
@@ -177,13 +184,9 @@ def run(args) -> int:
         if model is None and {"ours", "known-map"} & set(args.configs):
             progress.stage("training")
             corpora = generated(out / "train", args.train_seed, args.train_worlds, args.train_directions)
-            try:
-                result = train(corpora, args.iterations, mapper_config=mapper, progress=progress, workers=workers,
-                               provenance={"command": "langmap bench hallways " + " ".join(sys.argv[3:]),
-                                           "corpora": [str(c.path.name) for c in corpora]})
-            except (ModelError, ValueError, rollouts.BackendError) as exc:
-                print(f"langmap bench hallways: {exc}", file=sys.stderr)
-                return 2
+            result = train(corpora, args.iterations, mapper_config=mapper, progress=progress, workers=workers,
+                           provenance={"command": "langmap bench hallways " + " ".join(sys.argv[3:]),
+                                       "corpora": [str(c.path.name) for c in corpora]})
             model = result.model
             report["training"] = {"worlds": f"s{args.train_seed}-s{args.train_seed + args.train_worlds - 1}",
                                   "directions": sum(len(c.directions) for c in corpora),
@@ -204,22 +207,13 @@ def run(args) -> int:
                 elif config == "random":
                     results = random_destination(corpora)
                 else:
-                    try:
-                        followed = evaluate(corpora, model, known_map=config == "known-map", seed=args.seed,
-                                            max_steps=args.max_decisions, progress=progress, workers=workers,
-                                            mapper_config=mapper)
-                    except (ModelError, rollouts.BackendError) as exc:
-                        print(f"langmap bench hallways: {exc}", file=sys.stderr)
-                        return 2
-                    results = [[r] for r in followed]
+                    results = [[r] for r in evaluate(corpora, model, known_map=config == "known-map", seed=args.seed,
+                                                     max_steps=args.max_decisions, progress=progress,
+                                                     workers=workers, mapper_config=mapper)]
                 rows[config] = row(results, tolerance)
             report["test_sets"][name] = rows
     report["wall_time_s"] = round(time.monotonic() - started, 1)
-    if args.json:
-        print(json.dumps(report, indent=1))
-    else:
-        print(format_table(report))
-    return 0
+    return report
 
 
 def _pct(rate: float) -> str:
