@@ -50,13 +50,13 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--train-directions", type=int, default=8, help="directions per training world (default %(default)s)")
     parser.add_argument("--test-seed", type=int, default=1100, help="first held-out generated world seed (default %(default)s)")
     parser.add_argument("--test-worlds", type=int, default=3, help="held-out generated worlds (default %(default)s)")
-    parser.add_argument("--test-directions", type=int, default=6, help="directions per held-out world (default %(default)s)")
-    parser.add_argument("--handwritten", type=int, default=24,
+    parser.add_argument("--test-directions", type=int, default=4, help="directions per held-out world (default %(default)s)")
+    parser.add_argument("--handwritten", type=int, default=15,
                         help="hand-written directions followed, evenly drawn from the 66 (default %(default)s; 0: none)")
     parser.add_argument("--iterations", type=int, default=4, help="DAgger iterations (default %(default)s)")
-    parser.add_argument("--particles", type=int, default=20,
+    parser.add_argument("--particles", type=int, default=10,
                         help="map particles in training and test episodes (default %(default)s)")
-    parser.add_argument("--max-decisions", type=int, default=30, help="decisions before a test run gives up "
+    parser.add_argument("--max-decisions", type=int, default=20, help="decisions before a test run gives up "
                                                                       "(default %(default)s)")
     parser.add_argument("--heading-tolerance", type=float, default=45.0,
                         help="degrees from the goal's heading that count as facing it (default %(default)s)")
