@@ -83,7 +83,8 @@ def test_a_small_bench_trains_follows_and_reports_every_row(tmp_path, capsys):
     model = tmp_path / "halls.json"
     assert main(["bench", "hallways", "--train-worlds", "1", "--train-directions", "3", "--iterations", "1",
                  "--test-worlds", "1", "--test-directions", "1", "--handwritten", "1", "--max-decisions", "4",
-                 "--particles", "5", "--jobs", "1", "--json", "--save-model", str(model)]) == 0
+                 "--particles", "5", "--jobs", "1", "--json", "--save-model", str(model),
+                 "--configs", "ours", "known-map", "stop", "random"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert report["training"]["sdcs"] > 0 and model.exists()
     assert list(report["test_sets"]) == ["generated s1100-s1100", "hand-written (1 of 66)"]

@@ -40,6 +40,9 @@ from ..runs.record import Run
 HANDWRITTEN_DIR = config_path("worlds", "hallways")
 HANDWRITTEN_SEEDS = range(901, 904)
 CONFIGS = ("ours", "known-map", "stop", "random")
+# known-map is asked for by name: the model trained on maps revealed as the robot drives makes
+# long moves on a revealed map (README, hallways), which takes the bench past 15 minutes here
+DEFAULT_CONFIGS = ("ours", "stop", "random")
 RANDOM_HEADINGS = (0.0, math.pi / 2, math.pi, -math.pi / 2)
 SENTENCE_END = re.compile(r"[.!?;]+\s+(?=\S)")
 
@@ -60,8 +63,8 @@ def configure(parser, command: str) -> None:
                                                                       "(default %(default)s)")
     parser.add_argument("--heading-tolerance", type=float, default=45.0,
                         help="degrees from the goal's heading that count as facing it (default %(default)s)")
-    parser.add_argument("--configs", nargs="*", default=list(CONFIGS), choices=CONFIGS,
-                        help="rows (default %(default)s)")
+    parser.add_argument("--configs", nargs="*", default=list(DEFAULT_CONFIGS), choices=CONFIGS,
+                        help="rows (default %(default)s; add known-map for the map-given rows, slow)")
     parser.add_argument("--model", default=None, help="follow with this model file instead of training one")
     parser.add_argument("--save-model", default=None, metavar="FILE", help="write the trained model here")
     parser.add_argument("--corpus-dir", default=None, help="where the generated worlds go (default: a temporary dir)")
