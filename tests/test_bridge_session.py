@@ -1,12 +1,17 @@
 """Real in-process Zenoh sessions on a private loopback port: put/sub, query/queryable, errors, who is alive."""
 
+import contextlib
 import json
 import queue
+import subprocess
+import sys
+import threading
 
 from bridge import keys
 from bridge.messages import ErrorReport, Observation, Odometry, Status
 from bridge.schema import WireError
 from bridge.session import Peer
+from policy.experiments.soak import usage
 
 from conftest import wait_until
 
@@ -145,3 +150,51 @@ def test_a_blocking_put_arrives_like_any_other(make_peer):
     assert robot.wait_for_reader(keys.observations(), 5.0)
     robot.put(keys.observations(), obs(3), block=True)
     assert Observation.from_json(got.get(timeout=5.0)) == obs(3)
+
+
+ASKER = """
+import sys, threading
+from bridge.session import Peer
+replies = 0
+with Peer("asker", connect=[sys.argv[1]]) as peer:
+    def ask():
+        global replies
+        while True:
+            replies += sum(r.ok for r in peer.query(sys.argv[2], timeout=0.5))
+    threading.Thread(target=ask, daemon=True).start()
+    sys.stdin.readline()
+print(replies, flush=True)
+"""
+
+
+ANSWERS = 20     # per session: zenoh sets up its shared memory lazily, after the first few
+
+
+def test_a_long_lived_peer_keeps_no_file_or_memory_of_peers_that_answered_it_and_left(hub, endpoint):
+    """A process that takes replies from sessions of another process that come and go (the policy
+    asking each command's mapper) ends with the files and memory it had after the first."""
+    asker = subprocess.Popen([sys.executable, "-c", ASKER, endpoint, keys.map_query()], stdin=subprocess.PIPE,
+                             stdout=subprocess.PIPE, text=True)
+    try:
+        assert hub.wait_alive({"asker"}, 60.0) == set()
+        first = None
+        for _ in range(6):
+            answered = []
+
+            def answer(key, params):
+                answered.append(key)
+                return '"' + "x" * 20_000 + '"'      # well over the size zenoh would send through shared memory
+
+            with Peer("mapper", connect=[endpoint]) as mapper:
+                mapper.queryable(keys.map_query(), answer)
+                wait_until(lambda: len(answered) >= ANSWERS)
+            wait_until(lambda: "mapper" not in hub.alive())
+            first = first or usage(asker.pid)
+        with contextlib.suppress(AssertionError):     # a departed peer's socket closes a moment later
+            wait_until(lambda: usage(asker.pid)["files"] <= first["files"])
+        last = usage(asker.pid)
+        assert last["files"] <= first["files"], f"{last['files'] - first['files']} files more than after the first"
+        assert last["rss_mb"] - first["rss_mb"] < 16, f"{last['rss_mb'] - first['rss_mb']} MB more than after the first"
+    finally:
+        out, _ = asker.communicate("\n", timeout=30)
+    assert int(out) >= 6 * ANSWERS
