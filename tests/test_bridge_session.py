@@ -5,7 +5,6 @@ import json
 import queue
 import subprocess
 import sys
-import threading
 
 from bridge import keys
 from bridge.messages import ErrorReport, Observation, Odometry, Status
