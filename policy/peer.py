@@ -118,7 +118,7 @@ class PolicyPeer:
                 self._finish("gave_up", reason="the direction has no SDC to follow")
         elif kind == "map":
             self.latest = message
-        elif kind == "status" and self.parse is not None and restarted_robot(message):
+        elif kind == "status" and self.parse is not None and self.decisions and restarted_robot(message):
             self._finish("gave_up", reason=f"the robot ({message.component}) started again mid-command, "
                                            "its observations from seq 0: send the direction again")
         elif kind == "status" and self.waiting_for == "action_done" and message.event == "action_done":
@@ -206,7 +206,11 @@ class PolicyPeer:
 
 
 def restarted_robot(status: Status) -> bool:
-    """A robot's `started` status (contracts.md, the follow loop step 1): its observations begin at 0."""
+    """A robot's `started` status (contracts.md, the follow loop step 1): its observations begin at 0.
+
+    It ends a command only once the policy has acted in it (a seq to wait for, a pose it moved
+    from): it comes on another link than the parse, so under load it can follow a parse it
+    preceded, and before the first action a start breaks nothing."""
     return status.event == "started" and status.detail.get("observation_seq") == 0
 
 

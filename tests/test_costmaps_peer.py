@@ -44,7 +44,7 @@ def test_policy_peer_plans_a_constrained_clause_on_cost_maps(make_peer):
         wait_until(taken, 10, interval=0.3)
         ended = wait_until(lambda: [s for s in statuses if s.event in ("arrived", "gave_up")
                                     and s.component == "policy"], 180, interval=0.2)
-        assert ended[0].event == "arrived"
+        assert ended[0].event == "arrived", ended[0].detail
         first = costmaps.get(timeout=5)
         assert first.command_id == "ch8" and first.terms == ["base", "mode:quickly", "constraint:right of"]
         assert first.values().shape == (first.ny, first.nx) and first.path

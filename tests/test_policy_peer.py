@@ -132,3 +132,30 @@ def test_peer_asks_the_mapper_queryable_when_the_stream_is_silent(make_peer):
         assert action.command_id == "tiny" and action.landmark == "chair" and action.kind != "stop"
     finally:
         served.close()
+
+
+def test_a_robot_that_starts_before_the_first_decision_does_not_end_the_command(make_peer):
+    """The robot's `started` and the parse come on different links and worker threads, so under
+    load the loop can see the parse first. Before any action the robot's seqs restarting from 0
+    break nothing: the command goes on (a restart after an action still ends it: test_reliability_restarts)."""
+    policy_peer = make_peer("policy")
+    mapper, language, user = make_peer("mapper"), make_peer("language"), make_peer("user")
+    actions, statuses = queue.Queue(), []
+    user.subscribe(keys.policy_action(), lambda k, p: actions.put(Action.from_json(p)))
+    user.subscribe(keys.status(), lambda k, p: statuses.append(Status.from_json(p)))
+    served = serve(policy_peer, policy=Policy(go_to_landmark_model(), similarity=EXACT))
+    try:
+        send_parse(language, served, Parse(command_id="late", text="go to the chair",
+                                           sdcs=[SDC(verb="go", relation="to", landmark="chair")],
+                                           annotations=Annotations(command_id="late")))
+        served.events.put(("status", Status(component="robot-sim", event="started", stamp=0.0,
+                                            detail={"observation_seq": 0})))   # the loop's order under load
+        d = KnownMap({"chair": "right"}).distribution()
+        d.command_id = "late"
+        assert mapper.wait_for_reader(keys.map_distribution(), 10)
+        mapper.put(keys.map_distribution(), d)
+        action = actions.get(timeout=10)
+        assert (action.command_id, action.landmark) == ("late", "chair")
+        assert served.parse.command_id == "late" and not [s for s in statuses if s.event == "gave_up"]
+    finally:
+        served.close()
