@@ -5,6 +5,7 @@ import json
 import queue
 import subprocess
 import sys
+from pathlib import Path
 
 from bridge import keys
 from bridge.messages import ErrorReport, Observation, Odometry, Status
@@ -169,9 +170,15 @@ print(replies, flush=True)
 ANSWERS = 20     # per session: zenoh sets up its shared memory lazily, after the first few
 
 
+def locked_kb(pid: int) -> int:
+    """Memory process `pid` has locked (VmLck): where Zenoh maps another process's shared-memory pool."""
+    status = Path(f"/proc/{pid}/status").read_text().splitlines()
+    return int(next(line for line in status if line.startswith("VmLck:")).split()[1])
+
+
 def test_a_long_lived_peer_keeps_no_file_or_memory_of_peers_that_answered_it_and_left(hub, endpoint):
     """A process that takes replies from sessions of another process that come and go (the policy
-    asking each command's mapper) ends with the files and memory it had after the first."""
+    asking each command's mapper) ends with the files it had after the first, and no locked memory."""
     asker = subprocess.Popen([sys.executable, "-c", ASKER, endpoint, keys.map_query()], stdin=subprocess.PIPE,
                              stdout=subprocess.PIPE, text=True)
     try:
@@ -193,7 +200,7 @@ def test_a_long_lived_peer_keeps_no_file_or_memory_of_peers_that_answered_it_and
             wait_until(lambda: usage(asker.pid)["files"] <= first["files"])
         last = usage(asker.pid)
         assert last["files"] <= first["files"], f"{last['files'] - first['files']} files more than after the first"
-        assert last["rss_mb"] - first["rss_mb"] < 16, f"{last['rss_mb'] - first['rss_mb']} MB more than after the first"
+        assert locked_kb(asker.pid) == 0, "memory locked: a peer's shared-memory pool is still mapped"
     finally:
         out, _ = asker.communicate("\n", timeout=30)
     assert int(out) >= 6 * ANSWERS
