@@ -159,7 +159,10 @@ class MapperService:
         return out
 
     def _report_load(self) -> None:
-        """Say on status when input outruns the filter (rate-limited), and when it has caught up."""
+        """Say on status when input outruns the filter (rate-limited), and when it has caught up.
+        Not once closed: a fold that outlived close's wait must not put on a closing session."""
+        if self.closed:
+            return
         lag, now = self.lag(), time.monotonic()
         overloaded = lag > self.config["load"]["overloaded_after"]
         if overloaded and now - self._last_load_status >= 1.0 or overloaded != self._overloaded:
