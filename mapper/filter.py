@@ -269,7 +269,7 @@ def _apply(proposal: Proposal, track: Track, det_keys, new_regions, obs) -> tupl
         centroid = track.point(key)
         hyps = [n for n in q.of_label(region.label, "region") if n.status == HYPOTHESIZED]
         if hyps:   # the region the language hypothesized is this one (§5.3)
-            node = min(hyps, key=lambda n: np.hypot(*(q.marginal(n.id, 0.0)[0] - centroid)))
+            node = min(hyps, key=lambda n: np.hypot(*(q.mean(n.id) - centroid)))
             node.key, node.anchor, node.offset, node.existence = key, None, None, 1.0
             observed_now.append(node.id)
         else:

@@ -57,7 +57,7 @@ def relation_likelihood(particle: Particle, model: RelationModel, figure: str, g
         label = particle.nodes[figure].label
         others = [n.id for n in particle.of_label(label) if n.id not in (figure, ground)]
         d = np.hypot(*(f_mean - g_mean))
-        closest = all(d <= np.hypot(*(particle.marginal(o, ctx.sigma)[0] - g_mean)) for o in others)
+        closest = all(d <= np.hypot(*(particle.mean(o) - g_mean)) for o in others)
         return 1.0 if closest else ctx.config["nearest_not_closest"]
     rot = frame_rotation(model, g_mean, speaker, particle.extent(ground))
     return model.likelihood(rot, f_mean - g_mean, f_cov + g_cov)
@@ -66,7 +66,7 @@ def relation_likelihood(particle: Particle, model: RelationModel, figure: str, g
 def _nearest_ok(particle: Particle, points: np.ndarray, label: str, ground_at: Optional[np.ndarray],
                 figure_at: Optional[np.ndarray], exclude: set, ctx: Context) -> np.ndarray:
     """For "nearest": the figure must be closer to the ground than every other node of its label."""
-    others = [particle.marginal(n.id, ctx.sigma)[0] for n in particle.of_label(label) if n.id not in exclude]
+    others = [particle.mean(n.id) for n in particle.of_label(label) if n.id not in exclude]
     if not others:
         return np.ones(len(points), dtype=bool)
     others = np.asarray(others)
@@ -80,7 +80,7 @@ def _nearest_ok(particle: Particle, points: np.ndarray, label: str, ground_at: O
 def draw(particle: Particle, kind: str, placement: Placement, model: RelationModel, ctx: Context,
          nearest_label: Optional[str] = None, moving: Optional[str] = None) -> tuple[np.ndarray, np.ndarray]:
     """Candidate offsets from `placement.other` for a new node and which lie in unobserved space."""
-    anchor_mean, _ = particle.marginal(placement.other, ctx.sigma)
+    anchor_mean = particle.mean(placement.other)
     rot = frame_rotation(model, anchor_mean, placement.speaker, particle.extent(placement.other))
     offsets = model.sample(rot, ctx.rng, ctx.config["placement"]["max_tries"])
     if placement.inverse:

@@ -304,7 +304,7 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
     for node in [n for n in particle.nodes.values() if n.key is None and n.id not in matched]:
         if node.id not in particle.nodes:   # pruned earlier in this loop
             continue
-        mean, _ = particle.marginal(node.id, sigma)
+        mean = particle.mean(node.id)
         if node.kind == "object":
             missed = footprint is not None and bool(footprint.contains(mean[None])[0])
             factor = miss_factor(neg["miss_likelihood"], footprint, mean, model) if missed else 1.0

@@ -276,6 +276,17 @@ class Particle:
         mean, cov = self.marginal(node.anchor, sigma)
         return mean + node.offset, cov + sigma ** 2 * np.eye(2)
 
+    def mean(self, node_id: str) -> np.ndarray:
+        """A node's map-frame mean alone, the same sums as `marginal`'s: a reader of positions
+        (misses, placements) does not pay for a covariance (an ISAM2 marginal) it never reads."""
+        if node_id.startswith("X") and node_id not in self.nodes:
+            pose = self.track.pose(int(node_id[1:]))
+            return np.array([pose.x(), pose.y()])
+        node = self.nodes[node_id]
+        if node.key is not None:
+            return self.track.point(node.key)
+        return self.mean(node.anchor) + node.offset
+
     def extent(self, node_id: str) -> Optional[np.ndarray]:
         node = self.nodes.get(node_id)
         if node is None or node.key is None or node.kind != "region":
