@@ -29,7 +29,7 @@ from matplotlib.path import Path as Polygon
 from bridge.detection import DetectorModel
 
 from .footprint import Footprint
-from .particles import HYPOTHESIZED, OBSERVED, Particle, Track, rotation, same_label
+from .particles import HYPOTHESIZED, OBSERVED, Node, Particle, Track, rotation, same_label
 
 NEW = "new"
 FALSE = "false"
@@ -296,25 +296,42 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
     model = model or detector_of(config)
     log_lik = 0.0
     if model.false_rate > 0 and footprint is not None:
-        for node in [n for n in particle.nodes.values() if n.key is not None and n.kind == "object"
-                     and n.key not in detected and n.id not in matched]:
-            mean = particle.track.point(node.key)
-            if footprint.contains(mean[None])[0]:
-                log_lik += math.log(miss_factor(neg["miss_likelihood"], footprint, mean, model))
-    for node in [n for n in particle.nodes.values() if n.key is None and n.id not in matched]:
+        unseen = [n for n in particle.nodes.values() if n.key is not None and n.kind == "object"
+                  and n.key not in detected and n.id not in matched]
+        means = np.array([particle.track.point(n.key) for n in unseen]).reshape(-1, 2)
+        for mean in means[footprint.contains(means)] if len(means) else ():
+            log_lik += math.log(miss_factor(neg["miss_likelihood"], footprint, mean, model))
+    extent = None if region_extent is None else Polygon(region_extent)
+    todo = [n for n in particle.nodes.values() if n.key is None and n.id not in matched]
+    inside = _in_footprint(particle, todo, footprint)
+    for i, node in enumerate(todo):
         if node.id not in particle.nodes:   # pruned earlier in this loop
             continue
-        mean = particle.mean(node.id)
+        if inside is None:                  # a prune re-anchored what hung from it: means again
+            inside = _in_footprint(particle, todo[i:], footprint, offset=i)
         if node.kind == "object":
-            missed = footprint is not None and bool(footprint.contains(mean[None])[0])
+            missed, mean = inside[i]
             factor = miss_factor(neg["miss_likelihood"], footprint, mean, model) if missed else 1.0
         else:
-            missed = (region_extent is not None and not same_label(node.label, region_label)
-                      and Polygon(region_extent).contains_point(mean))
+            missed = (extent is not None and not same_label(node.label, region_label)
+                      and extent.contains_point(particle.mean(node.id)))
             factor = neg["region_miss_likelihood"]
         if missed:
             node.existence *= factor
             log_lik += math.log(factor)
             if node.existence < neg["prune_floor"]:
                 particle.remove(node.id, sigma)
+                inside = None
     return log_lik
+
+
+def _in_footprint(particle: Particle, nodes: list[Node], footprint: Optional[Footprint], offset: int = 0
+                  ) -> dict[int, tuple[bool, np.ndarray]]:
+    """Whether each object node's mean lies in the footprint, and the mean: one footprint test for
+    all of them (the same numbers as one at a time), by the node's index from `offset`."""
+    objects = [(offset + i, particle.mean(n.id)) for i, n in enumerate(nodes) if n.kind == "object"]
+    if not objects:
+        return {}
+    means = np.array([m for _, m in objects])
+    inside = footprint.contains(means) if footprint is not None else np.zeros(len(means), dtype=bool)
+    return {i: (bool(hit), mean) for (i, mean), hit in zip(objects, inside)}
