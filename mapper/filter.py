@@ -57,7 +57,7 @@ def propose(particles: list[Particle], obs, config: dict, rng: np.random.Generat
         if id(p.track) not in per_track:   # what depends on the observed structure only: once per Track
             pose, cov = predict_pose(p.track, motion)
             dets = detections_in_map(pose, cov, motion)
-            observed = [observed_candidates(p.track, z, z_cov, label, gate, model) for label, z, z_cov in dets]
+            observed = observed_candidates(p.track, dets, gate, model)
             cases = region_cases(p.track, pose, obs)
             overlap = overlap_likelihood(p.track, pose, obs, cases, config)
             per_track[id(p.track)] = (pose, dets, observed, cases, overlap)

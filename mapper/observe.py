@@ -118,32 +118,44 @@ def bearing_range_noise(x: float, y: float, sigma) -> gtsam.noiseModel.Base:
     return gtsam.noiseModel.Gaussian.Covariance(jac @ np.diag(np.square(sigma)) @ jac.T)
 
 
-def _densities(means: np.ndarray, covs: np.ndarray, z: np.ndarray, z_cov: np.ndarray, gate: float
-               ) -> list[Optional[float]]:
-    """Gaussian density of a detection at each of n nodes ((n, 2) means, (n, 2, 2) covariances),
-    None outside the Mahalanobis gate. One stacked solve and determinant: the same LAPACK calls
-    per node as one at a time, so the same numbers."""
-    if not len(means):
-        return []
-    s = covs + z_cov
-    d = z - means
+def _gaussian(d: np.ndarray, s: np.ndarray, gate: float) -> list[Optional[float]]:
+    """Gaussian density of offsets `d` (..., 2) under covariances `s` (..., 2, 2), flattened, None
+    outside the Mahalanobis gate. One stacked solve and determinant: the same LAPACK calls per
+    matrix as one at a time, so the same numbers."""
     d2 = np.vecdot(d, np.linalg.solve(s, d[..., None])[..., 0])
     dets = np.linalg.det(s)
     return [math.exp(-0.5 * float(q)) / (2 * math.pi * math.sqrt(float(det))) if q <= gate else None
-            for q, det in zip(d2, dets)]
+            for q, det in zip(d2.ravel(), dets.ravel())]
 
 
-def observed_candidates(track: Track, z: np.ndarray, z_cov: np.ndarray, label: str, gate: float,
-                        model: DetectorModel) -> list[tuple[int, float]]:
-    """(key, density) of the observed objects gating a detection of `label`: shared by a Track's
-    particles. Objects of a label the detector may report as `label` are candidates too, their
-    density times p(`label` reported | their label): a mislabel is a soft association."""
-    out = []
-    for source in model.sources(label):
-        keys, means, covs = track.objects_of(source)
-        p = model.reported(source, label)
-        out += [(key, density * p) for key, density in zip(keys, _densities(means, covs, z, z_cov, gate))
-                if density is not None]
+def _densities(means: np.ndarray, covs: np.ndarray, z: np.ndarray, z_cov: np.ndarray, gate: float
+               ) -> list[Optional[float]]:
+    """The density of one detection at each of n nodes ((n, 2) means, (n, 2, 2) covariances)."""
+    return _gaussian(z - means, covs + z_cov, gate) if len(means) else []
+
+
+def observed_candidates(track: Track, detections: list[tuple], gate: float, model: DetectorModel
+                        ) -> list[list[tuple[int, float]]]:
+    """Per detection (label, z, z_cov), the (key, density) of the observed objects gating it: shared
+    by a Track's particles. Objects of a label the detector may report as `label` are candidates
+    too, their density times p(`label` reported | their label): a mislabel is a soft association.
+    The detections of a label are gated against the objects of each source label in one stack."""
+    out: list[list[tuple[int, float]]] = [[] for _ in detections]
+    by_label: dict[str, list[int]] = {}
+    for j, (label, _, _) in enumerate(detections):
+        by_label.setdefault(label, []).append(j)
+    for label, js in by_label.items():
+        z = np.array([detections[j][1] for j in js])
+        z_cov = np.array([detections[j][2] for j in js])
+        for source in model.sources(label):
+            keys, means, covs = track.objects_of(source)
+            if not keys:
+                continue
+            p, n = model.reported(source, label), len(keys)
+            dens = _gaussian(z[:, None, :] - means[None], covs[None] + z_cov[:, None], gate)
+            for row, j in enumerate(js):
+                out[j] += [(key, density * p) for key, density in zip(keys, dens[row * n:(row + 1) * n])
+                           if density is not None]
     return out
 
 
