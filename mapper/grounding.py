@@ -20,6 +20,7 @@ from typing import Optional
 import numpy as np
 
 from .footprint import ObservedSpace
+from .observe import draw_index
 from .particles import HYPOTHESIZED, Node, Particle, Placement
 from .relations import RelationModel, RelationModels, frame_rotation, normalize
 
@@ -119,7 +120,7 @@ def _new_node(particle: Particle, entity) -> Node:
 def _choose(weights: list[float], priors: list[float], ctx: Context) -> tuple[int, float]:
     """Sample an index ∝ weights; the log of Σ weights / Σ priors is the annotation likelihood."""
     w = np.asarray(weights, dtype=float)
-    index = int(ctx.rng.choice(len(w), p=w / w.sum()))
+    index = draw_index(ctx.rng, w)
     return index, math.log(w.sum() / sum(priors))
 
 

@@ -159,6 +159,18 @@ def observed_candidates(track: Track, detections: list[tuple], gate: float, mode
     return out
 
 
+def draw_index(rng: np.random.Generator, weights: np.ndarray) -> int:
+    """An index drawn in proportion to `weights` (> 0 in sum): the draw `rng.choice(n, p=w / Σw)`
+    makes, one uniform searched in the normalized cumulative sum, so the same index and stream,
+    without its argument checks, which cost more than the draw (made per detection and particle)."""
+    p = weights / weights.sum()
+    cdf = p.cumsum()
+    if not cdf[-1] > 0 or not np.isfinite(cdf[-1]):
+        raise ValueError(f"weights: need a positive finite sum to draw from, got {weights.tolist()}")
+    cdf /= cdf[-1]
+    return int(cdf.searchsorted(rng.random(), side="right"))
+
+
 def associate(particle: Particle, detections: list[tuple], observed: list[list[tuple[int, float]]],
               config: dict, rng: np.random.Generator, model: DetectorModel,
               expected: Optional[list[Expected]] = None) -> tuple[list[Assignment], float]:
@@ -194,7 +206,7 @@ def associate(particle: Particle, detections: list[tuple], observed: list[list[t
             options += [(Assignment(FALSE), false_density)] if false_density > 0 else []
         if options:
             dens = np.array([d for _, d in options])
-            chosen = options[int(rng.choice(len(options), p=dens / dens.sum()))][0]
+            chosen = options[draw_index(rng, dens)][0]
             if chosen.kind in (OBSERVED, HYPOTHESIZED):
                 taken.add(chosen.key if chosen.kind == OBSERVED else chosen.node_id)
             out.append(chosen)
@@ -214,7 +226,7 @@ def _labelled(assignment: Assignment, reported: str, model: DetectorModel, rng: 
     if len(sources) == 1:
         return Assignment(NEW, label=reported)
     p = np.array([model.reported(s, reported) for s in sources])
-    index = int(rng.choice(len(sources), p=p / p.sum()))
+    index = draw_index(rng, p)
     return Assignment(NEW, label=reported if index == 0 else sources[index])
 
 

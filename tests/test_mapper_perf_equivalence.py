@@ -15,6 +15,7 @@ from bridge.messages import Action
 from bridge.sim.worlds import office_floor
 from bridge.sim.robot import SimRobot
 from mapper import Mapper
+from mapper.observe import draw_index
 from mapper.particles import Node
 
 # (known_map, moves) -> digest of the particles after every fold
@@ -83,3 +84,18 @@ def test_seeded_follow_gives_the_pinned_particles(known_map, moves):
     if not known_map:   # a detection found its hypothesis, and misses pruned others
         assert any(n.key is not None for n in hung) and len(hung) < 10 * len(mapper.particles)
     assert hashlib.sha256("\n".join(digests).encode()).hexdigest() == PINNED[(known_map, moves)]
+
+
+def test_draw_makes_the_draws_of_generator_choice():
+    """observe.draw_index stands in for rng.choice(n, p=w / Σw) in association and grounding: the same
+    index and the same stream after it, for weights spanning many magnitudes and with zeros."""
+    ours, numpys, weights = np.random.default_rng(5), np.random.default_rng(5), np.random.default_rng(1)
+    for i in range(5000):
+        n = int(weights.integers(1, 8))
+        w = weights.random(n) ** 3 * 10.0 ** weights.uniform(-30, 5)
+        if i % 7 == 0 and n > 1:
+            w[int(weights.integers(0, n))] = 0.0
+        assert draw_index(ours, w) == int(numpys.choice(n, p=w / w.sum()))
+    assert ours.random() == numpys.random()
+    with pytest.raises(ValueError, match="weights"):
+        draw_index(ours, np.zeros(3))
