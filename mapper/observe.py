@@ -163,10 +163,10 @@ def draw_index(rng: np.random.Generator, weights: np.ndarray) -> int:
     """An index drawn in proportion to `weights` (> 0 in sum): the draw `rng.choice(n, p=w / Σw)`
     makes, one uniform searched in the normalized cumulative sum, so the same index and stream,
     without its argument checks, which cost more than the draw (made per detection and particle)."""
-    p = weights / weights.sum()
-    cdf = p.cumsum()
-    if not cdf[-1] > 0 or not np.isfinite(cdf[-1]):
+    total = weights.sum()
+    if not (total > 0 and np.isfinite(total)):
         raise ValueError(f"weights: need a positive finite sum to draw from, got {weights.tolist()}")
+    cdf = (weights / total).cumsum()
     cdf /= cdf[-1]
     return int(cdf.searchsorted(rng.random(), side="right"))
 
