@@ -17,7 +17,6 @@ from typing import NamedTuple, Optional
 import gtsam
 import numpy as np
 from gtsam.symbol_shorthand import L, R, X
-from scipy.spatial import ConvexHull, QhullError
 
 from . import grounding
 from .footprint import Footprint, ObservedSpace
@@ -71,11 +70,26 @@ def _merge_extent(old: Optional[np.ndarray], new: np.ndarray) -> np.ndarray:
     """A region's extent grows as the robot sees more of it: the convex hull of both."""
     if old is None:
         return new
-    points = np.vstack([old, new])
-    try:
-        return points[ConvexHull(points).vertices]
-    except QhullError:
-        return new
+    hull = _convex_hull(np.vstack([old, new]))
+    return hull if len(hull) >= 3 else new
+
+
+def _convex_hull(points: np.ndarray) -> np.ndarray:
+    """The convex hull's vertices, counter-clockwise (Andrew's monotone chain): Qhull's hull listed
+    from another vertex (a point within round-off of an edge may stay). A region's extent has tens
+    of points, for which Qhull's set-up costs more than the whole chain, once per Track and fold."""
+    ordered = sorted(map(tuple, points.tolist()))
+
+    def half(seq: list) -> list:
+        out: list = []
+        for p in seq:
+            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
+                                     - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])) <= 0:
+                out.pop()
+            out.append(p)
+        return out[:-1]
+
+    return np.array(half(ordered) + half(ordered[::-1]), dtype=float).reshape(-1, 2)
 
 
 def _solve(track: Track, proposal: Proposal, obs, motion: Motion, config: dict, hand_over: bool

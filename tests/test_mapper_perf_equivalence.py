@@ -2,8 +2,11 @@
 office floor (regions, places, occluders, keyframes, association with observed and
 hypothesized nodes, negative information, resampling; thesis §5.2-5.4) ends in the same
 particles as the filter before them. The digest was recorded from the unoptimized filter
-(commit 5aa06f1). It reads the particles, not the wire view, and hangs the hypotheses itself
-rather than grounding language, so it pins the observation fold alone."""
+(commit 5aa06f1), and again when region extents were first merged by a monotone chain instead
+of Qhull: the same hull, its vertices listed from another start (test_region_hulls_are_qhulls_hulls;
+over world and mapper seeds 0-5 of this follow, ESS, nodes, landmark and pose errors came out the
+same to the last digit). It reads the particles, not the wire view, and hangs the hypotheses
+itself rather than grounding language, so it pins the observation fold alone."""
 
 import hashlib
 import json
@@ -19,8 +22,8 @@ from mapper.observe import draw_index
 from mapper.particles import Node
 
 # (known_map, moves) -> digest of the particles after every fold
-PINNED = {(False, 4): "a14a5ecb12438ff82b0736d16b0ecffda840216f459f01243407e61bd2821fac",
-          (True, 1): "5ba00ad522ef8e4b83295ed70ea484722e90e1243da55e62d4b7a27fbb4a6350"}
+PINNED = {(False, 4): "b834baf58aa30c2bcc0967d0f9c63e4566e651a703151ede1d13d33d3e1b754b",
+          (True, 1): "83946f0e4c97755f24e1eff491b2b205a56a7f4b1960306b093fa3f94988acf5"}
 
 
 def canonical(mapper) -> str:
@@ -99,3 +102,25 @@ def test_draw_makes_the_draws_of_generator_choice():
     assert ours.random() == numpys.random()
     with pytest.raises(ValueError, match="weights"):
         draw_index(ours, np.zeros(3))
+
+
+def test_region_hulls_are_qhulls_hulls():
+    """filter._convex_hull merges region extents: Qhull's hull, counter-clockwise, for point sets
+    of a region's size. Every Qhull vertex is one of ours, in the same cyclic order, and the area is
+    the same; a point within round-off of an edge may be kept where Qhull's tolerance drops it."""
+    from scipy.spatial import ConvexHull
+    from mapper.filter import _convex_hull
+
+    def area(p):
+        return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+
+    rng = np.random.default_rng(2)
+    for i in range(500):
+        points = rng.normal(size=(int(rng.integers(3, 30)), 2)) * rng.uniform(0.5, 20)
+        if i % 5 == 0:   # points along a side, and a repeated corner
+            points = np.vstack([points, np.linspace(points[0], points[1], 4), points[:1]])
+        ours, qhull = _convex_hull(points), points[ConvexHull(points).vertices]
+        at = [next(j for j in range(len(ours)) if np.array_equal(ours[j], q)) for q in qhull]
+        turns = np.diff(at + at[:1]) % len(ours)
+        assert np.all(turns > 0) and turns.sum() == len(ours)       # one lap, in Qhull's order
+        assert area(ours) > 0 and abs(area(ours) - area(qhull)) <= 1e-9 * area(qhull)
