@@ -17,7 +17,6 @@ from typing import NamedTuple, Optional
 import gtsam
 import numpy as np
 from gtsam.symbol_shorthand import L, R, X
-from scipy.spatial import ConvexHull, QhullError
 
 from . import grounding
 from .footprint import Footprint, ObservedSpace
@@ -57,7 +56,7 @@ def propose(particles: list[Particle], obs, config: dict, rng: np.random.Generat
         if id(p.track) not in per_track:   # what depends on the observed structure only: once per Track
             pose, cov = predict_pose(p.track, motion)
             dets = detections_in_map(pose, cov, motion)
-            observed = [observed_candidates(p.track, z, z_cov, label, gate, model) for label, z, z_cov in dets]
+            observed = observed_candidates(p.track, dets, gate, model)
             cases = region_cases(p.track, pose, obs)
             overlap = overlap_likelihood(p.track, pose, obs, cases, config)
             per_track[id(p.track)] = (pose, dets, observed, cases, overlap)
@@ -71,11 +70,26 @@ def _merge_extent(old: Optional[np.ndarray], new: np.ndarray) -> np.ndarray:
     """A region's extent grows as the robot sees more of it: the convex hull of both."""
     if old is None:
         return new
-    points = np.vstack([old, new])
-    try:
-        return points[ConvexHull(points).vertices]
-    except QhullError:
-        return new
+    hull = _convex_hull(np.vstack([old, new]))
+    return hull if len(hull) >= 3 else new
+
+
+def _convex_hull(points: np.ndarray) -> np.ndarray:
+    """The convex hull's vertices, counter-clockwise (Andrew's monotone chain): Qhull's hull listed
+    from another vertex (a point within round-off of an edge may stay). A region's extent has tens
+    of points, for which Qhull's set-up costs more than the whole chain, once per Track and fold."""
+    ordered = sorted(map(tuple, points.tolist()))
+
+    def half(seq: list) -> list:
+        out: list = []
+        for p in seq:
+            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
+                                     - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])) <= 0:
+                out.pop()
+            out.append(p)
+        return out[:-1]
+
+    return np.array(half(ordered) + half(ordered[::-1]), dtype=float).reshape(-1, 2)
 
 
 def _solve(track: Track, proposal: Proposal, obs, motion: Motion, config: dict, hand_over: bool
@@ -269,7 +283,7 @@ def _apply(proposal: Proposal, track: Track, det_keys, new_regions, obs) -> tupl
         centroid = track.point(key)
         hyps = [n for n in q.of_label(region.label, "region") if n.status == HYPOTHESIZED]
         if hyps:   # the region the language hypothesized is this one (§5.3)
-            node = min(hyps, key=lambda n: np.hypot(*(q.marginal(n.id, 0.0)[0] - centroid)))
+            node = min(hyps, key=lambda n: np.hypot(*(q.mean(n.id) - centroid)))
             node.key, node.anchor, node.offset, node.existence = key, None, None, 1.0
             observed_now.append(node.id)
         else:

@@ -29,7 +29,7 @@ from matplotlib.path import Path as Polygon
 from bridge.detection import DetectorModel
 
 from .footprint import Footprint
-from .particles import HYPOTHESIZED, OBSERVED, Particle, Track, rotation, same_label
+from .particles import HYPOTHESIZED, OBSERVED, Node, Particle, Track, rotation, same_label
 
 NEW = "new"
 FALSE = "false"
@@ -118,33 +118,57 @@ def bearing_range_noise(x: float, y: float, sigma) -> gtsam.noiseModel.Base:
     return gtsam.noiseModel.Gaussian.Covariance(jac @ np.diag(np.square(sigma)) @ jac.T)
 
 
-def _densities(means: np.ndarray, covs: np.ndarray, z: np.ndarray, z_cov: np.ndarray, gate: float
-               ) -> list[Optional[float]]:
-    """Gaussian density of a detection at each of n nodes ((n, 2) means, (n, 2, 2) covariances),
-    None outside the Mahalanobis gate. One stacked solve and determinant: the same LAPACK calls
-    per node as one at a time, so the same numbers."""
-    if not len(means):
-        return []
-    s = covs + z_cov
-    d = z - means
+def _gaussian(d: np.ndarray, s: np.ndarray, gate: float) -> list[Optional[float]]:
+    """Gaussian density of offsets `d` (..., 2) under covariances `s` (..., 2, 2), flattened, None
+    outside the Mahalanobis gate. One stacked solve and determinant: the same LAPACK calls per
+    matrix as one at a time, so the same numbers."""
     d2 = np.vecdot(d, np.linalg.solve(s, d[..., None])[..., 0])
     dets = np.linalg.det(s)
     return [math.exp(-0.5 * float(q)) / (2 * math.pi * math.sqrt(float(det))) if q <= gate else None
-            for q, det in zip(d2, dets)]
+            for q, det in zip(d2.ravel(), dets.ravel())]
 
 
-def observed_candidates(track: Track, z: np.ndarray, z_cov: np.ndarray, label: str, gate: float,
-                        model: DetectorModel) -> list[tuple[int, float]]:
-    """(key, density) of the observed objects gating a detection of `label`: shared by a Track's
-    particles. Objects of a label the detector may report as `label` are candidates too, their
-    density times p(`label` reported | their label): a mislabel is a soft association."""
-    out = []
-    for source in model.sources(label):
-        keys, means, covs = track.objects_of(source)
-        p = model.reported(source, label)
-        out += [(key, density * p) for key, density in zip(keys, _densities(means, covs, z, z_cov, gate))
-                if density is not None]
+def _densities(means: np.ndarray, covs: np.ndarray, z: np.ndarray, z_cov: np.ndarray, gate: float
+               ) -> list[Optional[float]]:
+    """The density of one detection at each of n nodes ((n, 2) means, (n, 2, 2) covariances)."""
+    return _gaussian(z - means, covs + z_cov, gate) if len(means) else []
+
+
+def observed_candidates(track: Track, detections: list[tuple], gate: float, model: DetectorModel
+                        ) -> list[list[tuple[int, float]]]:
+    """Per detection (label, z, z_cov), the (key, density) of the observed objects gating it: shared
+    by a Track's particles. Objects of a label the detector may report as `label` are candidates
+    too, their density times p(`label` reported | their label): a mislabel is a soft association.
+    The detections of a label are gated against the objects of each source label in one stack."""
+    out: list[list[tuple[int, float]]] = [[] for _ in detections]
+    by_label: dict[str, list[int]] = {}
+    for j, (label, _, _) in enumerate(detections):
+        by_label.setdefault(label, []).append(j)
+    for label, js in by_label.items():
+        z = np.array([detections[j][1] for j in js])
+        z_cov = np.array([detections[j][2] for j in js])
+        for source in model.sources(label):
+            keys, means, covs = track.objects_of(source)
+            if not keys:
+                continue
+            p, n = model.reported(source, label), len(keys)
+            dens = _gaussian(z[:, None, :] - means[None], covs[None] + z_cov[:, None], gate)
+            for row, j in enumerate(js):
+                out[j] += [(key, density * p) for key, density in zip(keys, dens[row * n:(row + 1) * n])
+                           if density is not None]
     return out
+
+
+def draw_index(rng: np.random.Generator, weights: np.ndarray) -> int:
+    """An index drawn in proportion to `weights` (> 0 in sum): the draw `rng.choice(n, p=w / Σw)`
+    makes, one uniform searched in the normalized cumulative sum, so the same index and stream,
+    without its argument checks, which cost more than the draw (made per detection and particle)."""
+    total = weights.sum()
+    if not (total > 0 and np.isfinite(total)):
+        raise ValueError(f"weights: need a positive finite sum to draw from, got {weights.tolist()}")
+    cdf = (weights / total).cumsum()
+    cdf /= cdf[-1]
+    return int(cdf.searchsorted(rng.random(), side="right"))
 
 
 def associate(particle: Particle, detections: list[tuple], observed: list[list[tuple[int, float]]],
@@ -182,7 +206,7 @@ def associate(particle: Particle, detections: list[tuple], observed: list[list[t
             options += [(Assignment(FALSE), false_density)] if false_density > 0 else []
         if options:
             dens = np.array([d for _, d in options])
-            chosen = options[int(rng.choice(len(options), p=dens / dens.sum()))][0]
+            chosen = options[draw_index(rng, dens)][0]
             if chosen.kind in (OBSERVED, HYPOTHESIZED):
                 taken.add(chosen.key if chosen.kind == OBSERVED else chosen.node_id)
             out.append(chosen)
@@ -202,7 +226,7 @@ def _labelled(assignment: Assignment, reported: str, model: DetectorModel, rng: 
     if len(sources) == 1:
         return Assignment(NEW, label=reported)
     p = np.array([model.reported(s, reported) for s in sources])
-    index = int(rng.choice(len(sources), p=p / p.sum()))
+    index = draw_index(rng, p)
     return Assignment(NEW, label=reported if index == 0 else sources[index])
 
 
@@ -296,25 +320,42 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
     model = model or detector_of(config)
     log_lik = 0.0
     if model.false_rate > 0 and footprint is not None:
-        for node in [n for n in particle.nodes.values() if n.key is not None and n.kind == "object"
-                     and n.key not in detected and n.id not in matched]:
-            mean = particle.track.point(node.key)
-            if footprint.contains(mean[None])[0]:
-                log_lik += math.log(miss_factor(neg["miss_likelihood"], footprint, mean, model))
-    for node in [n for n in particle.nodes.values() if n.key is None and n.id not in matched]:
+        unseen = [n for n in particle.nodes.values() if n.key is not None and n.kind == "object"
+                  and n.key not in detected and n.id not in matched]
+        means = np.array([particle.track.point(n.key) for n in unseen]).reshape(-1, 2)
+        for mean in means[footprint.contains(means)] if len(means) else ():
+            log_lik += math.log(miss_factor(neg["miss_likelihood"], footprint, mean, model))
+    extent = None if region_extent is None else Polygon(region_extent)
+    todo = [n for n in particle.nodes.values() if n.key is None and n.id not in matched]
+    inside = _in_footprint(particle, todo, footprint)
+    for i, node in enumerate(todo):
         if node.id not in particle.nodes:   # pruned earlier in this loop
             continue
-        mean, _ = particle.marginal(node.id, sigma)
+        if inside is None:                  # a prune re-anchored what hung from it: means again
+            inside = _in_footprint(particle, todo[i:], footprint, offset=i)
         if node.kind == "object":
-            missed = footprint is not None and bool(footprint.contains(mean[None])[0])
+            missed, mean = inside[i]
             factor = miss_factor(neg["miss_likelihood"], footprint, mean, model) if missed else 1.0
         else:
-            missed = (region_extent is not None and not same_label(node.label, region_label)
-                      and Polygon(region_extent).contains_point(mean))
+            missed = (extent is not None and not same_label(node.label, region_label)
+                      and extent.contains_point(particle.mean(node.id)))
             factor = neg["region_miss_likelihood"]
         if missed:
             node.existence *= factor
             log_lik += math.log(factor)
             if node.existence < neg["prune_floor"]:
                 particle.remove(node.id, sigma)
+                inside = None
     return log_lik
+
+
+def _in_footprint(particle: Particle, nodes: list[Node], footprint: Optional[Footprint], offset: int = 0
+                  ) -> dict[int, tuple[bool, np.ndarray]]:
+    """Whether each object node's mean lies in the footprint, and the mean: one footprint test for
+    all of them (the same numbers as one at a time), by the node's index from `offset`."""
+    objects = [(offset + i, particle.mean(n.id)) for i, n in enumerate(nodes) if n.kind == "object"]
+    if not objects:
+        return {}
+    means = np.array([m for _, m in objects])
+    inside = footprint.contains(means) if footprint is not None else np.zeros(len(means), dtype=bool)
+    return {i: (bool(hit), mean) for (i, mean), hit in zip(objects, inside)}
