@@ -71,6 +71,16 @@ def policy_decision(robot: str = DEFAULT_ROBOT) -> str:
     return _key(robot, "policy", "decision")
 
 
+def question(robot: str = DEFAULT_ROBOT) -> str:
+    """The policy's clarifying questions (langmap.question/1)."""
+    return _key(robot, "question")
+
+
+def answer(robot: str = DEFAULT_ROBOT) -> str:
+    """A person's (or the oracle's) answers to them (langmap.answer/1), read by the policy peer."""
+    return _key(robot, "answer")
+
+
 def status(robot: str = DEFAULT_ROBOT) -> str:
     return _key(robot, "status")
 

@@ -740,6 +740,63 @@ class CostMap(Message):
                    goal=None if goal is None else (float(goal[0]), float(goal[1])))
 
 
+# ---------------------------------------------------------------- dialogue
+
+MAX_OPTIONS = 8            # a person weighs a handful of alternatives, not a list
+MAX_QUESTION_CHARS = 500
+
+
+@dataclass
+class QuestionOption:
+    """One alternative a question offers: a short `label`, a `description` generated from the map,
+    the map nodes it stands for, and where it is (map frame; None for one not seen yet)."""
+
+    label: str
+    description: str
+    node_ids: list[Ident] = field(default_factory=list)
+    at: Optional[Point] = None
+
+    def validate(self) -> None:
+        _need(bool(self.label.strip()), "label", "must not be empty")
+        _need(bool(self.description.strip()), "description", "must not be empty")
+        if self.at is not None:
+            _coordinates(self.at, "at")
+
+
+@dataclass
+class Question(Message):
+    """The policy asks instead of moving when the words do not decide what a clause's landmark is."""
+
+    SCHEMA = "langmap.question/1"
+    command_id: Ident
+    question_id: Ident
+    text: str
+    options: list[QuestionOption]
+    sdc_index: int = 0
+
+    def validate(self) -> None:
+        _need(bool(self.text.strip()), "text", "must not be empty")
+        _need(len(self.text) <= MAX_QUESTION_CHARS, "text", f"at most {MAX_QUESTION_CHARS} characters")
+        _need(2 <= len(self.options) <= MAX_OPTIONS, "options", f"must offer 2 to {MAX_OPTIONS} alternatives")
+        _need(self.sdc_index >= 0, "sdc_index", "must not be negative")
+
+
+@dataclass
+class Answer(Message):
+    """A person's reply to a question, in their words; `command_id` may be left out (the question
+    names it)."""
+
+    SCHEMA = "langmap.answer/1"
+    question_id: Ident
+    text: str
+    command_id: Optional[Ident] = None
+
+    def validate(self) -> None:
+        _need(bool(self.text.strip()), "text", "must not be empty")
+        _need(len(self.text) <= MAX_DIRECTION_CHARS, "text",
+              f"is {len(self.text)} characters, more than the {MAX_DIRECTION_CHARS} allowed")
+
+
 # ---------------------------------------------------------------- status and errors
 
 @dataclass
