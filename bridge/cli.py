@@ -28,6 +28,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "soak": ("policy.experiments.soak", "20,000 observations into a 100-particle mapper, or --system: "
                                         "the whole loop for --commands directions; latency and memory"),
     "fleet": ("policy.experiments.fleet", "N robots following directions at once through one router: latency, success"),
+    "dialogue": ("policy.experiments.dialogue", "questions when the words do not decide: Table 7.4 rows with the "
+                                                "oracle answering, nobody answering, and without dialogue"),
     "loop": ("policy.experiments.loop", "per-stage timing of the decision loop against its floors"),
     "startup": ("policy.experiments.startup", "whole-process start-up of parse, say and demo (median of runs)"),
 }

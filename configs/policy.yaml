@@ -27,3 +27,13 @@ peer:
   map_timeout: 5.0        # s without a matching distribution before a "waiting" status
   give_up_after: 60.0     # s of one wait (for a map, a move, an observation) before the command is given up
   top_alternatives: 3     # alternatives (with costs) in each decision status
+questions:                # asking when the words do not decide what a clause's landmark is (policy/questions.py)
+  ask: false              # the policy peer asks only when told to (`langmap policy --ask`): nobody may be there to answer
+  price_m: 0.1            # m of travel a question is worth to the person asked: ask only when the answer saves more
+  max_share: 0.95         # ask only when no alternative holds more of the particle mass than this
+  min_share: 0.1          # an alternative with less mass is not offered
+  same_object_m: 1.0      # m; observed nodes of different particles this close are one object
+  label_match: 0.7        # language.relatedness from which a node's label is the clause's landmark
+  near_m: 3.0             # m; a landmark this near an option describes it ("the one near the cone")
+  answer_match: 0.5       # share of an answer's telling words an option must hold to be the one picked
+  wait_s: 20.0            # s the policy peer waits for an answer before carrying on with its best guess

@@ -18,11 +18,13 @@ from dataclasses import dataclass, replace
 from typing import Optional, Union
 
 from bridge.sim import detector
+from bridge.sim.answering import Oracle
 from bridge.sim.config import load_config as sim_config
 from bridge.sim.worlds import hydrant_cone, office_kitchen
 from bridge.sim.worlds.hydrant_cone import COMMANDS
 
 from ..decision import Policy
+from ..questions import Dialogue
 from ..learning import rollouts
 from ..learning.progress import Progress, quiet_argument, wanted
 from ..learning.rollouts import Workers
@@ -116,6 +118,7 @@ class Trial:
     max_steps: Optional[int] = None  # None: configs/policy.yaml
     faults: tuple = ()               # the simulated detector's faults, (field, value) pairs (sensor.noise.faults)
     detector_model: bool = True      # the mapper expects those faults (False: it assumes a perfect detector)
+    dialogue: Optional[str] = None   # the policy may ask (policy/questions.py): "oracle" answers, "silent" nobody
 
 
 def make_world(trial: Trial):
@@ -158,7 +161,8 @@ def run_trial(trial: Trial) -> Result:
     try:
         run = run_episode(world, trial.text, _policy(trial.model), mapper_config, seed=trial.run_seed,
                           known_map=trial.known_map, language_prior=trial.language_prior,
-                          max_steps=trial.max_steps)
+                          max_steps=trial.max_steps, dialogue=Dialogue() if trial.dialogue else None,
+                          oracle=Oracle(world) if trial.dialogue == "oracle" else None)
     except Exception as exc:  # noqa: BLE001 - reported per run, see the docstring
         return Crash(f"{world.name} run seed {trial.run_seed}{' known map' if trial.known_map else ''}",
                      f"{type(exc).__name__}: {exc}")

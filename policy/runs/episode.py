@@ -16,18 +16,21 @@ import time
 from typing import Callable, Optional
 
 import language
-from bridge.messages import MapDistribution, Parse
+from bridge.messages import Answer, MapDistribution, Parse, Question
 from bridge.schema import WireError
 from bridge.sim.robot import SimRobot
 from mapper import Mapper
 
 from ..decision import Decision, Policy
+from ..questions import Dialogue
 from ..settings import settings
 from .record import Run, Step
 
 Pose = tuple[float, float, float]
 # observer(decision, distribution, sdc_index, robot) → index of the candidate to execute instead, or None
 Observer = Callable[[Decision, MapDistribution, int, object], Optional[int]]
+# oracle(question) → the answer's text, or None when nobody answers
+Oracle = Callable[[Question], Optional[str]]
 _RUNS = itertools.count()
 
 
@@ -39,12 +42,15 @@ def with_start(world, pose: Pose):
 def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int = 0, known_map: bool = False,
                 language_prior: bool = True, max_steps: Optional[int] = None, *, noise: bool = True,
                 parse: Optional[Parse] = None, sdc_range: Optional[tuple[int, int]] = None,
-                observer: Optional[Observer] = None) -> Run:
+                observer: Optional[Observer] = None, dialogue: Optional[Dialogue] = None,
+                oracle: Optional[Oracle] = None) -> Run:
     """Follow `text` through `world` from its start pose; see the module docstring.
 
     `parse` skips the language step (training reuses one parse per direction); `sdc_range`
     follows only SDCs [first, last) (training solves SDCs from their own starts, §4.5.1);
     `observer` sees every decision and may substitute the action executed (DAgger's expert).
+    With a `dialogue` the policy may ask before a decision (policy/questions.py); `oracle` answers
+    at once in place of the wire's wait, or nobody does when it is None or returns None.
     The run is unscored: `record.score_against` relates it to the goal its caller means.
     Steps keep their distribution at the first, each stop and the last decision.
     """
@@ -54,6 +60,8 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     max_steps = int(max_steps or settings("episode")["max_steps"])
     first, last = sdc_range or (0, len(parse.sdcs))
     policy.reset()
+    if dialogue is not None:
+        dialogue.reset(command_id)
     mapper = Mapper(mapper_config, seed=seed)
     mapper.config["language_prior"] = bool(language_prior)   # without it annotations only set command_id
     robot = SimRobot(world, seed=seed, noise=noise, known_map=known_map)
@@ -77,6 +85,8 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
         if distribution.places.visited is None:
             run.rejected.append("the mapper has no current place to decide from")
             break
+        if dialogue is not None:
+            distribution = consult(dialogue, parse, k, distribution, oracle, run)
         decision = policy.evaluate(parse.sdcs, k, distribution)
         if observer is not None:
             override = observer(decision, distribution, k, robot)
@@ -101,3 +111,23 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     run.end_pose, run.distance = tuple(robot.pose), float(robot.distance)
     run.wall_time = time.monotonic() - started
     return run
+
+
+def consult(dialogue: Dialogue, parse: Parse, k: int, distribution: MapDistribution, oracle: Optional[Oracle],
+            run: Run) -> MapDistribution:
+    """Ask if the dialogue would, take the oracle's answer (or none), and return the distribution
+    the policy decides clause `k` on: the in-process twin of the policy peer's question and wait."""
+    question = dialogue.consider(parse, k, distribution)
+    if question is not None:
+        run.questions.append(question)
+        reply = oracle(question) if oracle is not None else None
+        picked = None
+        if reply is not None:
+            try:
+                picked = dialogue.answer(Answer(question.question_id, reply, parse.command_id)).label
+            except WireError as exc:
+                run.rejected.append(f"answer to {question.question_id}: {exc}")
+        if picked is None:
+            dialogue.expire()
+        run.answers.append(picked)
+    return dialogue.view(distribution, k)

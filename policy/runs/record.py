@@ -58,6 +58,8 @@ class Run:
     success_radius: float = SUCCESS_RADIUS_M  # how near the goal point a stop counts as reaching it
     # inputs refused and skipped: by the mapper in process, undecodable messages on the wire
     rejected: list[str] = field(default_factory=list)
+    questions: list = field(default_factory=list)   # the policy's questions (langmap.question/1), in order
+    answers: list = field(default_factory=list)     # the option each one's answer picked (label), None unanswered
 
     @property
     def decisions(self) -> int:
