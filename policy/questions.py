@@ -269,8 +269,7 @@ class Dialogue:
         """The distribution the policy decides clause `sdc_index` on: as it is, or, once an answer
         grounded the clause, conditioned on it. An observed object chosen is the clause's only
         landmark: every other node of its label goes. "Not seen yet" chosen: the objects ruled out
-        go, and the particles left with no node of the label lose their weight to those that still
-        hypothesize one (unless none does)."""
+        go, and a particle left with no node of the label hypothesizes it beyond the frontier."""
         grounded = self.grounded.get(sdc_index)
         if grounded is None:
             return distribution
@@ -291,10 +290,27 @@ class Dialogue:
 
         particles = [dataclasses.replace(p, nodes=[n for n in p.nodes if kept(n)]) for p in distribution.particles]
         if chosen is None:
-            holding = [any(n.kind == "object" and matches(n.label) for n in p.nodes) for p in particles]
-            total = sum(p.weight for p, h in zip(particles, holding) if h)
-            if total > 0:
-                particles = [dataclasses.replace(p, weight=p.weight / total if h else 0.0)
-                             for p, h in zip(particles, holding)]
-        ess = 1.0 / sum(p.weight ** 2 for p in particles)
-        return dataclasses.replace(distribution, particles=particles, ess=min(ess, float(len(particles))))
+            particles = beyond_frontier(particles, distribution, grounded.label, matches)
+        return dataclasses.replace(distribution, particles=particles)
+
+
+def beyond_frontier(particles: list, distribution: MapDistribution, label: str, matches: Callable[[str], bool]) -> list:
+    """Each particle with no node of `label` gets one hypothesized at a frontier place (where the
+    unobserved begins), the nearest frontiers to the robot shared out in turn: "one not seen yet"
+    said as a map. Particles are returned as they are when there is no frontier left."""
+    robot = np.array([distribution.robot.x, distribution.robot.y])
+    frontiers = sorted((p for p in distribution.places.nodes if p.frontier),
+                       key=lambda p: float(np.hypot(p.x - robot[0], p.y - robot[1])))
+    if not frontiers:
+        return particles
+    out, k = [], 0
+    for particle in particles:
+        if any(n.kind == "object" and matches(n.label) for n in particle.nodes):
+            out.append(particle)
+            continue
+        place = frontiers[k % len(frontiers)]
+        k += 1
+        guess = MapNode(id="unseen", kind="object", label=label, status="hypothesized", mean=(place.x, place.y),
+                        cov=((1.0, 0.0), (0.0, 1.0)))
+        out.append(dataclasses.replace(particle, nodes=particle.nodes + [guess]))
+    return out
