@@ -40,6 +40,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "language": ("language.peer", "run the language peer: directions → SDCs and annotations"),
     "policy": ("policy.peer", "run the belief-space policy peer"),
     "robot-sim": ("bridge.sim.peer", "run a simulated robot in a world file"),
+    "oracle": ("bridge.sim.oracle", "answer the policy's questions from a world file's goal (a simulated person)"),
     "router": ("bridge.router", "run a Zenoh router a fleet of robots connects through, each confined to its keys"),
     "say": ("bridge.client", "send a direction to the robot (a Zenoh put on its command key)"),
     "watch": ("bridge.client", "print the map-distribution stream, one line per update"),

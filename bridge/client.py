@@ -15,7 +15,7 @@ import uuid
 from collections import defaultdict
 
 from . import keys
-from .messages import Command, MapDistribution, Parse
+from .messages import Answer, Command, MapDistribution, Parse
 from .schema import WireError
 from .session import Peer
 
@@ -24,6 +24,9 @@ def configure(parser, command: str) -> None:
     if command == "say":
         parser.add_argument("text", help='the direction, e.g. "go to the hydrant behind the cone"')
         parser.add_argument("--id", default=None, help="command id (default: a fresh uuid)")
+        parser.add_argument("--answer", default=None, metavar="QID",
+                            help="send the text as the answer to the policy's question QID (langmap.answer/1 "
+                                 "on the answer key) instead of as a direction")
         parser.add_argument("--wait", type=float, default=5.0,
                             help="seconds to wait for a reader of the command key (default %(default)s)")
     elif command == "watch":
@@ -46,17 +49,26 @@ def _client(args) -> Peer:
 
 def say(args) -> int:
     try:
-        command = Command.from_dict({"schema": Command.SCHEMA, "text": args.text, "id": args.id or uuid.uuid4().hex[:12]})
+        if args.answer is not None:
+            message = Answer.from_dict({"schema": Answer.SCHEMA, "question_id": args.answer, "text": args.text,
+                                        "command_id": args.id})
+        else:
+            message = Command.from_dict({"schema": Command.SCHEMA, "text": args.text,
+                                         "id": args.id or uuid.uuid4().hex[:12]})
     except WireError as exc:
         print(f"langmap say: {exc}", file=sys.stderr)
         return 2
-    key = keys.command(args.robot)
+    key, reader = ((keys.answer(args.robot), "policy peer (langmap policy --ask)") if args.answer is not None
+                   else (keys.command(args.robot), "language peer"))
     with _client(args) as peer:
-        if not peer.put_when_read(key, command, args.wait):
+        if not peer.put_when_read(key, message, args.wait):
             print(f"langmap say: nobody reads {key} within {args.wait:g} s "
-                  f"(is the language peer running? try --connect)", file=sys.stderr)
+                  f"(is the {reader} running? try --connect)", file=sys.stderr)
             return 1
-    print(f"sent command {command.id} to {keys.command(args.robot)}: {command.text}")
+    if args.answer is not None:
+        print(f"sent the answer to question {message.question_id} to {key}: {message.text}")
+    else:
+        print(f"sent command {message.id} to {key}: {message.text}")
     return 0
 
 

@@ -12,5 +12,7 @@ writers:
   map/compact: [mapper]
   policy/action: [policy]
   policy/costmap: [policy]
+  question: [policy]
+  answer: [operator, follow]             # a person (langmap say --answer) or the simulated one (langmap oracle)
   status: [operator, follow, language, mapper, policy, robot]
   errors: [language, mapper, policy, robot]

@@ -19,12 +19,13 @@ import time
 from typing import Optional
 
 from bridge import keys
-from bridge.messages import MapDistribution, Parse, Status
+from bridge.messages import Answer, MapDistribution, Parse, Question, Status
 from bridge.schema import MAX_INT, WireError
 from bridge.session import Peer, StopSignal
 
 from .costmaps.clauses import ConstrainedClauses
 from .decision import Policy
+from .questions import Dialogue
 from .settings import settings
 
 log = logging.getLogger(__name__)
@@ -33,18 +34,20 @@ log = logging.getLogger(__name__)
 class PolicyPeer:
     """The follow loop's policy side, running on its own thread until `close()`."""
 
-    def __init__(self, peer: Peer, policy: Policy, max_steps: Optional[int] = None, config: Optional[dict] = None):
+    def __init__(self, peer: Peer, policy: Policy, max_steps: Optional[int] = None, config: Optional[dict] = None,
+                 dialogue: Optional[Dialogue] = None):
         self.peer = peer
         self.policy = policy
         self.config = config or settings("peer")
         self.max_steps = int(max_steps or settings("episode")["max_steps"])
         self.clauses = ConstrainedClauses()        # clauses with a mode or path constraints (thesis Ch. 8)
+        self.dialogue = dialogue                   # None: the policy never asks (policy/questions.py)
         self.events: queue.Queue = queue.Queue()
         self.parse: Optional[Parse] = None
         self.latest: Optional[MapDistribution] = None
         self.sdc = 0
         self.decisions = 0
-        self.waiting_for: Optional[str] = None     # "map" | "action_done" | "observation"
+        self.waiting_for: Optional[str] = None     # "map" | "action_done" | "observation" | "answer"
         self.need_seq = -1
         self.since = time.monotonic()          # of the last wait or "waiting" status
         self.stalled_since = self.since        # of the current wait
@@ -55,6 +58,7 @@ class PolicyPeer:
         peer.subscribe(keys.map_compact(robot), self._on_compact)
         peer.subscribe(keys.map_distribution(robot), self._on_v1)
         peer.subscribe(keys.status(robot), lambda k, p: self.events.put(("status", Status.from_json(p))))
+        peer.subscribe(keys.answer(robot), lambda k, p: self.events.put(("answer", Answer.from_json(p))))
         self._thread = threading.Thread(target=self._loop, name="policy-loop", daemon=True)
         self._thread.start()
 
@@ -78,9 +82,9 @@ class PolicyPeer:
         while not self._stop.is_set():
             timeout = float(self.config["map_timeout"])
             try:
-                kind, message = self.events.get(timeout=0.1)
+                kind, message = ("unanswered", None) if self._answer_overdue() else self.events.get(timeout=0.1)
             except queue.Empty:
-                if self.waiting_for and time.monotonic() - self.since > timeout:
+                if self.waiting_for not in (None, "answer") and time.monotonic() - self.since > timeout:
                     self._report_waiting(timeout)
                 continue
             try:
@@ -98,7 +102,8 @@ class PolicyPeer:
 
     def _key_of(self, kind: str) -> str:
         robot = self.peer.robot
-        return {"parse": keys.language_parse(robot), "map": keys.map_compact(robot), "status": keys.status(robot)}[kind]
+        return {"parse": keys.language_parse(robot), "map": keys.map_compact(robot), "status": keys.status(robot),
+                "answer": keys.answer(robot)}[kind]
 
     def _handle(self, kind: str, message) -> None:
         if kind == "parse":
@@ -107,6 +112,8 @@ class PolicyPeer:
             self.parse, self.sdc, self.decisions = message, 0, 0
             self.policy.reset()
             self.clauses.reset()
+            if self.dialogue is not None:
+                self.dialogue.reset(message.command_id)
             try:
                 self.policy.prepare(message, self.latest)
             except ValueError as exc:
@@ -118,6 +125,8 @@ class PolicyPeer:
                 self._finish("gave_up", reason="the direction has no SDC to follow")
         elif kind == "map":
             self.latest = message
+        elif kind in ("answer", "unanswered"):
+            self._settle(message)
         elif kind == "status" and self.parse is not None and restarted_robot(message):
             self._finish("gave_up", reason=f"the robot ({message.component}) started again mid-command, "
                                            "its observations from seq 0: send the direction again")
@@ -143,6 +152,12 @@ class PolicyPeer:
     def _decide(self) -> None:
         parse, d = self.parse, self.latest
         sdc = parse.sdcs[self.sdc]
+        if self.dialogue is not None:
+            question = self.dialogue.consider(parse, self.sdc, d)
+            if question is not None:
+                self._ask(question)
+                return
+            d = self.dialogue.view(d, self.sdc)
         if self.clauses.handles(sdc):
             action, costmap = self.clauses.decide(parse.command_id, self.sdc, sdc, d)
             self.peer.put(keys.policy_costmap(self.peer.robot), costmap)
@@ -166,10 +181,38 @@ class PolicyPeer:
         else:
             self._finish("arrived")
 
+    def _ask(self, question: Question) -> None:
+        self.peer.put(keys.question(self.peer.robot), question)
+        self.peer.status("question", command_id=question.command_id, question_id=question.question_id,
+                         sdc=question.sdc_index + 1, text=question.text, options=[o.label for o in question.options])
+        self._wait("answer")
+
+    def _answer_overdue(self) -> bool:
+        return self.waiting_for == "answer" and time.monotonic() - self.since > float(self.dialogue.config["wait_s"])
+
+    def _settle(self, answer: Optional[Answer]) -> None:
+        """An answer to the open question (WireError, nothing changed, when it is not one), or
+        none in time: either way the policy decides again, on what the answer left."""
+        if answer is None:
+            question = self.dialogue.expire()
+            self.peer.status("unanswered", command_id=question.command_id, question_id=question.question_id,
+                             reason=f"no answer within {float(self.dialogue.config['wait_s']):g} s: "
+                                    "carrying on with the best guess")
+        else:
+            if self.dialogue is None:
+                raise WireError("question_id", "this policy asks no questions (langmap policy --ask)")
+            question = self.dialogue.open
+            option = self.dialogue.answer(answer)
+            self.peer.status("answered", command_id=question.command_id, question_id=question.question_id,
+                             option=option.label, node_ids=option.node_ids)
+        self._wait("map")
+
     def _finish(self, event: str, **detail) -> None:
         self.peer.status(event, command_id=self.parse.command_id,
                          sdcs_completed=self.sdc + (event == "arrived"), decisions=self.decisions, **detail)
         self.parse, self.waiting_for = None, None
+        if self.dialogue is not None:
+            self.dialogue.expire()
 
     def _wait(self, what: str) -> None:
         self.waiting_for, self.since = what, time.monotonic()
@@ -221,13 +264,16 @@ def observation_seq(detail: dict) -> int:
 
 
 def serve(peer: Peer, model=None, seed: int = 0, *, policy: Optional[Policy] = None,
-          max_steps: Optional[int] = None) -> PolicyPeer:
-    """Declare the policy's subscriptions on an open peer; `.close()` the result to stop.
+          max_steps: Optional[int] = None, ask: Optional[bool] = None) -> PolicyPeer:
+    """Declare the policy's subscriptions on an open peer; `.close()` the result to stop. With
+    `ask` (default: `questions.ask` of configs/policy.yaml) it asks when the words do not decide.
 
     The policy is deterministic (argmin), so `seed` only names the run in its status.
     """
-    served = PolicyPeer(peer, policy or Policy(model), max_steps)
-    peer.status("ready", model=str(model) if model else "default", seed=seed)
+    config = settings("questions")
+    ask = bool(config["ask"]) if ask is None else ask
+    served = PolicyPeer(peer, policy or Policy(model), max_steps, dialogue=Dialogue(config) if ask else None)
+    peer.status("ready", model=str(model) if model else "default", seed=seed, asks=ask)
     return served
 
 
@@ -235,13 +281,16 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--model", default=None, help="policy model file (default: the shipped policy/models/default.json)")
     parser.add_argument("--seed", type=int, default=0, help="run seed (default %(default)s)")
     parser.add_argument("--max-steps", type=int, default=None, help="decisions per command before giving up")
+    parser.add_argument("--ask", action="store_true", default=None,
+                        help="ask a question on the question key when the words do not decide what a clause's "
+                             "landmark is; answers on the answer key (langmap say --answer QID TEXT)")
 
 
 def run(args) -> int:
     """Serve until Ctrl-C or SIGTERM; both end cleanly (token withdrawn, session closed, rc 0)."""
     stop = StopSignal()
     with Peer.from_args("policy", args) as peer:
-        served = serve(peer, args.model, args.seed, max_steps=args.max_steps)
+        served = serve(peer, args.model, args.seed, max_steps=args.max_steps, ask=args.ask)
         print(f"policy peer for {args.robot} ready (Ctrl-C to stop)", flush=True)
         try:
             stop.wait()

@@ -1,0 +1,63 @@
+"""Questions over real Zenoh: robot-sim, mapper, language, policy (asking) and oracle peers.
+
+"go to the hydrant" in a room with two: without an answer the policy stops at the first hydrant
+it sees, the wrong one in this world; asked, the oracle answers from the world's goal and the
+robot goes on to the right one.
+"""
+
+import math
+import queue
+
+from bridge import keys
+from bridge.messages import Answer, ErrorReport, Question, Status
+from bridge.sim import oracle as oracle_peer
+from bridge.sim import peer as sim_peer
+from bridge.sim.worlds import hydrant_cone
+from conftest import wait_until
+from language import peer as language_peer
+from mapper import daemon as mapper_daemon
+from policy.peer import serve
+from policy.runs.record import SUCCESS_RADIUS_M
+
+SEED = 3   # a generated 2H1C world whose first hydrant in sight is not the one meant
+
+
+def follow(make_peer, ask: bool):
+    world = hydrant_cone.generate("2H1C", seed=SEED, sensor_range=3.0)
+    peers = {n: make_peer(n) for n in ("mapper", "policy", "robot-sim", "language", "oracle", "user")}
+    user = peers["user"]
+    statuses, questions, errors = [], queue.Queue(), queue.Queue()
+    user.subscribe(keys.status(), lambda k, p: statuses.append(Status.from_json(p)))
+    user.subscribe(keys.question(), lambda k, p: questions.put(Question.from_json(p)))
+    user.subscribe(keys.errors(), lambda k, p: errors.put(ErrorReport.from_json(p)))
+    served = [mapper_daemon.serve(peers["mapper"], seed=SEED), language_peer.serve(peers["language"]),
+              serve(peers["policy"], seed=SEED, ask=ask)]
+    oracle = oracle_peer.serve(peers["oracle"], world)
+    sim = sim_peer.serve(peers["robot-sim"], world, seed=SEED)
+    try:
+        assert user.put_when_read(keys.command(), '{"text": "go to the hydrant", "id": "hydrant"}', 10)
+        ended = wait_until(lambda: [s for s in statuses if s.event in ("arrived", "gave_up")
+                                    and s.component == "policy"], 240, interval=0.2)
+        x, y, _ = sim.robot.pose
+        return world, ended[0], math.dist((x, y), (world.goal.x, world.goal.y)), statuses, questions, errors, oracle
+    finally:
+        sim.close()
+        for handle in reversed(served):
+            handle.close()
+
+
+def test_the_oracles_answer_changes_the_goal(make_peer):
+    world, end, miss, statuses, questions, errors, oracle = follow(make_peer, ask=True)
+    question = questions.get(timeout=5)
+    assert question.command_id == "hydrant" and len(question.options) >= 2
+    assert oracle.answered and oracle.answered[0][0] == question.question_id
+    answered = [s for s in statuses if s.event == "answered"]
+    assert answered and answered[0].detail["question_id"] == question.question_id
+    assert end.event == "arrived" and miss <= SUCCESS_RADIUS_M
+    assert questions.empty()          # one question, never asked again
+
+
+def test_without_questions_the_robot_stops_at_the_wrong_hydrant(make_peer):
+    world, end, miss, statuses, questions, errors, _ = follow(make_peer, ask=False)
+    assert questions.empty()
+    assert end.event == "arrived" and miss > SUCCESS_RADIUS_M
