@@ -156,21 +156,27 @@ def question_text(label: str, descriptions: list[str]) -> str:
 
 # ---------------------------------------------------------------- answers
 
+FILLER = frozenset("one ones it s that this please yes".split())   # words an answer wraps its choice in
+
+
 def answer_scores(text: str, options: list[QuestionOption], strong: float = 0.85) -> list[float]:
-    """How well an answer's words pick each option: the share of its telling words (those not in
-    every option) found in the option's label and description, a word counting when their root
-    forms meet or their similarity (language.relatedness) is at least `strong`."""
-    option_words = [set(content_words(f"{o.label} {o.description}")) for o in options]
+    """How well an answer's words pick each option: of the telling words (not filler, not in every
+    option) of the answer and of the option's label and description, the share of the fewer that
+    the other holds (an overlap coefficient); two words meet when their root forms do or their
+    similarity (language.relatedness) is at least `strong`."""
+    option_words = [set(content_words(f"{o.label} {o.description}")) - FILLER for o in options]
     common = set.intersection(*option_words) if option_words else set()
-    words = [w for w in content_words(text) if w not in common]
-    if not words:
-        return [0.0] * len(options)
+    words = set(content_words(text)) - FILLER - common
 
-    def match(word: str, other: str) -> float:
-        return 1.0 if root_forms(word) & root_forms(other) else float(relatedness(word, other) >= strong)
+    def match(word: str, other: str) -> bool:
+        return bool(root_forms(word) & root_forms(other)) or relatedness(word, other) >= strong
 
-    return [sum(max((match(w, o) for o in owords - common), default=0.0) for w in words) / len(words)
-            for owords in option_words]
+    scores = []
+    for owords in option_words:
+        telling = owords - common
+        shared = sum(any(match(w, o) for o in telling) for w in words)
+        scores.append(shared / min(len(words), len(telling)) if words and telling else 0.0)
+    return scores
 
 
 def ground_answer(text: str, options: list[QuestionOption], least: float) -> int:
