@@ -123,6 +123,12 @@ def costmap(draw):
                              draw(st.none() | point))
 
 
+option = st.builds(m.QuestionOption, label=label, description=label, node_ids=st.lists(ident, max_size=3),
+                   at=st.none() | st.tuples(finite, finite))
+question = st.builds(m.Question, command_id=ident, question_id=ident, text=label,
+                     options=st.lists(option, min_size=2, max_size=m.MAX_OPTIONS), sdc_index=st.integers(0, 10))
+answer = st.builds(m.Answer, question_id=ident, text=label, command_id=st.none() | ident)
+
 ALL = {m.Command: command, m.Observation: observation, m.Annotations: annotations(), m.Parse: parse,
        m.MapDistribution: map_distribution(), m.Action: action, m.Status: status, m.ErrorReport: error_report,
-       m.CostMap: costmap()}
+       m.CostMap: costmap(), m.Question: question, m.Answer: answer}
