@@ -9,7 +9,7 @@ import math
 import queue
 
 from bridge import keys
-from bridge.messages import Answer, ErrorReport, Question, Status
+from bridge.messages import ErrorReport, Question, Status
 from bridge.sim import oracle as oracle_peer
 from bridge.sim import peer as sim_peer
 from bridge.sim.worlds import hydrant_cone
@@ -55,6 +55,7 @@ def test_the_oracles_answer_changes_the_goal(make_peer):
     assert answered and answered[0].detail["question_id"] == question.question_id
     assert end.event == "arrived" and miss <= SUCCESS_RADIUS_M
     assert questions.empty()          # one question, never asked again
+    assert not [e for e in errors.queue if e.key == keys.answer()]   # the oracle's answer was taken
 
 
 def test_without_questions_the_robot_stops_at_the_wrong_hydrant(make_peer):

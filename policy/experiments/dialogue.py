@@ -12,7 +12,6 @@ callable `(runs, seed, jobs) -> list[dict]` of rows shaped like `dialogue_rows`'
 from __future__ import annotations
 
 import json
-import sys
 import time
 from dataclasses import replace
 from typing import Callable
@@ -22,7 +21,8 @@ from bridge.sim import detector
 from ..learning import rollouts
 from ..learning.progress import wanted
 from ..runs.record import SUCCESS_RADIUS_M, Run
-from .table7 import ENVIRONMENTS, _pct, _pm, add_trial_arguments, crash_notes, hydrant_trials, run_groups, summarize
+from .table7 import (ENVIRONMENTS, _pct, _pm, add_trial_arguments, crash_notes, hydrant_trials, refused, run_groups,
+                     summarize)
 
 SCENARIOS = (("2H1C", None), ("1H1C", "behind"), ("1H2C", "behind"))
 CONDITIONS = (("without", None), ("oracle", "oracle"), ("silent", "silent"))
@@ -87,14 +87,7 @@ def format_rows(result: dict) -> str:
 
 
 def run(args) -> int:
-    if args.runs < 1 or args.jobs < 1 or (args.max_steps is not None and args.max_steps < 1):
-        print("langmap bench dialogue: --runs, --jobs and --max-steps must be at least 1", file=sys.stderr)
-        return 2
-    try:
-        rollouts.from_args(args)
-        detector.faults_from_args(args)
-    except (rollouts.BackendError, ValueError) as exc:
-        print(f"langmap bench dialogue: {exc}", file=sys.stderr)
+    if refused(args):
         return 2
     started = time.monotonic()
     rows = dialogue_rows(args)

@@ -364,15 +364,22 @@ def format_7_5(result: dict) -> str:
 
 # ---------------------------------------------------------------- the command
 
-def run(args) -> int:
+def refused(args) -> bool:
+    """Whether the trial flags cannot run (saying why on stderr): the bench then exits 2."""
     if args.runs < 1 or args.jobs < 1 or (args.max_steps is not None and args.max_steps < 1):
         print(f"langmap {args.command}: --runs, --jobs and --max-steps must be at least 1", file=sys.stderr)
-        return 2
+        return True
     try:
         rollouts.from_args(args)
         detector.faults_from_args(args)
     except (rollouts.BackendError, ValueError) as exc:
         print(f"langmap {args.command}: {exc}", file=sys.stderr)
+        return True
+    return False
+
+
+def run(args) -> int:
+    if refused(args):
         return 2
     started = time.monotonic()
     if args.command.endswith("table7.4"):
