@@ -8,7 +8,7 @@ import time
 import pytest
 
 from bridge import cli, keys
-from bridge.messages import Command, MapDistribution, MapNode, Particle, RobotEstimate
+from bridge.messages import Answer, Command, MapDistribution, MapNode, Particle, RobotEstimate
 from bridge.session import Peer
 
 
@@ -19,7 +19,7 @@ def langmap(*args, timeout=60):
 def test_help_lists_every_design_subcommand():
     out = langmap("--help").stdout
     for name in ["mapper", "language", "policy", "robot-sim", "say", "watch", "status", "parse", "follow",
-                 "train", "eval", "bench", "worlds", "render", "demo"]:
+                 "train", "eval", "bench", "worlds", "render", "demo", "oracle"]:
         assert f"    {name}" in out, name
 
 
@@ -47,6 +47,17 @@ def test_say_in_another_process_reaches_a_subscriber(hub, endpoint):
     assert result.returncode == 0, result.stderr
     command = Command.from_payload(got.get(timeout=10))
     assert command == Command(text="go to the hydrant behind the cone", id="c42")
+
+
+def test_say_answer_puts_an_answer_on_the_answer_key(hub, endpoint):
+    got = queue.Queue()
+    hub.subscribe(keys.answer("r7"), lambda k, payload: got.put(payload))
+    result = langmap("say", "the one near the cone", "--answer", "q1", "--robot", "r7",
+                     "--connect", endpoint, "--listen", "tcp/127.0.0.1:0")
+    assert result.returncode == 0, result.stderr
+    assert Answer.from_json(got.get(timeout=10)) == Answer(question_id="q1", text="the one near the cone")
+    refused = langmap("say", "the left one", "--answer", "q 1", "--connect", endpoint)
+    assert refused.returncode == 2 and "question_id" in refused.stderr
 
 
 def test_say_without_any_peer_fails_clearly(endpoint):
