@@ -14,8 +14,11 @@ from bridge.sim.answering import Oracle
 from bridge.sim.worlds import hydrant_cone
 from conftest import wait_until
 from policy.decision import Policy
+from policy.experiments.dialogue import questions
 from policy.peer import serve
 from policy.questions import Dialogue, ground_answer, grounding_belief
+from policy.runs.episode import run_episode
+from policy.runs.record import reached, score_against
 from policy.settings import settings
 from test_policy_core import EXACT
 from test_policy_learning import EDGES, PLACES
@@ -196,3 +199,15 @@ def test_the_peer_waits_then_carries_on_with_its_best_guess(make_peer):
         assert served._thread.is_alive()
     finally:
         served.close()
+
+
+def test_in_process_the_oracles_answer_changes_the_goal_and_the_bench_counts_it():
+    world = hydrant_cone.generate("2H1C", seed=3, sensor_range=3.0)
+    policy = Policy()
+    runs = {name: score_against(run_episode(world, "go to the hydrant", policy, seed=3, dialogue=d, oracle=o), world)
+            for name, d, o in (("without", None, None), ("oracle", Dialogue(), Oracle(world)),
+                               ("silent", Dialogue(), None))}
+    assert not reached(runs["without"]) and reached(runs["oracle"]) and not reached(runs["silent"])
+    assert len(runs["oracle"].questions) == 1 and runs["oracle"].answers == [runs["oracle"].questions[0].options[0].label]
+    assert runs["silent"].answers == [None] and runs["silent"].distance == runs["without"].distance
+    assert questions(list(runs.values())) == {"per_run": round(2 / 3, 2), "runs_asking": 66.7}
