@@ -82,7 +82,8 @@ def test_only_the_robot_user_may_put_observations(endpoint, credentials_file):
 
 
 @pytest.mark.parametrize("command", [["mapper"], ["language"], ["policy"],
-                                     ["robot-sim", "--world", "configs/worlds/hydrant_cone_2H1C_behind.yaml"]])
+                                     ["robot-sim", "--world", "configs/worlds/hydrant_cone_2H1C_behind.yaml"],
+                                     ["oracle", "--world", "configs/worlds/hydrant_cone_2H1C_behind.yaml"]])
 def test_every_daemon_takes_the_access_control_flags(command):
     """A daemon that ignored --user would start unauthenticated; each must read the flags."""
     import subprocess
