@@ -66,6 +66,10 @@ def dialogue_rows(args) -> list[dict]:
     return rows
 
 
+def _per_run(value) -> str:
+    return "-" if value is None else f"{value:.2f}"
+
+
 def format_rows(result: dict) -> str:
     head = (f"{'Row':<12} {'Condition':<9} | {'Success %':>9} {'Distance (m)':>13} {'Decisions':>12} | "
             f"{'Questions/run':>13} {'Runs asking %':>13}")
@@ -77,7 +81,7 @@ def format_rows(result: dict) -> str:
                 continue
             q = c.get("questions", {})
             lines.append(f"{r['row']:<12} {condition:<9} | {_pct(c['success']):>9} {_pm(c['distance']):>13} "
-                         f"{_pm(c['decisions']):>12} | {_pct(q.get('per_run')):>13} {_pct(q.get('runs_asking')):>13}")
+                         f"{_pm(c['decisions']):>12} | {_per_run(q.get('per_run')):>13} {_pct(q.get('runs_asking')):>13}")
     lines.append(f"{result['runs']} runs per row and condition over {min(result['runs'], ENVIRONMENTS)} generated "
                  f"worlds (seed {result['seed']}), sensing range {SENSOR_RANGE:g} m; success = stopped within "
                  f"{SUCCESS_RADIUS_M} m of the intended hydrant. without: no questions; oracle: the policy asks and "
