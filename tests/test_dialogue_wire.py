@@ -1,8 +1,9 @@
 """Questions over real Zenoh: robot-sim, mapper, language, policy (asking) and oracle peers.
 
-"go to the hydrant" in a room with two: without an answer the policy stops at the first hydrant
-it sees, the wrong one in this world; asked, the oracle answers from the world's goal and the
-robot goes on to the right one.
+"go to the hydrant" in a room with two: asked, the oracle answers from the world's goal, and the
+robot ends at the hydrant the answer picked out of the options. In process, the same world's run
+without the answer stops at the other hydrant (tests/test_policy_questions.py); over the wire,
+where the mapper folds at the wire's pace, only that nothing is asked without `--ask` is asserted.
 """
 
 import math
@@ -53,12 +54,18 @@ def test_the_oracles_answer_changes_the_goal(make_peer):
     assert oracle.answered and oracle.answered[0][0] == question.question_id
     answered = [s for s in statuses if s.event == "answered"]
     assert answered and answered[0].detail["question_id"] == question.question_id
+    picked = next(o for o in question.options if o.label == answered[0].detail["option"])
+    others = [o for o in question.options if o is not picked]
+    x0, y0, _ = world.robot                        # the map frame: the start pose, facing +x
+    assert picked.at is None or math.dist((picked.at[0] + x0, picked.at[1] + y0), (world.goal.x, world.goal.y)) <= 2
+    assert all(o.at is None or math.dist((o.at[0] + x0, o.at[1] + y0), (world.goal.x, world.goal.y)) > 2
+               for o in others)
     assert end.event == "arrived" and miss <= SUCCESS_RADIUS_M
     assert questions.empty()          # one question, never asked again
     assert not [e for e in errors.queue if e.key == keys.answer()]   # the oracle's answer was taken
 
 
-def test_without_questions_the_robot_stops_at_the_wrong_hydrant(make_peer):
-    world, end, miss, statuses, questions, errors, _ = follow(make_peer, ask=False)
-    assert questions.empty()
-    assert end.event == "arrived" and miss > SUCCESS_RADIUS_M
+def test_without_ask_the_policy_asks_nothing(make_peer):
+    world, end, miss, statuses, questions, errors, oracle = follow(make_peer, ask=False)
+    assert questions.empty() and not oracle.answered
+    assert end.event == "arrived" and not [s for s in statuses if s.event == "question"]
