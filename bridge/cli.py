@@ -30,6 +30,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "soak": ("policy.experiments.soak", "20,000 observations into a 100-particle mapper, or --system: "
                                         "the whole loop for --commands directions; latency and memory"),
     "fleet": ("policy.experiments.fleet", "N robots following directions at once through one router: latency, success"),
+    "dialogue": ("policy.experiments.dialogue", "questions when the words do not decide: Table 7.4 rows with the "
+                                                "oracle answering, nobody answering, and without dialogue"),
     "loop": ("policy.experiments.loop", "per-stage timing of the decision loop against its floors"),
     "startup": ("policy.experiments.startup", "whole-process start-up of parse, say and demo (median of runs)"),
 }
@@ -40,6 +42,7 @@ SUBCOMMANDS: dict[str, tuple[str, str]] = {
     "language": ("language.peer", "run the language peer: directions → SDCs and annotations"),
     "policy": ("policy.peer", "run the belief-space policy peer"),
     "robot-sim": ("bridge.sim.peer", "run a simulated robot in a world file"),
+    "oracle": ("bridge.sim.oracle", "answer the policy's questions from a world file's goal (a simulated person)"),
     "router": ("bridge.router", "run a Zenoh router a fleet of robots connects through, each confined to its keys"),
     "say": ("bridge.client", "send a direction to the robot (a Zenoh put on its command key)"),
     "watch": ("bridge.client", "print the map-distribution stream, one line per update"),

@@ -19,19 +19,22 @@ import time
 from typing import Callable, Optional
 
 import language
-from bridge.messages import MapDistribution, Parse
+from bridge.messages import Answer, MapDistribution, Parse, Question
 from bridge.schema import WireError
 from bridge.sim.robot import SimRobot
 from mapper import Mapper
 
 from ..costmaps.clauses import ConstrainedClauses
 from ..decision import Decision, Policy
+from ..questions import Dialogue
 from ..settings import settings
 from .record import Run, Step
 
 Pose = tuple[float, float, float]
 # observer(decision, distribution, sdc_index, robot) → index of the candidate to execute instead, or None
 Observer = Callable[[Decision, MapDistribution, int, object], Optional[int]]
+# oracle(question) → the answer's text, or None when nobody answers
+Oracle = Callable[[Question], Optional[str]]
 _RUNS = itertools.count()
 
 
@@ -43,7 +46,8 @@ def with_start(world, pose: Pose):
 def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int = 0, known_map: bool = False,
                 language_prior: bool = True, max_steps: Optional[int] = None, *, noise: bool = True,
                 parse: Optional[Parse] = None, sdc_range: Optional[tuple[int, int]] = None,
-                observer: Optional[Observer] = None, clauses: Optional[ConstrainedClauses] = None) -> Run:
+                observer: Optional[Observer] = None, clauses: Optional[ConstrainedClauses] = None,
+                dialogue: Optional[Dialogue] = None, oracle: Optional[Oracle] = None) -> Run:
     """Follow `text` through `world` from its start pose; see the module docstring.
 
     `parse` skips the language step (training reuses one parse per direction); `sdc_range`
@@ -52,6 +56,8 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     executed (DAgger's expert); `clauses` decides the clauses it handles (default: those with a
     mode or constraints, on the shipped cost-map model) and keeps their planning state for the
     caller to read. A clause the cost-map planner finds nothing left to look for gives the run up.
+    With a `dialogue` the policy may ask before a decision (policy/questions.py); `oracle` answers
+    at once in place of the wire's wait, or nobody does when it is None or returns None.
     The run is unscored: `record.score_against` relates it to the goal its caller means.
     Steps keep their distribution at the first, each stop and the last decision.
     """
@@ -63,6 +69,8 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     policy.reset()
     clauses = clauses if clauses is not None else ConstrainedClauses()
     clauses.reset()
+    if dialogue is not None:
+        dialogue.reset(command_id)
     mapper = Mapper(mapper_config, seed=seed)
     mapper.config["language_prior"] = bool(language_prior)   # without it annotations only set command_id
     robot = SimRobot(world, seed=seed, noise=noise, known_map=known_map)
@@ -86,6 +94,8 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
         if distribution.places.visited is None:
             run.rejected.append("the mapper has no current place to decide from")
             break
+        if dialogue is not None:
+            distribution = consult(dialogue, parse, k, distribution, oracle, run)
         if clauses.handles(parse.sdcs[k]):
             try:
                 action, _ = clauses.decide(distribution.command_id, k, parse.sdcs[k], distribution)
@@ -117,3 +127,23 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     run.end_pose, run.distance = tuple(robot.pose), float(robot.distance)
     run.wall_time = time.monotonic() - started
     return run
+
+
+def consult(dialogue: Dialogue, parse: Parse, k: int, distribution: MapDistribution, oracle: Optional[Oracle],
+            run: Run) -> MapDistribution:
+    """Ask if the dialogue would, take the oracle's answer (or none), and return the distribution
+    the policy decides clause `k` on: the in-process twin of the policy peer's question and wait."""
+    question = dialogue.consider(parse, k, distribution)
+    if question is not None:
+        run.questions.append(question)
+        reply = oracle(question) if oracle is not None else None
+        picked = None
+        if reply is not None:
+            try:
+                picked = dialogue.answer(Answer(question.question_id, reply, parse.command_id)).label
+            except WireError as exc:
+                run.rejected.append(f"answer to {question.question_id}: {exc}")
+        if picked is None:
+            dialogue.expire()
+        run.answers.append(picked)
+    return dialogue.view(distribution, k)
