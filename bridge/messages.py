@@ -27,6 +27,7 @@ MAX_DIRECTION_CHARS = 2000
 MAX_ORDINAL = 100          # "the 100th door": beyond that it is not a count a person gives
 MAX_DISTANCE_M = 10_000.0  # a clause's distance, metres or counted things
 MAX_CONSTRAINTS = 16       # path constraints per clause
+MAX_UTTERANCE_SEQ = 1000   # utterances that add to one command: a conversation, not a stream
 MAX_COORDINATE = 1e6       # metres: a map estimate beyond 1000 km is not a building's
 MAX_VARIANCE = 1e12        # m²: a standard deviation of 1000 km says "unknown" well enough
 MIN_VARIANCE = 1e-12       # m²: round-off allowed on a singular covariance's determinant
@@ -229,15 +230,29 @@ class Relation:
 
 
 @dataclass
+class Reject:
+    """What a correction says the goal is not: the `label` instance the robot was heading to,
+    the one nearest `place` (the place the policy's action targets, or where it stopped)."""
+
+    label: Label
+    place: Ident
+
+
+@dataclass
 class Annotations(Message):
-    """Entities and relations a direction implies (thesis §5.2)."""
+    """Entities and relations a direction implies (thesis §5.2); `seq` > 0 for a later utterance
+    that adds to the same command (§9.3), `reject` for one that corrects what it heads to."""
 
     SCHEMA = "langmap.annotations/1"
     command_id: Ident
     entities: list[Entity] = field(default_factory=list)
     relations: list[Relation] = field(default_factory=list)
+    seq: int = 0
+    reject: Optional[Reject] = None
 
     def validate(self) -> None:
+        _need(0 <= self.seq <= MAX_UTTERANCE_SEQ, "seq", f"must be an integer 0 (the command) to {MAX_UTTERANCE_SEQ}")
+        _need(self.reject is None or self.seq > 0, "reject", "only a later utterance (seq > 0) corrects")
         refs = [e.ref for e in self.entities]
         _need(len(set(refs)) == len(refs), "entities", "entity refs must be unique")
         for i, r in enumerate(self.relations):
@@ -308,9 +323,14 @@ class Behavior:
     constraints: list[Constraint] = field(default_factory=list)
 
 
+UtteranceKind = Literal["command", "addition", "correction", "answer"]
+
+
 @dataclass
 class Parse(Message):
-    """The language peer's reading of a command."""
+    """The language peer's reading of an utterance: a new `command`, or one that adds to the
+    running command (`addition`, `correction`, `answer`: same `command_id`, annotations `seq` > 0).
+    `control` is what a correction asks of the robot at once: `stop` halts, `back` backtracks."""
 
     SCHEMA = "langmap.parse/1"
     command_id: Ident
@@ -319,6 +339,19 @@ class Parse(Message):
     annotations: Annotations
     behaviors: list[Behavior] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    kind: UtteranceKind = "command"
+    control: Optional[Literal["stop", "back"]] = None
+
+    def validate(self) -> None:
+        _need(self.annotations.command_id == self.command_id, "annotations.command_id",
+              f"must be the parse's command_id {self.command_id!r}")
+        if self.kind == "command":
+            _need(self.annotations.seq == 0, "annotations.seq", "a command's annotations have seq 0")
+            _need(self.control is None, "control", "only a correction stops or backtracks")
+        else:
+            _need(self.annotations.seq > 0, "annotations.seq", f"an {self.kind} adds to a command: seq must be > 0")
+            _need(self.control is None or self.kind == "correction", "control",
+                  "only a correction stops or backtracks")
 
 
 # ---------------------------------------------------------------- map distribution
@@ -439,12 +472,14 @@ class MapDistribution(Message):
     places: Places = field(default_factory=Places)
     particles: list[Particle] = field(default_factory=list)
     command_id: Optional[Ident] = None
+    annotation_seq: int = 0     # the last utterance of `command_id` folded (0: the command itself)
 
     def validate(self) -> None:
         """Besides each part's own checks: a distribution has at least one particle and its
         weights sum to 1 (a policy has nothing to decide on otherwise), seqs are not negative."""
         _need(self.seq >= 0, "seq", "must not be negative")
         _need(self.observation_seq >= -1, "observation_seq", "must be -1 (none folded yet) or a seq")
+        _need(0 <= self.annotation_seq <= MAX_UTTERANCE_SEQ, "annotation_seq", f"must be 0 to {MAX_UTTERANCE_SEQ}")
         _need(bool(self.particles), "particles", "a distribution needs at least one particle")
         _need(0 <= self.ess <= len(self.particles) * (1 + 1e-6), "ess",
               f"must be between 0 and the {len(self.particles)} particles, got {self.ess:g}")

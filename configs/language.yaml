@@ -856,3 +856,31 @@ similarity:
     path: 0.6
     gloss_overlap: 0.5
     char: 0.4
+
+# What a later utterance does to the running command (thesis §5.1, §9.3; language/utterance.py).
+utterances:
+  # Said before the point, never the point: "no, the other hydrant", "oh and it's behind the cone".
+  interjections: ["no", nope, oh, ah, hey, wait, sorry, oops, um, uh, hmm, well, actually, okay, ok, also, and,
+                  so, please, robot, by the way, i mean, hold on, "no no"]
+  # The whole utterance halts the robot at once.
+  stop: [stop, halt, freeze, wait, hold on, hold it, stay, stop here, stop now, stop there, stop right there,
+         stop right here, stay there, stay here, stop moving, stop the robot, that is enough, enough]
+  # The whole utterance sends the robot back the way it came (a landmark after it makes it a command).
+  back: [go back, come back, head back, move back, back up, go back the way you came, go back where you came from,
+         return, go back to where you were, go back please]
+  # Alone, they reject what the robot heads to ("no!", "wrong").
+  refusals: ["no", nope, wrong, not there, not here, not that way, wrong way, not that, not this, not it, not quite]
+  # What makes a clause a correction, and what it rejects follows them: "not that hallway", "the
+  # other hydrant", "the wrong door", "that is not it".
+  reject_markers: [not, wrong, other]
+  # Before a marker only these may be said for the clause to be a correction ("do not go into the
+  # kitchen" is a command: its "not" negates a verb).
+  reject_openers: [it is, that is, this is, they are, those are, these are, you are going to, "you are at",
+                   you are heading to, you picked, you chose]
+  # Words after a marker that point, not name: the rejected thing is what the robot heads to.
+  pointers: [one, ones, it, there, here, way, thing, place, that, this, the, a, an, quite, right, correct, yet]
+  # Where a rejected noun phrase ends ("not the hydrant near the cone" rejects the hydrant).
+  phrase_ends: [near, by, behind, beside, next, on, in, at, to, of, with, which, that, but, please, left, right,
+                past, through, towards, from, in front]
+  # Subjects that stand for the running clause's landmark in an addition ("it is behind the cone").
+  pronouns: [it, that, this, the goal, the place, the target, the thing, they]
