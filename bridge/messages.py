@@ -229,6 +229,9 @@ class Relation:
     ground: Optional[Ident] = None  # a goal-only relation ("to the hydrant") has no ground
 
 
+OTHER_THAN = "other than"   # a map edge (goal, rejected, OTHER_THAN): the goal is not the rejected node
+
+
 @dataclass
 class Reject:
     """What a correction says the goal is not: the `label` instance the robot was heading to,

@@ -17,10 +17,10 @@ from typing import Any, Mapping, Optional
 import gtsam
 import numpy as np
 
-from bridge.schema import encode, gc_paused
+from bridge.schema import WireError, encode, gc_paused
 from bridge.messages import Annotations, MapDistribution, Observation, RobotEstimate
 
-from . import filter as pf
+from . import corrections, filter as pf
 from .checks import admitted
 from .config import load_config
 from .footprint import ObservedSpace
@@ -52,6 +52,7 @@ class Mapper:
         self.observation_seq = -1
         self.stamp = 0.0
         self.command_id: Optional[str] = None
+        self.annotation_seq = 0             # the last utterance of `command_id` folded (0: the command)
         self.wire = WireView(self.config["noise"]["hypothesis_sigma"])
 
     def __getstate__(self) -> dict:
@@ -64,6 +65,7 @@ class Mapper:
         """Restore a snapshot; the wire view's caches and the Tracks' views are rebuilt."""
         state = dict(state)
         latest = state.pop("_latest", None)
+        state.setdefault("annotation_seq", 0)
         self.__dict__.update(state)
         self.wire = WireView(self.config["noise"]["hypothesis_sigma"], latest)
         for p in self.particles:
@@ -132,15 +134,39 @@ class Mapper:
         return self._updated()
 
     def _annotate(self, annotations: Annotations) -> MapDistribution:
-        """Valid annotations: ground each per particle (skipped without a language prior)."""
+        """Valid annotations: ground each per particle (skipped without a language prior). A later
+        utterance (seq > 0) adds to the running command without resetting anything; a correction's
+        `reject` then takes mass off what the robot heads to (mapper/corrections.py)."""
+        at = self._addition_place(annotations)
         if self.config["language_prior"]:
             def step():
-                particles = pf.annotate(self.particles, annotations, self._context())
+                ctx = self._context()
+                particles = pf.annotate(self.particles, annotations, ctx)
+                if annotations.reject is not None:
+                    particles = corrections.fold_reject(particles, annotations.reject, at, ctx)
                 return pf.maybe_resample(particles, self.config["resample_ess_fraction"], self.rng)
 
             self.particles, self.ess = self._transaction(step)
-        self.command_id = annotations.command_id
+        self.command_id, self.annotation_seq = annotations.command_id, annotations.seq
         return self._updated()
+
+    def _addition_place(self, annotations: Annotations) -> Optional[tuple[float, float]]:
+        """Refuse a later utterance that adds to no command of ours, or comes out of order; the
+        map position of the place a correction's `reject` names."""
+        if annotations.seq == 0:
+            return None
+        if annotations.command_id != self.command_id:
+            raise WireError("command_id", f"utterance {annotations.seq} adds to command {annotations.command_id!r}, "
+                                          f"but the running command is {self.command_id!r}")
+        if annotations.seq <= self.annotation_seq:
+            raise WireError("seq", f"utterance {annotations.seq} of command {annotations.command_id!r} is out of "
+                                   f"order (already folded {self.annotation_seq})")
+        if annotations.reject is None:
+            return None
+        place = self.places.nodes.get(annotations.reject.place)
+        if place is None:
+            raise WireError("reject.place", f"unknown place {annotations.reject.place!r}")
+        return place[0], place[1]
 
     def _updated(self) -> MapDistribution:
         self.seq += 1

@@ -188,15 +188,19 @@ def ground_relation(particle: Particle, relation, figure, ground, assigned: dict
     return log_lik
 
 
-def ground_entity(particle: Particle, entity, ctx: Context) -> tuple[str, float]:
-    """A standalone entity (or the figure of a goal-only relation): CRP over existing L-nodes and new."""
+def ground_entity(particle: Particle, entity, ctx: Context, rejected: frozenset = frozenset()) -> tuple[str, float]:
+    """A standalone entity (or the figure of a goal-only relation): CRP over existing L-nodes and new.
+
+    `rejected` nodes are instances the user said it is not (§9.3): they keep their prior mass,
+    so the particle pays for losing them, but are no option."""
     existing = [n.id for n in particle.of_label(entity.label, entity.kind)]
     speaker, pose_id = speaker_of(particle)
     placement = Placement("unanchored", pose_id, speaker)
     samples = draw(particle, entity.kind, placement, ctx.unanchored[entity.kind], ctx)
     # a new node needs unobserved space to be in (§5.3): with the whole map known, only existing nodes
     priors = [1.0] * len(existing) + [ctx.config["alpha"]]
-    weights = priors[:-1] + [priors[-1] if samples[1].any() or not existing else 0.0]
+    options = [0.0 if node_id in rejected else 1.0 for node_id in existing]
+    weights = options + [priors[-1] if samples[1].any() or not any(options) else 0.0]
     index, log_lik = _choose(weights, priors, ctx)
     if index < len(existing):
         return existing[index], log_lik

@@ -75,7 +75,8 @@ class WireView:
         self._values_before, self._values_now = self._values_now, {}   # this update's views, for the next
         return MapDistribution(seq=mapper.seq, observation_seq=mapper.observation_seq, stamp=mapper.stamp,
                                ess=mapper.ess, robot=mapper.robot(), places=mapper.places.message(),
-                               particles=particles, command_id=mapper.command_id)
+                               particles=particles, command_id=mapper.command_id,
+                               annotation_seq=mapper.annotation_seq)
 
     def nodes(self, p: Particle) -> list[MapNode]:
         """A particle's nodes for the wire. Views are kept per Track and shared by the particles

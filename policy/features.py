@@ -20,7 +20,7 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 
 import language
-from bridge.messages import SDC, MapDistribution
+from bridge.messages import OTHER_THAN, SDC, MapDistribution
 from bridge.schema import gc_paused
 
 from .actions import Candidate, PlaceGraph, landmark_labels
@@ -119,12 +119,13 @@ class LandmarkNodes:
         row = {key: r for r, key in enumerate(by_id)}
         objects = list(map(row.__getitem__, identity))
         own = _own_values(list(by_id.values()), label_index)
-        flags = _relation_flags(particles, held, counts, own[objects, 3].astype(bool))
+        flags = _relation_flags(particles, held, counts, own[objects, 3].astype(bool)) + \
+            4 * _rejected_flags(particles, held, counts)
         n_p, n_l = len(distribution.particles), len(labels)
         if objects:
             values, value_of = _unique_rows(own)
-            keys, unit = np.unique(value_of.reshape(-1)[objects] * 4 + flags, return_inverse=True)
-            v = values[keys // 4]
+            keys, unit = np.unique(value_of.reshape(-1)[objects] * 8 + flags, return_inverse=True)
+            v = values[keys // 8]
         else:
             keys, unit, v = np.zeros(0, int), np.zeros(0, int), np.zeros((0, 6))
         self.label = v[:, 0].astype(int)
@@ -133,6 +134,7 @@ class LandmarkNodes:
         self.observed, self.size, self.uncertainty = v[:, 3:6].T
         self.related = (keys & 1).astype(float)
         self.ground_observed = ((keys >> 1) & 1).astype(float)
+        self.rejected = ((keys >> 2) & 1).astype(bool)      # a correction said: not this one (§9.3)
         unit = unit.reshape(-1)
         self._held, self._held_unit = held, unit
         particle = np.repeat(np.arange(n_p), counts)
@@ -147,7 +149,9 @@ class LandmarkNodes:
         distinct, group_of = _unique_rows(rows)                          # sorted by label
         self.group_label = distinct[:, 0]
         self.instances = distinct[:, 1:]                                    # every instance, related or not
-        self.groups = _prefer_related(distinct[:, 1:], self.related * self.observed)  # groups × width units, -1 = none
+        kept = np.where(self.rejected[np.maximum(distinct[:, 1:], 0)], -1, distinct[:, 1:]) if self.rejected.any() \
+            else distinct[:, 1:]
+        self.groups = _prefer_related(kept, self.related * self.observed)  # groups × width units, -1 = none
         self.group_of = group_of.reshape(n_p, n_l)                          # (particle, label) → group
 
     def extents(self) -> list[Optional[np.ndarray]]:
@@ -223,6 +227,16 @@ def _relation_flags(particles, held: list, counts: list[int], observed: np.ndarr
     figure_key = edge_p * n_codes + figure
     grounded = figure_key[[status.get(g, False) for g in ground_key]]
     return np.isin(node_key, figure_key).astype(int) + 2 * np.isin(node_key, grounded)
+
+
+def _rejected_flags(particles, held: list, counts: list[int]) -> np.ndarray:
+    """Per held node: 1 if a correction rejected it in its particle (the ground of an OTHER_THAN
+    edge, mapper/corrections.py): it grounds no landmark there."""
+    rejected = [{ground for _, ground, relation in particle.edges if relation == OTHER_THAN} for particle in particles]
+    if not any(rejected):
+        return np.zeros(len(held), dtype=int)
+    particle = np.repeat(np.arange(len(particles)), counts)
+    return np.fromiter((node.id in rejected[p] for node, p in zip(held, particle.tolist())), int, len(held))
 
 
 def _polygon_areas(extents: list) -> np.ndarray:

@@ -1,0 +1,65 @@
+"""A correction folded into the map distribution: negative information on the goal (thesis §9.3).
+
+"Not that one" said while the robot heads for an instance of label L says, in every particle,
+that the instance nearest the place the robot heads to is not what the command means. The
+goal is grounded again by the same Dirichlet (CRP) prior as the command's (Eq. 5.11), the
+rejected instances no option: a particle whose only L was the rejected one now needs a new L
+(prior α, placed in unobserved space) and loses weight by Σ options / Σ priors (Eq. 5.13).
+Each particle records the outcome as edges (goal, rejected, OTHER_THAN), which the policy
+reads as "do not ground the clause's landmark there"; what the command's relations had said
+of a rejected instance ("behind the cone") no longer holds of it and is dropped.
+"""
+
+from __future__ import annotations
+
+from typing import Optional
+
+import numpy as np
+
+from bridge.messages import OTHER_THAN, Entity, Reject
+
+from .grounding import Context, ground_entity
+from .particles import Particle
+
+OBSERVED_RELATION = "connected"    # an edge the robot's own traversal made (mapper/filter.py), never language
+
+
+def fold_reject(particles: list[Particle], reject: Reject, at: tuple[float, float], ctx: Context) -> list[Particle]:
+    """Every particle after the correction `reject`, whose place lies at `at` (map frame)."""
+    out = []
+    for p in particles:
+        q = p.copy()
+        q.log_weight += reject_in(q, reject.label, np.asarray(at, dtype=float), ctx)
+        out.append(q)
+    return out
+
+
+def rejected_of(particle: Particle) -> set[str]:
+    """The nodes earlier corrections rejected in this particle."""
+    return {ground for _, ground, relation in particle.edges if relation == OTHER_THAN}
+
+
+def nearest_instance(particle: Particle, label: str, at: np.ndarray, ctx: Context) -> Optional[str]:
+    """The instance of `label` nearest `at`: what the robot heads to in this particle (the policy
+    grounds a landmark at the instance nearest the path end, policy/features.py)."""
+    instances = particle.of_label(label)
+    if not instances:
+        return None
+    distances = [float(np.hypot(*(particle.marginal(n.id, ctx.sigma)[0] - at))) for n in instances]
+    return instances[int(np.argmin(distances))].id
+
+
+def reject_in(particle: Particle, label: str, at: np.ndarray, ctx: Context) -> float:
+    """Fold the correction into one particle in place; returns its log likelihood (Eq. 5.13)."""
+    target = nearest_instance(particle, label, at, ctx)
+    if target is None:
+        return 0.0      # no instance of the label in this map: it has nothing the robot could head to
+    rejected = rejected_of(particle) | {target}
+    kind = particle.nodes[target].kind
+    goal, log_lik = ground_entity(particle, Entity(ref="goal", label=particle.nodes[target].label, kind=kind),
+                                  ctx, frozenset(rejected))
+    particle.edges = [e for e in particle.edges
+                      if not (e[0] in rejected and e[2] != OBSERVED_RELATION) and e[2] != OTHER_THAN]
+    particle.edges.extend((goal, r, OTHER_THAN) for r in sorted(rejected) if r in particle.nodes)
+    return log_lik
+
