@@ -7,10 +7,16 @@ be read is reported on `errors` (Peer.subscribe reports what a handler raises) a
 peer keeps serving. The last command it read stays open until the policy reports it `arrived` or
 `gave_up`; a policy that (re)starts meanwhile, saying `ready`, is sent its parse again, so a
 policy killed mid-command picks the command up where the robot stands (docs/reliability.md).
+
+While a command is open, an utterance may add to it instead (language/utterance.py): it is
+read against what the policy last said it was doing (its `decision` status) and published
+under the open command's id with the next annotations `seq`. Every utterance is acknowledged
+with a `heard` status naming its kind.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import sys
 import threading
@@ -22,6 +28,7 @@ from bridge.schema import WireError
 from bridge.session import Peer, StopSignal
 
 from .reading import read
+from .utterance import Running, classify, read_utterance
 from .wordnet import wordnet
 
 COMPONENT = "language"
@@ -47,6 +54,8 @@ class LanguageService:
         self._ids = itertools.count(1)
         self._closed = threading.Event()
         self.open: Optional[Parse] = None    # the last command read, until the policy ends it
+        self.running: Optional[Running] = None   # the open command, its utterances and the policy's last decision
+        self._lock = threading.Lock()
         peer.subscribe(keys.command(peer.robot), self.handle)
         peer.subscribe(keys.status(peer.robot), self.on_status)
 
@@ -54,16 +63,50 @@ class LanguageService:
         if self._closed.is_set():
             return
         command = decode_command(payload)
+        with self._lock:
+            running = self.running
+        if classify(command.text, running is not None).kind == "command":
+            parse = self._command(command)
+        else:
+            parse = self._addition(command, running)
+        reject = parse.annotations.reject
+        self.peer.status("heard", kind=parse.kind, command_id=parse.command_id, seq=parse.annotations.seq,
+                         control=parse.control, text=command.text[:200],
+                         reject=None if reject is None else {"label": reject.label, "place": reject.place})
+
+    def _command(self, command: Command) -> Parse:
         command_id = command.id if command.id is not None else f"cmd-{next(self._ids)}"
         parse = read(command.text, command_id)
         if not parse.sdcs:
             raise WireError("text", "; ".join(parse.warnings))
         Parse.from_json(parse.to_json())   # what every receiver will check: refused here, named, if it fails
-        self.open = parse
-        self.peer.put(keys.language_parse(self.peer.robot), parse)
-        self.peer.put(keys.annotations(self.peer.robot), parse.annotations)
+        with self._lock:
+            self.open, self.running = parse, Running(parse)
+        self._publish(parse)
         self.peer.status("parsed", command_id=command_id, sdcs=len(parse.sdcs),
                          entities=len(parse.annotations.entities), warnings=parse.warnings)
+        return parse
+
+    def _addition(self, command: Command, running: Optional[Running]) -> Parse:
+        """An utterance that adds to the open command; refused, naming the field, when none is open
+        or `id` names another."""
+        if running is None:
+            raise WireError("text", f"{command.text[:60]!r} adds to a running command, and none is running: "
+                                    "say where to go first (e.g. 'go to the hydrant')")
+        if command.id is not None and command.id != running.parse.command_id:
+            raise WireError("id", f"no running command {command.id!r} (the running one is "
+                                  f"{running.parse.command_id!r})")
+        parse = read_utterance(command.text, running)
+        Parse.from_json(parse.to_json())
+        with self._lock:
+            if self.running is not None and self.running.parse.command_id == parse.command_id:
+                self.running = dataclasses.replace(self.running, seq=parse.annotations.seq)
+        self._publish(parse)
+        return parse
+
+    def _publish(self, parse: Parse) -> None:
+        self.peer.put(keys.language_parse(self.peer.robot), parse)
+        self.peer.put(keys.annotations(self.peer.robot), parse.annotations)
 
     def on_status(self, key: str, payload: bytes) -> None:
         """Close the open command when the policy ends it; send it again to a policy that starts."""
@@ -71,11 +114,28 @@ class LanguageService:
         parse = self.open
         if self._closed.is_set() or status.component != "policy" or parse is None:
             return
-        if status.event in ENDED and status.detail.get("command_id") == parse.command_id:
-            self.open = None
+        ours = status.detail.get("command_id") == parse.command_id
+        if status.event in ENDED and ours:
+            with self._lock:
+                self.open = self.running = None
+        elif status.event == "decision" and ours:
+            self._heading(status.detail)
         elif status.event == "ready":
             self.peer.put_when_read(keys.language_parse(self.peer.robot), parse, RESEND_WAIT_S)
             self.peer.status("resent", command_id=parse.command_id)
+
+    def _heading(self, detail: dict) -> None:
+        """What the policy's decision says the robot does now: the clause (1-based `sdc`), its
+        landmark, the place the move targets or, for a stop, where the robot is."""
+        sdc, landmark = detail.get("sdc"), detail.get("landmark")
+        place = detail.get("target") or detail.get("place")
+        with self._lock:
+            if self.running is None:
+                return
+            self.running = dataclasses.replace(
+                self.running, sdc_index=sdc - 1 if type(sdc) is int and sdc >= 1 else self.running.sdc_index,
+                landmark=landmark if isinstance(landmark, str) else None,
+                place=place if isinstance(place, str) else self.running.place)
 
     def close(self) -> None:
         self._closed.set()

@@ -4,7 +4,8 @@ The only policy module that touches the wire. Subscriptions decode and enqueue; 
 thread runs the loop: on a parse, wait for a distribution carrying its command id, decide,
 put the action; after a move wait for the robot's `action_done` and a distribution that
 has folded that observation; a stop advances the SDC, a stop on the last one is "arrived".
-A new parse preempts the current command. A silent mapper is asked through its queryable; if that fails too, a "waiting" status, not a crash.
+A new command preempts the current one; an addition or a correction to it keeps its history
+(policy/utterances.py). A silent mapper is asked through its queryable; if that fails too, a "waiting" status, not a crash.
 A command never hangs silently (docs/reliability.md): it ends `gave_up`, saying why, when the robot
 starts again mid-command (its observations restart at seq 0) or when a peer stays silent for
 `give_up_after` seconds.
@@ -12,6 +13,7 @@ starts again mid-command (its observations restart at seq 0) or when a peer stay
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import queue
 import threading
@@ -23,6 +25,7 @@ from bridge.messages import MapDistribution, Parse, Status
 from bridge.schema import MAX_INT, WireError
 from bridge.session import Peer, StopSignal
 
+from . import utterances
 from .costmaps.clauses import ConstrainedClauses
 from .decision import Policy
 from .settings import settings
@@ -46,6 +49,8 @@ class PolicyPeer:
         self.decisions = 0
         self.waiting_for: Optional[str] = None     # "map" | "action_done" | "observation"
         self.need_seq = -1
+        self.need_annotation = 0                   # the utterance the next decision's map must have folded
+        self.going_back = False                    # "go back" said: backtrack before the next decision
         self.since = time.monotonic()          # of the last wait or "waiting" status
         self.stalled_since = self.since        # of the current wait
         self._stop = threading.Event()
@@ -101,10 +106,13 @@ class PolicyPeer:
         return {"parse": keys.language_parse(robot), "map": keys.map_compact(robot), "status": keys.status(robot)}[kind]
 
     def _handle(self, kind: str, message) -> None:
-        if kind == "parse":
+        if kind == "parse" and message.kind != "command":
+            self._utterance(message)
+        elif kind == "parse":
             if self.parse is not None and message.command_id == self.parse.command_id:
                 return                                  # the same command again: keep following it
-            self.parse, self.sdc, self.decisions = message, 0, 0
+            self.parse, self.sdc, self.decisions, self.need_annotation = message, 0, 0, 0
+            self.going_back = False
             self.policy.reset()
             self.clauses.reset()
             try:
@@ -127,9 +135,25 @@ class PolicyPeer:
                 self.need_seq = observation_seq(message.detail)
                 self._wait("observation")
 
+    def _utterance(self, parse: Parse) -> None:
+        """An addition or correction to the running command: the same command goes on."""
+        if self.parse is None or parse.command_id != self.parse.command_id:
+            raise WireError("command_id", f"{parse.kind} to command {parse.command_id!r}, but the running command "
+                                          f"is {self.parse.command_id if self.parse else None!r}")
+        if parse.control == "stop":
+            self.peer.put(keys.policy_action(self.peer.robot), utterances.halt(parse.command_id, self.sdc))
+            self._finish("gave_up", reason="halted: the user said stop")
+            return
+        self.parse = dataclasses.replace(self.parse, sdcs=utterances.amended(self.parse.sdcs, self.sdc, parse))
+        self.need_annotation = parse.annotations.seq
+        self.going_back = parse.control == "back"
+        self.policy.prepare(parse, self.latest)
+
     def _ready(self) -> bool:
         d = self.latest
         if self.parse is None or d is None or d.command_id != self.parse.command_id:
+            return False
+        if d.annotation_seq < self.need_annotation:
             return False
         return self.waiting_for == "map" or (self.waiting_for == "observation" and d.observation_seq >= self.need_seq)
 
@@ -142,6 +166,17 @@ class PolicyPeer:
 
     def _decide(self) -> None:
         parse, d = self.parse, self.latest
+        if self.going_back:
+            self.going_back = False
+            action = utterances.back(parse.command_id, self.sdc, d, self.policy.history.places)
+            if action is not None:
+                self.decisions += 1
+                self.peer.put(keys.policy_action(self.peer.robot), action)
+                self.peer.status("decision", command_id=parse.command_id, sdc=self.sdc + 1, of=len(parse.sdcs),
+                                 kind=action.kind, target=action.target, place=d.places.visited, landmark=None,
+                                 decisions=self.decisions, observation_seq=d.observation_seq, said="back")
+                self._wait("action_done")
+                return
         sdc = parse.sdcs[self.sdc]
         if self.clauses.handles(sdc):
             action, costmap = self.clauses.decide(parse.command_id, self.sdc, sdc, d)
@@ -155,7 +190,7 @@ class PolicyPeer:
         self.decisions += 1
         self.peer.put(keys.policy_action(self.peer.robot), action)
         self.peer.status("decision", command_id=parse.command_id, sdc=self.sdc + 1, of=len(parse.sdcs),
-                         kind=action.kind, target=action.target, landmark=action.landmark,
+                         kind=action.kind, target=action.target, place=d.places.visited, landmark=action.landmark,
                          cost=round(action.cost, 4), final_heading=action.final_heading,
                          alternatives=alternatives, decisions=self.decisions,
                          observation_seq=d.observation_seq)

@@ -16,11 +16,14 @@ import time
 from typing import Callable, Optional
 
 import language
-from bridge.messages import MapDistribution, Parse
+from bridge.messages import Action, MapDistribution, Parse
 from bridge.schema import WireError
 from bridge.sim.robot import SimRobot
 from mapper import Mapper
 
+from language.utterance import Running, read_utterance
+
+from .. import utterances
 from ..decision import Decision, Policy
 from ..settings import settings
 from .record import Run, Step
@@ -28,6 +31,8 @@ from .record import Run, Step
 Pose = tuple[float, float, float]
 # observer(decision, distribution, sdc_index, robot) → index of the candidate to execute instead, or None
 Observer = Callable[[Decision, MapDistribution, int, object], Optional[int]]
+# speaker(action, robot) → what a person watching says before the action runs, or None
+Speaker = Callable[[Action, object], Optional[str]]
 _RUNS = itertools.count()
 
 
@@ -39,12 +44,14 @@ def with_start(world, pose: Pose):
 def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int = 0, known_map: bool = False,
                 language_prior: bool = True, max_steps: Optional[int] = None, *, noise: bool = True,
                 parse: Optional[Parse] = None, sdc_range: Optional[tuple[int, int]] = None,
-                observer: Optional[Observer] = None) -> Run:
+                observer: Optional[Observer] = None, speaker: Optional[Speaker] = None) -> Run:
     """Follow `text` through `world` from its start pose; see the module docstring.
 
     `parse` skips the language step (training reuses one parse per direction); `sdc_range`
     follows only SDCs [first, last) (training solves SDCs from their own starts, §4.5.1);
-    `observer` sees every decision and may substitute the action executed (DAgger's expert).
+    `observer` sees every decision and may substitute the action executed (DAgger's expert);
+    `speaker` hears of every action before it runs and may say something that adds to the
+    command (language/utterance.py): folded into the same distribution, then decided again.
     The run is unscored: `record.score_against` relates it to the goal its caller means.
     Steps keep their distribution at the first, each stop and the last decision.
     """
@@ -83,6 +90,18 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
             if override is not None:
                 decision.chosen = override
         action = decision.action(distribution.command_id, k)
+        said = speaker(action, robot) if speaker is not None else None
+        if said is not None:
+            heard = _hear(said, parse, run, action, distribution, mapper)
+            if heard is not None:
+                parse = dataclasses.replace(parse, sdcs=utterances.amended(parse.sdcs, k, heard))
+                if heard.control == "stop":
+                    break
+                back = utterances.back(command_id, k, mapper.distribution(), policy.history.places)
+                if heard.control != "back" or back is None:
+                    distribution = mapper.distribution()
+                    continue                    # the same command, history kept, on the changed belief
+                action = back
         keep = not steps or action.kind == "stop"
         steps.append(Step(action, distribution if keep else None, tuple(robot.pose)))
         if action.kind == "stop":
@@ -101,3 +120,19 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     run.end_pose, run.distance = tuple(robot.pose), float(robot.distance)
     run.wall_time = time.monotonic() - started
     return run
+
+
+def _hear(text: str, parse: Parse, run: Run, action: Action, distribution: MapDistribution,
+          mapper: Mapper) -> Optional[Parse]:
+    """An utterance said during the run, read against what the robot does and folded into the
+    mapper, as the language peer and the mapper do on the wire; None (kept in `run.rejected`) if refused."""
+    running = Running(parse, len(run.utterances), action.sdc_index, action.landmark,
+                      action.target or distribution.places.visited)
+    try:
+        heard = read_utterance(text, running)
+        mapper.fold_annotations(heard.annotations)
+    except ValueError as exc:       # WireError included: refused, named, nothing changed
+        run.rejected.append(f"utterance {text!r}: {exc}")
+        return None
+    run.utterances.append(text)
+    return heard

@@ -58,6 +58,7 @@ class Run:
     success_radius: float = SUCCESS_RADIUS_M  # how near the goal point a stop counts as reaching it
     # inputs refused and skipped: by the mapper in process, undecodable messages on the wire
     rejected: list[str] = field(default_factory=list)
+    utterances: list[str] = field(default_factory=list)   # what was said after the command, in order
 
     @property
     def decisions(self) -> int:
