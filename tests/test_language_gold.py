@@ -3,7 +3,7 @@
 import pytest
 
 from bridge.messages import SDC, Distance, PathConstraint
-from language.gold import ALL_FIELDS, FIELDS, GOLD_DIR, load_gold, sdc_from_gold
+from language.gold import ALL_FIELDS, FIELDS, GOLD_DIR, UTTERANCES, load_gold, load_utterances, sdc_from_gold
 
 
 def test_a_five_field_line_reads_as_before():
@@ -70,4 +70,4 @@ def test_every_shipped_gold_file_loads():
     assert {f.name for f in files} >= {"corpus.yaml", "user.yaml", "heldout.yaml", "heldout_late.yaml",
                                        "heldout_people.yaml"}
     for f in files:
-        assert load_gold(f), f
+        assert (load_utterances(f)[1] if f.name == UTTERANCES else load_gold(f)), f

@@ -4,7 +4,9 @@ For tests and benches: given the world's truth and its intended goal, seeing the
 for (or stop at) an object of the goal's label that is not the goal, the person says "not
 that one", or names the label ("the other hydrant"). What the robot heads for is the object
 of that label nearest the place its action targets, or the place it stops at, when that
-object lies within `HEADING_RADIUS_M` of it: a place that near is where one goes for it.
+object lies within `HEADING_RADIUS_M` of it (a place that near is where one goes for it) and,
+for a move, within sensing range of the robot: a robot that has not seen the object is only
+exploring near it, and "not that one" would name nothing it knows.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ HEADING_RADIUS_M = 2.0
 
 def heading_for(world: World, action: Action, here: str, radius: float = HEADING_RADIUS_M) -> Optional[str]:
     """The id of the object of the goal's label that `action` (taken at place `here`) goes for, or None."""
+    x0, y0 = world.places.nodes[here]
     goal = world.goal
     if goal is None or goal.object is None:
         return None
@@ -31,7 +34,10 @@ def heading_for(world: World, action: Action, here: str, radius: float = HEADING
     x, y = world.places.nodes[place]
     same = [o for o in world.objects if o.label == label]
     nearest = min(same, key=lambda o: math.hypot(o.x - x, o.y - y))
-    return nearest.id if math.hypot(nearest.x - x, nearest.y - y) <= radius else None
+    if math.hypot(nearest.x - x, nearest.y - y) > radius:
+        return None
+    seen = action.kind == "stop" or math.hypot(nearest.x - x0, nearest.y - y0) <= world.sensor.range
+    return nearest.id if seen else None
 
 
 def correction(world: World, action: Action, here: str, name_label: bool = False,

@@ -14,6 +14,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Optional
 
 import yaml
 
@@ -105,3 +106,27 @@ def load_gold(path: Path) -> list[GoldDirection]:
     fields = ALL_FIELDS if annotates == "all" else FIELDS
     return [GoldDirection(group, item["text"], tuple(sdc_from_gold(s) for s in item["sdcs"]), fields)
             for group, items in data.items() for item in items]
+
+
+UTTERANCES = "utterances.yaml"   # utterances said while a command runs, with their kind (not directions)
+
+
+@dataclass(frozen=True)
+class GoldUtterance:
+    """One utterance said while `running` runs: its kind and what it carries."""
+
+    text: str
+    kind: str
+    control: Optional[str] = None
+    reject: Optional[str] = None
+    relations: tuple[tuple[str, str, str], ...] = ()   # (relation, figure label, ground label)
+
+
+def load_utterances(path: Path = GOLD_DIR / UTTERANCES) -> tuple[dict, list[GoldUtterance]]:
+    """The running command ({command, landmark, place}) and the utterances of an utterance gold file."""
+    with open(path, encoding="utf-8") as f:
+        data = yaml.safe_load(f)
+    items = [GoldUtterance(item["text"], item["kind"], item.get("control"), item.get("reject"),
+                           tuple(tuple(p.strip() for p in r.split("|")) for r in item.get("relations", ())))
+             for item in data["utterances"]]
+    return data["running"], items
