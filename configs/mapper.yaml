@@ -53,6 +53,11 @@ placement:
   unanchored:
     object: {mean: [5.0, 0.0], cov: [[6.0, 0.0], [0.0, 9.0]]}
     region: {mean: [8.0, 0.0], cov: [[12.0, 0.0], [0.0, 16.0]]}
+  # the goal a correction leaves open (mapper/corrections.py): "not that one" says nothing of where
+  # the other one is, so a new one may be anywhere around the robot, not ahead as a command's
+  rejected:
+    object: {mean: [0.0, 0.0], cov: [[25.0, 0.0], [0.0, 25.0]]}
+    region: {mean: [0.0, 0.0], cov: [[49.0, 0.0], [0.0, 49.0]]}
 
 persistence:                    # langmap mapper --state-dir DIR (crash safety, mapper/persist.py)
   snapshot_every: 500           # journal records between snapshots: a restart replays at most this many

@@ -4,7 +4,8 @@
 that the instance nearest the place the robot heads to is not what the command means. The
 goal is grounded again by the same Dirichlet (CRP) prior as the command's (Eq. 5.11), the
 rejected instances no option: a particle whose only L was the rejected one now needs a new L
-(prior α, placed in unobserved space) and loses weight by Σ options / Σ priors (Eq. 5.13).
+(prior α, placed anywhere around the robot in unobserved space) and loses weight by
+Σ options / Σ priors (Eq. 5.13).
 Each particle records the outcome as edges (goal, rejected, OTHER_THAN), which the policy
 reads as "do not ground the clause's landmark there"; what the command's relations had said
 of a rejected instance ("behind the cone") no longer holds of it and is dropped.
@@ -12,6 +13,7 @@ of a rejected instance ("behind the cone") no longer holds of it and is dropped.
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Optional
 
 import numpy as np
@@ -20,6 +22,7 @@ from bridge.messages import OTHER_THAN, Entity, Reject
 
 from .grounding import Context, ground_entity
 from .particles import Particle
+from .relations import RelationModel
 
 OBSERVED_RELATION = "connected"    # an edge the robot's own traversal made (mapper/filter.py), never language
 
@@ -32,6 +35,15 @@ def fold_reject(particles: list[Particle], reject: Reject, at: tuple[float, floa
         q.log_weight += reject_in(q, reject.label, np.asarray(at, dtype=float), ctx)
         out.append(q)
     return out
+
+
+def around(ctx: Context) -> Context:
+    """The grounding context with a new goal placed anywhere around the robot (mapper.yaml
+    `placement.rejected`) instead of ahead of it."""
+    models = {kind: RelationModel(f"rejected {kind}", "view", np.asarray(spec["mean"], dtype=float),
+                                  np.asarray(spec["cov"], dtype=float))
+              for kind, spec in ctx.config["placement"]["rejected"].items()}
+    return dataclasses.replace(ctx, unanchored=models)
 
 
 def rejected_of(particle: Particle) -> set[str]:
@@ -57,7 +69,7 @@ def reject_in(particle: Particle, label: str, at: np.ndarray, ctx: Context) -> f
     rejected = rejected_of(particle) | {target}
     kind = particle.nodes[target].kind
     goal, log_lik = ground_entity(particle, Entity(ref="goal", label=particle.nodes[target].label, kind=kind),
-                                  ctx, frozenset(rejected))
+                                  around(ctx), frozenset(rejected))
     particle.edges = [e for e in particle.edges
                       if not (e[0] in rejected and e[2] != OBSERVED_RELATION) and e[2] != OTHER_THAN]
     particle.edges.extend((goal, r, OTHER_THAN) for r in sorted(rejected) if r in particle.nodes)
