@@ -1,0 +1,128 @@
+"""Utterances that add to the running command, over real in-process Zenoh: the four peers on a
+private hub and a user who watches the robot and talks to it (thesis §9.3)."""
+
+import math
+import queue
+import time
+
+import pytest
+
+from bridge import keys
+from bridge.messages import Action, Command, ErrorReport, Parse, Status
+from bridge.session import Peer
+from bridge.sim import detector
+from bridge.sim.config import load_config as sim_config
+from bridge.sim.corrections import correction, heading_for
+from bridge.sim.worlds import hydrant_cone
+from policy.runs.follow import COMPONENTS, local_peers, wait_alive, wait_for_reader
+from policy.runs.record import SUCCESS_RADIUS_M
+
+TEXT = "go to the hydrant"
+WRONG_FIRST = 3     # a 2H1C world whose robot first heads for the wrong hydrant (policy/experiments/corrections.py)
+
+
+class User:
+    """A user peer: sends utterances on the command key and keeps every status, error and parse."""
+
+    def __init__(self, peer: Peer):
+        self.peer, self.events = peer, queue.Queue()
+        self.status: list[Status] = []
+        self.errors: list[ErrorReport] = []
+        self.parses: list[Parse] = []
+        peer.subscribe(keys.status(peer.robot), lambda k, p: self.events.put(Status.from_json(p)))
+        peer.subscribe(keys.errors(peer.robot), lambda k, p: self.events.put(ErrorReport.from_json(p)))
+        peer.subscribe(keys.language_parse(peer.robot), lambda k, p: self.events.put(Parse.from_json(p)))
+        wait_alive(peer, COMPONENTS, 20.0)
+        wait_for_reader(peer, keys.command(peer.robot), 20.0)
+
+    def say(self, text: str, command_id=None) -> None:
+        self.peer.put(keys.command(self.peer.robot), Command(text=text, id=command_id))
+
+    def next(self, timeout: float = 60.0):
+        """The next event, kept in its list."""
+        event = self.events.get(timeout=timeout)
+        {Status: self.status, ErrorReport: self.errors, Parse: self.parses}[type(event)].append(event)
+        return event
+
+    def until(self, predicate, timeout: float = 60.0):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            event = self.next(max(0.01, deadline - time.monotonic()))
+            if predicate(event):
+                return event
+        raise AssertionError("timed out")
+
+
+def ended(event, command_id) -> bool:
+    return (isinstance(event, Status) and event.component == "policy" and event.event in ("arrived", "gave_up")
+            and event.detail.get("command_id") == command_id)
+
+
+def decision_action(status: Status) -> Action:
+    d = status.detail
+    return Action(command_id=d["command_id"], sdc_index=d["sdc"] - 1, kind=d["kind"], target=d["target"])
+
+
+@pytest.fixture
+def wrong_first_world():
+    world = hydrant_cone.generate("2H1C", seed=WRONG_FIRST, sensor_range=3.0)
+    config = {"detector": detector.characterization(world, sim_config())}
+    with local_peers(world, seed=WRONG_FIRST, max_steps=40, mapper_config=config) as (endpoint, sim):
+        with Peer("user", connect=[endpoint]) as peer:
+            yield world, sim, User(peer)
+
+
+def test_not_that_one_mid_run_changes_course_and_the_robot_still_arrives(wrong_first_world):
+    world, sim, user = wrong_first_world
+    user.say(TEXT, "c1")
+    corrected, wrong, after = None, None, []
+    while True:
+        event = user.next()
+        if ended(event, "c1"):
+            break
+        if not (isinstance(event, Status) and event.component == "policy" and event.event == "decision"):
+            continue
+        action = decision_action(event)
+        if corrected is None:
+            said = correction(world, action, event.detail["place"])
+            if said is not None:
+                corrected, wrong = said, heading_for(world, action, event.detail["place"])
+                user.say(said)
+        else:
+            after.append(heading_for(world, action, event.detail["place"]))
+    assert corrected == "not that one", "the robot never headed for the wrong hydrant in this world"
+    assert event.event == "arrived", event.detail
+    heard = [s for s in user.status if s.event == "heard" and s.detail["kind"] == "correction"]
+    assert len(heard) == 1 and heard[0].detail["command_id"] == "c1" and heard[0].detail["seq"] == 1
+    assert heard[0].detail["reject"]["label"] == "hydrant"
+    assert wrong not in after                              # it changed course ...
+    goal = world.goal
+    x, y, _ = sim.robot.pose
+    assert math.hypot(x - goal.x, y - goal.y) <= SUCCESS_RADIUS_M    # ... and arrived at the goal
+    assert [p.kind for p in user.parses if p.command_id == "c1"] == ["command", "correction"]
+    assert user.errors == []
+
+
+def test_stop_halts_the_robot_at_once(wrong_first_world):
+    world, sim, user = wrong_first_world
+    user.say(TEXT, "c2")
+    user.until(lambda e: isinstance(e, Status) and e.event == "decision")
+    user.say("stop")
+    end = user.until(lambda e: ended(e, "c2"))
+    assert end.event == "gave_up" and "stop" in end.detail["reason"]
+    assert any(s.event == "heard" and s.detail["control"] == "stop" for s in user.status)
+    stopped = user.until(lambda e: isinstance(e, Status) and e.event == "stopped")
+    assert stopped.detail["command_id"] == "c2"
+
+
+def test_an_addition_with_no_running_command_is_refused_and_changes_nothing(wrong_first_world):
+    world, sim, user = wrong_first_world
+    user.say("it's behind the cone")
+    report = user.until(lambda e: isinstance(e, ErrorReport))
+    assert report.component == "language" and report.field == "text" and "none is running" in report.reason
+    user.say(TEXT, "c3")
+    user.until(lambda e: isinstance(e, Status) and e.event == "decision")
+    user.say("not that one", "c-unknown")
+    report = user.until(lambda e: isinstance(e, ErrorReport))
+    assert report.field == "id" and "c-unknown" in report.reason
+    assert [p.command_id for p in user.parses] == ["c3"]
