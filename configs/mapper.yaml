@@ -53,11 +53,6 @@ placement:
   unanchored:
     object: {mean: [5.0, 0.0], cov: [[6.0, 0.0], [0.0, 9.0]]}
     region: {mean: [8.0, 0.0], cov: [[12.0, 0.0], [0.0, 16.0]]}
-  # the goal a correction leaves open (mapper/corrections.py): "not that one" says nothing of where
-  # the other one is, so a new one may be anywhere around the robot, not ahead as a command's
-  rejected:
-    object: {mean: [0.0, 0.0], cov: [[25.0, 0.0], [0.0, 25.0]]}
-    region: {mean: [0.0, 0.0], cov: [[49.0, 0.0], [0.0, 49.0]]}
 
 persistence:                    # langmap mapper --state-dir DIR (crash safety, mapper/persist.py)
   snapshot_every: 500           # journal records between snapshots: a restart replays at most this many
@@ -103,3 +98,12 @@ relations:
 default_relation: near          # a relation word with no model of its own
 nearest_not_closest: 0.05       # likelihood of "nearest" for a figure that is not the closest of its label
 language_prior: true            # false: annotations only set command_id (the "no language" baseline, Table 7.5)
+
+corrections:                    # "not that one" said while the robot heads somewhere (mapper/corrections.py)
+  radius: 2.0                   # m: an observed instance this near the place a correction names is rejected,
+                                # also when the robot sees it only afterwards
+  # the goal a correction leaves open: "not that one" says nothing of where the other one is, so
+  # a new one may be anywhere around the robot, not ahead as a command's
+  placement:
+    object: {mean: [0.0, 0.0], cov: [[25.0, 0.0], [0.0, 25.0]]}
+    region: {mean: [0.0, 0.0], cov: [[49.0, 0.0], [0.0, 49.0]]}

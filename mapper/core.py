@@ -53,6 +53,7 @@ class Mapper:
         self.stamp = 0.0
         self.command_id: Optional[str] = None
         self.annotation_seq = 0             # the last utterance of `command_id` folded (0: the command)
+        self.rejections: tuple = ()         # (label, place point) of each correction to `command_id`
         self.wire = WireView(self.config["noise"]["hypothesis_sigma"])
 
     def __getstate__(self) -> dict:
@@ -66,6 +67,7 @@ class Mapper:
         state = dict(state)
         latest = state.pop("_latest", None)
         state.setdefault("annotation_seq", 0)
+        state.setdefault("rejections", ())
         self.__dict__.update(state)
         self.wire = WireView(self.config["noise"]["hypothesis_sigma"], latest)
         for p in self.particles:
@@ -123,6 +125,8 @@ class Mapper:
         def step():
             ctx = self._context()
             particles, space = pf.observe(self.particles, self.space, obs, ctx)
+            if self.rejections:
+                particles = corrections.keep_rejecting(particles, list(self.rejections), ctx)
             particles, ess = pf.maybe_resample(particles, self.config["resample_ess_fraction"], self.rng)
             odom = self.odom.compose(gtsam.Pose2(obs.odometry.dx, obs.odometry.dy, obs.odometry.dtheta))
             best = max(particles, key=lambda p: p.log_weight).track.pose()
@@ -148,6 +152,10 @@ class Mapper:
 
             self.particles, self.ess = self._transaction(step)
         self.command_id, self.annotation_seq = annotations.command_id, annotations.seq
+        if annotations.seq == 0:
+            self.rejections = ()
+        elif annotations.reject is not None:
+            self.rejections += ((annotations.reject.label, at),)
         return self._updated()
 
     def _addition_place(self, annotations: Annotations) -> Optional[tuple[float, float]]:

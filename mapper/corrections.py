@@ -9,6 +9,10 @@ rejected instances no option: a particle whose only L was the rejected one now n
 Each particle records the outcome as edges (goal, rejected, OTHER_THAN), which the policy
 reads as "do not ground the clause's landmark there"; what the command's relations had said
 of a rejected instance ("behind the cone") no longer holds of it and is dropped.
+
+The correction is about a place in the world: an instance the robot observes only afterwards
+within `corrections.radius` of that place (a detection that a hypothesis took, or a new one)
+is rejected too, as the observation is folded (`keep_rejecting`).
 """
 
 from __future__ import annotations
@@ -39,10 +43,10 @@ def fold_reject(particles: list[Particle], reject: Reject, at: tuple[float, floa
 
 def around(ctx: Context) -> Context:
     """The grounding context with a new goal placed anywhere around the robot (mapper.yaml
-    `placement.rejected`) instead of ahead of it."""
+    `corrections.placement`) instead of ahead of it."""
     models = {kind: RelationModel(f"rejected {kind}", "view", np.asarray(spec["mean"], dtype=float),
                                   np.asarray(spec["cov"], dtype=float))
-              for kind, spec in ctx.config["placement"]["rejected"].items()}
+              for kind, spec in ctx.config["corrections"]["placement"].items()}
     return dataclasses.replace(ctx, unanchored=models)
 
 
@@ -52,20 +56,22 @@ def rejected_of(particle: Particle) -> set[str]:
 
 
 def nearest_instance(particle: Particle, label: str, at: np.ndarray, ctx: Context) -> Optional[str]:
-    """The instance of `label` nearest `at`: what the robot heads to in this particle (the policy
-    grounds a landmark at the instance nearest the path end, policy/features.py)."""
+    """The instance of `label` nearest `at` and within `corrections.radius` of it: what the robot
+    heads to in this particle (the policy grounds a landmark at the instance nearest the path end,
+    policy/features.py), or None."""
     instances = particle.of_label(label)
     if not instances:
         return None
     distances = [float(np.hypot(*(particle.marginal(n.id, ctx.sigma)[0] - at))) for n in instances]
-    return instances[int(np.argmin(distances))].id
+    nearest = int(np.argmin(distances))
+    return instances[nearest].id if distances[nearest] <= float(ctx.config["corrections"]["radius"]) else None
 
 
 def reject_in(particle: Particle, label: str, at: np.ndarray, ctx: Context) -> float:
     """Fold the correction into one particle in place; returns its log likelihood (Eq. 5.13)."""
     target = nearest_instance(particle, label, at, ctx)
     if target is None:
-        return 0.0      # no instance of the label in this map: it has nothing the robot could head to
+        return 0.0      # nothing of the label there in this map (yet: `keep_rejecting`)
     rejected = rejected_of(particle) | {target}
     kind = particle.nodes[target].kind
     goal, log_lik = ground_entity(particle, Entity(ref="goal", label=particle.nodes[target].label, kind=kind),
@@ -75,3 +81,22 @@ def reject_in(particle: Particle, label: str, at: np.ndarray, ctx: Context) -> f
     particle.edges.extend((goal, r, OTHER_THAN) for r in sorted(rejected) if r in particle.nodes)
     return log_lik
 
+
+Rejection = tuple[str, tuple[float, float]]    # (label, map-frame point of the place a correction named)
+
+
+def keep_rejecting(particles: list[Particle], rejections: list[Rejection], ctx: Context) -> list[Particle]:
+    """After an observation: in each particle, an observed instance nearest a rejected place and
+    within `corrections.radius` of it that no correction has rejected yet is rejected now."""
+    out = []
+    for p in particles:
+        q = p
+        for label, at in rejections:
+            point = np.asarray(at, dtype=float)
+            target = nearest_instance(q, label, point, ctx)
+            if target is None or q.nodes[target].key is None or target in rejected_of(q):
+                continue
+            q = p.copy() if q is p else q
+            q.log_weight += reject_in(q, label, point, ctx)
+        out.append(q)
+    return out

@@ -174,7 +174,8 @@ class PolicyPeer:
                 self.peer.put(keys.policy_action(self.peer.robot), action)
                 self.peer.status("decision", command_id=parse.command_id, sdc=self.sdc + 1, of=len(parse.sdcs),
                                  kind=action.kind, target=action.target, place=d.places.visited, landmark=None,
-                                 decisions=self.decisions, observation_seq=d.observation_seq, said="back")
+                                 decisions=self.decisions, observation_seq=d.observation_seq,
+                                 annotation_seq=d.annotation_seq, said="back")
                 self._wait("action_done")
                 return
         sdc = parse.sdcs[self.sdc]
@@ -193,7 +194,7 @@ class PolicyPeer:
                          kind=action.kind, target=action.target, place=d.places.visited, landmark=action.landmark,
                          cost=round(action.cost, 4), final_heading=action.final_heading,
                          alternatives=alternatives, decisions=self.decisions,
-                         observation_seq=d.observation_seq)
+                         observation_seq=d.observation_seq, annotation_seq=d.annotation_seq)
         if action.kind != "stop":
             self._wait("action_done")
         elif self.sdc + 1 < len(parse.sdcs):

@@ -88,14 +88,14 @@ def test_not_that_one_mid_run_changes_course_and_the_robot_still_arrives(wrong_f
             if said is not None:
                 corrected, wrong = said, heading_for(world, action, event.detail["place"])
                 user.say(said)
-        else:
+        elif event.detail["annotation_seq"] >= 1:             # decided on the belief the correction changed
             after.append(heading_for(world, action, event.detail["place"]))
     assert corrected == "not that one", "the robot never headed for the wrong hydrant in this world"
     assert event.event == "arrived", event.detail
     heard = [s for s in user.status if s.event == "heard" and s.detail["kind"] == "correction"]
     assert len(heard) == 1 and heard[0].detail["command_id"] == "c1" and heard[0].detail["seq"] == 1
     assert heard[0].detail["reject"]["label"] == "hydrant"
-    assert wrong not in after                              # it changed course ...
+    assert after and wrong not in after                    # it changed course ...
     goal = world.goal
     x, y, _ = sim.robot.pose
     assert math.hypot(x - goal.x, y - goal.y) <= SUCCESS_RADIUS_M    # ... and arrived at the goal

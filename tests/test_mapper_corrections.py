@@ -137,3 +137,18 @@ def test_an_utterance_out_of_order_changes_nothing():
     with pytest.raises(WireError) as err:
         mapper.fold_annotations(Annotations(command_id="c1", seq=2, reject=Reject("hydrant", "right")))
     assert err.value.field == "seq" and mapper.payload() == before
+
+
+def test_an_instance_seen_only_after_the_correction_near_its_place_is_rejected_too():
+    mapper = Mapper({"particles": 20}, seed=4)
+    robot = ScriptedRobot(OBJECTS, sensor_range=3.0)   # from the start nothing is in range
+    obs = robot.move((0.0, 0.0, 0.0))
+    obs.places = PLACES
+    mapper.fold_observation(obs)
+    mapper.fold_annotations(COMMAND)
+    mapper.fold_annotations(Annotations(command_id="c1", seq=1, reject=Reject("hydrant", "left")))
+    mapper.fold_observation(robot.move((2.0, 1.0, 0.5)))          # now the left hydrant is in view
+    d = mapper.distribution()
+    assert all(observed_hydrant_at(p, 4.0, 2.0) in {e[1] for e in p.edges if e[2] == OTHER_THAN}
+               for p in mapper.particles)
+    assert grounding_share(d, 4.0, 2.0) == 0.0
