@@ -72,10 +72,14 @@ def reject_in(particle: Particle, label: str, at: np.ndarray, ctx: Context) -> f
     target = nearest_instance(particle, label, at, ctx)
     if target is None:
         return 0.0      # nothing of the label there in this map (yet: `keep_rejecting`)
-    rejected = rejected_of(particle) | {target}
-    kind = particle.nodes[target].kind
-    goal, log_lik = ground_entity(particle, Entity(ref="goal", label=particle.nodes[target].label, kind=kind),
-                                  around(ctx), frozenset(rejected))
+    node = particle.nodes[target]
+    return ground_goal(particle, node.label, node.kind, rejected_of(particle) | {target}, ctx)
+
+
+def ground_goal(particle: Particle, label: str, kind: str, rejected: set[str], ctx: Context) -> float:
+    """Ground the goal among the instances of `label` that are not `rejected`, or a new one (CRP,
+    Eq. 5.11), and record it as (goal, rejected, OTHER_THAN) edges; returns the log likelihood."""
+    goal, log_lik = ground_entity(particle, Entity(ref="goal", label=label, kind=kind), around(ctx), frozenset(rejected))
     particle.edges = [e for e in particle.edges
                       if not (e[0] in rejected and e[2] != OBSERVED_RELATION) and e[2] != OTHER_THAN]
     particle.edges.extend((goal, r, OTHER_THAN) for r in sorted(rejected) if r in particle.nodes)
@@ -86,17 +90,24 @@ Rejection = tuple[str, tuple[float, float]]    # (label, map-frame point of the 
 
 
 def keep_rejecting(particles: list[Particle], rejections: list[Rejection], ctx: Context) -> list[Particle]:
-    """After an observation: in each particle, an observed instance nearest a rejected place and
-    within `corrections.radius` of it that no correction has rejected yet is rejected now."""
+    """After an observation, in each particle: an observed instance nearest a rejected place and
+    within `corrections.radius` of it that no correction has rejected yet is rejected now; and
+    a particle whose goal the observation pruned (a hypothesis missed where it stood: it paid for
+    that already) holds a new one, placed where the robot has not looked, at no further cost:
+    the correction said the goal is another one, not that there is none."""
     out = []
     for p in particles:
         q = p
         for label, at in rejections:
             point = np.asarray(at, dtype=float)
             target = nearest_instance(q, label, point, ctx)
-            if target is None or q.nodes[target].key is None or target in rejected_of(q):
-                continue
-            q = p.copy() if q is p else q
-            q.log_weight += reject_in(q, label, point, ctx)
+            if target is not None and q.nodes[target].key is not None and target not in rejected_of(q):
+                q = p.copy() if q is p else q
+                q.log_weight += reject_in(q, label, point, ctx)
+            rejected = rejected_of(q)
+            instances = q.of_label(label)
+            if rejected and all(n.id in rejected for n in instances):
+                q = p.copy() if q is p else q
+                ground_goal(q, label, instances[0].kind, rejected, ctx)
         out.append(q)
     return out
