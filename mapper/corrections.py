@@ -91,10 +91,9 @@ Rejection = tuple[str, tuple[float, float]]    # (label, map-frame point of the 
 
 def keep_rejecting(particles: list[Particle], rejections: list[Rejection], ctx: Context) -> list[Particle]:
     """After an observation, in each particle: an observed instance nearest a rejected place and
-    within `corrections.radius` of it that no correction has rejected yet is rejected now; and
-    a particle whose goal the observation pruned (a hypothesis missed where it stood: it paid for
-    that already) holds a new one, placed where the robot has not looked, at no further cost:
-    the correction said the goal is another one, not that there is none."""
+    within `corrections.radius` of it that no correction rejects (yet, or any more: pruning a goal
+    hypothesis drops its edges) is rejected, and the goal grounded again. The particle's weight
+    is left as it is: the correction was weighed when it was folded."""
     out = []
     for p in particles:
         q = p
@@ -103,11 +102,6 @@ def keep_rejecting(particles: list[Particle], rejections: list[Rejection], ctx: 
             target = nearest_instance(q, label, point, ctx)
             if target is not None and q.nodes[target].key is not None and target not in rejected_of(q):
                 q = p.copy() if q is p else q
-                q.log_weight += reject_in(q, label, point, ctx)
-            rejected = rejected_of(q)
-            instances = q.of_label(label)
-            if rejected and all(n.id in rejected for n in instances):
-                q = p.copy() if q is p else q
-                ground_goal(q, label, instances[0].kind, rejected, ctx)
+                reject_in(q, label, point, ctx)
         out.append(q)
     return out

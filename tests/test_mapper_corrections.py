@@ -152,3 +152,21 @@ def test_an_instance_seen_only_after_the_correction_near_its_place_is_rejected_t
     assert all(observed_hydrant_at(p, 4.0, 2.0) in {e[1] for e in p.edges if e[2] == OTHER_THAN}
                for p in mapper.particles)
     assert grounding_share(d, 4.0, 2.0) == 0.0
+
+
+def test_a_particle_whose_goal_was_pruned_rejects_again_and_holds_another_goal():
+    mapper = Mapper({"particles": 4}, seed=5)
+    robot = ScriptedRobot(OBJECTS[:1], sensor_range=8.0)          # one hydrant, rejected: the goal is elsewhere
+    obs = robot.move((0.0, 0.0, 0.0))
+    obs.places = PLACES
+    mapper.fold_observation(obs)
+    mapper.fold_annotations(COMMAND)
+    mapper.fold_annotations(Annotations(command_id="c1", seq=1, reject=Reject("hydrant", "left")))
+    particle = mapper.particles[0]
+    goal = next(e[0] for e in particle.edges if e[2] == OTHER_THAN)
+    particle.remove(goal, 0.0)              # as negative information prunes a missed one, its edges with it
+    mapper.fold_observation(robot.move((0.5, 0.0, 0.0)))
+    for p in mapper.particles:
+        goals = {e[0] for e in p.edges if e[2] == OTHER_THAN}
+        assert len(goals) == 1 and p.nodes[goals.pop()].label == "hydrant"
+        assert {e[1] for e in p.edges if e[2] == OTHER_THAN} == {observed_hydrant_at(p, 4.0, 2.0)}
