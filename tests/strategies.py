@@ -51,13 +51,16 @@ observation = st.builds(
 
 
 @st.composite
-def annotations(draw):
+def annotations(draw, command_id=None, seq=None):
     refs = draw(st.lists(ident, max_size=4, unique=True))
     entities = [m.Entity(ref=r, label=draw(label), kind=draw(st.sampled_from(["object", "region"]))) for r in refs]
     relations = [m.Relation(relation=draw(label), figure=draw(st.sampled_from(refs)),
                             ground=draw(st.none() | st.sampled_from(refs)))
                  for _ in range(draw(st.integers(0, 3)))] if refs else []
-    return m.Annotations(command_id=draw(ident), entities=entities, relations=relations)
+    seq = draw(st.integers(0, m.MAX_UTTERANCE_SEQ)) if seq is None else seq
+    reject = draw(st.none() | st.builds(m.Reject, label=label, place=ident)) if seq > 0 else None
+    return m.Annotations(command_id=command_id or draw(ident), entities=entities, relations=relations,
+                         seq=seq, reject=reject)
 
 
 side = st.none() | st.sampled_from(["left", "right"])
@@ -73,9 +76,18 @@ sdc = st.builds(m.SDC, verb=maybe_label, relation=maybe_label, landmark=maybe_la
 behavior = st.builds(m.Behavior, sdc_index=st.integers(0, 10), action=label,
                      constraints=st.lists(st.builds(m.Constraint, kind=st.sampled_from(["path", "goal", "heading"]),
                                                     relation=maybe_label, landmark=maybe_label), max_size=2))
-parse = st.builds(m.Parse, command_id=ident, text=label, sdcs=st.lists(sdc, max_size=4),
-                  annotations=annotations(), behaviors=st.lists(behavior, max_size=3),
-                  warnings=st.lists(label, max_size=2))
+@st.composite
+def parse_message(draw):
+    command_id = draw(ident)
+    kind = draw(st.sampled_from(["command", "addition", "correction", "answer"]))
+    seq = 0 if kind == "command" else draw(st.integers(1, m.MAX_UTTERANCE_SEQ))
+    control = draw(st.none() | st.sampled_from(["stop", "back"])) if kind == "correction" else None
+    return m.Parse(command_id=command_id, text=draw(label), sdcs=draw(st.lists(sdc, max_size=4)),
+                   annotations=draw(annotations(command_id, seq)), behaviors=draw(st.lists(behavior, max_size=3)),
+                   warnings=draw(st.lists(label, max_size=2)), kind=kind, control=control)
+
+
+parse = parse_message()
 
 map_node = st.builds(m.MapNode, id=ident, kind=st.sampled_from(["object", "region"]), label=label,
                      status=st.sampled_from(["observed", "hypothesized"]), mean=point, cov=covariance(),
@@ -93,7 +105,8 @@ def map_distribution(draw):
     robot = m.RobotEstimate(x=draw(finite), y=draw(finite), theta=draw(finite), cov=draw(covariance(3)))
     return m.MapDistribution(seq=draw(st.integers(0, 2**40)), observation_seq=draw(st.integers(0, 2**40)),
                              stamp=draw(finite), ess=draw(st.floats(min_value=0, max_value=len(raw))), robot=robot,
-                             places=draw(places()), particles=particles, command_id=draw(st.none() | ident))
+                             places=draw(places()), particles=particles, command_id=draw(st.none() | ident),
+                             annotation_seq=draw(st.integers(0, m.MAX_UTTERANCE_SEQ)))
 
 
 action = st.builds(m.Action, command_id=st.none() | ident, sdc_index=st.integers(0, 10),
