@@ -10,14 +10,17 @@ policy killed mid-command picks the command up where the robot stands (docs/reli
 
 While a command is open, an utterance may add to it instead (language/utterance.py): it is
 read against what the policy last said it was doing (its `decision` status) and published
-under the open command's id with the next annotations `seq`. Every utterance is acknowledged
-with a `heard` status naming its kind.
+under the open command's id with the next annotations `seq`. Its own `id`, if any, is taken
+as the utterance's (`langmap say` gives every put a fresh one), unless it names another command
+this peer has read: that one is not running, and the utterance is refused. Every utterance is
+acknowledged with a `heard` status naming its kind.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import itertools
+import queue
 import sys
 import threading
 from typing import Optional
@@ -25,7 +28,7 @@ from typing import Optional
 from bridge import keys
 from bridge.messages import Command, Parse, Status
 from bridge.schema import WireError
-from bridge.session import Peer, StopSignal
+from bridge.session import QUEUE_DEPTH, Peer, StopSignal
 
 from .reading import read
 from .utterance import Running, classify, read_utterance
@@ -33,6 +36,7 @@ from .wordnet import wordnet
 
 COMPONENT = "language"
 ENDED = ("arrived", "gave_up")     # the policy's events that close a command
+REMEMBERED = 1024                  # command ids kept, to refuse an utterance to one that is over
 RESEND_WAIT_S = 5.0                # for the restarted policy's parse subscription to reach us
 
 
@@ -55,9 +59,26 @@ class LanguageService:
         self._closed = threading.Event()
         self.open: Optional[Parse] = None    # the last command read, until the policy ends it
         self.running: Optional[Running] = None   # the open command, its utterances and the policy's last decision
+        self._read: dict[str, None] = {}         # the ids of the last REMEMBERED commands read, oldest first
         self._lock = threading.Lock()
-        peer.subscribe(keys.command(peer.robot), self.handle)
-        peer.subscribe(keys.status(peer.robot), self.on_status)
+        # one inbox, one worker: an utterance is read against the decisions that arrived before it
+        self._inbox: queue.Queue = queue.Queue(maxsize=QUEUE_DEPTH)
+        self._handlers = {keys.command(peer.robot): self.handle, keys.status(peer.robot): self.on_status}
+        for key in self._handlers:
+            peer.subscribe(key, None, inbox=self._inbox)
+        self._worker = threading.Thread(target=self._serve, name="language", daemon=True)
+        self._worker.start()
+
+    def _serve(self) -> None:
+        while not self._closed.is_set():
+            try:
+                key, payload = self._inbox.get(timeout=0.1)
+            except queue.Empty:
+                continue
+            try:
+                self._handlers[key](key, payload)
+            except Exception as exc:  # a bad message must never stop the peer
+                self.peer.report_error(key, exc, payload)
 
     def handle(self, key: str, payload: bytes) -> None:
         if self._closed.is_set():
@@ -73,8 +94,13 @@ class LanguageService:
         self.peer.status("heard", kind=parse.kind, command_id=parse.command_id, seq=parse.annotations.seq,
                          control=parse.control, text=command.text[:200],
                          reject=None if reject is None else {"label": reject.label, "place": reject.place})
+        self._publish(parse)
+        if parse.kind == "command":
+            self.peer.status("parsed", command_id=parse.command_id, sdcs=len(parse.sdcs),
+                             entities=len(parse.annotations.entities), warnings=parse.warnings)
 
     def _command(self, command: Command) -> Parse:
+        """The parse of a new command, which is now the open one."""
         command_id = command.id if command.id is not None else f"cmd-{next(self._ids)}"
         parse = read(command.text, command_id)
         if not parse.sdcs:
@@ -82,26 +108,26 @@ class LanguageService:
         Parse.from_json(parse.to_json())   # what every receiver will check: refused here, named, if it fails
         with self._lock:
             self.open, self.running = parse, Running(parse)
-        self._publish(parse)
-        self.peer.status("parsed", command_id=command_id, sdcs=len(parse.sdcs),
-                         entities=len(parse.annotations.entities), warnings=parse.warnings)
+            self._read[command_id] = None
+            while len(self._read) > REMEMBERED:
+                del self._read[next(iter(self._read))]
         return parse
 
     def _addition(self, command: Command, running: Optional[Running]) -> Parse:
-        """An utterance that adds to the open command; refused, naming the field, when none is open
-        or `id` names another."""
+        """The parse of an utterance that adds to the open command; refused, naming the field, when
+        none is open or `id` names another command."""
+        if command.id is not None and command.id in self._read and (
+                running is None or command.id != running.parse.command_id):
+            raise WireError("id", f"command {command.id!r} is not running (the running one is "
+                                  f"{running.parse.command_id if running else None!r})")
         if running is None:
             raise WireError("text", f"{command.text[:60]!r} adds to a running command, and none is running: "
                                     "say where to go first (e.g. 'go to the hydrant')")
-        if command.id is not None and command.id != running.parse.command_id:
-            raise WireError("id", f"no running command {command.id!r} (the running one is "
-                                  f"{running.parse.command_id!r})")
         parse = read_utterance(command.text, running)
         Parse.from_json(parse.to_json())
         with self._lock:
             if self.running is not None and self.running.parse.command_id == parse.command_id:
                 self.running = dataclasses.replace(self.running, seq=parse.annotations.seq)
-        self._publish(parse)
         return parse
 
     def _publish(self, parse: Parse) -> None:
@@ -139,6 +165,7 @@ class LanguageService:
 
     def close(self) -> None:
         self._closed.set()
+        self._worker.join(timeout=2)
 
 
 def serve(peer: Peer) -> LanguageService:

@@ -108,21 +108,26 @@ def test_stop_halts_the_robot_at_once(wrong_first_world):
     user.say(TEXT, "c2")
     user.until(lambda e: isinstance(e, Status) and e.event == "decision")
     user.say("stop")
-    end = user.until(lambda e: ended(e, "c2"))
+    user.until(lambda e: isinstance(e, Status) and e.event == "heard" and e.detail["control"] == "stop")
+    end = next((s for s in user.status if ended(s, "c2")), None) or user.until(lambda e: ended(e, "c2"))
     assert end.event == "gave_up" and "stop" in end.detail["reason"]
-    assert any(s.event == "heard" and s.detail["control"] == "stop" for s in user.status)
-    stopped = user.until(lambda e: isinstance(e, Status) and e.event == "stopped")
+    stopped = next((s for s in user.status if s.event == "stopped"), None) or \
+        user.until(lambda e: isinstance(e, Status) and e.event == "stopped")
     assert stopped.detail["command_id"] == "c2"
 
 
-def test_an_addition_with_no_running_command_is_refused_and_changes_nothing(wrong_first_world):
+def test_an_utterance_with_no_running_command_or_to_another_is_refused_and_changes_nothing(wrong_first_world):
     world, sim, user = wrong_first_world
     user.say("it's behind the cone")
     report = user.until(lambda e: isinstance(e, ErrorReport))
     assert report.component == "language" and report.field == "text" and "none is running" in report.reason
-    user.say(TEXT, "c3")
-    user.until(lambda e: isinstance(e, Status) and e.event == "decision")
-    user.say("not that one", "c-unknown")
+    user.say(TEXT, "c3-first")
+    user.say(TEXT, "c3")                                          # replaces the first
+    user.until(lambda e: isinstance(e, Status) and e.event == "decision" and e.detail["command_id"] == "c3")
+    user.say("not that one", "c3-first")
     report = user.until(lambda e: isinstance(e, ErrorReport))
-    assert report.field == "id" and "c-unknown" in report.reason
-    assert [p.command_id for p in user.parses] == ["c3"]
+    assert report.field == "id" and "'c3-first' is not running" in report.reason
+    assert [p.command_id for p in user.parses] == ["c3-first", "c3"]
+    user.say("stop", "a-fresh-id")                                # as `langmap say` sends: to the running one
+    heard = user.until(lambda e: isinstance(e, Status) and e.event == "heard" and e.detail["kind"] == "correction")
+    assert heard.detail["command_id"] == "c3"
