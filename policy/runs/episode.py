@@ -19,11 +19,13 @@ import time
 from typing import Callable, Optional
 
 import language
-from bridge.messages import Answer, MapDistribution, Parse, Question
+from bridge.messages import Action, Answer, MapDistribution, Parse, Question
 from bridge.schema import WireError
 from bridge.sim.robot import SimRobot
+from language.utterance import Running, read_utterance
 from mapper import Mapper
 
+from .. import utterances
 from ..costmaps.clauses import ConstrainedClauses
 from ..decision import Decision, Policy
 from ..questions import Dialogue
@@ -35,6 +37,8 @@ Pose = tuple[float, float, float]
 Observer = Callable[[Decision, MapDistribution, int, object], Optional[int]]
 # oracle(question) → the answer's text, or None when nobody answers
 Oracle = Callable[[Question], Optional[str]]
+# speaker(action, robot) → what a person watching says before the action runs, or None
+Speaker = Callable[[Action, object], Optional[str]]
 _RUNS = itertools.count()
 
 
@@ -47,7 +51,8 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
                 language_prior: bool = True, max_steps: Optional[int] = None, *, noise: bool = True,
                 parse: Optional[Parse] = None, sdc_range: Optional[tuple[int, int]] = None,
                 observer: Optional[Observer] = None, clauses: Optional[ConstrainedClauses] = None,
-                dialogue: Optional[Dialogue] = None, oracle: Optional[Oracle] = None) -> Run:
+                dialogue: Optional[Dialogue] = None, oracle: Optional[Oracle] = None,
+                speaker: Optional[Speaker] = None) -> Run:
     """Follow `text` through `world` from its start pose; see the module docstring.
 
     `parse` skips the language step (training reuses one parse per direction); `sdc_range`
@@ -58,6 +63,8 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     caller to read. A clause the cost-map planner finds nothing left to look for gives the run up.
     With a `dialogue` the policy may ask before a decision (policy/questions.py); `oracle` answers
     at once in place of the wire's wait, or nobody does when it is None or returns None.
+    `speaker` hears of every action before it runs and may say something that adds to the
+    command (language/utterance.py): folded into the same distribution, then decided again.
     The run is unscored: `record.score_against` relates it to the goal its caller means.
     Steps keep their distribution at the first, each stop and the last decision.
     """
@@ -109,6 +116,18 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
                 if override is not None:
                     decision.chosen = override
             action = decision.action(distribution.command_id, k)
+        said = speaker(action, robot) if speaker is not None else None
+        if said is not None:
+            heard = _hear(said, parse, run, action, distribution, mapper)
+            if heard is not None:
+                parse = dataclasses.replace(parse, sdcs=utterances.amended(parse.sdcs, k, heard))
+                if heard.control == "stop":
+                    break
+                back = utterances.back(command_id, k, mapper.distribution(), policy.history.places)
+                if heard.control != "back" or back is None:
+                    distribution = mapper.distribution()
+                    continue                    # the same command, history kept, on the changed belief
+                action = back
         keep = not steps or action.kind == "stop"
         steps.append(Step(action, distribution if keep else None, tuple(robot.pose)))
         if action.kind == "stop":
@@ -147,3 +166,19 @@ def consult(dialogue: Dialogue, parse: Parse, k: int, distribution: MapDistribut
             dialogue.expire()
         run.answers.append(picked)
     return dialogue.view(distribution, k)
+
+
+def _hear(text: str, parse: Parse, run: Run, action: Action, distribution: MapDistribution,
+          mapper: Mapper) -> Optional[Parse]:
+    """An utterance said during the run, read against what the robot does and folded into the
+    mapper, as the language peer and the mapper do on the wire; None (kept in `run.rejected`) if refused."""
+    running = Running(parse, len(run.utterances), action.sdc_index, action.landmark,
+                      action.target or distribution.places.visited)
+    try:
+        heard = read_utterance(text, running)
+        mapper.fold_annotations(heard.annotations)
+    except ValueError as exc:       # WireError included: refused, named, nothing changed
+        run.rejected.append(f"utterance {text!r}: {exc}")
+        return None
+    run.utterances.append(text)
+    return heard
