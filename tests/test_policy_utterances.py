@@ -61,3 +61,13 @@ def test_the_correction_rows_compare_three_conditions_on_the_same_worlds():
     assert rows[0]["said"] is None and rows[1]["said"] == "not that one"
     assert rows[1]["success"] > rows[0]["success"]
     assert "corrected once" in format_rows(rows)
+
+
+def test_bench_dialogue_prints_the_corrections_beside_the_questions(capsys):
+    from bridge.cli import main
+
+    assert main(["bench", "dialogue", "--runs", "1", "--jobs", "1", "--quiet"]) == 0
+    out = capsys.readouterr().out
+    assert "2H1C null" in out and "questions" in out.lower()
+    assert "had a wrong heading, corrected once with 'not that one'" in out
+    assert all(condition in out for condition in CONDITIONS)

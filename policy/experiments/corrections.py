@@ -126,21 +126,7 @@ def format_rows(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def main(argv=None) -> int:
-    """A stand-alone entry point until `langmap bench dialogue` prints these rows."""
-    import argparse
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--runs", type=int, default=100)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--jobs", type=int, default=1)
-    parser.add_argument("--name-label", action="store_true", help='say "the other hydrant" instead of "not that one"')
-    args = parser.parse_args(argv)
-    rows = correction_rows(args.runs, args.seed, args.jobs, args.name_label)
-    print(f'{TEXT!r} in {WORLD} worlds, {SENSOR_RANGE_M:g} m sensing; {rows[0]["runs"]} of {args.runs} worlds '
-          f'had a wrong heading, corrected with {rows[1]["said"]!r}')
-    print(format_rows(rows))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+def describe(rows: list[dict], worlds: int) -> str:
+    """The line above the table: what was said, where, and in how many of the worlds."""
+    return (f'{TEXT!r} in {WORLD} worlds, {SENSOR_RANGE_M:g} m sensing; {rows[0]["runs"]} of {worlds} worlds '
+            f'had a wrong heading, corrected once with {rows[1]["said"]!r}')

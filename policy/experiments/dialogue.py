@@ -5,8 +5,8 @@ with the policy asking and the oracle (bridge/sim/answering.py) answering from t
 and with the policy asking and nobody answering (it carries on with its best guess). "go to the
 hydrant" in 2H1C is ambiguous; "behind the cone" in 1H1C and 1H2C is not, and should not make it
 ask. The trials are Table 7.4's (policy/experiments/table7.py), scored by `record.reached`.
-`ROW_SOURCES` takes further rows computed elsewhere (a scripted correction mid-run), each a
-callable `(runs, seed, jobs) -> list[dict]` of rows shaped like `dialogue_rows`'.
+A second table (policy/experiments/corrections.py) corrects a wrong first heading once mid-run,
+beside no correction and a restart with the corrected command.
 """
 
 from __future__ import annotations
@@ -14,20 +14,19 @@ from __future__ import annotations
 import json
 import time
 from dataclasses import replace
-from typing import Callable
 
 from bridge.sim import detector
 
 from ..learning import rollouts
 from ..learning.progress import wanted
 from ..runs.record import SUCCESS_RADIUS_M, Run
+from . import corrections
 from .table7 import (ENVIRONMENTS, _pct, _pm, add_trial_arguments, crash_notes, hydrant_trials, refused, run_groups,
                      summarize)
 
 SCENARIOS = (("2H1C", None), ("1H1C", "behind"), ("1H2C", "behind"))
 CONDITIONS = (("without", None), ("oracle", "oracle"), ("silent", "silent"))
 SENSOR_RANGE = 3.0   # Table 7.4's rows
-ROW_SOURCES: list[Callable[[int, int, int], list[dict]]] = []
 
 
 def configure(parser, command: str) -> None:
@@ -38,6 +37,8 @@ def configure(parser, command: str) -> None:
                              "on a shared 2-core machine; the issue's 100 is --runs 100)")
     add_trial_arguments(parser)
     parser.add_argument("--json", action="store_true", help="print the results as one JSON object")
+    parser.add_argument("--no-corrections", dest="corrections", action="store_false",
+                        help="skip the table of a wrong heading corrected once mid-run")
     detector.add_arguments(parser)
 
 
@@ -95,13 +96,16 @@ def run(args) -> int:
         return 2
     started = time.monotonic()
     rows = dialogue_rows(args)
-    for source in ROW_SOURCES:
-        rows += source(args.runs, args.seed, args.jobs)
-    result = {"rows": rows, "runs": args.runs, "seed": args.seed,
+    corrected = corrections.correction_rows(args.runs, args.seed, args.jobs) if args.corrections else None
+    result = {"rows": rows, "corrections": corrected, "runs": args.runs, "seed": args.seed,
               "wall_time_s": round(time.monotonic() - started, 1)}
     if args.json:
         print(json.dumps(result))
     else:
         print(format_rows(result))
+        if corrected is not None:
+            print()
+            print(corrections.describe(corrected, args.runs))
+            print(corrections.format_rows(corrected))
         print(f"wall time {result['wall_time_s']:.0f} s")
     return 0
