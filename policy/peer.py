@@ -52,6 +52,7 @@ class PolicyPeer:
         self.decisions = 0
         self.waiting_for: Optional[str] = None     # "map" | "action_done" | "observation" | "answer"
         self.need_seq = -1
+        self.moving_for: Optional[str] = None      # a replaced command whose action the robot still runs
         self.need_annotation = 0                   # the utterance the next decision's map must have folded
         self.going_back = False                    # "go back" said: backtrack before the next decision
         self.since = time.monotonic()          # of the last wait or "waiting" status
@@ -116,6 +117,9 @@ class PolicyPeer:
         elif kind == "parse":
             if self.parse is not None and message.command_id == self.parse.command_id:
                 return                                  # the same command again: keep following it
+            # the robot still runs the replaced command's action: the first decision of this one
+            # waits for it to end and be observed, or it would start from where the robot was
+            self.moving_for = self.parse.command_id if self.parse and self.waiting_for == "action_done" else None
             self.parse, self.sdc, self.decisions, self.need_annotation = message, 0, 0, 0
             self.going_back = False
             self.policy.reset()
@@ -127,7 +131,7 @@ class PolicyPeer:
             except ValueError as exc:
                 self.parse = None
                 raise WireError("sdcs", f"the policy cannot read this parse: {exc}") from None
-            self._wait("map")
+            self._wait("action_done" if self.moving_for else "map")
             self.peer.status("command", command_id=message.command_id, sdcs=len(message.sdcs))
             if not message.sdcs:
                 self._finish("gave_up", reason="the direction has no SDC to follow")
@@ -140,8 +144,9 @@ class PolicyPeer:
                                            "its observations from seq 0: send the direction again")
         elif kind == "status" and self.waiting_for == "action_done" and message.event == "action_done":
             cid = message.detail.get("command_id")
-            if cid is None or self.parse is None or cid == self.parse.command_id:
+            if cid is None or self.parse is None or cid in (self.parse.command_id, self.moving_for):
                 self.need_seq = observation_seq(message.detail)
+                self.moving_for = None
                 self._wait("observation")
 
     def _utterance(self, parse: Parse) -> None:

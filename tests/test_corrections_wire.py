@@ -119,13 +119,13 @@ def test_stop_halts_the_robot_at_once(wrong_first_world):
 def test_an_utterance_with_no_running_command_or_to_another_is_refused_and_changes_nothing(wrong_first_world):
     world, sim, user = wrong_first_world
     user.say("it's behind the cone")
-    report = user.until(lambda e: isinstance(e, ErrorReport))
+    report = user.until(lambda e: isinstance(e, ErrorReport) and e.component == "language")
     assert report.component == "language" and report.field == "text" and "none is running" in report.reason
     user.say(TEXT, "c3-first")
     user.say(TEXT, "c3")                                          # replaces the first
     user.until(lambda e: isinstance(e, Status) and e.event == "decision" and e.detail["command_id"] == "c3")
     user.say("not that one", "c3-first")
-    report = user.until(lambda e: isinstance(e, ErrorReport))
+    report = user.until(lambda e: isinstance(e, ErrorReport) and e.component == "language")
     assert report.field == "id" and "'c3-first' is not running" in report.reason
     assert [p.command_id for p in user.parses] == ["c3-first", "c3"]
     user.say("stop", "a-fresh-id")                                # as `langmap say` sends: to the running one

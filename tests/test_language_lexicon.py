@@ -7,7 +7,7 @@ import sys
 
 from language import lexicon as lexicon_mod
 from language import stamped
-from language.gold import GOLD_DIR, load_gold
+from language.gold import GOLD_DIR, UTTERANCES, load_gold, load_utterances
 from language.wordnet import wordnet
 
 IRREGULAR = ["geese", "men", "women", "mice", "went", "better", "stairs", "couches", "boxes", "knives",
@@ -16,9 +16,11 @@ IRREGULAR = ["geese", "men", "women", "mice", "went", "better", "stairs", "couch
 
 def words_of_every_gold_direction() -> set[str]:
     words = set(IRREGULAR)
-    for path in sorted(GOLD_DIR.glob("*.yaml")):
-        for case in load_gold(path):
-            words.update(w.strip(".,;:!?\"'()").lower() for w in case.text.split())
+    texts = [case.text for path in sorted(GOLD_DIR.glob("*.yaml")) if path.name != UTTERANCES
+             for case in load_gold(path)]
+    texts += [case.text for case in load_utterances()[1]]
+    for text in texts:
+        words.update(w.strip(".,;:!?\"'()").lower() for w in text.split())
     return words
 
 

@@ -2,6 +2,8 @@
 
 import queue
 
+import pytest
+
 from bridge import keys
 from bridge.messages import SDC, Action, Annotations, Parse, Status
 from conftest import wait_until
@@ -93,23 +95,37 @@ def test_peer_reports_a_missing_mapper_and_keeps_serving(make_peer):
 
 
 def test_a_new_command_preempts_the_current_one(make_peer):
+    """The second command's first decision waits for the robot to end the first one's move and
+    for a map that has observed it: decided before, it would start from where the robot was."""
     policy_peer = make_peer("policy")
-    mapper, language, user = make_peer("mapper"), make_peer("language"), make_peer("user")
+    mapper, robot, language, user = (make_peer(n) for n in ("mapper", "robot", "language", "user"))
     actions = queue.Queue()
     user.subscribe(keys.policy_action(), lambda k, p: actions.put(Action.from_json(p)))
     served = serve(policy_peer, policy=Policy(go_to_landmark_model(), similarity=EXACT))
     try:
         world = KnownMap({"chair": "right", "lamp": "left"})
+        taken = {}
+
+        def publish_map(command, seq):
+            d = world.distribution()
+            d.command_id, d.observation_seq = command, seq
+            mapper.put(keys.map_distribution(), d)
+
         for command, landmark in (("first", "chair"), ("second", "lamp")):
             send_parse(language, served, Parse(command_id=command, text=f"go to the {landmark}",
                                                sdcs=[SDC(verb="go", relation="to", landmark=landmark)],
                                                annotations=Annotations(command_id=command)))
-            d = world.distribution()
-            d.command_id = command
-            mapper.put(keys.map_distribution(), d)
-            action = actions.get(timeout=5)
-            assert (action.command_id, action.landmark) == (command, landmark)
+            publish_map(command, 0)
+            if command == "second":                  # the robot is still on the first command's move
+                with pytest.raises(queue.Empty):
+                    actions.get(timeout=1.0)
+                world.move(taken["first"].path)
+                robot.status("action_done", observation_seq=3, command_id="first")
+                publish_map(command, 3)
+            taken[command] = actions.get(timeout=5)
+            assert (taken[command].command_id, taken[command].landmark) == (command, landmark)
         assert served.parse.command_id == "second" and served.decisions == 1
+        assert taken["second"].path[0] == taken["first"].path[-1]      # from where the first move ended
     finally:
         served.close()
 
