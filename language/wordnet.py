@@ -20,8 +20,10 @@ from collections import defaultdict
 from pathlib import Path
 from typing import Optional
 
-import nltk
-from nltk.corpus.reader.wordnet import ADJ, ADJ_SAT, WordNetCorpusReader
+from .scipy_free import nltk_without_scipy_stats
+
+nltk = nltk_without_scipy_stats()
+from nltk.corpus.reader.wordnet import ADJ, ADJ_SAT, WordNetCorpusReader  # noqa: E402
 
 from .stamped import files_stamp, read_stamped, write_stamped
 from .wordnet_setup import DEFAULT_CACHE, provision

@@ -3,6 +3,8 @@ rebuilt when it changes, and give the same answers as nltk's own reader."""
 
 import os
 import shutil
+import subprocess
+import sys
 import warnings
 
 import nltk
@@ -63,3 +65,12 @@ def test_a_corrupt_tables_file_is_rebuilt_not_trusted(database, tmp_path):
     reader = wordnet_mod.open_wordnet(database, tables)
     assert reader is not None and reader._tables is None
     assert "door.n.01" in [s.name() for s in reader.synsets("door")]
+
+
+def test_nltk_is_imported_without_scipy_stats_and_leaves_it_importable():
+    code = ("import sys; from language.wordnet import wordnet; hidden = 'scipy.stats' not in sys.modules;"
+            "print(hidden, [s.name() for s in wordnet().synsets('door')][0]);"
+            "import scipy.stats; print(scipy.stats.norm.cdf(0.0))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         cwd=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    assert out.stdout.split() == ["True", "door.n.01", "0.5"]
