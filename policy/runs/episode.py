@@ -123,9 +123,10 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
                 parse = dataclasses.replace(parse, sdcs=utterances.amended(parse.sdcs, k, heard))
                 if heard.control == "stop":
                     break
-                back = utterances.back(command_id, k, mapper.distribution(), policy.history.places)
-                if heard.control != "back" or back is None:
-                    distribution = mapper.distribution()
+                distribution = mapper.distribution()
+                back = (utterances.back(command_id, k, distribution, policy.history.places)
+                        if heard.control == "back" else None)
+                if back is None:
                     continue                    # the same command, history kept, on the changed belief
                 action = back
         keep = not steps or action.kind == "stop"
