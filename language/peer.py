@@ -10,7 +10,8 @@ policy killed mid-command picks the command up where the robot stands (docs/reli
 
 While a command is open, an utterance may add to it instead (language/utterance.py): it is
 read against what the policy last said it was doing (its `decision` status) and published
-under the open command's id with the next annotations `seq`. Its own `id`, if any, is taken
+under the open command's id with the next annotations `seq`. A correction said just after the
+robot arrived ("not that one" at the wrong hydrant) reopens the command it arrived in. Its own `id`, if any, is taken
 as the utterance's (`langmap say` gives every put a fresh one), unless it names another command
 this peer has read: that one is not running, and the utterance is refused. Every utterance is
 acknowledged with a `heard` status naming its kind.
@@ -59,6 +60,7 @@ class LanguageService:
         self._closed = threading.Event()
         self.open: Optional[Parse] = None    # the last command read, until the policy ends it
         self.running: Optional[Running] = None   # the open command, its utterances and the policy's last decision
+        self.arrived: Optional[Running] = None   # the last command the policy said it arrived in: a correction reopens it
         self._read: dict[str, None] = {}         # the ids of the last REMEMBERED commands read, oldest first
         self._lock = threading.Lock()
         # one inbox, one worker: an utterance is read against the decisions that arrived before it
@@ -86,8 +88,14 @@ class LanguageService:
         command = decode_command(payload)
         with self._lock:
             running = self.running
-        if classify(command.text, running is not None).kind == "command":
+        utterance = classify(command.text, running is not None)
+        if utterance.kind == "command":
             parse = self._command(command)
+        elif running is None and self.arrived is not None and utterance.kind == "correction" \
+                and utterance.control != "stop":
+            parse = self._addition(command, self.arrived)
+            with self._lock:           # "not that one" said at the wrong one: its command goes on
+                self.open, self.running, self.arrived = self.arrived.parse, self.arrived, None
         else:
             parse = self._addition(command, running)
         reject = parse.annotations.reject
@@ -107,7 +115,7 @@ class LanguageService:
             raise WireError("text", "; ".join(parse.warnings))
         Parse.from_json(parse.to_json())   # what every receiver will check: refused here, named, if it fails
         with self._lock:
-            self.open, self.running = parse, Running(parse)
+            self.open, self.running, self.arrived = parse, Running(parse), None
             self._read[command_id] = None
             while len(self._read) > REMEMBERED:
                 del self._read[next(iter(self._read))]
@@ -128,6 +136,8 @@ class LanguageService:
         with self._lock:
             if self.running is not None and self.running.parse.command_id == parse.command_id:
                 self.running = dataclasses.replace(self.running, seq=parse.annotations.seq)
+            elif self.arrived is not None and self.arrived.parse.command_id == parse.command_id:
+                self.arrived = dataclasses.replace(self.arrived, seq=parse.annotations.seq)
         return parse
 
     def _publish(self, parse: Parse) -> None:
@@ -143,6 +153,7 @@ class LanguageService:
         ours = status.detail.get("command_id") == parse.command_id
         if status.event in ENDED and ours:
             with self._lock:
+                self.arrived = self.running if status.event == "arrived" else None
                 self.open = self.running = None
         elif status.event == "decision" and ours:
             self._heading(status.detail)

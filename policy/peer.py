@@ -47,6 +47,7 @@ class PolicyPeer:
         self.dialogue = dialogue                   # None: the policy never asks (policy/questions.py)
         self.events: queue.Queue = queue.Queue()
         self.parse: Optional[Parse] = None
+        self.arrived: Optional[tuple[Parse, int]] = None   # the command last arrived in, and its SDC
         self.latest: Optional[MapDistribution] = None
         self.sdc = 0
         self.decisions = 0
@@ -121,6 +122,7 @@ class PolicyPeer:
             # waits for it to end and be observed, or it would start from where the robot was
             self.moving_for = self.parse.command_id if self.parse and self.waiting_for == "action_done" else None
             self.parse, self.sdc, self.decisions, self.need_annotation = message, 0, 0, 0
+            self.arrived = None
             self.going_back = False
             self.policy.reset()
             self.clauses.reset()
@@ -150,7 +152,14 @@ class PolicyPeer:
                 self._wait("observation")
 
     def _utterance(self, parse: Parse) -> None:
-        """An addition or correction to the running command: the same command goes on."""
+        """An addition or correction to the running command: the same command goes on. A
+        correction to the command the robot has just arrived in reopens it at its last clause."""
+        if self.parse is None and self.arrived is not None and parse.command_id == self.arrived[0].command_id \
+                and parse.kind == "correction" and parse.control != "stop":
+            (self.parse, self.sdc), self.arrived = self.arrived, None
+            self._wait("map")
+            self.peer.status("resumed", command_id=parse.command_id, sdc=self.sdc + 1, of=len(self.parse.sdcs),
+                             seq=parse.annotations.seq)
         if self.parse is None or parse.command_id != self.parse.command_id:
             raise WireError("command_id", f"{parse.kind} to command {parse.command_id!r}, but the running command "
                                           f"is {self.parse.command_id if self.parse else None!r}")
@@ -251,6 +260,7 @@ class PolicyPeer:
     def _finish(self, event: str, **detail) -> None:
         self.peer.status(event, command_id=self.parse.command_id,
                          sdcs_completed=self.sdc + (event == "arrived"), decisions=self.decisions, **detail)
+        self.arrived = (self.parse, self.sdc) if event == "arrived" else None
         self.parse, self.waiting_for = None, None
         if self.dialogue is not None:
             self.dialogue.expire()
