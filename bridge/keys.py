@@ -66,8 +66,9 @@ def policy_costmap(robot: str = DEFAULT_ROBOT) -> str:
 
 
 def policy_decision(robot: str = DEFAULT_ROBOT) -> str:
-    """Not a key anyone puts on: the name under which the policy reports its own failures on
-    `errors` (a decision it could not make), apart from the inputs it refused."""
+    """The policy's queryable: its latest `decision` status. Nobody puts on it; it is also the
+    name under which the policy reports its own failures on `errors` (a decision it could not
+    make), apart from the inputs it refused."""
     return _key(robot, "policy", "decision")
 
 

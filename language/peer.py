@@ -9,7 +9,8 @@ peer keeps serving. The last command it read stays open until the policy reports
 policy killed mid-command picks the command up where the robot stands (docs/reliability.md).
 
 While a command is open, an utterance may add to it instead (language/utterance.py): it is
-read against what the policy last said it was doing (its `decision` status) and published
+read against what the policy last said it was doing (its `decision` status, asked of its
+`policy/decision` queryable when the utterance comes, the status stream otherwise) and published
 under the open command's id with the next annotations `seq`. A correction said just after the
 robot arrived ("not that one" at the wrong hydrant) reopens the command it arrived in. Its own `id`, if any, is taken
 as the utterance's (`langmap say` gives every put a fresh one), unless it names another command
@@ -38,6 +39,7 @@ from .utterance import Running, classify, read_utterance
 COMPONENT = "language"
 ENDED = ("arrived", "gave_up")     # the policy's events that close a command
 REMEMBERED = 1024                  # command ids kept, to refuse an utterance to one that is over
+DECISION_QUERY_S = 1.0             # for the policy to say what it is doing when an utterance comes
 RESEND_WAIT_S = 5.0                # for the restarted policy's parse subscription to reach us
 
 
@@ -89,6 +91,8 @@ class LanguageService:
         with self._lock:
             running = self.running
         utterance = classify(command.text, running is not None)
+        if utterance.kind != "command" and running is not None:
+            running = self._catch_up(running)
         if utterance.kind == "command":
             parse = self._command(command)
         elif running is None and self.arrived is not None and utterance.kind == "correction" \
@@ -160,6 +164,21 @@ class LanguageService:
         elif status.event == "ready":
             self.peer.put_when_read(keys.language_parse(self.peer.robot), parse, RESEND_WAIT_S)
             self.peer.status("resent", command_id=parse.command_id)
+
+    def _catch_up(self, running: Running) -> Running:
+        """`running` with the policy's latest decision, asked of the policy: the user said this
+        utterance on seeing a decision whose status may not have reached this peer yet (Zenoh
+        orders messages per publisher, not across them)."""
+        for reply in self.peer.query(keys.policy_decision(self.peer.robot), timeout=DECISION_QUERY_S):
+            try:
+                status = Status.from_json(reply.payload) if reply.ok else None
+            except WireError:
+                continue
+            if status is not None and status.event == "decision" \
+                    and status.detail.get("command_id") == running.parse.command_id:
+                self._heading(status.detail)
+        with self._lock:
+            return self.running or running
 
     def _heading(self, detail: dict) -> None:
         """What the policy's decision says the robot does now: the clause (1-based `sdc`), its

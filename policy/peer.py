@@ -48,6 +48,7 @@ class PolicyPeer:
         self.events: queue.Queue = queue.Queue()
         self.parse: Optional[Parse] = None
         self.arrived: Optional[tuple[Parse, int]] = None   # the command last arrived in, and its SDC
+        self.decision: Optional[Status] = None                # the latest decision status
         self.latest: Optional[MapDistribution] = None
         self.sdc = 0
         self.decisions = 0
@@ -66,6 +67,7 @@ class PolicyPeer:
         peer.subscribe(keys.map_distribution(robot), self._on_v1)
         peer.subscribe(keys.status(robot), lambda k, p: self.events.put(("status", Status.from_json(p))))
         peer.subscribe(keys.answer(robot), lambda k, p: self.events.put(("answer", Answer.from_json(p))))
+        peer.queryable(keys.policy_decision(robot), self._answer_decision)
         self._thread = threading.Thread(target=self._loop, name="policy-loop", daemon=True)
         self._thread.start()
 
@@ -195,10 +197,10 @@ class PolicyPeer:
             if action is not None:
                 self.decisions += 1
                 self.peer.put(keys.policy_action(self.peer.robot), action)
-                self.peer.status("decision", command_id=parse.command_id, sdc=self.sdc + 1, of=len(parse.sdcs),
-                                 kind=action.kind, target=action.target, place=d.places.visited, landmark=None,
-                                 decisions=self.decisions, observation_seq=d.observation_seq,
-                                 annotation_seq=d.annotation_seq, said="back")
+                self._decided(command_id=parse.command_id, sdc=self.sdc + 1, of=len(parse.sdcs),
+                              kind=action.kind, target=action.target, place=d.places.visited, landmark=None,
+                              decisions=self.decisions, observation_seq=d.observation_seq,
+                              annotation_seq=d.annotation_seq, said="back")
                 self._wait("action_done")
                 return
         sdc = parse.sdcs[self.sdc]
@@ -219,17 +221,26 @@ class PolicyPeer:
                             for c, cost in decision.ranked(int(self.config["top_alternatives"]) + 1)[1:]]
         self.decisions += 1
         self.peer.put(keys.policy_action(self.peer.robot), action)
-        self.peer.status("decision", command_id=parse.command_id, sdc=self.sdc + 1, of=len(parse.sdcs),
-                         kind=action.kind, target=action.target, place=d.places.visited, landmark=action.landmark,
-                         cost=round(action.cost, 4), final_heading=action.final_heading,
-                         alternatives=alternatives, decisions=self.decisions,
-                         observation_seq=d.observation_seq, annotation_seq=d.annotation_seq)
+        self._decided(command_id=parse.command_id, sdc=self.sdc + 1, of=len(parse.sdcs),
+                      kind=action.kind, target=action.target, place=d.places.visited, landmark=action.landmark,
+                      cost=round(action.cost, 4), final_heading=action.final_heading,
+                      alternatives=alternatives, decisions=self.decisions,
+                      observation_seq=d.observation_seq, annotation_seq=d.annotation_seq)
         if action.kind != "stop":
             self._wait("action_done")
         elif self.sdc + 1 < len(parse.sdcs):
             self.sdc += 1                               # contracts.md step 4: on to the next SDC at once
         else:
             self._finish("arrived")
+
+    def _decided(self, **detail) -> None:
+        self.decision = Status(component=self.peer.component, event="decision", stamp=time.time(), detail=detail)
+        self.peer.put(keys.status(self.peer.robot), self.decision)
+
+    def _answer_decision(self, key: str, parameters: dict) -> Status:
+        """The latest `decision` status, for the language peer to read an utterance against: on
+        the status stream it may come after the utterance a user said on seeing it."""
+        return self.decision or Status(component=self.peer.component, event="none", stamp=time.time())
 
     def _ask(self, question: Question) -> None:
         self.peer.put(keys.question(self.peer.robot), question)

@@ -78,8 +78,8 @@ def test_not_that_one_mid_run_changes_course_and_the_robot_still_arrives(wrong_f
     corrected, wrong, after = None, None, []
     while True:
         event = user.next()
-        if ended(event, "c1"):
-            break
+        if ended(event, "c1") and (corrected is None or after or event.event == "gave_up"):
+            break                                   # (one it arrived in before hearing the correction reopens)
         if not (isinstance(event, Status) and event.component == "policy" and event.event == "decision"):
             continue
         action = decision_action(event)
@@ -95,7 +95,9 @@ def test_not_that_one_mid_run_changes_course_and_the_robot_still_arrives(wrong_f
     heard = [s for s in user.status if s.event == "heard" and s.detail["kind"] == "correction"]
     assert len(heard) == 1 and heard[0].detail["command_id"] == "c1" and heard[0].detail["seq"] == 1
     assert heard[0].detail["reject"]["label"] == "hydrant"
-    assert after and wrong not in after                    # it changed course ...
+    decisions = [(s.detail["kind"], s.detail["target"], s.detail["place"], s.detail["annotation_seq"])
+                 for s in user.status if s.event == "decision"]
+    assert after and wrong not in after, (heard[0].detail, decisions)     # it changed course ...
     goal = world.goal
     x, y, _ = sim.robot.pose
     assert math.hypot(x - goal.x, y - goal.y) <= SUCCESS_RADIUS_M    # ... and arrived at the goal
@@ -114,6 +116,10 @@ def test_stop_halts_the_robot_at_once(wrong_first_world):
     stopped = next((s for s in user.status if s.event == "stopped"), None) or \
         user.until(lambda e: isinstance(e, Status) and e.event == "stopped")
     assert stopped.detail["command_id"] == "c2"
+    user.say("not that one")                  # a halted command is not reopened: refused by the language
+    report = user.until(lambda e: isinstance(e, ErrorReport))   # peer, or by the policy if it heard first
+    assert (report.component, report.field) in (("language", "text"), ("policy", "command_id")), report
+    assert "none is running" in report.reason or "the running command is None" in report.reason
 
 
 def test_an_utterance_with_no_running_command_or_to_another_is_refused_and_changes_nothing(wrong_first_world):
@@ -131,3 +137,21 @@ def test_an_utterance_with_no_running_command_or_to_another_is_refused_and_chang
     user.say("stop", "a-fresh-id")                                # as `langmap say` sends: to the running one
     heard = user.until(lambda e: isinstance(e, Status) and e.event == "heard" and e.detail["kind"] == "correction")
     assert heard.detail["command_id"] == "c3"
+
+
+def test_not_that_one_just_after_arriving_reopens_the_command_it_arrived_in(wrong_first_world):
+    world, sim, user = wrong_first_world
+    user.say(TEXT, "c4")
+    arrived = user.until(lambda e: ended(e, "c4"), timeout=120.0)
+    assert arrived.event == "arrived", arrived.detail
+    stopped_at = [s.detail["place"] for s in user.status if s.event == "decision"][-1]
+    user.say("not that one")
+    resumed = user.until(lambda e: isinstance(e, Status) and e.event == "resumed")
+    assert resumed.detail["command_id"] == "c4" and resumed.detail["seq"] == 1
+    assert resumed.detail["sdc"] == resumed.detail["of"]                # at the clause it arrived in
+    decided = user.until(lambda e: isinstance(e, Status) and e.event == "decision")
+    assert decided.detail["command_id"] == "c4" and decided.detail["annotation_seq"] == 1
+    assert not (decided.detail["kind"] == "stop" and decided.detail["place"] == stopped_at), decided.detail
+    user.until(lambda e: ended(e, "c4"), timeout=120.0)
+    assert [p.kind for p in user.parses if p.command_id == "c4"] == ["command", "correction"]
+    assert user.errors == []

@@ -5,7 +5,7 @@ import json
 import pytest
 
 from bridge import keys
-from bridge.messages import Annotations, ErrorReport, Parse
+from bridge.messages import Annotations, ErrorReport, Parse, Status
 from language.peer import serve
 from tests.conftest import wait_until
 
@@ -75,3 +75,25 @@ def test_bad_commands_are_reported_and_the_peer_keeps_serving(wire, payload, rea
     user.put(keys.command(), json.dumps({"text": "go to the door", "id": "after-bad"}))
     wait_until(lambda: got["parse"])
     assert got["parse"][-1].command_id == "after-bad"
+
+
+def test_a_correction_is_read_against_the_decision_the_policy_says_it_made_not_one_still_on_the_way(wire, make_peer):
+    user, got = wire
+    policy = make_peer("policy")          # answers the decision query; its status stream is silent
+    decision = Status(component="policy", event="decision", stamp=0.0,
+                      detail={"command_id": "c7", "sdc": 1, "kind": "explore", "target": "p7", "place": "p3",
+                              "landmark": "hydrant"})
+    policy.queryable(keys.policy_decision(), lambda key, parameters: decision)
+    user.put(keys.command(), json.dumps({"text": "go to the hydrant", "id": "c7"}))
+    wait_until(lambda: got["parse"])
+
+    def corrected():
+        user.put(keys.command(), "not that one")     # until the queryable's route has reached the language peer
+        wait_until(lambda: len(got["parse"]) > 1)
+        return got["parse"][-1].annotations.reject.place == "p7"
+
+    wait_until(corrected, timeout=10)
+    reject = got["parse"][-1].annotations.reject
+    assert got["parse"][-1].kind == "correction" and got["parse"][-1].command_id == "c7"
+    assert (reject.label, reject.place) == ("hydrant", "p7")
+    assert got["errors"] == []
