@@ -4,7 +4,8 @@ By default the mapper, language, policy and simulated robot run in this process,
 own `Peer` on a private loopback hub, speaking exactly the wire they speak as separate
 daemons (docs/contracts.md, the follow loop). With `--connect` it attaches to running
 daemons instead, starts nothing, sends the command and follows the status stream.
-The follower itself only watches: parse, actions, distributions and status.
+The follower itself only watches: parse, actions, distributions and status; with `--ask` it
+also answers the policy's questions, from this terminal or (`--oracle`) from the world's truth.
 """
 
 from __future__ import annotations
@@ -20,12 +21,13 @@ import uuid
 from typing import Callable, Optional
 
 from bridge import keys
-from bridge.messages import Action, Command, MapDistribution, Parse, Status
+from bridge.messages import Action, Answer, Command, MapDistribution, Parse, Question, Status
 from bridge.recording import recording_of_run
 from bridge.schema import WireError
 from bridge.session import Peer, free_tcp_endpoint
 from bridge.sim import detector
 from bridge.sim import peer as sim_peer
+from bridge.sim.answering import Oracle
 from bridge.sim.config import load_config as sim_config
 from bridge.sim.world import load_world
 from language import peer as language_peer
@@ -43,6 +45,8 @@ log = logging.getLogger(__name__)
 COMPONENTS = ("mapper", "language", "policy", "robot-sim")
 PEERS_NOT_ROBOT = ("mapper", "language", "policy")  # a robot bridge may have any other name
 STOP_ACK_S = 2.0  # how long to wait after the verdict for the robot's last reports
+
+Answerer = Callable[[Question], Optional[str]]   # a question → the answer's text, or None for no answer
 
 
 def default_max_steps() -> int:
@@ -76,14 +80,22 @@ def add_run_arguments(parser) -> None:
     parser.add_argument("--timeout", type=float, default=300.0, help="seconds before giving up (default %(default)s)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the mapper, policy and simulator noise")
     parser.add_argument("--model", default=None, help="policy model file (default: the packaged model)")
+    parser.add_argument("--ask", action="store_true",
+                        help="the policy asks when the words do not decide what a clause's landmark is; "
+                             "answer on this terminal (an option's number or your words; empty: no answer). "
+                             "With --connect the running policy must have been started with --ask")
+    parser.add_argument("--oracle", action="store_true",
+                        help="with --ask and --world: the world's goal answers the questions (langmap oracle)")
 
 
 # ---------------------------------------------------------------- the peers in one process
 
 @contextlib.contextmanager
 def local_peers(world, robot: str = keys.DEFAULT_ROBOT, *, seed: int = 0, model=None, known_map: bool = False,
-                language_prior: bool = True, max_steps: Optional[int] = None, config=None, mapper_config=None):
-    """Open the four peers on a private hub and `serve` each; yields (endpoint, simulator).
+                language_prior: bool = True, max_steps: Optional[int] = None, config=None, mapper_config=None,
+                ask: bool = False):
+    """Open the four peers on a private hub and `serve` each (the policy asking with `ask`);
+    yields (endpoint, simulator).
 
     The mapper listens on the hub (as `langmap mapper` does); the others connect to it.
     Everything opened is closed on exit, in reverse order.
@@ -100,7 +112,7 @@ def local_peers(world, robot: str = keys.DEFAULT_ROBOT, *, seed: int = 0, model=
         robot_peer = open_peer("robot-sim", connect=[endpoint])
         served = [mapper_daemon.serve(mapper, mapper_config, seed=seed, language_prior=language_prior),
                   language_peer.serve(language),
-                  policy_peer.serve(policy, model=model, seed=seed, max_steps=max_steps)]
+                  policy_peer.serve(policy, model=model, seed=seed, max_steps=max_steps, ask=ask)]
         for handle in served:
             stack.callback(handle.close)
         sim = sim_peer.serve(robot_peer, world, seed=seed, known_map=known_map)
@@ -125,18 +137,21 @@ def wait_for_reader(peer: Peer, key: str, timeout: float) -> None:
 
 def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps: Optional[int] = None,
            timeout: float = 300.0, ready_timeout: float = 20.0,
-           components=COMPONENTS, robot_pose: Optional[Callable[[], tuple]] = None) -> Run:
+           components=COMPONENTS, robot_pose: Optional[Callable[[], tuple]] = None,
+           answerer: Optional[Answerer] = None) -> Run:
     """Send `text` on the command key and record the run until it ends (contracts.md, follow loop).
 
     `robot_pose` (the simulator's ground truth, when in this process) gives the pose after
     each move; otherwise the robot's status, then the mapper's estimate, stand in for it.
+    `answerer` answers the policy's questions about this command (a policy asking: `--ask`).
     """
     max_steps = max_steps or default_max_steps()
     command = Command(text=text, id=command_id or uuid.uuid4().hex[:12])
     command.validate()
     events: queue.Queue = queue.Queue()
     for key in (keys.status(peer.robot), keys.policy_action(peer.robot),
-                keys.map_distribution(peer.robot), keys.language_parse(peer.robot)):
+                keys.map_distribution(peer.robot), keys.language_parse(peer.robot)) + \
+            ((keys.question(peer.robot),) if answerer is not None else ()):
         peer.subscribe(key, lambda k, payload: events.put((k, payload)))
     wait_alive(peer, components, ready_timeout)
     watcher = _Watcher(peer.robot, command.id, robot_pose)
@@ -151,6 +166,9 @@ def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps
             key, payload = events.get(timeout=min(1.0, max(0.0, deadline - time.monotonic())))
         except queue.Empty:
             continue
+        if key == keys.question(peer.robot):
+            _answer(peer, run, Question.from_json(payload), answerer)
+            continue
         watcher.handle(run, key, payload)
         if (run.decisions >= max_steps and run.end_event == "timeout" and watcher.last_done(run)
                 and run.steps[-1].action.kind != "stop"):
@@ -162,6 +180,30 @@ def follow(peer: Peer, text: str, *, command_id: Optional[str] = None, max_steps
     if run.steps and run.steps[-1].pose is None:
         run.steps[-1].pose = run.end_pose  # the final stop, before the robot's acknowledgement came
     return run
+
+
+def _answer(peer: Peer, run: Run, question: Question, answerer: Answerer) -> None:
+    """Put what `answerer` says to a question of this run on the answer key (nothing for None)."""
+    if question.command_id != run.command_id:
+        return
+    run.questions.append(question)
+    text = answerer(question)
+    if text:
+        peer.put(keys.answer(peer.robot), Answer(question_id=question.question_id, text=text,
+                                                 command_id=question.command_id))
+
+
+def ask_the_terminal(question: Question, stdin=sys.stdin, out=sys.stderr) -> Optional[str]:
+    """The person at this terminal answers: a line of text, or an option's number; an empty
+    line or the end of input is no answer (the policy carries on with its best guess)."""
+    print(f"the robot asks: {question.text}", file=out)
+    for i, option in enumerate(question.options, 1):
+        print(f"  {i}. {option.description}", file=out)
+    print("your answer (its number or your words; empty: none): ", end="", file=out, flush=True)
+    line = stdin.readline().strip()
+    if line.isdigit() and 1 <= int(line) <= len(question.options):
+        return question.options[int(line) - 1].description
+    return line or None
 
 
 def _settle(watcher: "_Watcher", run: Run, events: queue.Queue, grace: float) -> None:
@@ -265,6 +307,8 @@ class _Watcher:
                 run.distance, run.distance_source = float(detail["distance"]), "robot odometer"
         elif status.event in ("arrived", "gave_up") and status.component == "policy":
             run.end_event = status.event
+        elif status.event in ("answered", "unanswered") and status.component == "policy":
+            run.answers.append(detail.get("option"))     # the option the answer picked; None unanswered
 
     def _done(self, run: Run, target: Optional[str], pose) -> None:
         """Give the robot's report to the pending action it is about, or keep it for that action."""
@@ -312,14 +356,16 @@ def _pose_in(detail: dict) -> Optional[tuple]:
 def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int = 0, model=None,
                  known_map: bool = False, language_prior: bool = True, max_steps: Optional[int] = None,
                  timeout: float = 300.0, config=None, record: Optional[str] = None,
-                 mapper_config=None) -> tuple[Run, object]:
-    """Run the four peers here, follow `text` through `world`; returns the run and the simulator."""
+                 mapper_config=None, answerer: Optional[Answerer] = None) -> tuple[Run, object]:
+    """Run the four peers here, follow `text` through `world`; returns the run and the simulator.
+    With an `answerer` the policy asks, and it answers."""
     with local_peers(world, robot, seed=seed, model=model, known_map=known_map, language_prior=language_prior,
-                     max_steps=max_steps, config=config, mapper_config=mapper_config) as (endpoint, sim):
+                     max_steps=max_steps, config=config, mapper_config=mapper_config,
+                     ask=answerer is not None) as (endpoint, sim):
         with Peer("follow", robot, config=config, connect=[endpoint]) as observer, \
                 recording_of_run(observer, record):
             run = follow(observer, text, max_steps=max_steps, timeout=timeout,
-                         robot_pose=lambda: sim.robot.pose)
+                         robot_pose=lambda: sim.robot.pose, answerer=answerer)
         run.distance, run.distance_source = float(sim.robot.distance), "simulator"
         return score_against(run, world), sim
 
@@ -327,6 +373,10 @@ def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int
 def run(args) -> int:
     if (args.max_steps is not None and args.max_steps < 1) or args.timeout <= 0:
         print("langmap follow: --max-steps must be at least 1 and --timeout positive", file=sys.stderr)
+        return 2
+    if args.oracle and not (args.ask and args.world):
+        print("langmap follow: --oracle answers the policy's questions from the world: it needs --ask and --world",
+              file=sys.stderr)
         return 2
     try:
         if args.connect:
@@ -349,10 +399,18 @@ def _in_process(args) -> Run:
                                known_map=args.known_map, language_prior=not args.no_language_prior,
                                max_steps=args.max_steps, timeout=args.timeout, config=args.config,
                                record=args.record,
-                               mapper_config={"detector": detector.characterization(world, sim_config())})
+                               mapper_config={"detector": detector.characterization(world, sim_config())},
+                               answerer=answerer_of(args, world))
     if args.render:
         draw_run(world, result, args.render)
     return result
+
+
+def answerer_of(args, world) -> Optional[Answerer]:
+    """Who answers the policy's questions: nobody without --ask, else the world (--oracle) or this terminal."""
+    if not args.ask:
+        return None
+    return Oracle(world) if args.oracle else ask_the_terminal
 
 
 def _attach(args) -> Run:
@@ -361,13 +419,13 @@ def _attach(args) -> Run:
                           "the peers this process starts; with --connect, pass them to the running daemons instead")
     if args.render and not args.world:
         raise FollowError("--render with --connect needs --world FILE to draw the run on")
+    world = load_world(args.world) if args.world else None
     with Peer.from_args("follow", args) as observer, \
             recording_of_run(observer, args.record):
         # a real robot's bridge may go by any name: its observations reaching the mapper show it is there
         result = follow(observer, args.text, max_steps=args.max_steps, timeout=args.timeout,
-                        components=PEERS_NOT_ROBOT)
-    if args.world:
-        world = load_world(args.world)
+                        components=PEERS_NOT_ROBOT, answerer=answerer_of(args, world))
+    if world is not None:
         score_against(result, world)
         # the robot's odometer counts since it started; the places this command's actions
         # went through measure this run alone

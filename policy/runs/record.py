@@ -140,6 +140,8 @@ def outcome(run: Run) -> dict:
         "sdcs_total": run.sdcs_total,
         "wall_time_s": _round(run.wall_time),
         "rejected": list(run.rejected),
+        "questions": [{"question_id": q.question_id, "text": q.text} for q in run.questions],
+        "answers": list(run.answers),
         "actions": [{"sdc_index": s.action.sdc_index, "kind": s.action.kind, "target": s.action.target,
                      "landmark": s.action.landmark, "cost": _round(s.action.cost)} for s in run.steps],
     }

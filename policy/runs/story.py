@@ -29,6 +29,9 @@ def summary(run: Run) -> str:
     total = run.sdcs_total if run.sdcs_total is not None else "?"
     lines.append(f"  decisions   {run.decisions}")
     lines.append(f"  SDCs done   {run.sdcs_completed} of {total}")
+    if run.questions:
+        picked = ", ".join(a if a is not None else "no answer" for a in run.answers)
+        lines.append(f"  questions   {len(run.questions)} asked; answers: {picked or 'none yet'}")
     lines.append(f"  wall time   {run.wall_time:.1f} s")
     return "\n".join(lines)
 
