@@ -5,8 +5,9 @@ read into a `Parse`, published on `language/parse`, and its annotations on `anno
 both under the command's id (a counter id when the user gave none). A command that cannot
 be read is reported on `errors` (Peer.subscribe reports what a handler raises) and the
 peer keeps serving. The last command it read stays open until the policy reports it `arrived` or
-`gave_up`; a policy that (re)starts meanwhile, saying `ready`, is sent its parse again, so a
-policy killed mid-command picks the command up where the robot stands (docs/reliability.md).
+`gave_up`; a policy that (re)starts meanwhile, saying `ready`, is sent its parse again, and the
+additions and corrections said since, so a policy killed mid-command picks the command up where
+the robot stands (docs/reliability.md).
 
 While a command is open, an utterance may add to it instead (language/utterance.py): it is
 read against what the policy last said it was doing (its `decision` status, asked of its
@@ -63,6 +64,7 @@ class LanguageService:
         self.open: Optional[Parse] = None    # the last command read, until the policy ends it
         self.running: Optional[Running] = None   # the open command, its utterances and the policy's last decision
         self.arrived: Optional[Running] = None   # the last command the policy said it arrived in: a correction reopens it
+        self.said: list[Parse] = []              # the last command's additions and corrections, for a policy that restarts
         self._read: dict[str, None] = {}         # the ids of the last REMEMBERED commands read, oldest first
         self._lock = threading.Lock()
         # one inbox, one worker: an utterance is read against the decisions that arrived before it
@@ -107,6 +109,8 @@ class LanguageService:
                          control=parse.control, text=command.text[:200],
                          reject=None if reject is None else {"label": reject.label, "place": reject.place})
         self._publish(parse)
+        if parse.control is None and parse.kind != "command":
+            self.said.append(parse)
         if parse.kind == "command":
             self.peer.status("parsed", command_id=parse.command_id, sdcs=len(parse.sdcs),
                              entities=len(parse.annotations.entities), warnings=parse.warnings)
@@ -119,7 +123,7 @@ class LanguageService:
             raise WireError("text", "; ".join(parse.warnings))
         Parse.from_json(parse.to_json())   # what every receiver will check: refused here, named, if it fails
         with self._lock:
-            self.open, self.running, self.arrived = parse, Running(parse), None
+            self.open, self.running, self.arrived, self.said = parse, Running(parse), None, []
             self._read[command_id] = None
             while len(self._read) > REMEMBERED:
                 del self._read[next(iter(self._read))]
@@ -162,8 +166,11 @@ class LanguageService:
         elif status.event == "decision" and ours:
             self._heading(status.detail)
         elif status.event == "ready":
-            self.peer.put_when_read(keys.language_parse(self.peer.robot), parse, RESEND_WAIT_S)
-            self.peer.status("resent", command_id=parse.command_id)
+            key = keys.language_parse(self.peer.robot)
+            if self.peer.put_when_read(key, parse, RESEND_WAIT_S):
+                for utterance in self.said:       # "stop" ended the command; "go back" was done once
+                    self.peer.put(key, utterance)
+            self.peer.status("resent", command_id=parse.command_id, utterances=len(self.said))
 
     def _catch_up(self, running: Running) -> Running:
         """`running` with the policy's latest decision, asked of the policy: the user said this

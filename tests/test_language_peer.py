@@ -97,3 +97,26 @@ def test_a_correction_is_read_against_the_decision_the_policy_says_it_made_not_o
     assert got["parse"][-1].kind == "correction" and got["parse"][-1].command_id == "c7"
     assert (reject.label, reject.place) == ("hydrant", "p7")
     assert got["errors"] == []
+
+
+def test_a_policy_that_restarts_is_sent_the_command_and_what_was_added_to_it_in_order(wire, make_peer):
+    user, got = wire
+    policy = make_peer("policy")
+    decision = Status(component="policy", event="decision", stamp=0.0,
+                      detail={"command_id": "c8", "sdc": 1, "kind": "explore", "target": "p2", "place": "p1"})
+    policy.queryable(keys.policy_decision(), lambda key, parameters: decision)
+    wait_until(lambda: user.query(keys.policy_decision(), timeout=0.5), timeout=10)   # its route is declared
+    user.put(keys.command(), json.dumps({"text": "go to the hydrant", "id": "c8"}))
+    wait_until(lambda: got["parse"])
+    for n, text in enumerate(("it's behind the cone", "go back", "not that one"), start=2):
+        user.put(keys.command(), text)
+        wait_until(lambda: len(got["parse"]) == n or got["errors"], timeout=10)
+        assert not got["errors"], got["errors"]
+    assert [(p.kind, p.control) for p in got["parse"]] == [
+        ("command", None), ("addition", None), ("correction", "back"), ("correction", None)]
+    got["parse"].clear()
+    policy.status("ready")                           # a policy (re)started mid-command
+    wait_until(lambda: len(got["parse"]) == 3, timeout=10)
+    assert [(p.command_id, p.kind, p.annotations.seq) for p in got["parse"]] == [
+        ("c8", "command", 0), ("c8", "addition", 1), ("c8", "correction", 3)]    # "go back" was done once
+    assert got["errors"] == []
