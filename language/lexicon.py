@@ -92,7 +92,8 @@ def open_lexicon(root: Optional[Path], lexicon_file: Path = LEXICON_FILE) -> Opt
         saved = read_stamped(lexicon_file, stamp(root))
         if isinstance(saved, Lexicon):
             return saved
-    from .wordnet import default_root, open_wordnet, wordnet  # nltk only to (re)build the pickle
+    from .wordnet import default_root, wordnet  # nltk only to (re)build the pickle
+    from .wordnet_reader import open_wordnet
 
     if root is None:
         root = default_root()

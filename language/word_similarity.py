@@ -5,7 +5,8 @@ to know how likely the two name the same thing. `similarity(phrase, label)` is a
 vector in [0, 1], laid out as `SIMILARITY_FEATURES`, from string matching and WordNet
 (synonymy, path and Wu-Palmer similarity, hypernymy, part-whole, and gloss mentions as a
 co-occurrence cue: a microwave's gloss says "kitchen"). Without WordNet the WordNet
-features are 0 and the `wordnet` feature says so. Results are cached per process.
+features are 0 and the `wordnet` feature says so. Results are cached per process, and the
+WordNet features across processes (language/wordnet_memo.py).
 """
 
 from __future__ import annotations
@@ -13,11 +14,14 @@ from __future__ import annotations
 import difflib
 import re
 from functools import lru_cache
+from pathlib import Path
 from typing import Optional
 
+from . import lemma
 from .lemma import singular
 from .vocabulary import Vocabulary, load
 from .wordnet import LOOKUP_LOCK, wordnet
+from .wordnet_memo import remembered
 
 SIMILARITY_FEATURES: tuple[str, ...] = (
     "exact",          # same words, ignoring case, spacing and underscores
@@ -129,14 +133,22 @@ def _wordnet_features(phrase: str, label: str, wn, max_senses: int) -> dict[str,
     return f
 
 
+@remembered(Path(lemma.__file__))
+def _wordnet_values(phrase: str, label: str, max_senses: int) -> dict[str, float]:
+    """The pair's WordNet features ({} without WordNet)."""
+    wn = wordnet()
+    if wn is None:
+        return {}
+    with LOOKUP_LOCK:
+        return _wordnet_features(phrase, label, wn, max_senses)
+
+
 @lru_cache(maxsize=65536)
 def _features(phrase: str, label: str, use_wordnet: bool) -> tuple[float, ...]:
     vocab = load()
     values = _string_features(phrase, label)
-    wn = wordnet() if use_wordnet else None
-    if wn is not None:
-        with LOOKUP_LOCK:
-            values.update(_wordnet_features(phrase, label, wn, int(vocab.similarity["max_senses"])))
+    if use_wordnet:
+        values.update(_wordnet_values(phrase, label, int(vocab.similarity["max_senses"])))
     return tuple(min(1.0, max(0.0, float(values.get(name, 0.0)))) for name in SIMILARITY_FEATURES)
 
 

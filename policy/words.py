@@ -14,10 +14,13 @@ from __future__ import annotations
 
 import re
 from functools import lru_cache
+from pathlib import Path
 from typing import Optional
 
+from language import lemma
 from language.lemma import singular
 from language.wordnet import LOOKUP_LOCK, wordnet
+from language.wordnet_memo import remembered
 
 _WORD = re.compile(r"[a-z]+")
 STOPWORDS = frozenset("a an the of with and or on in at to by that is its which".split())
@@ -30,8 +33,10 @@ def content_words(phrase: str) -> list[str]:
 
 
 @lru_cache(maxsize=8192)
+@remembered(Path(lemma.__file__))
 def root_forms(word: str) -> frozenset[str]:
-    """The word and the roots it may be built on: singular, inflection stems, derivations."""
+    """The word and the roots it may be built on: singular, inflection stems, derivations
+    (remembered across processes: language/wordnet_memo.py)."""
     forms = {word, singular(word)}
     forms |= {word[:-len(s)] for s in SUFFIXES if word.endswith(s) and len(word) - len(s) >= 3}
     wn = wordnet()

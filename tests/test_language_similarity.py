@@ -6,7 +6,7 @@ import pytest
 
 import language
 from language import SIMILARITY_FEATURES, relatedness, similarity
-from language import wordnet as wordnet_mod
+from language import wordnet as wordnet_mod, wordnet_memo, wordnet_reader
 
 RELATED = [("sofa", "couch"), ("photocopier", "copier"), ("fridge", "refrigerator"), ("elevator", "lift"),
            ("bathroom", "toilet"), ("trash", "trashcan"), ("kitchen", "microwave"), ("couches", "sofa")]
@@ -62,8 +62,8 @@ def test_without_wordnet_only_string_features_remain():
 
 
 def test_a_missing_wordnet_warns_loudly_and_does_not_crash(tmp_path, caplog):
-    with caplog.at_level(logging.WARNING, logger="language.wordnet"):
-        assert wordnet_mod.open_wordnet(tmp_path / "no-wordnet-here") is None
+    with caplog.at_level(logging.WARNING, logger="language.wordnet_reader"):
+        assert wordnet_reader.open_wordnet(tmp_path / "no-wordnet-here") is None
     assert "WordNet unavailable" in caplog.text and "string matching" in caplog.text
 
 
@@ -80,6 +80,7 @@ def test_parse_and_similarity_run_on_when_the_process_has_no_wordnet(monkeypatch
     from language import word_similarity as similarity_mod
 
     monkeypatch.setattr(similarity_mod, "wordnet", lambda: None)
+    monkeypatch.setattr(wordnet_memo, "shared", lambda: None)      # no WordNet, so no memo of it either
     monkeypatch.setattr(lemma, "lexicon", lambda: None)
     monkeypatch.setattr(spelling, "lexicon", lambda: None)
     similarity_mod._features.cache_clear()

@@ -7,13 +7,14 @@ same code as `langmap follow`), prints the story of the run and writes demo.png.
 
 from __future__ import annotations
 
+import importlib
 import json
 import sys
+import threading
 
 from bridge.sim.worlds import hydrant_cone
 
 from .follow import FollowError, add_run_arguments, follow_world
-from .picture import draw_run
 from .record import outcome, reached
 from .story import summary, tell
 
@@ -40,6 +41,8 @@ def demo_world(seed: int = DEMO_SEED, sensor_range: float = DEMO_RANGE):
 
 
 def run(args) -> int:
+    # the picture's module (matplotlib, half a second) loads while the peers wait on each other
+    threading.Thread(target=importlib.import_module, args=(f"{__package__}.picture",), daemon=True).start()
     try:
         world = demo_world(args.world_seed, args.range)
         result, sim = follow_world(world, DEMO_TEXT, robot=args.robot, seed=args.seed, model=args.model,
@@ -48,6 +51,8 @@ def run(args) -> int:
     except (FollowError, ValueError, OSError) as exc:  # a missing peer, a bad model file, ...
         print(f"langmap demo: {exc}", file=sys.stderr)
         return 1
+    from .picture import draw_run
+
     draw_run(world, result, args.out)
     if args.json:
         print(json.dumps({**outcome(result), "picture": args.out}))

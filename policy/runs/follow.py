@@ -18,7 +18,8 @@ import queue
 import sys
 import time
 import uuid
-from typing import Callable, Optional
+from concurrent.futures import ThreadPoolExecutor
+from typing import Callable, Optional, Sequence
 
 from bridge import keys
 from bridge.messages import Action, Answer, Command, MapDistribution, Parse, Question, Status
@@ -35,7 +36,6 @@ from mapper import daemon as mapper_daemon
 
 from .. import peer as policy_peer
 from ..settings import settings
-from .picture import draw_run, path_by_sdc, path_length
 from .record import Run, Step, outcome, score_against
 from .story import summary, tell
 
@@ -90,34 +90,46 @@ def add_run_arguments(parser) -> None:
 
 # ---------------------------------------------------------------- the peers in one process
 
+def open_peers(stack: contextlib.ExitStack, components: Sequence[str], robot: str, config, endpoint: str) -> list[Peer]:
+    """Peers of `components` connected to `endpoint`, opened at once and closed at once when
+    `stack` closes: each open waits about a quarter of a second on its links, most of it idle."""
+    with ThreadPoolExecutor(max(1, len(components))) as pool:
+        futures = [pool.submit(Peer, c, robot, config=config, connect=[endpoint]) for c in components]
+    opened = [f.result() for f in futures if f.exception() is None]
+    stack.callback(close_all, opened)
+    failed = next((f.exception() for f in futures if f.exception() is not None), None)
+    if failed is not None:
+        raise failed
+    return opened
+
+
+def close_all(closables: Sequence) -> None:
+    with ThreadPoolExecutor(max(1, len(closables))) as pool:
+        list(pool.map(lambda c: c.close(), closables))
+
+
 @contextlib.contextmanager
 def local_peers(world, robot: str = keys.DEFAULT_ROBOT, *, seed: int = 0, model=None, known_map: bool = False,
                 language_prior: bool = True, max_steps: Optional[int] = None, config=None, mapper_config=None,
-                ask: bool = False):
+                ask: bool = False, observers: Sequence[str] = ()):
     """Open the four peers on a private hub and `serve` each (the policy asking with `ask`);
-    yields (endpoint, simulator).
+    yields (endpoint, simulator, *a peer for each name in `observers`).
 
     The mapper listens on the hub (as `langmap mapper` does); the others connect to it.
-    Everything opened is closed on exit, in reverse order.
+    Everything opened is closed on exit: what serves first, then the peers.
     """
 
     endpoint = free_tcp_endpoint()
     with contextlib.ExitStack() as stack:
-        def open_peer(component, **wire):
-            return stack.enter_context(Peer(component, robot, config=config, **wire))
-
-        mapper = open_peer("mapper", listen=[endpoint], connect=[])
-        language = open_peer("language", connect=[endpoint])
-        policy = open_peer("policy", connect=[endpoint])
-        robot_peer = open_peer("robot-sim", connect=[endpoint])
+        mapper = stack.enter_context(Peer("mapper", robot, config=config, listen=[endpoint], connect=[]))
+        language, policy, robot_peer, *watching = open_peers(
+            stack, ("language", "policy", "robot-sim", *observers), robot, config, endpoint)
         served = [mapper_daemon.serve(mapper, mapper_config, seed=seed, language_prior=language_prior),
                   language_peer.serve(language),
                   policy_peer.serve(policy, model=model, seed=seed, max_steps=max_steps, ask=ask)]
-        for handle in served:
-            stack.callback(handle.close)
         sim = sim_peer.serve(robot_peer, world, seed=seed, known_map=known_map)
-        stack.callback(sim.close)
-        yield endpoint, sim
+        stack.callback(close_all, [*served, sim])      # each waits out its worker's poll: all at once
+        yield (endpoint, sim, *watching)
 
 
 # ---------------------------------------------------------------- following on the wire
@@ -229,7 +241,8 @@ class _Watcher:
                      self.distribution_key: self._distribution, keys.language_parse(robot): self._parse}
         self.command_id = command_id
         self.robot_pose = robot_pose
-        self.latest: Optional[MapDistribution] = None
+        self._latest: Optional[MapDistribution] = None
+        self._undecoded: Optional[tuple] = None   # (run, payload) of the newest distribution, until read
         self.reported_pose: Optional[tuple] = None
         self.early: list[tuple[Optional[str], tuple]] = []  # robot reports that overtook their action
 
@@ -275,7 +288,24 @@ class _Watcher:
                 run.rejected.append(str(exc))
 
     def _distribution(self, run, payload) -> None:
-        self.latest = MapDistribution.from_json(payload)
+        """Kept as it came, decoded when read: most are superseded before an action needs one,
+        and decoding every one would take the CPU from the peers in this process."""
+        self._undecoded = (run, payload)
+
+    @property
+    def latest(self) -> Optional[MapDistribution]:
+        if self._undecoded is not None:
+            run, payload = self._undecoded
+            self._undecoded = None
+            self._decode(self._decoded, run, payload)
+        return self._latest
+
+    @latest.setter
+    def latest(self, distribution: Optional[MapDistribution]) -> None:
+        self._latest, self._undecoded = distribution, None
+
+    def _decoded(self, run, payload) -> None:
+        self._latest = MapDistribution.from_json(payload)
 
     def _parse(self, run, payload) -> None:
         parse = Parse.from_json(payload)
@@ -361,9 +391,8 @@ def follow_world(world, text: str, *, robot: str = keys.DEFAULT_ROBOT, seed: int
     With an `answerer` the policy asks, and it answers."""
     with local_peers(world, robot, seed=seed, model=model, known_map=known_map, language_prior=language_prior,
                      max_steps=max_steps, config=config, mapper_config=mapper_config,
-                     ask=answerer is not None) as (endpoint, sim):
-        with Peer("follow", robot, config=config, connect=[endpoint]) as observer, \
-                recording_of_run(observer, record):
+                     ask=answerer is not None, observers=("follow",)) as (endpoint, sim, observer):
+        with recording_of_run(observer, record):
             run = follow(observer, text, max_steps=max_steps, timeout=timeout,
                          robot_pose=lambda: sim.robot.pose, answerer=answerer)
         run.distance, run.distance_source = float(sim.robot.distance), "simulator"
@@ -402,6 +431,8 @@ def _in_process(args) -> Run:
                                mapper_config={"detector": detector.characterization(world, sim_config())},
                                answerer=answerer_of(args, world))
     if args.render:
+        from .picture import draw_run    # matplotlib: half a second, only for a picture
+
         draw_run(world, result, args.render)
     return result
 
@@ -426,6 +457,8 @@ def _attach(args) -> Run:
         result = follow(observer, args.text, max_steps=args.max_steps, timeout=args.timeout,
                         components=PEERS_NOT_ROBOT, answerer=answerer_of(args, world))
     if world is not None:
+        from .picture import draw_run, path_by_sdc, path_length
+
         score_against(result, world)
         # the robot's odometer counts since it started; the places this command's actions
         # went through measure this run alone
