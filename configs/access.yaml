@@ -4,7 +4,7 @@
 # listed may put on a key. A user in the credentials file with no entry here can
 # connect and read but write nothing. Every peer enforces this on what it receives.
 writers:
-  command: [operator, follow, console]   # console: the browser console writes commands and nothing else
+  command: [operator, follow, console]   # console: the browser console writes commands and answers, nothing else
   language/parse: [language]
   annotations: [language]
   observations: [robot]
@@ -13,6 +13,6 @@ writers:
   policy/action: [policy]
   policy/costmap: [policy]
   question: [policy]
-  answer: [operator, follow]             # a person (langmap say --answer) or the simulated one (langmap oracle)
+  answer: [operator, follow, console]    # a person (langmap say --answer, the console's buttons) or the simulated one (langmap oracle)
   status: [operator, follow, language, mapper, policy, robot]
   errors: [language, mapper, policy, robot]

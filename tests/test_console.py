@@ -11,9 +11,9 @@ import pytest
 from bridge import keys
 from bridge.access import load_writers
 from bridge.console import server as console_server
-from bridge.console.inbound import FRAME_BURST, Flood, Gate, Refused, Say, Seek, parse_frame
+from bridge.console.inbound import FRAME_BURST, Flood, Gate, Refused, Reply, Say, Seek, parse_frame
 from bridge.console.view import MAX_NODES, ConsoleState, ellipse, merged_nodes
-from bridge.messages import MapDistribution, MapNode, Particle, RobotEstimate
+from bridge.messages import MapDistribution, MapNode, Particle, Question, QuestionOption, RobotEstimate, Status
 
 
 
@@ -58,11 +58,16 @@ def test_bad_frames_are_refused_with_their_reason():
                          ('{"type": "say", "text": 3}', "must be a string"),
                          ('{"type": "say", "text": "   "}', "must not be empty"),
                          (json.dumps({"type": "say", "text": "go " * 700}), "more than the 2000 allowed"),
-                         ('{"type": "seek", "index": -1}', "non-negative"), ("x" * 9000, "at most 8192")]:
+                         ('{"type": "seek", "index": -1}', "non-negative"), ("x" * 9000, "at most 8192"),
+                         ('{"type": "answer", "question_id": "q1"}', "answer refused"),
+                         ('{"type": "answer", "question_id": "q 1", "text": "the left one"}', "answer refused"),
+                         ('{"type": "answer", "question_id": "q1", "text": "  "}', "must not be empty")]:
         with pytest.raises(Refused, match=reason):
             parse_frame(text)
     assert isinstance(parse_frame('{"type": "say", "text": "go to the door"}'), Say)
     assert parse_frame('{"type": "seek", "index": 4}') == Seek(4)
+    reply = parse_frame('{"type": "answer", "question_id": "q1", "text": "the one on your left"}')
+    assert isinstance(reply, Reply) and (reply.answer.question_id, reply.answer.text) == ("q1", "the one on your left")
 
 
 def test_a_flood_of_frames_is_cut_off_and_directions_are_rate_limited():
@@ -84,9 +89,9 @@ def test_a_flood_of_frames_is_cut_off_and_directions_are_rate_limited():
         gate.admit(say)
 
 
-def test_the_console_user_may_write_only_commands():
+def test_the_console_user_may_write_only_commands_and_answers():
     writers = load_writers()
-    assert [key for key, users in writers.items() if "console" in users] == ["command"]
+    assert [key for key, users in writers.items() if "console" in users] == ["command", "answer"]
 
 
 def test_bind_addresses_are_checked():
@@ -188,3 +193,37 @@ def test_a_slow_page_keeps_up_with_a_fast_stream_of_100_particles_by_200_nodes(c
     assert frames[-1]["seq"] == updates - 1 and frames[-1]["particles"] == 100
     assert len(frames[-1]["nodes"]) == MAX_NODES
     assert back["index"] == frames[-1]["first"] and back["last"] - back["first"] < 50
+
+
+def question(qid="q1"):
+    return Question(command_id="c1", question_id=qid, text="Which hydrant: the hydrant on your left or another?",
+                    options=[QuestionOption("on your left", "the hydrant on your left", ["n1"], (1.0, 2.0)),
+                             QuestionOption("another one", "another hydrant, a different one not seen yet")])
+
+
+def test_a_question_is_shown_open_until_the_policy_says_it_was_answered_or_not():
+    state = ConsoleState()
+    shown = state.on_question(question())
+    assert shown["open"] and [o["description"] for o in shown["options"]] == [
+        "the hydrant on your left", "another hydrant, a different one not seen yet"]
+    assert state.on_status(Status("policy", "decision", 0.0, {"command_id": "c1"})) == [state.peers()]
+    assert state.on_status(Status("policy", "answered", 0.0, {"question_id": "q9", "option": "x"})) == [state.peers()]
+    peers, closed = state.on_status(Status("policy", "answered", 0.0, {"question_id": "q1", "option": "on your left"}))
+    assert not closed["open"] and closed["outcome"] == "on your left" and state.asked == closed
+    state.on_question(question("q2"))
+    assert state.on_status(Status("policy", "gave_up", 0.0, {"command_id": "c1"}))[1]["outcome"] == "no answer"
+
+
+def test_an_answer_from_the_page_is_the_same_put_as_say_answer(console, make_peer):
+    policy = make_peer("policy")
+    answers = policy.subscribe(keys.answer(), None, inbox=queue.Queue())
+
+    async def talk():
+        async with aiohttp.ClientSession() as session, session.ws_connect(console.url + "ws") as ws:
+            await ws.send_str(json.dumps({"type": "answer", "question_id": "q1", "text": "the hydrant on your left"}))
+            return await messages_until(ws, lambda m: m["type"] == "notice" and "sent the answer" in m["text"])
+
+    asyncio.run(talk())
+    _, payload = answers.get(timeout=10)
+    sent = json.loads(payload)
+    assert (sent["schema"], sent["question_id"], sent["text"]) == ("langmap.answer/1", "q1", "the hydrant on your left")

@@ -8,7 +8,9 @@ import base64
 import io
 import itertools
 import json
+import math
 import os
+import queue
 import shutil
 import subprocess
 import time
@@ -19,10 +21,14 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from bridge import keys
 from bridge.console import server as console_server
+from bridge.messages import Question, Status
 from bridge.session import Peer, free_tcp_endpoint
+from bridge.sim.answering import Oracle
 from bridge.sim.worlds import hydrant_cone
 from policy.runs.follow import local_peers, wait_alive
+from policy.runs.record import SUCCESS_RADIUS_M
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="no Chromium here (Debian package `chromium`; "
@@ -166,3 +172,40 @@ def test_a_direction_typed_into_the_page_moves_the_robot_and_shows_hypotheses(ch
     assert robot_before[0] > 20 and robot_after[0] > 20, "the robot marker is not on the screenshots"
     assert np.hypot(*np.subtract(robot_before[1], robot_after[1])) > 3, "the robot marker did not move on screen"
     assert hypothesis_pixels(before) == 0 < hypothesis_pixels(after), "no hypothesis drawn"
+
+
+def test_the_robots_question_is_answered_with_a_click_and_the_robot_goes_to_the_hydrant_chosen(chromium, tmp_path):
+    world = hydrant_cone.generate("2H1C", seed=3, sensor_range=3.0)   # two hydrants: "go to the hydrant" asks
+    oracle = Oracle(world)
+    with local_peers(world, seed=3, ask=True, observers=("console", "user")) as (endpoint, sim, peer, user):
+        wait_alive(peer, timeout=20)
+        events: queue.Queue = queue.Queue()
+        user.subscribe(keys.status(), lambda k, p: events.put(Status.from_json(p)))
+        user.subscribe(keys.question(), lambda k, p: events.put(Question.from_json(p)))
+        console = console_server.serve(peer, "127.0.0.1", 0)
+        try:
+            async def drive():
+                async with aiohttp.ClientSession() as session:
+                    page = await open_page(session, chromium, console.url)
+                    await page.wait_for("document.getElementById('peers').textContent.includes('policy')")
+                    await page.evaluate("document.getElementById('direction').value = 'go to the hydrant'")
+                    await page.evaluate("document.getElementById('send').click()")
+                    await page.wait_for("document.querySelectorAll('#question.open button.option').length >= 2",
+                                        timeout=90)
+                    asked = next(e for e in iter(lambda: events.get(timeout=60), None) if isinstance(e, Question))
+                    choice = oracle(asked)
+                    await page.evaluate(f"[...document.querySelectorAll('#question button.option')]"
+                                        f".find((b) => b.textContent === {json.dumps(choice)}).click()")
+                    await page.wait_for("document.querySelector('#question.closed .outcome') !== null")
+                    outcome = await page.evaluate("document.querySelector('#question .outcome').textContent")
+                    return asked, choice, outcome
+
+            asked, choice, outcome = asyncio.run(drive())
+            end = next(e for e in iter(lambda: events.get(timeout=120), None)
+                       if isinstance(e, Status) and e.component == "policy" and e.event in ("arrived", "gave_up"))
+        finally:
+            console.close()
+    picked = next(o for o in asked.options if o.description == choice)
+    assert outcome == f"answered: {picked.label}"
+    x, y, _ = sim.robot.pose
+    assert end.event == "arrived" and math.dist((x, y), (world.goal.x, world.goal.y)) <= SUCCESS_RADIUS_M

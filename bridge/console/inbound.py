@@ -1,7 +1,8 @@
 """What the console accepts from a browser, checked before anything happens.
 
 A websocket frame is a JSON object: `{"type": "say", "text": ...}` sends a direction (the same
-command `langmap say` puts, docs/architecture.md, the wire), `{"type": "seek", "index": N}` looks
+command `langmap say` puts, docs/architecture.md, the wire), `{"type": "answer", "question_id":
+..., "text": ...}` answers the policy's question (as `langmap say --answer`), `{"type": "seek", "index": N}` looks
 back at frame N of the history, `{"type": "live"}` follows the stream again. Anything else, too
 large, or too frequent is refused with a reason the page shows, and changes nothing.
 """
@@ -14,7 +15,7 @@ import uuid
 from dataclasses import dataclass
 from typing import Optional
 
-from ..messages import Command
+from ..messages import Answer, Command
 from ..schema import WireError
 
 MAX_FRAME_BYTES = 8192      # a direction is at most 2,000 characters; this leaves room for UTF-8
@@ -35,6 +36,11 @@ class Flood(Refused):
 @dataclass
 class Say:
     command: Command
+
+
+@dataclass
+class Reply:
+    answer: Answer
 
 
 @dataclass
@@ -64,7 +70,7 @@ class TokenBucket:
         return True
 
 
-def parse_frame(text: str) -> Say | Seek | Live:
+def parse_frame(text: str) -> Say | Reply | Seek | Live:
     """The request a text frame makes, or `Refused` naming what is wrong with it."""
     size = len(text.encode("utf-8", "replace"))
     if size > MAX_FRAME_BYTES:
@@ -85,6 +91,13 @@ def parse_frame(text: str) -> Say | Seek | Live:
         except WireError as exc:
             raise Refused(f"direction refused: {exc}") from None
         return Say(command)
+    if kind == "answer":
+        try:
+            answer = Answer.from_dict({"schema": Answer.SCHEMA, "question_id": data.get("question_id"),
+                                       "text": data.get("text")})
+        except WireError as exc:
+            raise Refused(f"answer refused: {exc}") from None
+        return Reply(answer)
     if kind == "seek":
         index = data.get("index")
         if type(index) is not int or index < 0:
@@ -92,7 +105,7 @@ def parse_frame(text: str) -> Say | Seek | Live:
         return Seek(index)
     if kind == "live":
         return Live()
-    raise Refused(f"frame refused: unknown type {kind!r} (say, seek or live)")
+    raise Refused(f"frame refused: unknown type {kind!r} (say, answer, seek or live)")
 
 
 class Gate:
@@ -102,13 +115,14 @@ class Gate:
         self.frames = TokenBucket(FRAMES_PER_S, FRAME_BURST, clock)
         self.says = TokenBucket(SAYS_PER_S, SAY_BURST, clock)
 
-    def admit(self, text: Optional[str]) -> Say | Seek | Live:
+    def admit(self, text: Optional[str]) -> Say | Reply | Seek | Live:
         """The request of one frame (`None`: a binary frame), or `Refused`."""
         if not self.frames.take():
             raise Flood(f"too many frames: at most {FRAMES_PER_S:g} a second; ignored")
         if text is None:
             raise Refused("binary frame refused: the console takes JSON text frames")
         request = parse_frame(text)
-        if isinstance(request, Say) and not self.says.take():
-            raise Refused(f"direction refused: at most {SAYS_PER_S:g} a second (burst {SAY_BURST})")
+        if isinstance(request, (Say, Reply)) and not self.says.take():
+            what = "direction" if isinstance(request, Say) else "answer"
+            raise Refused(f"{what} refused: at most {SAYS_PER_S:g} a second (burst {SAY_BURST})")
         return request

@@ -2,8 +2,9 @@
 
 The console is one peer on the wire (docs/architecture.md, the wire): it reads the map stream
 (the compact form, `map/compact`, falling back to `map/distribution` while no compact update has
-come), the parse, actions, status, errors and liveliness tokens, and writes only `command`, the
-same put as `langmap say` (with access control on, its user may write nothing else). It serves
+come), the parse, actions, the policy's questions, status, errors and liveliness tokens, and
+writes only `command`, the same put as `langmap say`, and `answer`, as `langmap say --answer`
+(with access control on, its user may write nothing else). It serves
 its own page, script and style over aiohttp, and pushes to each page over a websocket.
 
 Nothing waits on a slow page: the map stream goes through a slot that keeps only the newest
@@ -28,10 +29,10 @@ from typing import Optional
 from aiohttp import WSMsgType, web
 
 from .. import keys
-from ..messages import MAX_DIRECTION_CHARS, Action, ErrorReport, MapDistribution, Parse, Status
+from ..messages import MAX_DIRECTION_CHARS, Action, ErrorReport, MapDistribution, Parse, Question, Status
 from ..schema import WireError
 from ..session import Peer
-from .inbound import Flood, Gate, Live, Refused, Say, Seek
+from .inbound import Flood, Gate, Live, Refused, Reply, Say, Seek
 from .view import ConsoleState
 
 log = logging.getLogger(__name__)
@@ -39,7 +40,7 @@ log = logging.getLogger(__name__)
 STATIC = Path(__file__).resolve().parent / "static"
 DEFAULT_BIND = "127.0.0.1:8765"
 ALIVE_POLL_S = 1.0
-SAY_WAIT_S = 5.0               # how long a direction waits for the language peer to read it
+SAY_WAIT_S = 5.0               # how long a direction (an answer) waits for the language (policy) peer to read it
 MAX_WS_BYTES = 1 << 20         # aiohttp closes a connection past this; up to it, inbound.py names the fault
 PENDING_MESSAGES = 200         # small messages queued per page (a page that lags loses the oldest)
 FLOOD_NOTICE_S = 1.0           # at most one "too many frames" notice a second per page
@@ -136,6 +137,7 @@ class ConsoleServer:
         self._handlers = {keys.language_parse(robot): (Parse, self.state.on_parse),
                           keys.policy_action(robot): (Action, self.state.on_action),
                           keys.status(robot): (Status, self.state.on_status),
+                          keys.question(robot): (Question, self.state.on_question),
                           keys.errors(robot): (ErrorReport, self.state.on_error)}
         for key in self._handlers:
             peer.subscribe(key, None, inbox=self._events)
@@ -195,8 +197,9 @@ class ConsoleServer:
                 log.warning("console: ignoring an invalid %s message: %s", key, exc)
                 continue
             with self._lock:
-                text = json.dumps(handle(message))
-            self._to_pages(text)
+                out = handle(message)
+            for view in out if isinstance(out, list) else [out]:
+                self._to_pages(json.dumps(view))
 
     def _alive_worker(self) -> None:
         while not self._stop.wait(ALIVE_POLL_S):
@@ -251,7 +254,7 @@ class ConsoleServer:
         with self._lock:
             page.send(json.dumps({"type": "hello", "robot": self.peer.robot,
                                   "max_direction": MAX_DIRECTION_CHARS}))
-            for message in (self.state.parse, self.state.peers(), self.state.error_list()):
+            for message in (self.state.parse, self.state.peers(), self.state.error_list(), self.state.asked):
                 if message is not None:
                     page.send(json.dumps(message))
             if self._latest_frame is not None:
@@ -303,6 +306,13 @@ class ConsoleServer:
             page.send(_notice("info", f"sent direction {request.command.id}") if sent else _notice(
                 "error", f"nobody reads {keys.command(self.peer.robot)} within {SAY_WAIT_S:g} s "
                          f"(is the language peer running?): the direction was not sent"))
+        elif isinstance(request, Reply):
+            answer = request.answer
+            sent = await self.loop.run_in_executor(None, self.peer.put_when_read, keys.answer(self.peer.robot),
+                                                   answer, SAY_WAIT_S)
+            page.send(_notice("info", f"sent the answer to {answer.question_id}: {answer.text}") if sent else _notice(
+                "error", f"nobody reads {keys.answer(self.peer.robot)} within {SAY_WAIT_S:g} s "
+                         f"(is the policy running with --ask?): the answer was not sent"))
         elif isinstance(request, Seek):
             with self._lock:
                 frame = self.state.frame(request.index)

@@ -16,7 +16,7 @@ from typing import Optional
 
 import numpy as np
 
-from ..messages import Action, ErrorReport, MapDistribution, Parse, Status
+from ..messages import Action, ErrorReport, MapDistribution, Parse, Question, Status
 
 MAX_NODES = 400          # nodes per frame, heaviest first
 MAX_TRAIL = 2000         # points of the robot's path per frame
@@ -90,6 +90,14 @@ def parse_view(parse: Parse) -> dict:
             "warnings": list(parse.warnings)}
 
 
+def question_view(question: Question, outcome: Optional[str] = None) -> dict:
+    """The policy's question with its options; `outcome` once it is closed ("no answer" or the option)."""
+    return {"type": "question", "command_id": question.command_id, "question_id": question.question_id,
+            "text": question.text, "options": [{"label": o.label, "description": o.description}
+                                                for o in question.options],
+            "open": outcome is None, "outcome": outcome}
+
+
 def error_view(report: ErrorReport) -> dict:
     return {"component": report.component, "key": report.key, "field": report.field, "reason": report.reason,
             "stamp": report.stamp}
@@ -111,6 +119,8 @@ class ConsoleState:
         self.alive: list[str] = []
         self.last_status: dict[str, dict] = {}
         self.errors: deque[dict] = deque(maxlen=MAX_ERRORS)
+        self.question: Optional[Question] = None
+        self.asked: Optional[dict] = None           # the last question's view, open or closed
 
     def on_map(self, dist: MapDistribution) -> dict:
         """The frame of a map update, kept in the history."""
@@ -146,9 +156,21 @@ class ConsoleState:
         self.parse = parse_view(parse)
         return self.parse
 
-    def on_status(self, status: Status) -> dict:
+    def on_status(self, status: Status) -> list[dict]:
+        """The peers message, and the question's when this status closes it."""
         self.last_status[status.component] = {"event": status.event, "stamp": status.stamp}
-        return self.peers()
+        closed = self.question is not None and status.component == "policy" and (
+            status.event in ("answered", "unanswered", "arrived", "gave_up", "command")) and (
+            status.detail.get("question_id") in (None, self.question.question_id))
+        if not closed:
+            return [self.peers()]
+        outcome = status.detail.get("option") if status.event == "answered" else "no answer"
+        self.asked, self.question = question_view(self.question, outcome or "no answer"), None
+        return [self.peers(), self.asked]
+
+    def on_question(self, question: Question) -> dict:
+        self.question, self.asked = question, question_view(question)
+        return self.asked
 
     def on_alive(self, alive: set[str]) -> Optional[dict]:
         """The peers message when the live set changed, else None."""

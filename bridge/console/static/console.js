@@ -1,6 +1,6 @@
 // The langmap console page: draws each frame the console sends (the robot, its path, the place
-// graph, the map's nodes with opacity by mass), lists the direction, peers and errors, and sends
-// directions. Only the newest frame is drawn, once per animation frame: the page skips what it
+// graph, the map's nodes with opacity by mass), lists the direction, peers and errors, sends
+// directions, and shows the policy's questions with a button per option that answers it. Only the newest frame is drawn, once per animation frame: the page skips what it
 // has no time for and never falls behind the stream.
 "use strict";
 
@@ -48,6 +48,7 @@ function handle(m) {
     case "parse": parse = m; showSdcs(); break;
     case "peers": showPeers(m); break;
     case "errors": showErrors(m.errors); break;
+    case "question": showQuestion(m); break;
     case "notice": notice(m.level, m.text); break;
   }
 }
@@ -162,6 +163,20 @@ function showPeers(m) {
     const alive = m.alive.includes(name);
     return `<li class="${alive ? "alive" : "gone"}">${alive ? "●" : "○"} ${esc(name)}${s ? ` <span class="event">${esc(s.event)}</span>` : ""}</li>`;
   }).join("") || `<li class="muted">none</li>`;
+}
+
+function showQuestion(q) {
+  const box = $("question");
+  box.hidden = false;
+  box.className = q.open ? "open" : "closed";
+  box.dataset.questionId = q.question_id;
+  const buttons = q.options.map((o, i) =>
+    `<button type="button" class="option" data-index="${i}"${q.open ? "" : " disabled"}>${esc(o.description)}</button>`).join("");
+  const outcome = q.open ? "" : `<p class="outcome">${q.outcome === "no answer" ? "no answer: the robot went on with its best guess" : "answered: " + esc(q.outcome)}</p>`;
+  box.innerHTML = `<p class="asks">the robot asks: ${esc(q.text)}</p><div class="options">${buttons}</div>${outcome}`;
+  box.querySelectorAll("button.option").forEach((button) => button.addEventListener("click", () => {
+    send({type: "answer", question_id: q.question_id, text: q.options[Number(button.dataset.index)].description});
+  }));
 }
 
 function showErrors(errors) {
