@@ -227,3 +227,16 @@ def test_an_answer_from_the_page_is_the_same_put_as_say_answer(console, make_pee
     _, payload = answers.get(timeout=10)
     sent = json.loads(payload)
     assert (sent["schema"], sent["question_id"], sent["text"]) == ("langmap.answer/1", "q1", "the hydrant on your left")
+
+
+def test_what_is_said_to_a_running_command_is_listed_under_its_direction():
+    from language.reading import read
+    from language.utterance import Running, read_utterance
+
+    state = ConsoleState()
+    command = read("go to the hydrant", "c1")
+    state.on_parse(command)
+    shown = state.on_parse(read_utterance("it's behind the cone", Running(command)))
+    assert shown["text"] == "go to the hydrant" and [s["landmark"] for s in shown["sdcs"]] == ["hydrant"]
+    assert shown["said"] == [{"kind": "addition", "text": "it's behind the cone"}]
+    assert state.on_parse(read("go to the cone", "c2"))["said"] == []

@@ -87,7 +87,7 @@ def parse_view(parse: Parse) -> dict:
                                                                c.landmark, c.side) if v) for c in sdc.constraints]
         sdcs.append(fields)
     return {"type": "parse", "command_id": parse.command_id, "text": parse.text, "sdcs": sdcs,
-            "warnings": list(parse.warnings)}
+            "warnings": list(parse.warnings), "said": []}
 
 
 def question_view(question: Question, outcome: Optional[str] = None) -> dict:
@@ -153,7 +153,11 @@ class ConsoleState:
         return {"type": "action", "action": action_view(action)}
 
     def on_parse(self, parse: Parse) -> dict:
-        self.parse = parse_view(parse)
+        """A command's parse replaces the direction shown; what is said to it later is listed under it."""
+        if parse.kind != "command" and self.parse is not None and self.parse["command_id"] == parse.command_id:
+            self.parse = {**self.parse, "said": [*self.parse["said"], {"kind": parse.kind, "text": parse.text}]}
+        else:
+            self.parse = parse_view(parse)
         return self.parse
 
     def on_status(self, status: Status) -> list[dict]:

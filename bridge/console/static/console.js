@@ -153,7 +153,8 @@ function showSdcs() {
     return `<div class="sdc${a && a.sdc_index === i ? " current" : ""}" data-index="${i}">${i + 1}. ${words || "<i>empty</i>"}</div>`;
   }).join("");
   const warnings = parse.warnings.map((w) => `<p class="warning">⚠ ${esc(w)}</p>`).join("");
-  $("parse").innerHTML = `<p>“${esc(parse.text)}”</p>${rows}${warnings}`;
+  const said = (parse.said || []).map((u) => `<p class="said">then (${esc(u.kind)}): “${esc(u.text)}”</p>`).join("");
+  $("parse").innerHTML = `<p>“${esc(parse.text)}”</p>${rows}${warnings}${said}`;
 }
 
 function showPeers(m) {
