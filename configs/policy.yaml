@@ -27,6 +27,11 @@ peer:
   map_timeout: 5.0        # s without a matching distribution before a "waiting" status
   give_up_after: 60.0     # s of one wait (for a map, a move, an observation) before the command is given up
   top_alternatives: 3     # alternatives (with costs) in each decision status
+confirmation:             # one more look before stopping at a landmark the map is not sure exists (policy/confirmation.py)
+  existence: 0.98         # particle mass from which an observed landmark near the robot counts as there
+  least: 0.5              # ... below which, when the looks have not settled it, the robot has not arrived there
+  max_looks: 3            # looks from one place per clause before it stops, or moves on if below `least`
+  same_object_m: 1.0      # m; observed nodes of different particles this close are one object
 questions:                # asking when the words do not decide what a clause's landmark is (policy/questions.py)
   ask: false              # the policy peer asks only when told to (`langmap policy --ask`): nobody may be there to answer
   price_m: 0.1            # m of travel a question is worth to the person asked: ask only when the answer saves more

@@ -22,7 +22,7 @@ from bridge.messages import SDC, Action, MapDistribution, Parse
 
 from .actions import Candidate, PlaceGraph, enumerate_actions, landmark_labels
 from .clauses import ClauseFeaturizer
-from .confirmation import CONFIRMED_COLUMN, unconfirmed_stops
+from .confirmation import CONFIRMED_COLUMN, Looks, unconfirmed_stops
 from .features import Featurizer, SdcStart, Similarity
 from .history import VisitHistory
 from .model import DEFAULT_MODEL, Model
@@ -43,13 +43,20 @@ class Decision:
     start: SdcStart
     seconds: dict = field(default_factory=dict)   # stage → wall time (enumeration, features, cost): `bench loop` reads it
     final_headings: list = field(default_factory=list)   # per action: the heading a stop turns to, else None
+    look: Optional[tuple[int, str, float]] = None   # (stop index, place, heading): look again there before that stop
 
     def final_heading(self) -> Optional[float]:
         """Where the chosen action ends facing if it turns in place (rad, map frame), else None."""
         return self.final_headings[self.chosen] if self.final_headings else None
 
     def action(self, command_id: Optional[str], sdc_index: int) -> Action:
+        """The chosen candidate on the wire; a stop that wants one more look first (policy/confirmation.py)
+        is a move to the place the robot stands at, turning to the landmark: the robot observes once."""
         c = self.candidates[self.chosen]
+        if self.look is not None and self.look[0] == self.chosen:
+            _, place, heading = self.look
+            return Action(command_id=command_id, sdc_index=sdc_index, kind="backtrack", target=place, path=[place],
+                          landmark=c.landmark, cost=float(self.costs[self.chosen]), final_heading=heading)
         return Action(command_id=command_id, sdc_index=sdc_index, kind=c.kind, target=c.target,
                       path=list(c.path), landmark=c.landmark, cost=float(self.costs[self.chosen]),
                       final_heading=self.final_heading())
@@ -85,12 +92,14 @@ class Policy:
         self._last: Optional[tuple[tuple[Optional[str], int], Decision]] = None
         self.history = VisitHistory()
         self._confirmed = self.model.layout.index(CONFIRMED_COLUMN)
+        self.looks = Looks(settings("confirmation"), float(self.config["near_radius"]))
 
     def reset(self) -> None:
         """Forget where SDCs started and where the robot has been (a new episode begins)."""
         self._starts = {}
         self._last = None
         self.history.reset()
+        self.looks.reset()
 
     def prepare(self, parse: Parse, distribution: Optional[MapDistribution] = None) -> None:
         """Compute the words' similarity to every label in sight ahead of the first decision: the
@@ -142,7 +151,8 @@ class Policy:
         start = self.sdc_start(distribution, sdc_index)
         sdc = sdcs[sdc_index]
         F = self.featurizer(candidates, distribution, graph, sdc, start, self.model.moments)
-        self.history.observe(distribution)
+        if not self.looks.after_look(distribution):   # a look adds no decision place to the history
+            self.history.observe(distribution)
         headings = final_headings(candidates, sdc, self.heading_now(distribution, sdc_index), distribution,
                                   self.config["facing_verbs"])
         F = np.hstack([F, self.history.features(candidates, graph, distribution.places.visited,
@@ -153,9 +163,14 @@ class Policy:
         blocks = self.model.active_blocks(sdc)
         costs = self.model.costs(F, blocks)
         chosen = int(np.argmin(costs))
+        review = self.looks.review(candidates[chosen], distribution, sdc_index)
+        moves = [i for i, c in enumerate(candidates) if c.kind != "stop"]
+        if review.refused and moves:                 # not arrived: the cheapest way on instead
+            chosen = min(moves, key=lambda i: costs[i])
+        look = None if review.heading is None else (chosen, distribution.places.visited, review.heading)
         t3 = time.perf_counter()
         decision = Decision(candidates, F, blocks, costs, chosen, start,
-                            {"enumeration": t1 - t0, "features": t2 - t1, "cost": t3 - t2}, headings)
+                            {"enumeration": t1 - t0, "features": t2 - t1, "cost": t3 - t2}, headings, look)
         self._last = ((distribution.command_id, sdc_index), decision)
         return decision
 

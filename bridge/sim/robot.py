@@ -104,8 +104,10 @@ class SimRobot:
         turn in place to `action.final_heading` when it is given (one more observation).
 
         A stop moves nothing; with a `final_heading` it turns in place (docs/contracts.md, what a
-        clause carries), else it returns []. An invalid action raises WireError (a ValueError)
-        naming the field and the problem, and leaves the robot where it was.
+        clause carries), else it returns []. A move to the place the robot stands at is a look:
+        it turns to `final_heading` if given and observes once (a detector's second look at what
+        it may have invented). An invalid action raises WireError (a ValueError) naming the field
+        and the problem, and leaves the robot where it was.
         """
         if self._seq < 0:
             raise RuntimeError("take the initial observation before executing actions")
@@ -117,6 +119,8 @@ class SimRobot:
         observations = [self._move_to(place_id) for place_id in route]
         if heading is not None and abs(geo.wrap_angle(heading - self._pose[2])) > TURN_TOLERANCE_RAD:
             observations.append(self._turn_to(heading))
+        elif action.kind != "stop" and not route:
+            observations.append(self._turn_to(self._pose[2]))
         return observations
 
     def check_route(self, action: Action) -> list[str]:
