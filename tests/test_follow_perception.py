@@ -75,3 +75,16 @@ def test_the_perception_bench_runs_a_cell(capsys):
     assert [(c["miss_rate"], c["false_rate"], c["detector_model"]) for c in result["cells"]] == \
         [(0.3, 0.2, True), (0.3, 0.2, False)]
     assert all(set(c["rows"]) == set(perception.row_names()) for c in result["cells"])
+
+
+def looks(run):
+    """The steps that looked again from where the robot stood (policy/confirmation.py)."""
+    return [s for s in run.steps if s.action.kind != "stop" and list(s.action.path) == [s.action.target]]
+
+
+def test_a_perfect_detector_never_looks_again_and_a_false_hydrant_is_looked_at():
+    perfect, = hydrant_trials("1H1C", 3.0, None, 1, False, flags(seed=7))
+    assert not looks(run_trial(perfect))
+    faulty, = hydrant_trials("1H1C", 3.0, None, 1, False, flags(seed=7, false_rate=0.05))
+    run = run_trial(faulty)
+    assert looks(run) and all(s.action.final_heading is not None for s in looks(run))

@@ -204,3 +204,14 @@ def test_occluders_are_the_wall_portions_in_range_and_sight():
     side_seen = [s for s in obs.occluders if abs(s[1] + 3.0) < 1e-6 and abs(s[3] + 3.0) < 1e-6]
     assert side_seen and all(math.hypot(x, -3.0) <= 3.5 + 1e-9 for s in side_seen for x in (s[0], s[2]))
     assert all(math.hypot(s[k], s[k + 1]) <= 3.5 + 1e-9 for s in obs.occluders for k in (0, 2))
+
+
+def test_a_move_to_where_the_robot_stands_is_one_more_look():
+    robot = SimRobot(world([("hydrant", 0.0, 2.0)]), noise=False)
+    robot.initial_observation()                                       # facing +x: the hydrant is out of view
+    look = Action(command_id="c", sdc_index=0, kind="backtrack", target="s", path=["s"], final_heading=math.pi / 2)
+    (turned,) = robot.execute(look)
+    assert labels(turned) == ["hydrant"] and robot.place == "s" and robot.distance == 0
+    (again,) = robot.execute(look)                                    # already facing it: it looks once more
+    assert again.seq == turned.seq + 1 and labels(again) == ["hydrant"]
+    assert again.odometry.dx == 0 and again.odometry.dy == 0 and again.odometry.dtheta == 0
