@@ -30,6 +30,7 @@ from bridge.sim.worlds.hydrant_cone import COMMANDS  # noqa: E402
 
 from ..decision import Policy  # noqa: E402
 from ..runs.episode import run_episode  # noqa: E402
+from ..runs.record import reached, score_against  # noqa: E402
 
 FAULTS = {"miss_rate": 0.3, "false_rate": 0.2}   # high enough that a short run shows both faults
 NEAR_M = 1.0                                      # a node this close to a spot is "at" it
@@ -67,7 +68,7 @@ def _looks(world, seed: int, model):
 
     episode = run_episode(world, COMMANDS["behind"], Policy(model),
                           {"detector": characterization(world, sim_config())}, seed=seed, observer=observer)
-    return looks, episode
+    return looks, score_against(episode, world)
 
 
 def share_near(distribution, origin, spot, label=None, status=None) -> float:
@@ -119,7 +120,7 @@ def draw(path: str, seed: int = 0, model=None) -> str:
         miss = next((i for i, lk in enumerate(looks) if i and (hydrant.x, hydrant.y) in lk.missed
                      and at_hydrant[i - 1] >= 0.1), None)   # missed where the map expected it
         false = next((i for i, lk in enumerate(looks) if lk.invented), None)
-        if miss is not None and false is not None and episode.reached:
+        if miss is not None and false is not None and reached(episode):
             break
     else:
         raise RuntimeError(f"no run among seeds {seed}..{seed + SEEDS - 1} shows both a miss and a false detection")
@@ -132,7 +133,7 @@ def draw(path: str, seed: int = 0, model=None) -> str:
               (false, f"decision {false}: a false {spot[0]} (+);\n{fade[0]:.0%} of the weight holds it"),
               (later, f"decision {later}: looked again;\nthe false {spot[0]} is held by {fade[1]:.0%}"),
               (len(looks) - 1, f"decision {len(looks) - 1}: the last; "
-                               f"{'reached' if episode.reached else 'missed'} the hydrant")]
+                               f"{'reached' if reached(episode) else 'missed'} the hydrant")]
     fig, axes = plt.subplots(1, 4, figsize=(16, 4.4))
     for ax, (i, title) in zip(axes, sorted(panels, key=lambda panel: panel[0])):
         _panel(ax, world, looks[i], title)
