@@ -88,3 +88,10 @@ def test_a_perfect_detector_never_looks_again_and_a_false_hydrant_is_looked_at()
     faulty, = hydrant_trials("1H1C", 3.0, None, 1, False, flags(seed=7, false_rate=0.05))
     run = run_trial(faulty)
     assert looks(run) and all(s.action.final_heading is not None for s in looks(run))
+
+
+def test_the_picture_follows_a_run_with_a_miss_and_a_false_detection(tmp_path):
+    from policy.experiments.perception_picture import draw
+    path = tmp_path / "perception.png"
+    said = draw(str(path))
+    assert said.startswith("run seed ") and "false" in said and path.stat().st_size > 10_000
