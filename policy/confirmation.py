@@ -18,8 +18,9 @@ again, it exists in every particle; not seen, each miss takes most of its mass a
 negative information). `Looks` makes that look: when the chosen stop's landmark, the observed
 object of its label within reach of the robot, holds less than `existence` of the particle
 mass, the robot turns to it and looks again, at most `max_looks` times from one place per
-clause, then decides on what it believes. With a perfect detector every observed object is in
-every particle, so no look is ever made.
+clause; then it stops as chosen, unless the object holds less than `least`: it has not arrived,
+and the policy's cheapest move is taken instead. With a perfect detector every observed object
+is in every particle, so no look is ever made and no stop refused.
 """
 
 from __future__ import annotations

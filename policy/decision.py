@@ -6,7 +6,9 @@ history in this command (policy/history.py), whether a stop is confirmed by what
 observed (policy/confirmation.py) and what the clause adds beyond the thesis' fields
 (policy/clauses.py), cost them with the model's weights for the SDC's words, return the
 cheapest as a wire `Action`; a stop that turns in place says where it ends facing
-(policy/turning.py), and the next clause starts from that heading.
+(policy/turning.py), and the next clause starts from that heading. A stop at a landmark the map
+is not sure exists (a detector that invents objects) looks again first, and is no arrival when
+the looks leave it unlikely (policy/confirmation.py).
 """
 
 from __future__ import annotations
