@@ -188,6 +188,18 @@ def test_a_stop_with_a_final_heading_turns_in_place_and_sees_what_is_there():
     assert robot.execute(Action(command_id="c", sdc_index=0, kind="stop", final_heading=math.pi / 2)) == []
 
 
+def test_a_final_heading_is_in_the_map_frame_of_the_start_pose():
+    """Facing -x at the start, a turn to the right (-π/2 in the map frame) faces world +y."""
+    world = square_world()
+    world.robot = (0.0, 0.0, math.pi)
+    robot = SimRobot(world, noise=False)
+    robot.initial_observation()
+    turned = robot.execute(Action(command_id="c", sdc_index=0, kind="stop", final_heading=-math.pi / 2))
+    assert robot.pose == pytest.approx((0.0, 0.0, math.pi / 2))
+    assert turned[0].odometry.dtheta == pytest.approx(-math.pi / 2)
+    assert [d.label for d in turned[0].detections] == ["easel"]
+
+
 def test_a_move_with_a_final_heading_turns_after_arriving():
     robot = SimRobot(square_world(), noise=True, seed=3)
     robot.initial_observation()

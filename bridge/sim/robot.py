@@ -48,6 +48,7 @@ class SimRobot:
         detector = FaultyDetector(world, seed, self._config)
         self._detector = None if detector.perfect else detector   # a perfect one draws nothing
         self._pose: geo.Pose = world.robot
+        self._frame_heading = world.robot[2]   # the map frame is the start pose (contracts.md)
         self._odom: geo.Pose = (0.0, 0.0, 0.0)
         self._place = world.start_place
         self._distance = 0.0
@@ -101,7 +102,8 @@ class SimRobot:
 
     def execute(self, action: Action) -> list[Observation]:
         """Move along `action.path` to `action.target`, one observation per place reached, then
-        turn in place to `action.final_heading` when it is given (one more observation).
+        turn in place to `action.final_heading` when it is given (one more observation). The
+        heading is in the map frame, whose x axis is the robot's heading at the start.
 
         A stop moves nothing; with a `final_heading` it turns in place (docs/contracts.md, what a
         clause carries), else it returns []. An invalid action raises WireError (a ValueError)
@@ -115,8 +117,10 @@ class SimRobot:
             raise WireError("final_heading", f"must be a finite angle within ±2π radians, got {heading!r}")
         route = [] if action.kind == "stop" else self.check_route(action)
         observations = [self._move_to(place_id) for place_id in route]
-        if heading is not None and abs(geo.wrap_angle(heading - self._pose[2])) > TURN_TOLERANCE_RAD:
-            observations.append(self._turn_to(heading))
+        if heading is not None:
+            heading = geo.wrap_angle(heading + self._frame_heading)   # map frame → world frame
+            if abs(geo.wrap_angle(heading - self._pose[2])) > TURN_TOLERANCE_RAD:
+                observations.append(self._turn_to(heading))
         return observations
 
     def check_route(self, action: Action) -> list[str]:
