@@ -44,13 +44,39 @@ filler_prefixes:
   - you are gonna
   - you want to
   - you
-  - all the way
   - you are
   - you will be
 
 # Phrases dropped at the end of a clause.
-filler_suffixes: [thanks, thank you, for me, if you can, if you could, all the way, from here, from there, right away,
-                  right now]
+filler_suffixes: [thanks, thank you, for me, if you can, if you could, from here, from there, right away, right now]
+
+# Phrases dropped wherever they stand ("go all the way down the hall" = go down the hall).
+filler_phrases: [all the way]
+
+# Compass directions right after the verb ("continue east to the coat rack"): the robot's map
+# frame has no compass, so they are dropped with a warning; "the east stairwell" keeps its word.
+compass_words: [north, south, east, west, northeast, northwest, southeast, southwest, northward, northwards,
+                southward, southwards, eastward, eastwards, westward, westwards, northbound, southbound,
+                eastbound, westbound]
+
+# "around the corner": the path bends there; a corner is nothing to go around, so it is no
+# path constraint (dropped with a warning). Around anything else is (thesis Ch. 8).
+bend_relations: [around, round]
+bend_words: [corner, bend, curve]
+
+# Saying the path runs to the end without naming the end: read as "to the end".
+to_the_end: [until you can not go any further, until you can not go further, until you can go no further,
+             as far as you can go, as far as you can, as far as it goes, as far as possible]
+
+# "until the floor turns to brick": the floor ahead is named by what it becomes ("the brick floor").
+becomes: [turns to, turns into, changes to, changes into, becomes, switches to]
+
+# Landmarks said by a letter alone ("until you reach a T"): what the letter stands for.
+letter_landmarks: {t: t intersection, y: y intersection}
+
+# "the chair is number 4": after a copula, a count of the subject (the fourth chair).
+count_nouns: [number, position]
+
 
 # Clause separators besides , ; . ! ? (thesis §3.1: directions are sequential). "but" also
 # says that a constraint after it belongs to the clause before (docs/contracts.md).
@@ -88,6 +114,8 @@ rewrites:
   righthand: right hand
   uturn: u turn
   fwd: forward
+  "can't": can not
+  cannot: can not
 
 # Verb phrase → normalized verb (thesis Table 3.2).
 verbs:
@@ -364,6 +392,11 @@ path_relations:
 # relation "at the end of"; "the end" of nothing named is no landmark.
 end_of: [end of, very end of, far end of, other end of]
 end_words: [end, ends]
+# Words that go with an end word ("until it dead-ends").
+end_modifiers: [dead]
+# Relations that follow a hall or floor along: "it" in "until it ends" is the last one followed
+# ("go down the hall, cross the intersection, and keep going until it ends").
+followed_relations: [down]
 # "until the hall ends" / "when the hall ends": the relation or precondition that takes
 # its place before "the end of the hall".
 ends_openers:

@@ -30,7 +30,7 @@ from . import text as text_mod
 from .annotate import kind_of
 from .lemma import singular
 from .spelling import corrected
-from .vocabulary import Vocabulary, load
+from .vocabulary import Vocabulary, load, ordinal_suffix
 
 Tokens = list[str]
 OPPOSITE = {"left": "right", "right": "left"}
@@ -146,6 +146,7 @@ class _Reader:
         self.vocab = vocab
         self.warnings = warnings
         self.last_landmark: Optional[str] = None
+        self.last_followed: Optional[str] = None   # the last hall or floor gone along: what "it" ends
 
     # ------------------------------------------------------------ clauses into pieces
 
@@ -227,6 +228,7 @@ class _Reader:
             words, subordinate = words[1:], True
         extras = Extras()
         words = self._modes([t for t in words if t not in vocab.filler_words], extras)
+        words = self._rephrased(words)
         words = self._trim(words)
         if words and (words[0] in vocab.clause_openers or words[0].endswith("ing")):
             subordinate = True
@@ -234,6 +236,42 @@ class _Reader:
         words = self._degrees(words)
         words = self._distances(words, extras)
         return words, extras, subordinate
+
+    def _rephrased(self, words: Tokens) -> Tokens:
+        """Phrases read as plainer ones: "all the way" dropped, "as far as you can" → "to the end",
+        "the floor turns to brick" → "the brick floor", and "around the corner" dropped with a
+        warning (a bend in the path, not something to go around)."""
+        vocab = self.vocab
+        out: Tokens = []
+        i = 0
+        while i < len(words):
+            if got := vocab.filler_phrases.match(words, i):
+                i += got[1]
+            elif got := vocab.to_the_end.match(words, i):
+                out.extend(["to", "the", "end"])
+                i += got[1]
+            elif (got := vocab.becomes.match(words, i)) and i > 0 and words[i - 1] in vocab.region_words:
+                np, end = self._noun_phrase(words, i + got[1])
+                if np.label is None:
+                    out.append(words[i])
+                    i += 1
+                    continue
+                named = words[i + got[1]:end]
+                out[-1:] = named if named[-1] in vocab.region_words else [*named, words[i - 1]]
+                i = end
+            elif words[i] in vocab.bend_relations and (bend := self._bend(words, i + 1)):
+                self.warnings.append(f"{' '.join(words[i:bend])!r} says how the path bends; ignored")
+                i = bend
+            else:
+                out.append(words[i])
+                i += 1
+        return out
+
+    def _bend(self, words: Tokens, k: int) -> int:
+        """The end of "the corner" at `k` when a bend word ends that noun phrase, else 0."""
+        while k < len(words) and words[k] in self.vocab.determiners:
+            k += 1
+        return k + 1 if k < len(words) and words[k] in self.vocab.bend_words else 0
 
     def _trim(self, words: Tokens) -> Tokens:
         vocab = self.vocab
@@ -268,8 +306,9 @@ class _Reader:
         for k, word in enumerate(words):
             if word not in vocab.end_words:
                 continue
-            for o in range(k - 2, -1, -1):
-                between = words[o + 1:k]
+            said = k - 1 if k > 0 and words[k - 1] in vocab.end_modifiers else k   # "it dead-ends"
+            for o in range(said - 2, -1, -1):
+                between = words[o + 1:said]
                 if words[o] in vocab.ends_openers and any(w not in vocab.determiners for w in between) \
                         and not vocab.verbs.match(words, o + 1) and "you" not in between:
                     return words[:o] + list(vocab.ends_openers[words[o]]) + between + words[k + 1:]
@@ -400,13 +439,16 @@ class _Reader:
             implied = vocab.implied_relations.get(said)
             if mode := vocab.verb_modes.get(said):
                 self._set_mode(extras, mode, said)
+        if verb is not None and i < len(words) and words[i] in vocab.compass_words:
+            self.warnings.append(f"compass direction {words[i]!r} is not known on the map; ignored")
+            words = words[:i] + words[i + 1:]
         relation = None
         pre = _precondition_at(words, i, vocab) or (opening if i == 0 else None)
         if pre and implied:  # "stop at the printer": "at" is the verb's own relation
             relation, i, pre = pre[0], i + pre[1], None
         if pre:
             pre_relation, j = self._end_of(pre[0], words, i + pre[1])
-            landmark, i = self._landmark_phrase(words, j, extras)
+            landmark, i = self._landmark_phrase(words, j, extras, ending=pre_relation == "at the end of")
             if landmark.label:
                 out.append(self._sdc("go", pre_relation, landmark))
             if verb is None:  # "at the elevator turn left": the rest is the clause proper
@@ -416,7 +458,8 @@ class _Reader:
             if got := table.match(words, i):
                 relation, i = got[0], i + got[1]
         relation, i = self._end_of(relation, words, i)
-        landmark, i = self._landmark_phrase(words, i, extras, relation in vocab.traversal_relations)
+        landmark, i = self._landmark_phrase(words, i, extras, relation in vocab.traversal_relations,
+                                            ending=relation == "at the end of")
         if landmark.turn:  # "take the second left"
             verb, relation, implied = landmark.turn, None, None
         if landmark.label is None and relation is not None:
@@ -433,6 +476,9 @@ class _Reader:
         main = self._sdc(verb or "go", relation, landmark)
         main.side = main.side or extras.side
         self._give(extras, main)
+        self.last_landmark = main.landmark or self.last_landmark   # "follow the hall until it ends"
+        if main.landmark and main.relation in vocab.followed_relations:
+            self.last_followed = main.landmark
         out.extend([main] + [dataclasses.replace(main, constraints=list(main.constraints)) for _ in range(repeat - 1)])
         while i < len(words):
             if got := self._constraint(words[i:]):  # "go to the car around the building"
@@ -470,6 +516,9 @@ class _Reader:
         if subject.label is None or cop is None:
             return None
         predicate = self._predicate(words[j + cop[1]:])
+        if len(predicate) >= 2 and predicate[0] in vocab.count_nouns \
+                and (count := amounts.number_at(predicate, 1, vocab)) and count[1] + 1 == len(predicate):
+            return ["stop", "at", f"{int(count[0])}{ordinal_suffix(int(count[0]))}", *words[:j]]   # "the chair is number 4"
         if predicate and (predicate[0] in vocab.determiners or amounts.ordinal_at(predicate, 0, vocab)
                           or amounts.number_at(predicate, 0, vocab)):
             self.last_landmark = subject.label  # "the kitchen is the one on the left"
@@ -523,12 +572,13 @@ class _Reader:
             return vocab.verbs.match(words[:got[1] - 1], 0) or got
         return got
 
-    def _landmark_phrase(self, words: Tokens, i: int, extras: Extras,
-                         traversing: bool = False) -> tuple[NounPhrase, int]:
+    def _landmark_phrase(self, words: Tokens, i: int, extras: Extras, traversing: bool = False,
+                         ending: bool = False) -> tuple[NounPhrase, int]:
         """Landmark noun phrase at `i` with its side, navigation relation and landmark (§5.1).
-        After a relation that traverses it, a path relation goes on along the path instead."""
+        After a relation that traverses it, a path relation goes on along the path instead.
+        `ending`: it is what ends ("until it ends": "it" is the last hall or floor followed)."""
         vocab = self.vocab
-        np, i = self._noun_phrase(words, i)
+        np, i = self._noun_phrase(words, i, ending)
         if np.label is None:
             return np, i
         if side := self._side_at(words, i):
@@ -561,7 +611,7 @@ class _Reader:
             np.side, j = side[0], j + side[1]
         return np, j
 
-    def _noun_phrase(self, words: Tokens, i: int) -> tuple[NounPhrase, int]:
+    def _noun_phrase(self, words: Tokens, i: int, ending: bool = False) -> tuple[NounPhrase, int]:
         """The noun phrase at `i`: determiners dropped, counts, ordinals and sides taken out,
         modifiers kept, head lemmatized; "it" and "the third" stand for the last landmark."""
         vocab = self.vocab
@@ -585,7 +635,9 @@ class _Reader:
         while i < len(words) and not self._ends_noun_phrase(words, i, i > start):
             i += 1
         label = self._label(words[start:i]) if i > start else None
-        if label in vocab.anaphora or (label is None and np.ordinal is not None):
+        if label in vocab.anaphora and ending and self.last_followed:
+            label = self.last_followed
+        elif label in vocab.anaphora or (label is None and np.ordinal is not None):
             label = self.last_landmark
         if label in vocab.listener_words:
             label = None
@@ -599,6 +651,8 @@ class _Reader:
 
     def _label(self, noun: Tokens) -> str:
         """The landmark label: head singular; "picture of a fish" → "fish picture"."""
+        if len(noun) == 1 and noun[0] in self.vocab.letter_landmarks:   # "a T"
+            return self.vocab.letter_landmarks[noun[0]]
         noun = noun[:-1] + [singular(noun[-1])]
         if "of" in noun[1:-1]:
             k = noun.index("of")

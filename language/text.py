@@ -46,7 +46,11 @@ def check(text: object, vocabulary: Vocabulary) -> str:
 def tokens(text: str, vocabulary: Vocabulary) -> list[str]:
     """Lower-case word tokens and clause punctuation, contractions and variants rewritten."""
     text = unicodedata.normalize("NFKC", text).lower().replace("\u2019", "'").replace("`", "'")
+    found = _TOKEN.findall(text)
     out: list[str] = []
-    for token in _TOKEN.findall(text):
-        out.extend(vocabulary.rewrites.get(token, (token,)))
+    i = 0
+    while i < len(found):
+        got = vocabulary.rewrites.match(found, i)
+        out.extend(got[0] if got else (found[i],))
+        i += got[1] if got else 1
     return out

@@ -76,7 +76,17 @@ class Vocabulary:
     separators: PhraseTable
     clause_openers: frozenset[str]
     subordinate_markers: frozenset[str]
-    rewrites: dict[str, tuple[str, ...]]
+    rewrites: PhraseTable                 # token sequences → the tokens they are read as
+    filler_phrases: PhraseTable
+    compass_words: frozenset[str]
+    bend_relations: frozenset[str]
+    bend_words: frozenset[str]
+    to_the_end: PhraseTable
+    becomes: PhraseTable
+    count_nouns: frozenset[str]
+    letter_landmarks: dict[str, str]
+    end_modifiers: frozenset[str]
+    followed_relations: frozenset[str]
     verbs: PhraseTable
     verb_modes: dict[str, str]
     implied_relations: dict[str, str]
@@ -148,7 +158,17 @@ def from_config(data: dict) -> Vocabulary:
         separators=_table(data["clause_separators"]),
         clause_openers=frozenset(data["clause_openers"]),
         subordinate_markers=frozenset(data["subordinate_markers"]),
-        rewrites={k: tuple(str(v).split()) for k, v in data["rewrites"].items()},
+        rewrites=PhraseTable({k: tuple(str(v).split()) for k, v in data["rewrites"].items()}),
+        filler_phrases=_table(data["filler_phrases"]),
+        compass_words=frozenset(data["compass_words"]),
+        bend_relations=frozenset(data["bend_relations"]),
+        bend_words=frozenset(data["bend_words"]),
+        to_the_end=_table(data["to_the_end"]),
+        becomes=_table(data["becomes"]),
+        count_nouns=frozenset(data["count_nouns"]),
+        letter_landmarks=dict(data["letter_landmarks"]),
+        end_modifiers=frozenset(data["end_modifiers"]),
+        followed_relations=frozenset(data["followed_relations"]),
         verbs=_table(data["verbs"]),
         verb_modes=dict(data["verb_modes"]),
         implied_relations=dict(data["implied_relations"]),
@@ -177,7 +197,7 @@ def from_config(data: dict) -> Vocabulary:
         cardinals=_table(numbers),
         tens=frozenset(data["tens"]),
         ordinals=_table({**{k: int(v) for k, v in data["ordinals"].items()},
-                         **{f"{n}{_suffix(n)}": n for n in range(1, 1000)}}),
+                         **{f"{n}{ordinal_suffix(n)}": n for n in range(1, 1000)}}),
         repeats=_table({**{k: int(v) for k, v in data["repeats"].items()},
                         **{f"{w} times": n for w, n in {**numbers, **digits}.items()}}),
         max_repeats=int(data["max_repeats"]),
@@ -211,7 +231,7 @@ def from_config(data: dict) -> Vocabulary:
     )
 
 
-def _suffix(n: int) -> str:
+def ordinal_suffix(n: int) -> str:
     """The English ordinal suffix of n (1st, 2nd, 3rd, 4th, 11th, 21st)."""
     if n % 100 in (11, 12, 13):
         return "th"

@@ -289,3 +289,69 @@ def test_any_mix_of_the_new_phrases_parses_to_valid_clauses(words):
         assert (sdc.relation is None) == (sdc.landmark is None)
         assert (sdc.nav_relation is None) == (sdc.nav_landmark is None)
         assert sdc.heading is None or sdc.landmark is None
+
+
+# ------------------------------------------------------------------ how people say where a hall goes
+
+
+@pytest.mark.parametrize("text, sdcs", [
+    ("go all the way down the grassy hall", [SDC("go", "down", "grassy hall")]),
+    ("go all the way up the wood floor, then turn right",
+     [SDC("go", "down", "wood floor"), SDC("turn right", heading="right")]),
+    ("walk all the way to the kitchen", [SDC("go", "to", "kitchen")]),
+])
+def test_all_the_way_only_stresses_wherever_it_stands(text, sdcs):
+    assert parse(text) == sdcs
+
+
+@pytest.mark.parametrize("text, landmark, ordinal", [
+    ("The chair is position 4", "chair", 4), ("the lab is number 3", "lab", 3), ("the office is number 12.", "office", 12),
+])
+def test_a_described_landmark_at_a_numbered_position_is_the_nth_one(text, landmark, ordinal):
+    assert one(text) == SDC("go", "to", landmark, ordinal=ordinal)
+
+
+def test_what_ends_is_the_hall_followed_not_the_crossing_after_it():
+    sdcs = parse("Head down the grassy hall, cross the intersection, and keep going until it dead-ends.")
+    assert sdcs == [SDC("go", "down", "grassy hall"), SDC("go", "through", "intersection"),
+                    SDC("go", "at the end of", "grassy hall")]
+    assert parse("follow the brick hallway until it ends")[-1] == SDC("go", "at the end of", "brick hallway")
+
+
+@pytest.mark.parametrize("text, sdcs", [
+    ("Keep going until you can't go any further. Hang a right.", [SDC("go"), SDC("turn right", heading="right")]),
+    ("follow the flowers as far as it goes", [SDC("go", "down", "flower")]),
+])
+def test_going_as_far_as_it_goes_is_going_to_the_end(text, sdcs):
+    parse_ = read(text, "c")
+    assert parse_.sdcs == sdcs and not any("further" in w or "can" in w.split("'")[1] for w in parse_.warnings)
+
+
+def test_a_floor_that_turns_to_brick_is_the_brick_floor():
+    assert parse("go straight until the floor turns to brick") == [SDC("go straight", "to", "brick floor")]
+    assert one("walk on until the carpet changes to blue tiles").landmark == "blue tile"
+
+
+def test_a_letter_junction_is_named_as_people_say_it():
+    assert one("Go straight until you reach a T.") == SDC("go straight", "to", "t intersection")
+
+
+@pytest.mark.parametrize("text, sdc", [
+    ("Continue east to the coat rack.", SDC("go", "to", "coat rack")),
+    ("head north down the blue hall", SDC("go", "down", "blue hall")),
+])
+def test_a_compass_direction_after_the_verb_is_dropped_and_said(text, sdc):
+    parse_ = read(text, "c")
+    assert parse_.sdcs == [sdc] and any("compass direction" in w for w in parse_.warnings)
+    assert one("go to the east stairwell").landmark == "east stairwell"
+
+
+@pytest.mark.parametrize("text, sdcs", [
+    ("follow the brick floor around the corner", [SDC("go", "down", "brick floor")]),
+    ("the bathroom is around the corner", [SDC("go", "to", "bathroom")]),
+    ("go along the wood floor, around the bend, to the sofa", [SDC("go", "down", "wood floor"), SDC("go", "to", "sofa")]),
+])
+def test_around_the_corner_is_a_bend_in_the_path_not_a_constraint(text, sdcs):
+    parse_ = read(text, "c")
+    assert parse_.sdcs == sdcs and any("says how the path bends" in w for w in parse_.warnings)
+    assert one("go around the building to the car").constraints == [PathConstraint("around", "building")]
