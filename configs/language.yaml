@@ -162,6 +162,12 @@ verbs:
   turn so that you face: face
   turn so you are facing: face
   turn so that you are facing: face
+  looking down: face
+  looking at: face
+  look down: face
+  orient yourself towards: face
+  orient yourself to: face
+  orient yourself to face: face
   go straight: go straight
   go straight ahead: go straight
   go forward: go straight
@@ -281,6 +287,12 @@ implied_relations:
   turn so that you face: towards
   turn so you are facing: towards
   turn so that you are facing: towards
+  looking down: towards
+  looking at: towards
+  look down: towards
+  orient yourself towards: towards
+  orient yourself to: towards
+  orient yourself to face: towards
   pass: past
   passing: past
   cross: through

@@ -641,7 +641,9 @@ class _Reader:
             label = self.last_landmark
         if label in vocab.listener_words:
             label = None
-        if label in vocab.turn_words:
+        if np.side is not None and f"{np.side} {label}" in vocab.turn_words:   # "the first right turn"
+            np.turn, np.side, label = vocab.turn_words[f"{np.side} {label}"], None, None
+        elif label in vocab.turn_words:
             np.turn, label = vocab.turn_words[label], None
         if label in vocab.end_words:
             self.warnings.append("'the end' of nothing named is no landmark; ignored")

@@ -355,3 +355,16 @@ def test_around_the_corner_is_a_bend_in_the_path_not_a_constraint(text, sdcs):
     parse_ = read(text, "c")
     assert parse_.sdcs == sdcs and any("says how the path bends" in w for w in parse_.warnings)
     assert one("go around the building to the car").constraints == [PathConstraint("around", "building")]
+
+
+def test_a_right_turn_with_an_ordinal_is_a_turn_not_a_landmark():
+    assert one("Take the first right turn.") == SDC("turn right", ordinal=1, heading="right")
+
+
+@pytest.mark.parametrize("text, landmark", [
+    ("orient yourself towards the hall with the green carpet", "hall"),
+    ("look down the blue hall", "blue hall"), ("you are looking at the easel", "easel"),
+])
+def test_looking_down_a_hall_or_orienting_towards_it_faces_it(text, landmark):
+    sdc = one(text)
+    assert (sdc.verb, sdc.relation, sdc.landmark) == ("face", "towards", landmark)
