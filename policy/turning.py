@@ -9,9 +9,8 @@ verb faces a landmark ("face the easel") and names no heading ends facing the gr
 landmark: the particle-weighted mean bearing of its instance nearest the robot.
 
 The heading features let the learner weigh turning in place against moving: whether the
-action is a stop that turns, how well a move's net turn from the clause's start agrees
-with the commanded turn, and whether a move answers a clause that says nothing but the turn
-("turn left": no landmark, count or distance to move by, so the words ask for no move).
+action is a stop that turns, and how well a move's net turn from the clause's start agrees
+with the commanded turn.
 """
 
 from __future__ import annotations
@@ -27,7 +26,7 @@ from .actions import Candidate
 from .geometry import wrap
 
 HEADING_OFFSET = {"ahead": 0.0, "left": math.pi / 2, "right": -math.pi / 2, "back": math.pi}   # rad, CCW
-HEADING_FEATURES = ("heading:stop_turns", "heading:path_agreement", "heading:move_on_bare_turn")
+HEADING_FEATURES = ("heading:stop_turns", "heading:path_agreement")
 
 
 def turned(heading: float, sdc: SDC) -> Optional[float]:
@@ -73,12 +72,6 @@ def final_headings(candidates: Sequence[Candidate], sdc: SDC, heading: float, di
     return out
 
 
-def bare_turn(sdc: SDC) -> bool:
-    """The clause names a turn and nothing to move by: no landmark, ordinal or distance."""
-    return (sdc.heading is not None and sdc.landmark is None and sdc.nav_landmark is None
-            and sdc.ordinal is None and sdc.distance is None)
-
-
 def heading_features(candidates: Sequence[Candidate], sdc: SDC, net_turn: np.ndarray,
                      headings: Sequence[Optional[float]]) -> np.ndarray:
     """actions × HEADING_FEATURES; `net_turn` is each action's path net turn from the clause's
@@ -90,5 +83,4 @@ def heading_features(candidates: Sequence[Candidate], sdc: SDC, net_turn: np.nda
         moves = np.array([c.kind != "stop" for c in candidates])
         agreement = np.cos(wrap(np.asarray(net_turn, float) - HEADING_OFFSET[sdc.heading]))
         out[:, 1] = np.where(moves, agreement, 1.0)
-        out[:, 2] = moves * bare_turn(sdc)
     return out

@@ -331,29 +331,6 @@ def test_heading_path_agreement_is_the_moves_net_turn_against_the_commanded_turn
     assert column(decision, model, "heading:path_agreement", "e", landmark=None) == pytest.approx(0.0, abs=1e-12)
 
 
-@pytest.mark.parametrize("sdc, flagged", [
-    (SDC(verb="turn left", heading="left"), True),
-    (SDC(verb="turn left", heading="left", ordinal=2), False),                          # "take the second left"
-    (SDC(verb="turn left", heading="left", distance=Distance(2.0, "block")), False),
-    (SDC(verb="go", relation="to", landmark="door"), False)])
-def test_a_move_on_a_clause_that_only_turns_is_flagged(sdc, flagged):
-    model = Model(EXACT.names)
-    _, decision = evaluate(model, distribution(plus_places(), [Particle(1.0)]), sdc)
-    col = decision.features[:, model.layout.index("heading:move_on_bare_turn")]
-    moves = np.array([c.kind != "stop" for c in decision.candidates])
-    assert moves.any() and not col[~moves].any()
-    assert (col[moves] == 1.0).all() if flagged else not col.any()
-
-
-def test_a_weight_on_moving_on_a_bare_turn_keeps_the_robot_turning_in_place():
-    model = model_with(EXACT, **{"m1:forward": -1.0, "heading:move_on_bare_turn": 5.0})
-    d = distribution(plus_places(), [Particle(1.0)])
-    _, decision = evaluate(model, d, SDC(verb="turn left", heading="left"))
-    assert decision.action("c1", 0).kind == "stop"
-    _, decision = evaluate(model, d, SDC(verb="turn left", heading="left", ordinal=1))
-    assert decision.action("c1", 0).kind != "stop"
-
-
 def test_facing_a_landmark_turns_the_stop_toward_it():
     model = stop_liking_model(EXACT)
     d = distribution(plus_places(), [Particle(0.5, [node("a", "easel", 0, 2)]),
