@@ -27,7 +27,7 @@ from .features import Featurizer, SdcStart, Similarity
 from .history import VisitHistory
 from .model import DEFAULT_MODEL, Model
 from .settings import settings
-from .turning import final_headings
+from .turning import final_headings, only_turns
 from .words import word_overlap
 
 
@@ -152,7 +152,10 @@ class Policy:
         t2 = time.perf_counter()
         blocks = self.model.active_blocks(sdc)
         costs = self.model.costs(F, blocks)
-        chosen = int(np.argmin(costs))
+        if only_turns(sdc):               # "turn left": the stop that turns in place (policy/turning.py)
+            chosen = int(np.argmin(np.where([c.kind == "stop" for c in candidates], costs, np.inf)))
+        else:
+            chosen = int(np.argmin(costs))
         t3 = time.perf_counter()
         decision = Decision(candidates, F, blocks, costs, chosen, start,
                             {"enumeration": t1 - t0, "features": t2 - t1, "cost": t3 - t2}, headings)

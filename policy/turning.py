@@ -10,7 +10,8 @@ landmark: the particle-weighted mean bearing of its instance nearest the robot.
 
 The heading features let the learner weigh turning in place against moving: whether the
 action is a stop that turns, and how well a move's net turn from the clause's start agrees
-with the commanded turn.
+with the commanded turn. A clause that says nothing but the turn ("turn left": no landmark,
+count or distance to move by) is no choice to learn: its action is the turn in place (`only_turns`).
 """
 
 from __future__ import annotations
@@ -51,6 +52,12 @@ def facing(distribution: MapDistribution, label: str) -> Optional[float]:
         if norm > 1e-9:
             total += particle.weight * nearest / norm
     return float(math.atan2(total[1], total[0])) if np.hypot(*total) > 1e-9 else None
+
+
+def only_turns(sdc: SDC) -> bool:
+    """The clause names a turn and nothing to move by, so it is decided by turning in place."""
+    return (sdc.heading is not None and sdc.landmark is None and sdc.nav_landmark is None
+            and sdc.ordinal is None and sdc.distance is None)
 
 
 def final_headings(candidates: Sequence[Candidate], sdc: SDC, heading: float, distribution: MapDistribution,

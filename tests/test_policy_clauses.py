@@ -331,6 +331,18 @@ def test_heading_path_agreement_is_the_moves_net_turn_against_the_commanded_turn
     assert column(decision, model, "heading:path_agreement", "e", landmark=None) == pytest.approx(0.0, abs=1e-12)
 
 
+def test_a_clause_that_only_turns_turns_in_place_whatever_the_weights():
+    moving = model_with(EXACT, **{"m1:forward": -1.0, "m1:stop": 10.0})
+    d = distribution(plus_places(), [Particle(1.0)], theta=0.0)
+    _, decision = evaluate(moving, d, SDC(verb="turn left", heading="left"))
+    action = decision.action("c1", 0)
+    assert action.kind == "stop" and action.final_heading == pytest.approx(math.pi / 2)
+    for counted in (SDC(verb="turn left", heading="left", ordinal=1),              # "take the first left"
+                    SDC(verb="turn left", heading="left", distance=Distance(1.0, "block"))):
+        _, decision = evaluate(moving, d, counted)
+        assert decision.action("c1", 0).kind != "stop"
+
+
 def test_facing_a_landmark_turns_the_stop_toward_it():
     model = stop_liking_model(EXACT)
     d = distribution(plus_places(), [Particle(0.5, [node("a", "easel", 0, 2)]),
