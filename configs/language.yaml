@@ -372,7 +372,14 @@ relations:
   until you hit: to
   till you see: to
   till you reach: to
+  till you get to: to
+  till you hit: to
+  until you come to: to
+  till you come to: to
+  until you arrive at: to
+  till you arrive at: to
   until: to
+  till: to
   in: in
   inside: in
   inside of: in

@@ -126,7 +126,8 @@ def split_clauses(tokens: Tokens, vocab: Vocabulary) -> list[Clause]:
             cut(clauses[-1].sentence + 1)
             i += 1
         elif token in text_mod.CLAUSE_PUNCTUATION:
-            cut(clauses[-1].sentence)
+            if not _relative_after(tokens, i + 1, vocab):    # ", which is across from ..." stays with its landmark
+                cut(clauses[-1].sentence)
             i += 1
         elif sep := vocab.separators.match(tokens, i):
             cut(clauses[-1].sentence, sep[0])
@@ -137,6 +138,12 @@ def split_clauses(tokens: Tokens, vocab: Vocabulary) -> list[Clause]:
             clauses[-1].words.append(token)
             i += 1
     return [c for c in clauses if c.words]
+
+
+def _relative_after(tokens: Tokens, i: int, vocab: Vocabulary) -> bool:
+    """A relative clause opens at `i` ("which is", "that is located"; a bare "that" may open anything)."""
+    marker = vocab.relative_markers.match(tokens, i)
+    return marker is not None and (marker[1] > 1 or tokens[i] != "that")
 
 
 class _Reader:

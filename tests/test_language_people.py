@@ -368,3 +368,20 @@ def test_a_right_turn_with_an_ordinal_is_a_turn_not_a_landmark():
 def test_looking_down_a_hall_or_orienting_towards_it_faces_it(text, landmark):
     sdc = one(text)
     assert (sdc.verb, sdc.relation, sdc.landmark) == ("face", "towards", landmark)
+
+
+@pytest.mark.parametrize("text, landmark, nav", [
+    ("go to the copy room, which is across from the stairwell", "copy room", ("across from", "stairwell")),
+    ("go to the kitchen, which is down the hall", "kitchen", ("down", "hall")),
+    ("walk to the lab, located next to the elevators", "lab", ("next to", "elevator")),
+])
+def test_a_relative_clause_after_a_comma_still_describes_its_landmark(text, landmark, nav):
+    sdc = one(text)
+    assert (sdc.landmark, (sdc.nav_relation, sdc.nav_landmark)) == (landmark, nav)
+
+
+@pytest.mark.parametrize("text", ["keep going till you hit the windows", "go until you come to the windows",
+                                  "walk till you get to the windows", "go on till the windows"])
+def test_till_and_until_phrasings_go_to_their_landmark(text):
+    sdc = one(text)
+    assert (sdc.relation, sdc.landmark) == ("to", "window")
