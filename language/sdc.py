@@ -407,6 +407,8 @@ class _Reader:
         if relation is None:
             return None
         np, end = self._noun_phrase(words, k)
+        if np.label is None and k == len(words) and relation != default and self.last_landmark:
+            return PathConstraint(relation, self.last_landmark, None, True), k   # "... but don't go in": the one just named
         if np.label is None:
             return None
         return PathConstraint(relation, np.label, None, True), end

@@ -385,3 +385,10 @@ def test_a_relative_clause_after_a_comma_still_describes_its_landmark(text, land
 def test_till_and_until_phrasings_go_to_their_landmark(text):
     sdc = one(text)
     assert (sdc.relation, sdc.landmark) == ("to", "window")
+
+
+@pytest.mark.parametrize("text, landmark", [("head towards the kitchen but don't go in", "kitchen"),
+                                            ("go past the lab but do not enter", "lab")])
+def test_do_not_go_in_said_after_a_landmark_keeps_the_path_out_of_it(text, landmark):
+    sdc = one(text)
+    assert sdc.landmark == landmark and sdc.constraints == [PathConstraint("into", landmark, None, True)]
