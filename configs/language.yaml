@@ -380,6 +380,13 @@ relations:
   till you arrive at: to
   until: to
   till: to
+  # what the robot will find there ("..., where you will find the lab"; "you will see the kitchen")
+  where you will find: to
+  where you will see: to
+  where you find: to
+  where you see: to
+  you will find: to
+  you will see: to
   in: in
   inside: in
   inside of: in

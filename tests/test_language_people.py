@@ -392,3 +392,12 @@ def test_till_and_until_phrasings_go_to_their_landmark(text):
 def test_do_not_go_in_said_after_a_landmark_keeps_the_path_out_of_it(text, landmark):
     sdc = one(text)
     assert sdc.landmark == landmark and sdc.constraints == [PathConstraint("into", landmark, None, True)]
+
+
+@pytest.mark.parametrize("text, landmarks", [
+    ("walk until you reach the end of the corridor, where you'll find the lab", ["corridor", "lab"]),
+    ("walk down the hall and you will see the kitchen on your left", ["hall", "kitchen"]),
+])
+def test_what_you_will_find_there_is_where_to_go(text, landmarks):
+    sdcs = parse(text)
+    assert [s.landmark for s in sdcs] == landmarks and sdcs[-1].relation == "to"
