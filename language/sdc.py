@@ -679,7 +679,8 @@ class _Reader:
         return side if side and not (longer and longer[1] > side[1]) else None
 
     def _ends_noun_phrase(self, words: Tokens, i: int, after_first: bool) -> bool:
-        """A relation, relative clause, precondition, side or copula ends it; so does a verb (a missing comma)."""
+        """A relation, relative clause, precondition, side or copula ends it; so do a verb (a missing
+        comma) and the listener ("you") after its first word."""
         vocab = self.vocab
         if (vocab.nav_relations.match(words, i) or vocab.path_relations.match(words, i)
                 or vocab.relative_markers.match(words, i) or vocab.preconditions.match(words, i)
@@ -688,6 +689,8 @@ class _Reader:
             return True
         if not after_first:
             return False
+        if words[i] in vocab.listener_words:        # "the first door you see": what follows is about the listener
+            return True
         verb = vocab.verbs.match(words, i)
         return bool(verb) and (verb[1] > 1 or words[i] in vocab.landmark_stop_verbs)
 

@@ -401,3 +401,8 @@ def test_do_not_go_in_said_after_a_landmark_keeps_the_path_out_of_it(text, landm
 def test_what_you_will_find_there_is_where_to_go(text, landmarks):
     sdcs = parse(text)
     assert [s.landmark for s in sdcs] == landmarks and sdcs[-1].relation == "to"
+
+
+def test_what_the_listener_does_after_a_landmark_is_not_part_of_it():
+    sdc = one("go through the first door you see")
+    assert (sdc.relation, sdc.landmark, sdc.ordinal) == ("through", "door", 1)
