@@ -2,7 +2,8 @@
 
 They are plain clients on the wire (tokenless `Peer`s: they never count as a live component of
 the robot): `say` is one put on the command key, `watch` one subscriber on the distribution
-stream, `status` a liveliness query plus a map query.
+stream (with `--events`, on status, questions and errors: what the robot does and asks, a line
+each), `status` a liveliness query plus a map query.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import uuid
 from collections import defaultdict
 
 from . import keys
-from .messages import Answer, Command, MapDistribution, Parse
+from .messages import Answer, Command, ErrorReport, MapDistribution, Parse, Question, Status
 from .schema import WireError
 from .session import Peer
 
@@ -34,6 +35,9 @@ def configure(parser, command: str) -> None:
         parser.add_argument("--count", type=int, default=0, help="exit after N messages (default: run until Ctrl-C)")
         parser.add_argument("--timeout", type=float, default=0.0, help="exit after S seconds without a message (0: never)")
         parser.add_argument("--top", type=int, default=3, help="hypotheses per line (default %(default)s)")
+        parser.add_argument("--events", action="store_true",
+                            help="instead of map updates, a line per status event (decisions, what the language "
+                                 "peer heard, arrivals), question (with its options and how to answer) and error")
     elif command == "status":
         parser.add_argument("--json", action="store_true", help="print a JSON object instead of a table")
         parser.add_argument("--timeout", type=float, default=2.0, help="seconds to wait for answers")
@@ -128,6 +132,8 @@ def summary_line(dist: MapDistribution, top: int = 3) -> str:
 
 
 def watch(args) -> int:
+    if args.events:
+        return watch_events(args)
     with _client(args) as peer:
         inbox = peer.subscribe(keys.map_distribution(args.robot), None, inbox=queue.Queue())
         # start with the current map, so a quiet mapper still shows where it stands
@@ -151,6 +157,57 @@ def watch(args) -> int:
             except WireError as exc:
                 print(f"invalid map message: {exc}", flush=True)
     return 0
+
+
+def watch_events(args) -> int:
+    with _client(args) as peer:
+        inbox: queue.Queue = queue.Queue()
+        decoders = {keys.status(args.robot): Status, keys.question(args.robot): Question,
+                    keys.errors(args.robot): ErrorReport}
+        for key in decoders:
+            peer.subscribe(key, None, inbox=inbox)
+        seen = 0
+        while not args.count or seen < args.count:
+            try:
+                key, payload = inbox.get(timeout=args.timeout or None)
+            except queue.Empty:
+                print(f"langmap watch: no event for {args.timeout:g} s", file=sys.stderr)
+                return 1
+            try:
+                text = payload.decode("utf-8", "replace") if args.json else event_text(decoders[key].from_json(payload))
+            except WireError as exc:
+                text = f"invalid message on {key}: {exc}"
+            if text is not None:
+                seen += 1
+                print(text, flush=True)
+    return 0
+
+
+def event_text(message) -> str | None:
+    """What a person watching needs of one status, question or error report (None: said elsewhere)."""
+    if isinstance(message, Question):
+        options = "\n".join(f"  {i}. {o.description}" for i, o in enumerate(message.options, 1))
+        return (f"policy asks {message.question_id} (command {message.command_id}): {message.text}\n{options}\n"
+                f"  answer: langmap say --answer {message.question_id} \"...\"")
+    if isinstance(message, ErrorReport):
+        return f"error from {message.component} on {message.key} ({message.field}): {message.reason}"
+    d, head = message.detail, f"{message.component} {message.event}"
+    if message.event == "question":
+        return None                                   # the question itself, with its options, says it
+    if message.event == "decision":
+        where = f" to {d['target']}" if d.get("target") else ""
+        landmark = f" ({d['landmark']})" if d.get("landmark") else ""
+        return f"{head}: {d.get('kind')}{where}{landmark}, clause {d.get('sdc')} of {d.get('of')}"
+    if message.event == "heard":
+        reject = d.get("reject") or {}
+        rejects = f", rejects the {reject.get('label')} at {reject.get('place')}" if reject else ""
+        control = f", {d['control']}" if d.get("control") else ""
+        return f"{head}: {d.get('kind')} to command {d.get('command_id')} (seq {d.get('seq')}{rejects}{control}): {d.get('text')!r}"
+    if message.event in ("arrived", "gave_up"):
+        reason = f": {d['reason']}" if d.get("reason") else ""
+        return f"{head}: command {d.get('command_id')}{reason}"
+    shown = ", ".join(f"{k}={v}" for k, v in d.items() if isinstance(v, (str, int, float, bool)) and k != "pose")
+    return f"{head}{': ' + shown if shown else ''}"
 
 
 def live_components(peer: Peer, timeout: float) -> set[str]:

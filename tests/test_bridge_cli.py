@@ -3,12 +3,15 @@
 import queue
 import subprocess
 import sys
+import threading
 import time
 
 import pytest
 
 from bridge import cli, keys
-from bridge.messages import Answer, Command, MapDistribution, MapNode, Particle, RobotEstimate
+from bridge.client import event_text
+from bridge.messages import (Answer, Command, ErrorReport, MapDistribution, MapNode, Particle, Question, QuestionOption,
+                             RobotEstimate, Status)
 from bridge.session import Peer
 
 
@@ -132,3 +135,44 @@ def test_request_parse_waits_for_the_parse_of_its_own_command(make_peer, endpoin
     with Peer("parse", listen=["tcp/127.0.0.1:0"], connect=[endpoint], token=False) as client:
         parse = request_parse(client, "go to the hydrant", timeout=10)
     assert parse.text == "go to the hydrant" and parse.sdcs[0].landmark == "hydrant"
+
+
+def test_watch_events_in_another_process_tells_what_the_robot_does_and_asks(hub, endpoint):
+    watcher = subprocess.Popen([sys.executable, "-m", "bridge.cli", "watch", "--events", "--timeout", "30",
+                                "--connect", endpoint, "--listen", "tcp/127.0.0.1:0"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    question = Question(command_id="c1", question_id="q1", text="Which hydrant?", options=[
+        QuestionOption("on your left", "the hydrant on your left"), QuestionOption("another", "another hydrant")])
+    decision = Status("policy", "decision", 0.0, {"command_id": "c1", "kind": "explore", "target": "g3_0",
+                                                  "landmark": "hydrant", "sdc": 1, "of": 1})
+    lines: list[str] = []
+    reader = threading.Thread(target=lambda: lines.extend(iter(watcher.stdout.readline, "")), daemon=True)
+    reader.start()
+    wanted = ("policy decision: explore to g3_0 (hydrant), clause 1 of 1\n",
+              "policy asks q1 (command c1): Which hydrant?\n")
+    try:
+        deadline = time.monotonic() + 30
+        while not all(w in lines for w in wanted) and time.monotonic() < deadline:   # until both are linked
+            hub.put(keys.status(), decision.to_json())
+            hub.put(keys.question(), question.to_json())
+            time.sleep(0.2)
+    finally:
+        watcher.terminate()
+        watcher.wait(timeout=10)
+    reader.join(timeout=5)
+    assert all(w in lines for w in wanted), lines
+    asked = lines.index(wanted[1])
+    assert lines[asked + 1:asked + 4] == ["  1. the hydrant on your left\n", "  2. another hydrant\n",
+                                          '  answer: langmap say --answer q1 "..."\n']
+
+
+def test_event_lines_say_what_was_heard_and_how_a_command_ended():
+    heard = Status("language", "heard", 0.0, {"kind": "correction", "command_id": "c1", "seq": 1, "control": None,
+                                              "reject": {"label": "hydrant", "place": "g5_-4"}, "text": "not that one"})
+    assert event_text(heard) == ("language heard: correction to command c1 (seq 1, rejects the hydrant at g5_-4): "
+                                 "'not that one'")
+    gave_up = Status("policy", "gave_up", 0.0, {"command_id": "c1", "reason": "halted: the user said stop"})
+    assert event_text(gave_up) == "policy gave_up: command c1: halted: the user said stop"
+    assert event_text(Status("policy", "question", 0.0, {"question_id": "q1"})) is None
+    assert event_text(ErrorReport("language", "langmap/robot0/command", "text", "too long", 0.0)) == (
+        "error from language on langmap/robot0/command (text): too long")
