@@ -141,45 +141,37 @@ def watch(args) -> int:
             for reply in peer.query(keys.map_query(args.robot), timeout=2.0):
                 if reply.ok:
                     inbox.put((keys.map_query(args.robot), reply.payload))
-        seen = 0
-        while not args.count or seen < args.count:
-            try:
-                _, payload = inbox.get(timeout=args.timeout or None)
-            except queue.Empty:
-                print(f"langmap watch: no map update for {args.timeout:g} s", file=sys.stderr)
-                return 1
-            seen += 1
-            if args.json:
-                print(payload.decode("utf-8", "replace"), flush=True)
-                continue
-            try:
-                print(summary_line(MapDistribution.from_json(payload), args.top), flush=True)
-            except WireError as exc:
-                print(f"invalid map message: {exc}", flush=True)
-    return 0
+        return _print_lines(inbox, args, "map update",
+                            lambda key, payload: summary_line(MapDistribution.from_json(payload), args.top))
 
 
 def watch_events(args) -> int:
+    decoders = {keys.status(args.robot): Status, keys.question(args.robot): Question,
+                keys.errors(args.robot): ErrorReport}
     with _client(args) as peer:
         inbox: queue.Queue = queue.Queue()
-        decoders = {keys.status(args.robot): Status, keys.question(args.robot): Question,
-                    keys.errors(args.robot): ErrorReport}
         for key in decoders:
             peer.subscribe(key, None, inbox=inbox)
-        seen = 0
-        while not args.count or seen < args.count:
-            try:
-                key, payload = inbox.get(timeout=args.timeout or None)
-            except queue.Empty:
-                print(f"langmap watch: no event for {args.timeout:g} s", file=sys.stderr)
-                return 1
-            try:
-                text = payload.decode("utf-8", "replace") if args.json else event_text(decoders[key].from_json(payload))
-            except WireError as exc:
-                text = f"invalid message on {key}: {exc}"
-            if text is not None:
-                seen += 1
-                print(text, flush=True)
+        return _print_lines(inbox, args, "event", lambda key, payload: event_text(decoders[key].from_json(payload)))
+
+
+def _print_lines(inbox: queue.Queue, args, what: str, line) -> int:
+    """Print `line(key, payload)` (the raw JSON with --json) for each message, until --count
+    lines (a None line is not printed) or --timeout s without a message (rc 1)."""
+    seen = 0
+    while not args.count or seen < args.count:
+        try:
+            key, payload = inbox.get(timeout=args.timeout or None)
+        except queue.Empty:
+            print(f"langmap watch: no {what} for {args.timeout:g} s", file=sys.stderr)
+            return 1
+        try:
+            text = payload.decode("utf-8", "replace") if args.json else line(key, payload)
+        except WireError as exc:
+            text = f"invalid message on {key}: {exc}"
+        if text is not None:
+            seen += 1
+            print(text, flush=True)
     return 0
 
 

@@ -5,6 +5,7 @@ $LANGMAP_TEST_ARTIFACTS (default: the test's tmp dir)."""
 
 import asyncio
 import base64
+import contextlib
 import io
 import itertools
 import json
@@ -24,7 +25,7 @@ from PIL import Image
 from bridge import keys
 from bridge.console import server as console_server
 from bridge.messages import Question, Status
-from bridge.session import Peer, free_tcp_endpoint
+from bridge.session import free_tcp_endpoint
 from bridge.sim.answering import Oracle
 from bridge.sim.worlds import hydrant_cone
 from policy.runs.follow import local_peers, wait_alive
@@ -124,46 +125,52 @@ async def open_page(session, port, url):
     return tools
 
 
+@contextlib.contextmanager
+def console_for(world, seed: int, ask: bool = False, observers=()):
+    """The four peers on a private hub, a console on its own peer, and a peer for each observer."""
+    with local_peers(world, seed=seed, ask=ask, observers=("console", *observers)) as (endpoint, sim, peer, *others):
+        wait_alive(peer, timeout=20)
+        console = console_server.serve(peer, "127.0.0.1", 0)
+        try:
+            yield sim, console, others
+        finally:
+            console.close()
+
+
 def test_a_direction_typed_into_the_page_moves_the_robot_and_shows_hypotheses(chromium, tmp_path):
     artifacts = Path(os.environ.get("LANGMAP_TEST_ARTIFACTS", tmp_path))
     artifacts.mkdir(parents=True, exist_ok=True)
     world = hydrant_cone.generate("1H2C", seed=3, sensor_range=3.0, relation="behind")
-    with local_peers(world, seed=0) as (endpoint, sim), \
-            Peer("console", connect=[endpoint]) as peer:
-        wait_alive(peer, timeout=20)
-        console = console_server.serve(peer, "127.0.0.1", 0)
-        try:
-            async def drive():
-                async with aiohttp.ClientSession() as session:
-                    page = await open_page(session, chromium, console.url)
-                    await page.wait_for("Number(document.body.dataset.frames || 0) > 0")
-                    await page.wait_for("document.getElementById('peers').textContent.includes('mapper')")
-                    start = json.loads(await page.evaluate("JSON.stringify(document.getElementById('robot').dataset)"))
-                    hyps_before = await page.evaluate("document.querySelectorAll('.node.hypothesized').length")
-                    before = await page.screenshot(artifacts / "console-before.png")
-                    await page.evaluate("document.getElementById('direction').focus()")
-                    await page.call("Input.insertText", text=TEXT)
-                    await page.call("Input.dispatchKeyEvent", type="keyDown", key="Enter", code="Enter",
-                                    windowsVirtualKeyCode=13, text="\r")
-                    await page.call("Input.dispatchKeyEvent", type="keyUp", key="Enter", code="Enter",
-                                    windowsVirtualKeyCode=13)
-                    await page.wait_for("document.getElementById('notices').textContent.includes('sent direction')")
-                    moved = ("(() => { const d = document.getElementById('robot').dataset;"
-                             f" return Math.hypot(d.x - {start['x']}, d.y - {start['y']}) > 0.5; }})()")
-                    await page.wait_for(moved, timeout=90)
-                    await page.wait_for("document.querySelectorAll('.node.hypothesized').length > 0")
-                    await page.wait_for("document.querySelector('#parse .sdc.current') !== null")
-                    await asyncio.sleep(0.5)
-                    after = await page.screenshot(artifacts / "console.png")
-                    hyps_after = await page.evaluate("document.querySelectorAll('.node.hypothesized').length")
-                    parse_text = await page.evaluate("document.getElementById('parse').textContent")
-                    box = json.loads(await page.evaluate(
-                        "JSON.stringify(document.getElementById('map').getBoundingClientRect())"))
-                    return start, hyps_before, hyps_after, parse_text, before, after, box
+    with console_for(world, seed=0) as (sim, console, _):
+        async def drive():
+            async with aiohttp.ClientSession() as session:
+                page = await open_page(session, chromium, console.url)
+                await page.wait_for("Number(document.body.dataset.frames || 0) > 0")
+                await page.wait_for("document.getElementById('peers').textContent.includes('mapper')")
+                start = json.loads(await page.evaluate("JSON.stringify(document.getElementById('robot').dataset)"))
+                hyps_before = await page.evaluate("document.querySelectorAll('.node.hypothesized').length")
+                before = await page.screenshot(artifacts / "console-before.png")
+                await page.evaluate("document.getElementById('direction').focus()")
+                await page.call("Input.insertText", text=TEXT)
+                await page.call("Input.dispatchKeyEvent", type="keyDown", key="Enter", code="Enter",
+                                windowsVirtualKeyCode=13, text="\r")
+                await page.call("Input.dispatchKeyEvent", type="keyUp", key="Enter", code="Enter",
+                                windowsVirtualKeyCode=13)
+                await page.wait_for("document.getElementById('notices').textContent.includes('sent direction')")
+                moved = ("(() => { const d = document.getElementById('robot').dataset;"
+                         f" return Math.hypot(d.x - {start['x']}, d.y - {start['y']}) > 0.5; }})()")
+                await page.wait_for(moved, timeout=90)
+                await page.wait_for("document.querySelectorAll('.node.hypothesized').length > 0")
+                await page.wait_for("document.querySelector('#parse .sdc.current') !== null")
+                await asyncio.sleep(0.5)
+                after = await page.screenshot(artifacts / "console.png")
+                hyps_after = await page.evaluate("document.querySelectorAll('.node.hypothesized').length")
+                parse_text = await page.evaluate("document.getElementById('parse').textContent")
+                box = json.loads(await page.evaluate(
+                    "JSON.stringify(document.getElementById('map').getBoundingClientRect())"))
+                return start, hyps_before, hyps_after, parse_text, before, after, box
 
-            start, hyps_before, hyps_after, parse_text, before, after, box = asyncio.run(drive())
-        finally:
-            console.close()
+        start, hyps_before, hyps_after, parse_text, before, after, box = asyncio.run(drive())
     assert hyps_before == 0 and hyps_after > 0
     rows, cols = slice(int(box["top"]), int(box["bottom"])), slice(int(box["left"]), int(box["right"]))
     before, after = before[rows, cols], after[rows, cols]     # the map alone, not the legend
@@ -177,34 +184,30 @@ def test_a_direction_typed_into_the_page_moves_the_robot_and_shows_hypotheses(ch
 def test_the_robots_question_is_answered_with_a_click_and_the_robot_goes_to_the_hydrant_chosen(chromium, tmp_path):
     world = hydrant_cone.generate("2H1C", seed=3, sensor_range=3.0)   # two hydrants: "go to the hydrant" asks
     oracle = Oracle(world)
-    with local_peers(world, seed=3, ask=True, observers=("console", "user")) as (endpoint, sim, peer, user):
-        wait_alive(peer, timeout=20)
+    with console_for(world, seed=3, ask=True, observers=("user",)) as (sim, console, (user,)):
         events: queue.Queue = queue.Queue()
         user.subscribe(keys.status(), lambda k, p: events.put(Status.from_json(p)))
         user.subscribe(keys.question(), lambda k, p: events.put(Question.from_json(p)))
-        console = console_server.serve(peer, "127.0.0.1", 0)
-        try:
-            async def drive():
-                async with aiohttp.ClientSession() as session:
-                    page = await open_page(session, chromium, console.url)
-                    await page.wait_for("document.getElementById('peers').textContent.includes('policy')")
-                    await page.evaluate("document.getElementById('direction').value = 'go to the hydrant'")
-                    await page.evaluate("document.getElementById('send').click()")
-                    await page.wait_for("document.querySelectorAll('#question.open button.option').length >= 2",
-                                        timeout=90)
-                    asked = next(e for e in iter(lambda: events.get(timeout=60), None) if isinstance(e, Question))
-                    choice = oracle(asked)
-                    await page.evaluate(f"[...document.querySelectorAll('#question button.option')]"
-                                        f".find((b) => b.textContent === {json.dumps(choice)}).click()")
-                    await page.wait_for("document.querySelector('#question.closed .outcome') !== null")
-                    outcome = await page.evaluate("document.querySelector('#question .outcome').textContent")
-                    return asked, choice, outcome
 
-            asked, choice, outcome = asyncio.run(drive())
-            end = next(e for e in iter(lambda: events.get(timeout=120), None)
-                       if isinstance(e, Status) and e.component == "policy" and e.event in ("arrived", "gave_up"))
-        finally:
-            console.close()
+        async def drive():
+            async with aiohttp.ClientSession() as session:
+                page = await open_page(session, chromium, console.url)
+                await page.wait_for("document.getElementById('peers').textContent.includes('policy')")
+                await page.evaluate("document.getElementById('direction').value = 'go to the hydrant'")
+                await page.evaluate("document.getElementById('send').click()")
+                await page.wait_for("document.querySelectorAll('#question.open button.option').length >= 2",
+                                    timeout=90)
+                asked = next(e for e in iter(lambda: events.get(timeout=60), None) if isinstance(e, Question))
+                choice = oracle(asked)
+                await page.evaluate(f"[...document.querySelectorAll('#question button.option')]"
+                                    f".find((b) => b.textContent === {json.dumps(choice)}).click()")
+                await page.wait_for("document.querySelector('#question.closed .outcome') !== null")
+                outcome = await page.evaluate("document.querySelector('#question .outcome').textContent")
+                return asked, choice, outcome
+
+        asked, choice, outcome = asyncio.run(drive())
+        end = next(e for e in iter(lambda: events.get(timeout=120), None)
+                   if isinstance(e, Status) and e.component == "policy" and e.event in ("arrived", "gave_up"))
     picked = next(o for o in asked.options if o.description == choice)
     assert outcome == f"answered: {picked.label}"
     x, y, _ = sim.robot.pose
