@@ -24,6 +24,8 @@ import numpy as np
 
 from bridge.config import config_path
 
+from ..settings import settings
+
 from ..learning import rollouts
 from ..learning.corpus import Corpus, load_corpus
 from ..learning.evaluate import evaluate, random_destination, summary
@@ -53,6 +55,10 @@ def configure(parser, command: str) -> None:
                         choices=[*CONFIGS, "random"], help="Table 4.1 rows (default %(default)s)")
     parser.add_argument("--ablations", nargs="*", default=None, choices=ABLATIONS,
                         help="Table 4.2: the full policy retrained without each named feature group (all when none is named)")
+    parser.add_argument("--particles", type=int, default=int(settings("learning")["rollout_particles"]),
+                        help="map particles when following the test directions (default %(default)s, as in the "
+                             "training rollouts; `langmap follow` and `langmap eval` use the mapper's 50, about 3.5x "
+                             "the time per test run)")
     parser.add_argument("--radius", type=float, default=5.0, help="success radius, m (Table 4.1: 5)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", action="store_true")
@@ -67,14 +73,13 @@ def directions(corpora: list[Corpus], n: int, rng) -> list[tuple[Corpus, object]
 
 
 def split(pool, regime: str, rng):
-    if regime == "fixed":                          # §4.5.1: by where each direction begins
-        xs = np.array([d.start[0] for _, d in pool])
-        cut = np.median(xs)
-        train = [p for p, x in zip(pool, xs) if x < cut]
-        test = [p for p, x in zip(pool, xs) if x >= cut]
-        return train, test
-    order = rng.permutation(len(pool))
+    """(train, test) halves: *fixed* by start x, train the left half (§4.5.1: the cut chosen for 20
+    and 20; starts tied at the cut go by pool order), *random* a fresh permutation from `rng`."""
     half = len(pool) // 2
+    if regime == "fixed":                          # §4.5.1: by where each direction begins, the cut
+        order = np.argsort([d.start[0] for _, d in pool], kind="stable")   # chosen for halves (20/20)
+        return [pool[i] for i in sorted(order[:half])], [pool[i] for i in sorted(order[half:])]
+    order = rng.permutation(len(pool))
     return [pool[i] for i in order[:half]], [pool[i] for i in order[half:]]
 
 
@@ -96,7 +101,7 @@ def run_config(name: str, ablate: list[str], train_set, test_set, args, workers,
         result = train(regroup(train_set), args.iterations, options.get("supervised", False), known_map, prior, ablate,
                        progress=progress, workers=workers)
         results = evaluate(test, result.model, args.radius, known_map, prior, args.seed, progress=progress,
-                           workers=workers)
+                           workers=workers, mapper_config={"particles": args.particles})
     return summary(results)
 
 
@@ -105,8 +110,8 @@ def run(args) -> int:
         print(f"langmap bench corpus: --radius must be a positive number of metres, got {args.radius:g}",
               file=sys.stderr)
         return 2
-    if args.iterations < 1 or args.trials < 1 or args.directions < 2:
-        print("langmap bench corpus: --iterations and --trials must be at least 1, --directions at least 2",
+    if args.iterations < 1 or args.trials < 1 or args.particles < 1 or args.directions < 2:
+        print("langmap bench corpus: --iterations, --trials and --particles must be at least 1, --directions at least 2",
               file=sys.stderr)
         return 2
     corpora = [load_corpus(p) for p in sorted(Path(args.corpus_dir).glob("*.corpus.yaml"))]
@@ -122,6 +127,7 @@ def run(args) -> int:
     pool = directions(corpora, args.directions, rng)
     ablations = ABLATIONS if args.ablations == [] else (args.ablations or [])
     rows: dict[str, list[dict]] = {}
+    seconds: dict[str, float] = {}                 # wall time per row: where a run's time went
     started = time.monotonic()
     trials = 1 if args.regime == "fixed" else args.trials
     jobs = [(c, []) for c in args.configs] + [("full", a.split("+")) for a in ablations]
@@ -131,19 +137,22 @@ def run(args) -> int:
             for name, ablate in jobs:
                 label = name if not ablate else "no " + "+".join(ablate)
                 progress.stage(f"trial {t + 1}/{trials} {label}")
+                began = time.monotonic()
                 try:
                     rows.setdefault(label, []).append(run_config(name, ablate, train_set, test_set, args, workers,
                                                                  progress))
                 except rollouts.BackendError as exc:
                     print(f"langmap bench corpus: {exc}", file=sys.stderr)
                     return 2
+                seconds[label] = seconds.get(label, 0.0) + time.monotonic() - began
     table = {label: {"mean_error_m": float(np.mean([r["mean_error_m"] for r in rs])),
                      "mean_error_sd": float(np.std([r["mean_error_m"] for r in rs])),
                      "success_rate": float(np.mean([r["success_rate"] for r in rs])),
-                     "success_sd": float(np.std([r["success_rate"] for r in rs])), "trials": len(rs)}
+                     "success_sd": float(np.std([r["success_rate"] for r in rs])), "trials": len(rs),
+                     "wall_time_s": round(seconds[label], 1)}
              for label, rs in rows.items()}
     report = {"regime": args.regime, "directions": len(pool), "train": len(train_set), "test": len(test_set),
-              "iterations": args.iterations, "radius_m": args.radius, "table": table,
+              "iterations": args.iterations, "particles": args.particles, "radius_m": args.radius, "table": table,
               "thesis_table_4_1": THESIS_TABLE_4_1, "thesis_table_4_2": THESIS_TABLE_4_2,
               "wall_time_s": round(time.monotonic() - started, 1)}
     if args.json:
@@ -158,9 +167,10 @@ def format_table(report: dict) -> str:
     trials = max(r["trials"] for r in report["table"].values())
     lines = [f"thesis Table 4.1/4.2 layout, {report['regime']} regime, {report['directions']} office-floor directions "
              f"({report['train']} train, {report['test']} test), {report['iterations']} DAgger iterations, "
+             f"{report['particles']} map particles, "
              f"success within {report['radius_m']:g} m or in a goal region"
              + (f", mean ± sd over {trials} trials" if trials > 1 else ""),
-             f"{'configuration':<26} {'mean error (m)':>16} {'success (%)':>13}   thesis"]
+             f"{'configuration':<26} {'mean error (m)':>16} {'success (%)':>13} {'time (s)':>9}   thesis"]
     for label, row in report["table"].items():
         key = label[3:] if label.startswith("no ") and label != "no-language-prior" else label
         ref = THESIS_TABLE_4_1.get(key) or THESIS_TABLE_4_2.get(key)
@@ -170,6 +180,6 @@ def format_table(report: dict) -> str:
             success = f"{100 * row['success_rate']:.0f} ± {100 * row['success_sd']:.0f}"
         else:
             error, success = f"{row['mean_error_m']:.2f}", f"{100 * row['success_rate']:.0f}"
-        lines.append(f"{label:<26} {error:>16} {success:>13}   {thesis}")
+        lines.append(f"{label:<26} {error:>16} {success:>13} {row['wall_time_s']:>9.0f}   {thesis}")
     lines.append(f"({report['wall_time_s']:.0f} s)")
     return "\n".join(lines)
