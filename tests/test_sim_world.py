@@ -105,3 +105,22 @@ def test_grid_start_outside_free_space_is_an_error():
     data["robot"] = {"x": 3.0, "y": 0.9, "theta": 0.0}
     with pytest.raises(WorldError, match="robot: the start"):
         load_world(data)
+
+
+def test_lines_of_sight_decides_every_ray_as_line_of_sight_does():
+    """From places and points on walls (ends, middles: the touching and collinear cases) of
+    generated office floors, the batched test agrees with the one-ray test on every ray."""
+    from bridge.sim.worlds import office_floor
+
+    for seed in (0, 1):
+        world = office_floor.generate(seed=seed)
+        places = [tuple(xy) for xy in world.places.nodes.values()]
+        on_walls = [(x1 + t * (x2 - x1), y1 + t * (y2 - y1)) for x1, y1, x2, y2 in world.segments[:40]
+                    for t in (0.0, 0.5, 1.0)]
+        for p in places[:12] + on_walls[:12]:
+            rays = places + on_walls + [p]
+            batched = geo.lines_of_sight(p, rays, world.segments)
+            one_by_one = [geo.line_of_sight(p, q, world.segments) for q in rays]
+            assert batched.tolist() == one_by_one
+            assert 0 < sum(one_by_one) < len(rays)
+    assert geo.lines_of_sight((0.0, 0.0), [(1.0, 0.0)], geo.as_segments([])).tolist() == [True]

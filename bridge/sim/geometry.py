@@ -108,6 +108,42 @@ def line_of_sight(p: Point, q: Point, walls: np.ndarray, end_margin: float = 1e-
     return not bool(segments_cross(p, q_short, walls).any())
 
 
+def lines_of_sight(p: Point, qs, walls: np.ndarray, end_margin: float = 1e-6) -> np.ndarray:
+    """`line_of_sight` from p to each of `qs` at once, with the same result bit for bit.
+
+    The sensors test hundreds of sight lines from one pose per observation; one broadcast over
+    rays × walls does the elementwise arithmetic `segments_cross` does for one ray. A ray that
+    lies along a wall (the rare collinear case) is decided by `segments_cross` itself."""
+    seen = np.ones(len(qs), dtype=bool)
+    rays, shortened = [], []
+    for i, q in enumerate(qs):
+        d = math.hypot(q[0] - p[0], q[1] - p[1])
+        if d > end_margin:
+            k = 1.0 - end_margin / d
+            rays.append(i)
+            shortened.append((p[0] + k * (q[0] - p[0]), p[1] + k * (q[1] - p[1])))
+    if not rays or len(walls) == 0:
+        return seen
+    ends = np.array(shortened, dtype=float)
+    x1, y1, x2, y2 = walls.T
+    rx, ry = ends[:, 0:1] - p[0], ends[:, 1:2] - p[1]
+    sx, sy = x2 - x1, y2 - y1
+    denom = _cross(rx, ry, sx, sy)
+    qpx, qpy = x1 - p[0], y1 - p[1]
+    t_num = _cross(qpx, qpy, sx, sy)
+    u_num = _cross(qpx, qpy, rx, ry)
+    parallel = np.abs(denom) < EPS
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(parallel, -1.0, t_num / np.where(parallel, 1.0, denom))
+        u = np.where(parallel, -1.0, u_num / np.where(parallel, 1.0, denom))
+    hit = ((~parallel) & (t >= -EPS) & (t <= 1 + EPS) & (u >= -EPS) & (u <= 1 + EPS)).any(axis=1)
+    collinear = (parallel & (np.abs(t_num) < EPS)).any(axis=1)
+    for row in np.flatnonzero(collinear & ~hit):
+        hit[row] = bool(segments_cross(p, shortened[row], walls).any())
+    seen[rays] = ~hit
+    return seen
+
+
 def points_segments_distance(points: np.ndarray, walls: np.ndarray) -> np.ndarray:
     """Distance matrix (points × segments)."""
     if len(walls) == 0 or len(points) == 0:

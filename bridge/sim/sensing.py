@@ -50,8 +50,9 @@ def visible_places(world: World, pose: geo.Pose) -> list[str]:
     """Places of free space the LIDAR sees from `pose`: the candidates for frontier places."""
     here = (pose[0], pose[1])
     rng = world.sensor.place_range
-    return [pid for pid, (x, y) in world.places.nodes.items()
-            if math.hypot(x - here[0], y - here[1]) <= rng and geo.line_of_sight(here, (x, y), world.segments)]
+    near = [(pid, xy) for pid, xy in world.places.nodes.items() if math.hypot(xy[0] - here[0], xy[1] - here[1]) <= rng]
+    seen = geo.lines_of_sight(here, [xy for _, xy in near], world.segments)
+    return [pid for (pid, _), ok in zip(near, seen) if ok]
 
 
 def seen_wall_portions(world: World, pose: geo.Pose, sample: float) -> list[geo.Segment]:
@@ -70,10 +71,11 @@ def seen_wall_portions(world: World, pose: geo.Pose, sample: float) -> list[geo.
         n = max(1, math.ceil(length / sample))
         ts = np.linspace(0.0, 1.0, n + 1)
         run = None
-        for t in ts:
-            p = (x1 + t * (x2 - x1), y1 + t * (y2 - y1))
-            ok = math.hypot(p[0] - here[0], p[1] - here[1]) <= rng and geo.line_of_sight(here, p, world.segments)
-            if ok:
+        samples = [(x1 + t * (x2 - x1), y1 + t * (y2 - y1)) for t in ts]
+        in_range = [math.hypot(p[0] - here[0], p[1] - here[1]) <= rng for p in samples]
+        sight = iter(geo.lines_of_sight(here, [p for p, near in zip(samples, in_range) if near], world.segments))
+        for p, near in zip(samples, in_range):
+            if near and next(sight):
                 run = (run[0], p) if run else (p, p)
             elif run:
                 seen.append((*run[0], *run[1]))
