@@ -1,9 +1,10 @@
 """`langmap bench corpus`: thesis Tables 4.1 and 4.2 on generated office-floor corpora (§4.5).
 
-Regimes (§4.5.1): *fixed* splits the directions by where they start (those left of the median
-start x train, the rest test); *random* draws a fresh half/half split per trial. Each
+Regimes (§4.5.1): *fixed* splits the directions by where they start (the left half by start x
+trains, the rest test: never trained on); *random* draws a fresh half/half split per trial. Each
 configuration is trained with DAgger on the training half and followed on the test half from
-its start pose; reported are the mean ending-distance error and the success rate within 5 m
+its start pose, through the same loop as `langmap follow` with the training rollouts' map
+particles (`--particles`; follow's 50 take about 3.5x the time per test run); reported are the mean ending-distance error and the success rate within 5 m
 (Table 4.1's metric, scored as `langmap eval` scores: a region goal counts anywhere inside),
 for the rows of Table 4.1 (the full policy, supervised learning on the expert's states only, the
 full semantic map revealed, a random destination; `--configs no-language-prior` adds the mapper
@@ -42,15 +43,18 @@ CONFIGS = {"full": {}, "supervised": {"supervised": True}, "no-language-prior": 
 
 ABLATIONS = ["similarity", "geometric", "combinations", "stop", "verbs", "relations", "verbs+relations"]
 THESIS_ITERATIONS = 16   # §4.5.1: N = 16 DAgger iterations for Tables 4.1 and 4.2
+ITERATIONS = 3           # what fits the default run into about 15 minutes on 2 shared cores
 
 
 def configure(parser, command: str) -> None:
     parser.add_argument("--corpus-dir", default=str(DEFAULT_DIR), help="office-floor corpora (default %(default)s)")
-    parser.add_argument("--directions", type=int, default=40, help="directions drawn from the corpora (default %(default)s)")
+    parser.add_argument("--directions", type=int, default=40, help="directions drawn from the corpora, split half and half (default %(default)s: "
+                             "§4.5.1's 20 training and 20 test)")
     parser.add_argument("--regime", choices=["fixed", "random"], default="fixed")
     parser.add_argument("--trials", type=int, default=1, help="random-regime trials (the thesis ran 200)")
-    parser.add_argument("--iterations", type=int, default=THESIS_ITERATIONS,
-                        help="DAgger iterations (default %(default)s, thesis §4.5.1)")
+    parser.add_argument("--iterations", type=int, default=ITERATIONS,
+                        help=f"DAgger iterations (default %(default)s, to finish in about 15 minutes on 2 cores; "
+                             f"the thesis' §4.5.1 ran {THESIS_ITERATIONS})")
     parser.add_argument("--configs", nargs="*", default=["full", "supervised", "known-map", "random"],
                         choices=[*CONFIGS, "random"], help="Table 4.1 rows (default %(default)s)")
     parser.add_argument("--ablations", nargs="*", default=None, choices=ABLATIONS,
