@@ -43,7 +43,7 @@ CONFIGS = {"full": {}, "supervised": {"supervised": True}, "no-language-prior": 
 
 ABLATIONS = ["similarity", "geometric", "combinations", "stop", "verbs", "relations", "verbs+relations"]
 THESIS_ITERATIONS = 16   # §4.5.1: N = 16 DAgger iterations for Tables 4.1 and 4.2
-ITERATIONS = 3           # what fits the default run into about 15 minutes on 2 shared cores
+ITERATIONS = 3           # 16 would be ~1,900 training rollouts of ~1 s: 16 minutes on 2 cores before any test run
 
 
 def configure(parser, command: str) -> None:
@@ -53,8 +53,8 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--regime", choices=["fixed", "random"], default="fixed")
     parser.add_argument("--trials", type=int, default=1, help="random-regime trials (the thesis ran 200)")
     parser.add_argument("--iterations", type=int, default=ITERATIONS,
-                        help=f"DAgger iterations (default %(default)s, to finish in about 15 minutes on 2 cores; "
-                             f"the thesis' §4.5.1 ran {THESIS_ITERATIONS})")
+                        help=f"DAgger iterations (default %(default)s; the thesis' §4.5.1 ran {THESIS_ITERATIONS}, "
+                             "whose rollouts alone take about 16 minutes on 2 cores here)")
     parser.add_argument("--configs", nargs="*", default=["full", "supervised", "known-map", "random"],
                         choices=[*CONFIGS, "random"], help="Table 4.1 rows (default %(default)s)")
     parser.add_argument("--ablations", nargs="*", default=None, choices=ABLATIONS,
