@@ -79,3 +79,25 @@ def test_the_table_prints_each_rows_wall_time_beside_the_thesis():
     assert "20 train, 20 test" in text and "10 map particles" in text
     full = next(line for line in text.splitlines() if line.startswith("full"))
     assert full.split()[1:4] == ["3.00", "80", "123"] and "2.63 m, 85%" in full
+
+
+def test_a_trace_over_the_budget_is_not_kept_for_replay():
+    """A known-map decision holds ~23,000 candidates' features: such traces are run again, not kept."""
+    from policy.learning.dagger import Outcome
+    from policy.learning.training import Rollouts, Trace, TracedStep
+
+    def trace(rows):
+        step = TracedStep(SimpleNamespace(features=np.zeros((rows, 100))), 0, False, 0)
+        return Trace([step, step], True)
+
+    traces = {0: trace(10), 1: trace(2000)}           # 16 KB and 3.2 MB of features
+
+    class Backend:
+        def map(self, fn, items):
+            return ((Outcome([], 0, True), traces[item.index]) for item in items)
+
+    setup = SimpleNamespace(tasks=["small", "large"], cap=48)
+    rollouts = Rollouts(setup, Backend(), seed=0, trace_budget=1 << 20)
+    outcomes = list(rollouts(SimpleNamespace(weights=np.zeros(3)), 1, True))
+    assert len(outcomes) == 2 and rollouts.ran == 2
+    assert list(rollouts.traces) == [0] and traces[1].nbytes() == 2 * 2000 * 100 * 8

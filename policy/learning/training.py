@@ -167,6 +167,10 @@ class Trace:
     steps: list[TracedStep]
     reached: bool
 
+    def nbytes(self) -> int:
+        """The feature matrices it holds: with a known map a decision has ~23,000 candidates (91 MB)."""
+        return sum(s.decision.features.nbytes for s in self.steps)
+
 
 def run_rollout(setup: RolloutSetup, item: RolloutItem) -> tuple[Outcome, Trace]:
     """One training SDC through `run_episode` (the mapper, language and simulator `follow` runs),
@@ -225,10 +229,12 @@ def replay(trace: Trace, task: SdcTask, model: Model, follow_expert: bool, rng: 
 
 class Rollouts:
     """`dagger`'s collect: every training SDC with the current weights, spread over `backend`'s
-    workers; an SDC whose last rollout the policy would repeat action for action is replayed here."""
+    workers; an SDC whose last rollout the policy would repeat action for action is replayed here.
+    A trace larger than `trace_budget` bytes is not kept (that SDC is run again): replaying gives
+    what running gives, and 59 known-map traces would not fit in memory."""
 
-    def __init__(self, setup: RolloutSetup, backend, seed: int):
-        self.setup, self.backend, self.seed = setup, backend, int(seed)
+    def __init__(self, setup: RolloutSetup, backend, seed: int, trace_budget: int = 32 << 20):
+        self.setup, self.backend, self.seed, self.trace_budget = setup, backend, int(seed), int(trace_budget)
         self.traces: dict[int, Trace] = {}
         self.ran = self.replayed = 0
 
@@ -250,7 +256,11 @@ class Rollouts:
             if i in replayed:
                 yield replayed[i]
             else:
-                outcome, self.traces[i] = next(results)
+                outcome, trace = next(results)
+                if trace.nbytes() <= self.trace_budget:
+                    self.traces[i] = trace
+                else:
+                    self.traces.pop(i, None)
                 yield outcome
 
 
