@@ -65,12 +65,10 @@ def _cross(ax, ay, bx, by):
     return ax * by - ay * bx
 
 
-def segments_cross(p: Point, q: Point, walls: np.ndarray) -> np.ndarray:
-    """Boolean per wall: does the closed segment p–q touch or cross it?"""
-    if len(walls) == 0:
-        return np.zeros(0, dtype=bool)
+def _crossings(p: Point, rx, ry, walls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(crosses, collinear) of the rays from p along (rx, ry) with every wall: scalars for one
+    ray, columns for many (one broadcast over rays × walls)."""
     x1, y1, x2, y2 = walls.T
-    rx, ry = q[0] - p[0], q[1] - p[1]
     sx, sy = x2 - x1, y2 - y1
     denom = _cross(rx, ry, sx, sy)
     qpx, qpy = x1 - p[0], y1 - p[1]
@@ -80,10 +78,21 @@ def segments_cross(p: Point, q: Point, walls: np.ndarray) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore"):
         t = np.where(parallel, -1.0, t_num / np.where(parallel, 1.0, denom))
         u = np.where(parallel, -1.0, u_num / np.where(parallel, 1.0, denom))
-    hit = (~parallel) & (t >= -EPS) & (t <= 1 + EPS) & (u >= -EPS) & (u <= 1 + EPS)
+    crosses = (~parallel) & (t >= -EPS) & (t <= 1 + EPS) & (u >= -EPS) & (u <= 1 + EPS)
+    return crosses, parallel & (np.abs(t_num) < EPS)
+
+
+def segments_cross(p: Point, q: Point, walls: np.ndarray) -> np.ndarray:
+    """Boolean per wall: does the closed segment p–q touch or cross it?"""
+    if len(walls) == 0:
+        return np.zeros(0, dtype=bool)
+    rx, ry = q[0] - p[0], q[1] - p[1]
+    hit, collinear = _crossings(p, rx, ry, walls)
     # collinear overlap: parallel and on the same line, with overlapping projections
-    collinear = parallel & (np.abs(t_num) < EPS)
     if collinear.any():
+        x1, y1, x2, y2 = walls.T
+        sx, sy = x2 - x1, y2 - y1
+        qpx, qpy = x1 - p[0], y1 - p[1]
         rr = rx * rx + ry * ry
         if rr < EPS:
             return hit | (collinear & (point_segment_distance(p, walls) < 1e-7))
@@ -125,19 +134,8 @@ def lines_of_sight(p: Point, qs, walls: np.ndarray, end_margin: float = 1e-6) ->
     if not rays or len(walls) == 0:
         return seen
     ends = np.array(shortened, dtype=float)
-    x1, y1, x2, y2 = walls.T
-    rx, ry = ends[:, 0:1] - p[0], ends[:, 1:2] - p[1]
-    sx, sy = x2 - x1, y2 - y1
-    denom = _cross(rx, ry, sx, sy)
-    qpx, qpy = x1 - p[0], y1 - p[1]
-    t_num = _cross(qpx, qpy, sx, sy)
-    u_num = _cross(qpx, qpy, rx, ry)
-    parallel = np.abs(denom) < EPS
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.where(parallel, -1.0, t_num / np.where(parallel, 1.0, denom))
-        u = np.where(parallel, -1.0, u_num / np.where(parallel, 1.0, denom))
-    hit = ((~parallel) & (t >= -EPS) & (t <= 1 + EPS) & (u >= -EPS) & (u <= 1 + EPS)).any(axis=1)
-    collinear = (parallel & (np.abs(t_num) < EPS)).any(axis=1)
+    crosses, collinear = _crossings(p, ends[:, 0:1] - p[0], ends[:, 1:2] - p[1], walls)
+    hit, collinear = crosses.any(axis=1), collinear.any(axis=1)
     for row in np.flatnonzero(collinear & ~hit):
         hit[row] = bool(segments_cross(p, shortened[row], walls).any())
     seen[rays] = ~hit
