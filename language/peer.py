@@ -11,12 +11,12 @@ the robot stands (docs/reliability.md).
 
 While a command is open, an utterance may add to it instead (language/utterance.py): it is
 read against what the policy last said it was doing (its `decision` status, asked of its
-`policy/decision` queryable when the utterance comes, the status stream otherwise) and published
-under the open command's id with the next annotations `seq`. A correction said just after the
-robot arrived ("not that one" at the wrong hydrant) reopens the command it arrived in. Its own `id`, if any, is taken
-as the utterance's (`langmap say` gives every put a fresh one), unless it names another command
-this peer has read: that one is not running, and the utterance is refused. Every utterance is
-acknowledged with a `heard` status naming its kind.
+`policy/decision` queryable when the utterance comes, the status stream otherwise) and
+published under the open command's id with the next annotations `seq`. A correction said just
+after the robot arrived ("not that one" at the wrong hydrant) reopens the command it arrived
+in. Its own `id`, if any, is taken as the utterance's (`langmap say` gives every put a fresh
+one), unless it names another command this peer has read: that one is not running, and the
+utterance is refused. Every utterance is acknowledged with a `heard` status naming its kind.
 """
 
 from __future__ import annotations

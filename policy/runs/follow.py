@@ -205,9 +205,10 @@ def _answer(peer: Peer, run: Run, question: Question, answerer: Answerer) -> Non
                                                  command_id=question.command_id))
 
 
-def ask_the_terminal(question: Question, stdin=sys.stdin, out=sys.stderr) -> Optional[str]:
+def ask_the_terminal(question: Question, stdin=None, out=None) -> Optional[str]:
     """The person at this terminal answers: a line of text, or an option's number; an empty
     line or the end of input is no answer (the policy carries on with its best guess)."""
+    stdin, out = stdin or sys.stdin, out or sys.stderr      # the streams of the moment, not of the import
     print(f"the robot asks: {question.text}", file=out)
     for i, option in enumerate(question.options, 1):
         print(f"  {i}. {option.description}", file=out)
