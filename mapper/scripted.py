@@ -23,12 +23,17 @@ def to_robot(pose: Sequence[float], point: Sequence[float]) -> tuple[float, floa
 
 
 class ScriptedRobot:
-    """Drives through given poses and reports what lies in range and field of view."""
+    """Drives through given poses and reports what lies in range and field of view.
+
+    Nothing nearer than `min_range` is reported, as with the simulator's camera
+    (configs/sim.yaml): a detection under the robot has no bearing and the mapper rejects it."""
 
     def __init__(self, objects: Sequence[tuple[str, float, float]], sensor_range: float = 5.0,
-                 fov: float = math.radians(120), sigma: float = 0.1, start=(0.0, 0.0, 0.0)):
+                 fov: float = math.radians(120), sigma: float = 0.1, start=(0.0, 0.0, 0.0),
+                 min_range: float = 0.3):
         self.objects = list(objects)
         self.sensor = Sensor(range=sensor_range, fov=fov)
+        self.min_range = min_range
         self.sigma = sigma
         self.pose = tuple(start)
         self.seq = -1
@@ -37,7 +42,8 @@ class ScriptedRobot:
         out = []
         for label, x, y in self.objects:
             rx, ry = to_robot(pose, (x, y))
-            if math.hypot(rx, ry) <= self.sensor.range and abs(math.atan2(ry, rx)) <= self.sensor.fov / 2:
+            in_view = abs(math.atan2(ry, rx)) <= self.sensor.fov / 2
+            if self.min_range <= math.hypot(rx, ry) <= self.sensor.range and in_view:
                 out.append(Detection(label=label, x=rx, y=ry, sigma=[self.sigma, self.sigma]))
         return out
 

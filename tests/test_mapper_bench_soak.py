@@ -4,6 +4,8 @@ import argparse
 import json
 
 from mapper import bench
+from mapper.core import Mapper
+from mapper.scripted import ScriptedRobot
 
 
 def parse(argv):
@@ -26,3 +28,12 @@ def test_a_longer_corridor_is_driven_and_reported(capsys):
 def test_nonpositive_sizes_are_refused(capsys):
     assert bench.run(parse(["--places", "0"])) == 2
     assert "--places" in capsys.readouterr().err
+
+
+def test_an_object_under_the_scripted_robot_is_not_reported_and_the_fold_takes_the_rest():
+    # a dense corridor puts objects on the robot's line: one under it has no bearing, and a
+    # detection of it would be refused by the mapper as the simulator's camera never sends it
+    robot = ScriptedRobot([("cone", 0.02, 0.0), ("cone", 0.2, 0.1), ("hydrant", 2.0, 0.5)])
+    obs = robot.move((0.0, 0.0, 0.0))
+    assert [d.label for d in obs.detections] == ["hydrant"]
+    Mapper({"particles": 2}, seed=0).fold_observation(obs)
