@@ -40,6 +40,7 @@ MAX_DIRECTION_CHARS = 2000
 MAX_ORDINAL = 100          # "the 100th door": beyond that it is not a count a person gives
 MAX_DISTANCE_M = 10_000.0  # a clause's distance, metres or counted things
 MAX_CONSTRAINTS = 16       # path constraints per clause
+MAX_VERIFICATIONS = 16     # remarks that confirm one clause
 MAX_UTTERANCE_SEQ = 1000   # utterances that add to one command: a conversation, not a stream
 MAX_COORDINATE = 1e6       # metres: a map estimate beyond 1000 km is not a building's
 MAX_VARIANCE = 1e12        # m²: a standard deviation of 1000 km says "unknown" well enough
@@ -300,10 +301,22 @@ class PathConstraint:
 
 
 @dataclass
+class Verification:
+    """A remark that confirms a clause rather than moves it ("you'll pass a couch on your right",
+    "the floor there is concrete"): the clause's path passes `landmark` (`past`), ends at it
+    (`at`; beside it on `side`), ends in that region (`in`), or ends with it in view (`see`)."""
+
+    relation: Literal["past", "at", "in", "see"]
+    landmark: Label
+    side: Optional[Literal["left", "right"]] = None
+
+
+@dataclass
 class SDC:
     """An extended spatial description clause (thesis §3.1, §5.1) with what people add to it:
     which instance (`ordinal`, -1 the last), how far, on which side, path constraints, a
-    navigation mode (thesis Ch. 8) and where to face at the end (docs/contracts.md)."""
+    navigation mode (thesis Ch. 8), where to face at the end, and the remarks that confirm it
+    (docs/contracts.md)."""
 
     verb: Optional[Label] = None
     relation: Optional[Label] = None
@@ -316,11 +329,14 @@ class SDC:
     constraints: list[PathConstraint] = field(default_factory=list)
     mode: Optional[Literal["quickly", "covertly", "carefully"]] = None
     heading: Optional[Literal["left", "right", "back", "ahead"]] = None
+    verifications: list[Verification] = field(default_factory=list)
 
     def validate(self) -> None:
         _need(self.ordinal is None or self.ordinal == -1 or 1 <= self.ordinal <= MAX_ORDINAL, "ordinal",
               f"must be -1 (the last) or 1..{MAX_ORDINAL}")
         _need(len(self.constraints) <= MAX_CONSTRAINTS, "constraints", f"at most {MAX_CONSTRAINTS} per clause")
+        _need(len(self.verifications) <= MAX_VERIFICATIONS, "verifications",
+              f"at most {MAX_VERIFICATIONS} per clause")
 
 
 @dataclass

@@ -7,7 +7,9 @@ development set and the people development set are what the parser was tuned on;
 held-out set was written before the parser and never tuned on; the late held-out set was
 written after it and never run before it was committed, nor tuned on; the people held-out
 set (ordinals, sides, distances, constraints, modes, headings) was written before the
-parser read those fields and is never tuned on.
+parser read those fields and is never tuned on; the SAIL sets (route instructions in the style
+of MacMahon's corpus: floors and pictures, counts of alleys, remarks that confirm the way) were
+both written before the parser read them, the development one tuned on, the held-out one never.
 """
 
 from __future__ import annotations
@@ -28,11 +30,12 @@ from .sdc import parse
 # (name, gold file, tuned on it?)
 SETS = (("corpus", "corpus.yaml", True), ("user", "user.yaml", True), ("held-out", "heldout.yaml", False),
         ("held-out-late", "heldout_late.yaml", False), ("people", "people.yaml", True),
-        ("held-out-people", "heldout_people.yaml", False))
+        ("held-out-people", "heldout_people.yaml", False), ("sail", "sail.yaml", True),
+        ("held-out-sail", "heldout_sail.yaml", False))
 # column headings of the fields in the table
 SHORT = {"verb": "verb", "relation": "rel", "landmark": "lmk", "nav_relation": "nav_rel", "nav_landmark": "nav_lmk",
          "ordinal": "ord", "distance": "dist", "side": "side", "constraints": "constr", "mode": "mode",
-         "heading": "head"}
+         "heading": "head", "verifications": "verify"}
 
 
 @dataclass

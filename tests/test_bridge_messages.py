@@ -124,10 +124,13 @@ def parse_with(**sdc) -> dict:
 def test_the_clause_fields_people_add_round_trip():
     payload = parse_with(landmark="door", ordinal=2, side="left", distance={"value": 5, "unit": "m"},
                          constraints=[{"relation": "into", "landmark": "kitchen", "negated": True}],
-                         mode="covertly", heading="back")
+                         mode="covertly", heading="back",
+                         verifications=[{"relation": "past", "landmark": "couch", "side": "right"},
+                                        {"relation": "in", "landmark": "concrete floor"}])
     sdc = m.Parse.from_dict(payload).sdcs[0]
     assert (sdc.ordinal, sdc.side, sdc.distance, sdc.mode, sdc.heading) == (2, "left", m.Distance(5.0, "m"), "covertly", "back")
     assert sdc.constraints == [m.PathConstraint(relation="into", landmark="kitchen", negated=True)]
+    assert sdc.verifications == [m.Verification("past", "couch", "right"), m.Verification("in", "concrete floor")]
     assert m.Parse.from_json(m.Parse.from_dict(payload).to_json()) == m.Parse.from_dict(payload)
 
 
@@ -139,6 +142,10 @@ def test_the_clause_fields_people_add_round_trip():
     ({"mode": "slowly"}, "sdcs[0].mode"), ({"heading": "up"}, "sdcs[0].heading"),
     ({"constraints": [{"landmark": "kitchen"}]}, "sdcs[0].constraints[0].relation"),
     ({"constraints": [{"relation": "into", "negated": "yes"}]}, "sdcs[0].constraints[0].negated"),
+    ({"verifications": [{"relation": "near", "landmark": "couch"}]}, "sdcs[0].verifications[0].relation"),
+    ({"verifications": [{"relation": "past"}]}, "sdcs[0].verifications[0].landmark"),
+    ({"verifications": [{"relation": "past", "landmark": "couch", "side": "up"}]}, "sdcs[0].verifications[0].side"),
+    ({"verifications": [{"relation": "see", "landmark": "lamp"}] * 17}, "sdcs[0].verifications"),
 ])
 def test_bad_clause_fields_are_refused_naming_the_field(sdc, field):
     with pytest.raises(WireError) as err:

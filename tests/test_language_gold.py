@@ -2,7 +2,7 @@
 
 import pytest
 
-from bridge.messages import SDC, Distance, PathConstraint
+from bridge.messages import SDC, Distance, PathConstraint, Verification
 from language.gold import ALL_FIELDS, FIELDS, GOLD_DIR, UTTERANCES, load_gold, load_utterances, sdc_from_gold
 
 
@@ -26,6 +26,12 @@ def test_constraints_are_repeatable_parts_with_negation_and_side():
                                PathConstraint("into", "kitchen", None, True)]
 
 
+def test_verifications_are_repeatable_parts_with_an_optional_side():
+    sdc = sdc_from_gold("go | to | easel | verify=past, couch, right | verify=in, concrete floor")
+    assert sdc.verifications == [Verification("past", "couch", "right"), Verification("in", "concrete floor")]
+    assert sdc.constraints == []
+
+
 @pytest.mark.parametrize("line, named", [
     ("go | to | door | after | fountain | extra", "more than 5 fields"),
     ("go | to | door | colour=red", "'colour=red' is not one of"),
@@ -37,6 +43,9 @@ def test_constraints_are_repeatable_parts_with_negation_and_side():
     ("go | to | door | ordinal=2 | ordinal=3", "ordinal given twice"),
     ("go | constraint=", "constraint=''"),
     ("go | constraint=near, a, left, b", "constraint="),
+    ("go | verify=couch", "verify='couch'"),
+    ("go | verify=near, couch", "sdc.verifications[0].relation"),
+    ("go | verify=past, couch, up", "sdc.verifications[0].side"),
 ])
 def test_a_malformed_line_is_refused_naming_the_part(line, named):
     with pytest.raises(ValueError) as err:
@@ -68,6 +77,6 @@ def test_a_five_field_gold_ignores_the_new_fields_and_an_all_field_gold_does_not
 def test_every_shipped_gold_file_loads():
     files = sorted(GOLD_DIR.glob("*.yaml"))
     assert {f.name for f in files} >= {"corpus.yaml", "user.yaml", "heldout.yaml", "heldout_late.yaml",
-                                       "heldout_people.yaml"}
+                                       "heldout_people.yaml", "sail.yaml", "heldout_sail.yaml"}
     for f in files:
         assert (load_utterances(f)[1] if f.name == UTTERANCES else load_gold(f)), f

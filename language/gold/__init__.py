@@ -3,8 +3,9 @@
 A line is "verb | relation | landmark | nav_relation | nav_landmark", empty or missing
 trailing parts null, then any keyed parts for what people add (docs/contracts.md, "What a
 clause carries"): `ordinal=2` (`last` is -1), `distance=3.05 m`, `distance=2 block`,
-`side=left`, `mode=quickly`, `heading=back`, and one `constraint=[not ]RELATION, LANDMARK[,
-SIDE]` per path constraint. A file annotates the thesis' five fields unless its top-level
+`side=left`, `mode=quickly`, `heading=back`, one `constraint=[not ]RELATION, LANDMARK[,
+SIDE]` per path constraint and one `verify=RELATION, LANDMARK[, SIDE]` per remark that
+confirms the clause. A file annotates the thesis' five fields unless its top-level
 `annotates` says `all`; a field it does not annotate is not scored. The YAML files beside this
 module ship with the package so that `langmap bench language` runs from an install.
 """
@@ -18,13 +19,14 @@ from typing import Optional
 
 import yaml
 
-from bridge.messages import SDC, Distance, PathConstraint
+from bridge.messages import SDC, Distance, PathConstraint, Verification
 from bridge.schema import WireError, decode, encode
 
 GOLD_DIR = Path(__file__).resolve().parent
 FIELDS = ("verb", "relation", "landmark", "nav_relation", "nav_landmark")
 ALL_FIELDS = tuple(f.name for f in dataclasses.fields(SDC))
-KEYS = tuple(f for f in ALL_FIELDS if f not in FIELDS and f != "constraints") + ("constraint",)
+LISTS = {"constraint": "constraints", "verify": "verifications"}   # a keyed part per list item
+KEYS = tuple(f for f in ALL_FIELDS if f not in FIELDS and f not in LISTS.values()) + tuple(LISTS)
 
 
 @dataclass(frozen=True)
@@ -52,6 +54,13 @@ def _constraint(value: str) -> PathConstraint:
     return PathConstraint(relation, landmark, rest[1] if len(rest) == 2 else None, negated)
 
 
+def _verification(value: str) -> Verification:
+    parts = [p.strip() for p in value.split(",")]
+    if not 2 <= len(parts) <= 3 or not all(parts):
+        raise ValueError("is not 'relation, landmark[, side]'")
+    return Verification(*parts)
+
+
 def _keyed(key: str, value: str):
     if key == "ordinal":
         return -1 if value == "last" else int(value)
@@ -60,6 +69,8 @@ def _keyed(key: str, value: str):
         return Distance(float(number), unit.strip())
     if key == "constraint":
         return _constraint(value)
+    if key == "verify":
+        return _verification(value)
     return value
 
 
@@ -72,22 +83,22 @@ def sdc_from_gold(line: str) -> SDC:
     if len(positional) > len(FIELDS):
         raise ValueError(f"gold SDC {line!r} has more than {len(FIELDS)} fields")
     values = dict(zip(FIELDS, positional))
-    constraints = []
+    lists: dict[str, list] = {name: [] for name in LISTS.values()}
     for part in parts:
         key, sep, value = (p.strip() for p in part.partition("="))
         if not sep or key not in KEYS:
             raise ValueError(f"gold SDC {line!r}: part {part!r} is not one of {', '.join(k + '=' for k in KEYS)}")
-        if key != "constraint" and key in values:
+        if key not in LISTS and key in values:
             raise ValueError(f"gold SDC {line!r}: {key} given twice")
         try:
             parsed = _keyed(key, value)
         except (TypeError, ValueError) as exc:
             raise ValueError(f"gold SDC {line!r}: {key}={value!r} ({exc})") from None
-        if key == "constraint":
-            constraints.append(parsed)
+        if key in LISTS:
+            lists[LISTS[key]].append(parsed)
         else:
             values[key] = parsed
-    sdc = SDC(**values, constraints=constraints)
+    sdc = SDC(**values, **lists)
     try:
         decode(SDC, encode(sdc), "sdc")
     except WireError as exc:
