@@ -71,6 +71,68 @@ to_the_end: [until you can not go any further, until you can not go further, unt
 # "until the floor turns to brick": the floor ahead is named by what it becomes ("the brick floor").
 becomes: [turns to, turns into, changes to, changes into, becomes, switches to]
 
+# What the end of a hall looks like, said after it ("to the end of the hall where it meets another
+# hall"): the rest of the clause describes the end just named, and is read as said.
+end_descriptions: [where it meets, where it joins, where it runs into, where it hits, where it ends in,
+                   where it ends at]
+
+# A turn said with what it is for ("turn so that the lamp is on your right", "turn so you are
+# looking down the hall") is a `face`; "turn around so you face the other way" only turns around.
+turn_so_verbs: [turn, rotate, turn yourself, turn around, spin around]
+turn_so_markers: [so that, so]
+facing_phrases: [you are facing, you face, you are looking down, you are looking at, you are looking towards,
+                 you are looking, you look down, you look at, you can see, you see, facing, looking down,
+                 looking at, you are looking straight down, you are pointed towards, you are pointing towards]
+other_way: [the other way, the opposite way, the other direction, the opposite direction, the way you came,
+            back the way you came]
+in_front: [in front of you, right in front of you, directly in front of you, ahead of you, straight ahead,
+           directly ahead, ahead, before you]
+
+# Remarks that confirm the clause before them rather than move (docs/contracts.md,
+# `verifications`). An opening phrase gives the relation; the landmark and a side follow.
+remark_openers:
+  you will pass: past
+  you pass: past
+  you will go past: past
+  you will walk past: past
+  you will be passing: past
+  you should pass: past
+  you should go past: past
+  you should see: see
+  you should be able to see: see
+  you will be able to see: see
+  you can see: see
+  you should be at: at
+  you should be next to: at
+  you should be by: at
+  you should be near: at
+  you are at: at
+  you will be at: at
+  you should be in: in
+  you should be on: in
+  you are in: in
+  you are on: in
+  this is: at
+  it is: at
+  that is: at
+  there should be: at
+# "there is a lamp on your left along the way": a thing said to be there is passed only when
+# the words say it is on the way; else it is a description, which is where to go.
+remark_there: [there is, there are, there will be]
+remark_on_the_way: [along the way, on the way, on the way there, on your way, as you go, as you walk]
+# "the lamp should be on your right": a subject, then one of these, then where it is.
+remark_copulas: [should be]
+# "the floor there is concrete": the floor where the clause ends is the concrete floor.
+remark_floor_subjects: [floor, flooring, carpet, carpeting, ground]
+# "that hall has blue tiles", "it is the hall with the fish picture": what the hall has is its
+# floor (`in`) when it is a region or a material, else a thing passed on the way (`past`).
+remark_has: [has, have]
+floor_materials: [concrete, cement, brick, wood, stone, marble, linoleum, tile, carpet, grass, flower, stones,
+                  bricks, tiles, flowers]
+# "walk forward twice": a move said N times, with nothing to move to, goes N of these.
+repeat_unit: segment
+repeated_moves: [go, go straight]
+
 # Landmarks said by a letter alone ("until you reach a T"): what the letter stands for.
 letter_landmarks: {t: t intersection, y: y intersection}
 
@@ -158,13 +220,12 @@ verbs:
   face: face
   facing: face
   turn to face: face
-  turn so you face: face
-  turn so that you face: face
-  turn so you are facing: face
-  turn so that you are facing: face
   looking down: face
   looking at: face
   look down: face
+  look at: face
+  look towards: face
+  look to: face
   orient yourself towards: face
   orient yourself to: face
   orient yourself to face: face
@@ -283,13 +344,12 @@ implied_relations:
   face: towards
   facing: towards
   turn to face: towards
-  turn so you face: towards
-  turn so that you face: towards
-  turn so you are facing: towards
-  turn so that you are facing: towards
   looking down: towards
   looking at: towards
   look down: towards
+  look at: towards
+  look towards: towards
+  look to: towards
   orient yourself towards: towards
   orient yourself to: towards
   orient yourself to face: towards
@@ -801,6 +861,8 @@ constraint_verbs:
   touching: near
   go: null
   going: null
+  turn: null
+  turning: null
   walk: null
   walking: null
   drive: null

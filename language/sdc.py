@@ -23,7 +23,8 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Optional
 
-from bridge.messages import MAX_CONSTRAINTS, MAX_DISTANCE_M, MAX_ORDINAL, SDC, Distance, PathConstraint
+from bridge.messages import (MAX_CONSTRAINTS, MAX_DISTANCE_M, MAX_ORDINAL, MAX_VERIFICATIONS, SDC, Distance,
+                             PathConstraint, Verification)
 
 from . import amounts
 from . import text as text_mod
@@ -39,6 +40,7 @@ OPPOSITE = {"left": "right", "right": "left"}
 WITH_CLAUSE = "with clause"   # "..., staying left of X": the clause before in its sentence, else the next
 NEXT = "next"                 # "stay left of X; go to Y": the next clause, else the one before
 BEFORE = "before"             # "go to Y, but avoid X": the clause before
+REMARK = "remark"             # "you'll pass a couch": the clause before, when it says where it ends
 
 
 @dataclass
@@ -74,16 +76,20 @@ class Extras:
     distance: Optional[Distance] = None
     side: Optional[str] = None
     constraints: list[PathConstraint] = field(default_factory=list)
+    verifications: list[Verification] = field(default_factory=list)
 
 
 @dataclass
 class Piece:
-    """One clause's reading: the SDCs it moves by, or only constraints and a mode for another."""
+    """One clause's reading: the SDCs it moves by, or only constraints, a mode or a remark for
+    another. A remark keeps the clause it reads as (`instead`) for when nothing before it says
+    where it ends."""
 
     sdcs: list[SDC]
     extras: Extras
     attach: str
     sentence: int
+    instead: list["Piece"] = field(default_factory=list)
 
 
 def read_sdcs(direction: str, vocabulary: Optional[Vocabulary] = None) -> Reading:
@@ -94,6 +100,7 @@ def read_sdcs(direction: str, vocabulary: Optional[Vocabulary] = None) -> Readin
     tokens, notes = corrected(text_mod.tokens(direction, vocab), vocab)
     reading.warnings.extend(notes)
     reader = _Reader(vocab, reading.warnings)
+    tokens = reader.facing_turns(tokens)
     pieces = [p for clause in split_clauses(tokens, vocab) for p in reader.pieces(clause)]
     reading.sdcs = reader.attach(pieces)
     if not reading.sdcs:
@@ -158,7 +165,14 @@ class _Reader:
     # ------------------------------------------------------------ clauses into pieces
 
     def pieces(self, clause: Clause) -> list[Piece]:
-        """The pieces of one clause: leading constraints, then the SDCs of the rest."""
+        """The pieces of one clause: a remark, or leading constraints, then the SDCs of the rest."""
+        remark = self._remark(clause.words)
+        read = self._read_pieces(clause)
+        if remark is None:
+            return read
+        return [Piece([], Extras(verifications=[remark]), REMARK, clause.sentence, instead=read)]
+
+    def _read_pieces(self, clause: Clause) -> list[Piece]:
         words, extras, subordinate = self.clean(clause.words)
         attach = WITH_CLAUSE if subordinate else BEFORE if clause.opener in ("but", "but then") else NEXT
         out: list[Piece] = []
@@ -186,6 +200,7 @@ class _Reader:
     def attach(self, pieces: list[Piece]) -> list[SDC]:
         """Join each constraint-only piece to a piece that moves (module docstring); with none
         that moves, they make one SDC of their own."""
+        pieces = _remarks_placed(pieces)
         moving = [i for i, p in enumerate(pieces) if p.sdcs]
         if not moving:
             if not pieces:
@@ -202,7 +217,7 @@ class _Reader:
             same = [j for j in before if pieces[j].sentence == p.sentence]
             if p.attach == WITH_CLAUSE and same:
                 self._give(p.extras, pieces[same[-1]].sdcs[-1])
-            elif p.attach == BEFORE and before:
+            elif p.attach in (BEFORE, REMARK) and before:
                 self._give(p.extras, pieces[before[-1]].sdcs[-1])
             elif after:
                 self._give(p.extras, pieces[after[0]].sdcs[0])
@@ -216,11 +231,122 @@ class _Reader:
             self.warnings.append(f"more than {MAX_CONSTRAINTS} path constraints on one clause; "
                                  f"{len(extras.constraints) - room} ignored")
         sdc.constraints.extend(extras.constraints[:max(room, 0)])
+        room = MAX_VERIFICATIONS - len(sdc.verifications)
+        if len(extras.verifications) > room:
+            self.warnings.append(f"more than {MAX_VERIFICATIONS} remarks on one clause; "
+                                 f"{len(extras.verifications) - room} ignored")
+        sdc.verifications.extend(extras.verifications[:max(room, 0)])
         for name in ("mode", "distance"):
             given, had = getattr(extras, name), getattr(sdc, name)
             if given is not None and had not in (None, given):
                 self.warnings.append(f"second {name} {_said(given)!r} for one clause; kept {_said(had)!r}")
             setattr(sdc, name, had or given)
+
+    # ------------------------------------------------------------ remarks and turns for facing
+
+    def facing_turns(self, tokens: Tokens) -> Tokens:
+        """A turn said with what it is for, as the `face` it asks: "turn so that the lamp is on your
+        right" → "face the lamp on your right", "turn so you are looking down the hall" → "face the
+        hall"; "turn (around) so you face the other way" → "turn around"."""
+        vocab = self.vocab
+        out: Tokens = []
+        i = 0
+        while i < len(tokens):
+            verb = vocab.turn_so_verbs.match(tokens, i)
+            so = vocab.turn_so_markers.match(tokens, i + verb[1]) if verb else None
+            said = self._facing(tokens, i + verb[1] + so[1]) if so else None
+            if said is None:
+                out.append(tokens[i])
+                i += 1
+                continue
+            out.extend(said[0])
+            i = said[1]
+        return out
+
+    def _facing(self, tokens: Tokens, k: int) -> Optional[tuple[Tokens, int]]:
+        """What to say instead of "turn so ..." whose purpose starts at `k`, and where it ends; None
+        when the words after "so" do not say where to face."""
+        vocab = self.vocab
+        if face := vocab.facing_phrases.match(tokens, k):
+            j = k + face[1]
+            if other := vocab.other_way.match(tokens, j):
+                return ["turn", "around"], j + other[1]
+            return ["face"], j
+        for m in range(k + 1, len(tokens)):
+            if tokens[m] in text_mod.CLAUSE_PUNCTUATION or vocab.separators.match(tokens, m):
+                return None
+            if tokens[m] in ("is", "are"):   # "the lamp is on your right", "the easel is in front of you"
+                if side := vocab.side_phrases.match(tokens, m + 1):
+                    return ["face", *tokens[k:m], *tokens[m + 1:m + 1 + side[1]]], m + 1 + side[1]
+                if ahead := vocab.in_front.match(tokens, m + 1):
+                    return ["face", *tokens[k:m]], m + 1 + ahead[1]
+                return None
+        return None
+
+    def _remark(self, words: Tokens) -> Optional[Verification]:
+        """The verification a remark says ("you'll pass a couch on your right", "there is a lamp
+        on your left along the way", "the floor there is concrete", "that hall has blue tiles",
+        "the lamp should be on your left", "you are at position 4"), else None."""
+        vocab = self.vocab
+        words, on_the_way = _cut(words, vocab.remark_on_the_way)
+        if there := vocab.remark_there.match(words, 0):
+            return self._verified("past", words[there[1]:]) if on_the_way else None
+        plain = [w for w in words if w not in vocab.filler_words]
+        for said in (words, plain):
+            if got := vocab.remark_openers.match(said, 0):
+                return self._verified("past" if on_the_way else got[0], said[got[1]:])
+        has = next((k for k, w in enumerate(plain) if w in vocab.remark_has), None)
+        if has and plain[has - 1] in vocab.region_words:   # "that hall has blue tiles"
+            return self._verified("at", ["the", "hall", "with", *plain[has + 1:]])
+        subject, j = self._phrase_quietly(plain, 0)
+        if subject.label is None:
+            return None
+        if cop := vocab.remark_copulas.match(plain, j):   # "the lamp should be on your right"
+            return self._verified("at", plain[:j] + plain[j + cop[1]:])
+        if subject.label.split()[-1] in vocab.remark_floor_subjects and j < len(plain) and plain[j] in ("is", "are"):
+            floor, end = self._phrase_quietly(plain, j + 1)   # "the floor there is concrete"
+            if floor.label is None or end < len(plain):
+                return None
+            head = floor.label.split()[-1]
+            floor_word = subject.label.split()[-1]
+            return Verification("in", floor.label if head in vocab.region_words else f"{floor.label} {floor_word}")
+        return None
+
+    def _verified(self, relation: str, words: Tokens) -> Optional[Verification]:
+        """The verification of `relation` on the noun phrase `words` says, with its side: on a
+        hall "with" something, that thing (its floor, `in`, or a thing on the way, `past`); at a
+        hall or floor, in it. None unless the words are only that."""
+        vocab = self.vocab
+        while cut := (vocab.in_front.match_end(words) or vocab.at_hand.match_end(words)):
+            words = words[:-cut[1]]
+        np, i = self._phrase_quietly(words, 0)
+        if np.label is None or np.turn or (np.ordinal is not None and relation == "at"
+                                            and np.label.split()[0] not in vocab.count_nouns):
+            return None   # "it is the second door": where to go, not a remark
+        side = np.side
+        if i < len(words) and words[i] == "with":
+            thing, i = self._phrase_quietly(words, i + 1)
+            if thing.label is None:
+                return None
+            material = thing.label.split()[-1] in vocab.floor_materials
+            relation = "in" if material or kind_of(thing.label, vocab) == "region" else "past"
+            np = thing
+        elif relation == "at" and kind_of(np.label, vocab) == "region" and np.label.split()[-1] != "intersection":
+            relation = "in"
+        if got := self._side_at(words, i):
+            side, i = got[0], i + got[1]
+        if i < len(words):
+            return None
+        return Verification(relation, np.label, side or np.side)
+
+    def _phrase_quietly(self, words: Tokens, i: int) -> tuple[NounPhrase, int]:
+        """`_noun_phrase` with its warnings dropped, for a reading that may be discarded."""
+        kept, self.warnings = self.warnings, []
+        try:
+            return self._noun_phrase(words, i)
+        finally:
+            self.warnings = kept
+
 
     # ------------------------------------------------------------ cleaning a clause
 
@@ -246,8 +372,9 @@ class _Reader:
 
     def _rephrased(self, words: Tokens) -> Tokens:
         """Phrases read as plainer ones: "all the way" dropped, "as far as you can" → "to the end",
-        "the floor turns to brick" → "the brick floor", and "around the corner" dropped with a
-        warning (a bend in the path, not something to go around)."""
+        "the floor turns to brick" → "the brick floor", "where it meets another hall" (what the end
+        looks like) ends the clause, and "around the corner" dropped with a warning (a bend in the
+        path, not something to go around)."""
         vocab = self.vocab
         out: Tokens = []
         i = 0
@@ -266,6 +393,8 @@ class _Reader:
                 named = words[i + got[1]:end]
                 out[-1:] = named if named[-1] in vocab.region_words else [*named, words[i - 1]]
                 i = end
+            elif out and vocab.end_descriptions.match(words, i):   # "... the hall where it meets another hall"
+                break
             elif words[i] in vocab.bend_relations and (bend := self._bend(words, i + 1)):
                 self.warnings.append(f"{' '.join(words[i:bend])!r} says how the path bends; ignored")
                 i = bend
@@ -429,12 +558,12 @@ class _Reader:
         vocab = self.vocab
         if not words:
             return []
-        repeat = 1
+        repeat, repeated = 1, False
         if (rep := vocab.repeats.match_end(words)) and rep[1] < len(words):
-            words, repeat = words[:-rep[1]], rep[0]
+            words, repeat, repeated = words[:-rep[1]], rep[0], True
             if repeat > vocab.max_repeats:
                 self.warnings.append(f"repeat count {repeat} is more than {vocab.max_repeats}; following once")
-                repeat = 1
+                repeat, repeated = 1, False
         if (side := self._side_at(words, 0)) and side[1] < len(words):  # "on your left you will see X"
             extras.side, words = side[0], self._trim(words[side[1]:])
         words = self._described(words) or words
@@ -484,6 +613,8 @@ class _Reader:
             relation = implied or vocab.default_relation
         main = self._sdc(verb or "go", relation, landmark)
         main.side = main.side or extras.side
+        if repeated and main.verb in vocab.repeated_moves and landmark.label is None and extras.distance is None:
+            extras.distance, repeat = Distance(float(repeat), vocab.repeat_unit), 1   # "walk forward twice"
         self._give(extras, main)
         self.last_landmark = main.landmark or self.last_landmark   # "follow the hall until it ends"
         if main.landmark and main.relation in vocab.followed_relations:
@@ -693,6 +824,36 @@ class _Reader:
             return True
         verb = vocab.verbs.match(words, i)
         return bool(verb) and (verb[1] > 1 or words[i] in vocab.landmark_stop_verbs)
+
+
+def _remarks_placed(pieces: list[Piece]) -> list[Piece]:
+    """Each remark confirms the clause before it when that clause says where it ends (a landmark, a
+    distance, a count or a turn); otherwise the remark is what says how far ("go straight ahead.
+    You'll pass two offices") and is read as the clause it says."""
+    out: list[Piece] = []
+    for p in pieces:
+        if p.attach != REMARK:
+            out.append(p)
+            continue
+        before = next((q for q in reversed(out) if q.sdcs), None)
+        last = before.sdcs[-1] if before else None
+        ends = last is not None and bool(last.landmark or last.distance or last.heading or last.ordinal)
+        out.extend([p] if ends else p.instead)
+    return out
+
+
+def _cut(words: Tokens, table) -> tuple[Tokens, bool]:
+    """`words` without the phrases of `table`, and whether any was there."""
+    out: Tokens = []
+    found = False
+    i = 0
+    while i < len(words):
+        if got := table.match(words, i):
+            found, i = True, i + got[1]
+        else:
+            out.append(words[i])
+            i += 1
+    return out, found
 
 
 def _precondition_at(words: Tokens, i: int, vocab: Vocabulary):

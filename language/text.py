@@ -2,7 +2,7 @@
 
 A direction is refused with a `WireError` naming the reason when it is empty, too long,
 or holds control characters; otherwise it becomes lower-case word tokens with the
-punctuation that ends clauses kept as its own token.
+punctuation that ends clauses (parentheses too) kept as its own token.
 """
 
 from __future__ import annotations
@@ -14,10 +14,10 @@ from bridge.schema import WireError
 
 from .vocabulary import Vocabulary
 
-CLAUSE_PUNCTUATION = frozenset(",;.!?:")
+CLAUSE_PUNCTUATION = frozenset(",;.!?:()")   # a parenthesis sets off a clause of its own
 SENTENCE_END = frozenset(";.!?:")
 # ordinals in digits ("3rd"), numbers with decimals ("2.5", apart from a unit: "5m"), words
-_TOKEN = re.compile(r"\d+(?:st|nd|rd|th)(?![^\W_])|\d+(?:\.\d+)?|[^\W\d_]+(?:'[^\W\d_]+)?|[,;.!?:]")
+_TOKEN = re.compile(r"\d+(?:st|nd|rd|th)(?![^\W_])|\d+(?:\.\d+)?|[^\W\d_]+(?:'[^\W\d_]+)?|[,;.!?:()]")
 _ALLOWED_CONTROLS = frozenset("\t\n\r")
 
 

@@ -85,6 +85,21 @@ class Vocabulary:
     becomes: PhraseTable
     count_nouns: frozenset[str]
     letter_landmarks: dict[str, str]
+    end_descriptions: PhraseTable
+    turn_so_verbs: PhraseTable
+    turn_so_markers: PhraseTable
+    facing_phrases: PhraseTable
+    other_way: PhraseTable
+    in_front: PhraseTable
+    remark_openers: PhraseTable
+    remark_there: PhraseTable
+    remark_on_the_way: PhraseTable
+    remark_copulas: PhraseTable
+    remark_floor_subjects: frozenset[str]
+    remark_has: frozenset[str]
+    floor_materials: frozenset[str]
+    repeat_unit: str
+    repeated_moves: frozenset[str]
     end_modifiers: frozenset[str]
     followed_relations: frozenset[str]
     verbs: PhraseTable
@@ -167,6 +182,21 @@ def from_config(data: dict) -> Vocabulary:
         becomes=_table(data["becomes"]),
         count_nouns=frozenset(data["count_nouns"]),
         letter_landmarks=dict(data["letter_landmarks"]),
+        end_descriptions=_table(data["end_descriptions"]),
+        turn_so_verbs=_table(data["turn_so_verbs"]),
+        turn_so_markers=_table(data["turn_so_markers"]),
+        facing_phrases=_table(data["facing_phrases"]),
+        other_way=_table(data["other_way"]),
+        in_front=_table(data["in_front"]),
+        remark_openers=_table(data["remark_openers"]),
+        remark_there=_table(data["remark_there"]),
+        remark_on_the_way=_table(data["remark_on_the_way"]),
+        remark_copulas=_table(data["remark_copulas"]),
+        remark_floor_subjects=frozenset(data["remark_floor_subjects"]),
+        remark_has=frozenset(data["remark_has"]),
+        floor_materials=frozenset(data["floor_materials"]),
+        repeat_unit=str(data["repeat_unit"]),
+        repeated_moves=frozenset(data["repeated_moves"]),
         end_modifiers=frozenset(data["end_modifiers"]),
         followed_relations=frozenset(data["followed_relations"]),
         verbs=_table(data["verbs"]),
