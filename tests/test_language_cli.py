@@ -14,7 +14,7 @@ def test_json_has_three_sdcs_the_first_with_its_navigation_landmark(capsys):
     assert out["sdcs"][0] == {"verb": "go", "relation": "to", "landmark": "door",
                               "nav_relation": "after", "nav_landmark": "water fountain",
                               "ordinal": None, "distance": None, "side": None, "constraints": [],
-                              "mode": None, "heading": None}
+                              "mode": None, "heading": None, "verifications": []}
     assert [e["label"] for e in out["annotations"]["entities"]] == ["door", "water fountain", "cabinet"]
 
 

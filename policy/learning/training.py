@@ -52,20 +52,22 @@ def world_graph(world) -> PlaceGraph:
 
 def sdc_tasks(corpora: Sequence[Corpus], parse_fn, skipped: Optional[list[str]] = None) -> list[SdcTask]:
     """One task per SDC of every direction (parse_fn(text, id) → Parse), each starting where and
-    facing how the previous clause ended (`clause_starts`). A direction whose parse has a
-    different number of SDCs than its demonstration has segments is skipped (and named in
-    `skipped`): its segments cannot be matched to the clauses."""
+    facing how the previous clause ended (`clause_starts`). A direction whose parse has another
+    number of SDCs than its demonstration has segments ("make a left at the next corridor" is
+    two clauses of one segment) has its clauses aligned to the segments (`aligned`), so every
+    direction trains; one that still cannot be matched is skipped (and named in `skipped`)."""
     tasks = []
     for c, corpus in enumerate(corpora):
         for d, direction in enumerate(corpus.directions):
             parse = parse_fn(direction.text, f"train-{c}-{direction.id}")
+            if not parse.sdcs:
+                continue
+            direction = aligned(direction, parse.sdcs, corpus.world)
             try:
                 segments = sdc_segments(direction, len(parse.sdcs))
             except CorpusError as exc:
                 if skipped is not None:
                     skipped.append(str(exc))
-                continue
-            if not parse.sdcs:
                 continue
             poses = clause_starts(direction, segments, parse.sdcs, corpus.world.places.nodes)
             for i, (segment, pose) in enumerate(zip(segments, poses)):
@@ -73,6 +75,115 @@ def sdc_tasks(corpora: Sequence[Corpus], parse_fn, skipped: Optional[list[str]] 
                 tasks.append(SdcTask(f"{corpus.path.name}:{direction.id}:{i}", with_start(corpus.world, pose),
                                      parse, i, segment, label, seed=1000 * c + 10 * d + i))
     return tasks
+
+
+SHARED_AFTER_MOVE = 0.5   # a clause that turns or faces where the clause before it ended ("go to X, turn left")
+SHARED_OR_MERGED = 1.5    # any other clause on the segment of another, or one clause over two segments
+TURNED_AT_END = math.radians(45)
+
+
+def aligned(direction: Direction, sdcs: Sequence[SDC], world) -> Direction:
+    """`direction` with one segment (and landmark and heading) per SDC: the monotone alignment of
+    clauses to demonstrated segments that best agrees on landmarks, on moving or turning in place,
+    and on the side turned, where a clause may share a segment with the clause before it (the
+    turn at the end of a move, "at the picture, turn left") or span several. A direction without
+    segments, or with one per SDC, is returned as it is."""
+    if direction.segments is None or len(direction.segments) == len(sdcs) or not sdcs:
+        return direction
+    n, m = len(sdcs), len(direction.segments)
+    agree = [[_agreement(sdc, direction, g, world) for g in range(m)] for sdc in sdcs]
+    best = np.full((n + 1, m + 1), -np.inf)
+    step = np.zeros((n + 1, m + 1), dtype=int)   # 0: paired with a new segment, 1: shares, 2: spans
+    best[0, 0] = 0.0
+    for i in range(1, n + 1):
+        for j in range(1, m + 1):
+            shared = SHARED_AFTER_MOVE if i > 1 and _in_place(sdcs[i - 1]) and not _in_place(sdcs[i - 2]) \
+                else SHARED_OR_MERGED
+            options = (best[i - 1, j - 1], best[i - 1, j] - shared if i > 1 else -np.inf,
+                       best[i, j - 1] - SHARED_OR_MERGED if j > 1 else -np.inf)
+            step[i, j] = int(np.argmax(options))
+            best[i, j] = options[step[i, j]] + agree[i - 1][j - 1]
+    on: list[list[int]] = [[] for _ in range(n)]   # the segments of each clause
+    i, j = n, m
+    while i > 0:
+        on[i - 1].insert(0, j - 1)
+        i, j = {0: (i - 1, j - 1), 1: (i - 1, j), 2: (i, j - 1)}[int(step[i, j])]
+    return _with_segments(direction, sdcs, on, agree)
+
+
+def _with_segments(direction: Direction, sdcs: Sequence[SDC], on: list[list[int]], agree) -> Direction:
+    """The direction cut as `on` says: a segment shared by several clauses moves with the first that
+    moves (those before it stay at its start, those after at its end); its landmark goes to the
+    clause that names it best, its end heading to the last clause on it."""
+    sharing: dict[int, list[int]] = {}
+    for c, segs in enumerate(on):
+        for g in segs:
+            sharing.setdefault(g, []).append(c)
+    ranges, landmarks, headings = [], [None] * len(sdcs), [None] * len(sdcs)
+    for c, segs in enumerate(on):
+        cut = []
+        for g in segs:
+            a, b = direction.segments[g]
+            clauses = sharing[g]
+            mover = next((k for k in clauses if not _in_place(sdcs[k])), clauses[0])
+            cut.append((a, b) if c == mover else (a, a) if clauses.index(c) < clauses.index(mover) else (b, b))
+        ranges.append((cut[0][0], cut[-1][1]))
+    for g, clauses in sharing.items():
+        if direction.landmarks is not None and g < len(direction.landmarks):
+            landmarks[max(clauses, key=lambda k: (agree[k][g], -k))] = direction.landmarks[g]
+        if direction.headings is not None and g < len(direction.headings):
+            headings[clauses[-1]] = direction.headings[g]
+    return dataclasses.replace(direction, segments=ranges,
+                               landmarks=None if direction.landmarks is None else landmarks,
+                               headings=None if direction.headings is None else headings)
+
+
+def _in_place(sdc: SDC) -> bool:
+    """A clause done where the robot stands: a face, or a turn with nothing to go to or count."""
+    if sdc.verb == "face":
+        return True
+    turns = sdc.heading is not None or sdc.verb == "turn"
+    return turns and sdc.landmark is None and sdc.distance is None and sdc.ordinal is None
+
+
+def _agreement(sdc: SDC, direction: Direction, g: int, world) -> float:
+    """How well clause `sdc` says segment `g`: +2 when it names the segment's landmark, +1 when
+    both move or both stay (a turn may stay at the end of a segment that turns there), -1 when
+    one moves and the other does not, +1 when it turns the way the segment ends turned."""
+    a, b = direction.segments[g]
+    nodes = world.places.nodes
+    route = direction.path[a:b + 1]
+    moves = any(nodes[p] != nodes[q] for p, q in zip(route, route[1:]))
+    arrived = _last_move(route, nodes, direction.start[2] if g == 0 else _arrival(direction, g, nodes))
+    ends = direction.headings[g] if direction.headings and g < len(direction.headings) else None
+    turned = None if ends is None else math.remainder(ends - arrived, math.tau)
+    score = 0.0
+    label = landmark_label(direction, g, world, None)
+    if label and sdc.landmark and _names(sdc.landmark, label):
+        score += 2.0
+    if _in_place(sdc) == (not moves):
+        score += 1.0
+    elif not (moves and _in_place(sdc) and turned is not None and abs(turned) > TURNED_AT_END):
+        score -= 1.0
+    side = {"left": 1.0, "right": -1.0}.get(sdc.heading or "")
+    if side and turned is not None and abs(turned) > TURNED_AT_END and side * turned > 0:
+        score += 1.0
+    return score
+
+
+def _arrival(direction: Direction, g: int, nodes: dict) -> float:
+    """The heading the robot has when segment `g` starts: the previous segment's end heading, else
+    the direction of the path's last move before it, else the start heading."""
+    if direction.headings and g - 1 < len(direction.headings) and direction.headings[g - 1] is not None:
+        return direction.headings[g - 1]
+    return _last_move(direction.path[:direction.segments[g][0] + 1], nodes, direction.start[2])
+
+
+def _names(phrase: str, label: str) -> bool:
+    """A landmark phrase names a label when a word of one begins a word of the other ("bricked
+    hallway" names the brick floor, "butterfly painting" the butterfly picture)."""
+    words = phrase.lower().split()
+    return any(w.startswith(v) or v.startswith(w) for w in words for v in label.lower().split() if min(len(w), len(v)) >= 3)
 
 
 def clause_starts(direction: Direction, segments: Sequence[Sequence[str]], sdcs: Sequence[SDC],
