@@ -102,6 +102,8 @@ remark_openers:
   you should be able to see: see
   you will be able to see: see
   you can see: see
+  you should be facing: see
+  you should be looking at: see
   you should be at: at
   you should be next to: at
   you should be by: at

@@ -90,6 +90,7 @@ class Piece:
     attach: str
     sentence: int
     instead: list["Piece"] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)   # the warnings of reading it as `instead`
 
 
 def read_sdcs(direction: str, vocabulary: Optional[Vocabulary] = None) -> Reading:
@@ -167,10 +168,14 @@ class _Reader:
     def pieces(self, clause: Clause) -> list[Piece]:
         """The pieces of one clause: a remark, or leading constraints, then the SDCs of the rest."""
         remark = self._remark(clause.words)
-        read = self._read_pieces(clause)
         if remark is None:
-            return read
-        return [Piece([], Extras(verifications=[remark]), REMARK, clause.sentence, instead=read)]
+            return self._read_pieces(clause)
+        kept, self.warnings = self.warnings, []
+        try:
+            read = self._read_pieces(clause)
+        finally:
+            notes, self.warnings = self.warnings, kept
+        return [Piece([], Extras(verifications=[remark]), REMARK, clause.sentence, instead=read, notes=notes)]
 
     def _read_pieces(self, clause: Clause) -> list[Piece]:
         words, extras, subordinate = self.clean(clause.words)
@@ -200,7 +205,7 @@ class _Reader:
     def attach(self, pieces: list[Piece]) -> list[SDC]:
         """Join each constraint-only piece to a piece that moves (module docstring); with none
         that moves, they make one SDC of their own."""
-        pieces = _remarks_placed(pieces)
+        pieces = _remarks_placed(pieces, self.warnings)
         moving = [i for i, p in enumerate(pieces) if p.sdcs]
         if not moving:
             if not pieces:
@@ -826,7 +831,7 @@ class _Reader:
         return bool(verb) and (verb[1] > 1 or words[i] in vocab.landmark_stop_verbs)
 
 
-def _remarks_placed(pieces: list[Piece]) -> list[Piece]:
+def _remarks_placed(pieces: list[Piece], warnings: list[str]) -> list[Piece]:
     """Each remark confirms the clause before it when that clause says where it ends (a landmark, a
     distance, a count or a turn); otherwise the remark is what says how far ("go straight ahead.
     You'll pass two offices") and is read as the clause it says."""
@@ -839,6 +844,7 @@ def _remarks_placed(pieces: list[Piece]) -> list[Piece]:
         last = before.sdcs[-1] if before else None
         ends = last is not None and bool(last.landmark or last.distance or last.heading or last.ordinal)
         out.extend([p] if ends else p.instead)
+        warnings.extend([] if ends else p.notes)
     return out
 
 

@@ -87,3 +87,16 @@ def test_a_parenthesis_sets_off_a_constraint_and_the_end_is_described_not_named(
 
 def test_look_at_faces():
     assert parse("Look at the sofa.") == [SDC("face", "towards", "sofa")]
+
+
+def test_a_confirming_remark_warns_of_nothing_and_one_read_as_a_clause_keeps_its_warnings():
+    from language.sdc import read_sdcs
+    confirmed = read_sdcs("Go to the octagon carpet. This is position 6.")
+    assert confirmed.sdcs[0].verifications == [Verification("at", "position 6")] and confirmed.warnings == []
+    unplaced = read_sdcs("That hall has flowered carpet.")
+    assert unplaced.sdcs == [] and any("that hall has flowered carpet" in w for w in unplaced.warnings)
+
+
+def test_being_told_what_is_ahead_after_a_turn_confirms_it():
+    sdcs = parse("Turn left. You should be facing the lamp.")
+    assert sdcs == [SDC("turn left", heading="left", verifications=[Verification("see", "lamp")])]
