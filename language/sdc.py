@@ -442,8 +442,15 @@ class _Reader:
         extras.mode = extras.mode or mode
 
     def _ends(self, words: Tokens) -> Tokens:
-        """"until the hall ends" → "until the end of the hall" (and "when ..." → "at the end of")."""
+        """"until the hall ends" → "until the end of the hall" (and "when ..." → "at the end of");
+        "until you reach the end", with nothing named, is "until it ends": the end of what was
+        gone down ("it" read by `_noun_phrase`)."""
         vocab = self.vocab
+        until = next((k for k, w in enumerate(words[:-2]) if vocab.ends_openers.get(w, ("",))[0] == "until"), None)
+        if until is not None and words[-1] in vocab.end_words and words[-2] in vocab.determiners \
+                and (self.last_followed or any((got := vocab.path_relations.match(words, j)) and
+                                               got[0] in vocab.followed_relations for j in range(until))):
+            return [*words, "of", "it"]
         for k, word in enumerate(words):
             if word not in vocab.end_words:
                 continue

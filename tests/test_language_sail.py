@@ -100,3 +100,13 @@ def test_a_confirming_remark_warns_of_nothing_and_one_read_as_a_clause_keeps_its
 def test_being_told_what_is_ahead_after_a_turn_confirms_it():
     sdcs = parse("Turn left. You should be facing the lamp.")
     assert sdcs == [SDC("turn left", heading="left", verifications=[Verification("see", "lamp")])]
+
+
+@pytest.mark.parametrize("text", ["Go down the pink hallway until you get to the end.",
+                                  "Go down the pink hallway. Keep going until you reach the end."])
+def test_until_the_end_with_nothing_named_ends_what_was_gone_down(text):
+    assert parse(text) == [SDC("go", "down", "pink hallway"), SDC("go", "at the end of", "pink hallway")]
+
+
+def test_until_the_end_of_nothing_gone_down_names_no_landmark():
+    assert parse("go straight until you reach the end") == [SDC("go straight")]
