@@ -280,11 +280,12 @@ class _Reader:
         for m in range(k + 1, len(tokens)):
             if tokens[m] in text_mod.CLAUSE_PUNCTUATION or vocab.separators.match(tokens, m):
                 return None
-            if tokens[m] in ("is", "are"):   # "the lamp is on your right", "the easel is in front of you"
-                if side := vocab.side_phrases.match(tokens, m + 1):
-                    return ["face", *tokens[k:m], *tokens[m + 1:m + 1 + side[1]]], m + 1 + side[1]
-                if ahead := vocab.in_front.match(tokens, m + 1):
-                    return ["face", *tokens[k:m]], m + 1 + ahead[1]
+            if cop := vocab.copulas.match(tokens, m):   # "the lamp is on your right", "... is in front of you"
+                j = m + cop[1]
+                if side := vocab.side_phrases.match(tokens, j):
+                    return ["face", *tokens[k:m], *tokens[j:j + side[1]]], j + side[1]
+                if ahead := vocab.in_front.match(tokens, j):
+                    return ["face", *tokens[k:m]], j + ahead[1]
                 return None
         return None
 
@@ -302,25 +303,24 @@ class _Reader:
                 return self._verified("past" if on_the_way else got[0], said[got[1]:])
         has = next((k for k, w in enumerate(plain) if w in vocab.remark_has), None)
         if has and plain[has - 1] in vocab.region_words:   # "that hall has blue tiles"
-            return self._verified("at", ["the", "hall", "with", *plain[has + 1:]])
+            return self._had(plain[has + 1:])
         subject, j = self._phrase_quietly(plain, 0)
         if subject.label is None:
             return None
         if cop := vocab.remark_copulas.match(plain, j):   # "the lamp should be on your right"
             return self._verified("at", plain[:j] + plain[j + cop[1]:])
-        if subject.label.split()[-1] in vocab.remark_floor_subjects and j < len(plain) and plain[j] in ("is", "are"):
-            floor, end = self._phrase_quietly(plain, j + 1)   # "the floor there is concrete"
+        floor_word = subject.label.split()[-1]
+        if floor_word in vocab.remark_floor_subjects and (cop := vocab.copulas.match(plain, j)):
+            floor, end = self._phrase_quietly(plain, j + cop[1])   # "the floor there is concrete"
             if floor.label is None or end < len(plain):
                 return None
-            head = floor.label.split()[-1]
-            floor_word = subject.label.split()[-1]
-            return Verification("in", floor.label if head in vocab.region_words else f"{floor.label} {floor_word}")
+            named = floor.label.split()[-1] in vocab.region_words
+            return Verification("in", floor.label if named else f"{floor.label} {floor_word}")
         return None
 
     def _verified(self, relation: str, words: Tokens) -> Optional[Verification]:
-        """The verification of `relation` on the noun phrase `words` says, with its side: on a
-        hall "with" something, that thing (its floor, `in`, or a thing on the way, `past`); at a
-        hall or floor, in it. None unless the words are only that."""
+        """The verification of `relation` on the noun phrase `words` says, with its side; of a
+        hall "with" something, what it has (`_had`). None unless the words are only that."""
         vocab = self.vocab
         while cut := (vocab.in_front.match_end(words) or vocab.at_hand.match_end(words)):
             words = words[:-cut[1]]
@@ -328,21 +328,23 @@ class _Reader:
         if np.label is None or np.turn or (np.ordinal is not None and relation == "at"
                                             and np.label.split()[0] not in vocab.count_nouns):
             return None   # "it is the second door": where to go, not a remark
-        side = np.side
         if i < len(words) and words[i] == "with":
-            thing, i = self._phrase_quietly(words, i + 1)
-            if thing.label is None:
-                return None
-            material = thing.label.split()[-1] in vocab.floor_materials
-            relation = "in" if material or kind_of(thing.label, vocab) == "region" else "past"
-            np = thing
-        elif relation == "at" and kind_of(np.label, vocab) == "region" and np.label.split()[-1] != "intersection":
-            relation = "in"
-        if got := self._side_at(words, i):
-            side, i = got[0], i + got[1]
-        if i < len(words):
+            return self._had(words[i + 1:])
+        side = self._side_at(words, i)
+        if i + (side[1] if side else 0) < len(words):
             return None
-        return Verification(relation, np.label, side or np.side)
+        return Verification(relation, np.label, side[0] if side else np.side)
+
+    def _had(self, words: Tokens) -> Optional[Verification]:
+        """What a hall has ("with the fish picture", "has blue tiles"): its floor (`in`) when it is a
+        region or a floor material, else a thing passed on the way (`past`)."""
+        vocab = self.vocab
+        thing, i = self._phrase_quietly(words, 0)
+        side = self._side_at(words, i)
+        if thing.label is None or i + (side[1] if side else 0) < len(words):
+            return None
+        floor = thing.label.split()[-1] in vocab.floor_materials or kind_of(thing.label, vocab) == "region"
+        return Verification("in" if floor else "past", thing.label, side[0] if side else thing.side)
 
     def _phrase_quietly(self, words: Tokens, i: int) -> tuple[NounPhrase, int]:
         """`_noun_phrase` with its warnings dropped, for a reading that may be discarded."""
@@ -351,7 +353,6 @@ class _Reader:
             return self._noun_phrase(words, i)
         finally:
             self.warnings = kept
-
 
     # ------------------------------------------------------------ cleaning a clause
 
@@ -446,7 +447,7 @@ class _Reader:
         "until you reach the end", with nothing named, is "until it ends": the end of what was
         gone down ("it" read by `_noun_phrase`)."""
         vocab = self.vocab
-        until = next((k for k, w in enumerate(words[:-2]) if vocab.ends_openers.get(w, ("",))[0] == "until"), None)
+        until = next((k for k, w in enumerate(words[:-2]) if vocab.ends_openers.get(w, ())[:1] == ("until",)), None)
         if until is not None and words[-1] in vocab.end_words and words[-2] in vocab.determiners \
                 and (self.last_followed or any((got := vocab.path_relations.match(words, j)) and
                                                got[0] in vocab.followed_relations for j in range(until))):
