@@ -13,19 +13,26 @@ of a rejected instance ("behind the cone") no longer holds of it and is dropped.
 The correction is about a place in the world: an instance the robot observes only afterwards
 within `corrections.radius` of that place (a detection that a hypothesis took, or a new one)
 is rejected too, as the observation is folded (`keep_rejecting`).
+
+The new goal is placed on the speaker's side of every wall seen so far (`ThisSide`), and placed
+again when a wall seen later stands between it and where the correction was said: from behind
+a wall the robot cannot see it, and in a closed room never would, so such a hypothesis kept its
+mass for the rest of the run and the policy spent its decisions driving at the wall.
 """
 
 from __future__ import annotations
 
 import dataclasses
+from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
 
 from bridge.messages import OTHER_THAN, Entity, Reject
 
-from .grounding import Context, ground_entity
-from .particles import Particle
+from .footprint import ObservedSpace
+from .grounding import Context, ground_entity, place, speaker_of
+from .particles import HYPOTHESIZED, Particle
 from .relations import RelationModel
 
 OBSERVED_RELATION = "connected"    # an edge the robot's own traversal made (mapper/filter.py), never language
@@ -41,13 +48,25 @@ def fold_reject(particles: list[Particle], reject: Reject, at: tuple[float, floa
     return out
 
 
-def around(ctx: Context) -> Context:
+@dataclass(frozen=True)
+class ThisSide:
+    """Space a correction's new goal is not placed in: what the robot has observed, and what a
+    wall seen so far hides from `origin` (where the correction was said)."""
+
+    space: ObservedSpace
+    origin: tuple[float, float]
+
+    def contains(self, points: np.ndarray, include_regions: bool = False) -> np.ndarray:
+        return self.space.contains(points, include_regions) | self.space.behind_walls(self.origin, points)
+
+
+def around(ctx: Context, speaker: tuple) -> Context:
     """The grounding context with a new goal placed anywhere around the robot (mapper.yaml
-    `corrections.placement`) instead of ahead of it."""
+    `corrections.placement`) instead of ahead of it, on its side of the walls seen (`ThisSide`)."""
     models = {kind: RelationModel(f"rejected {kind}", "view", np.asarray(spec["mean"], dtype=float),
                                   np.asarray(spec["cov"], dtype=float))
               for kind, spec in ctx.config["corrections"]["placement"].items()}
-    return dataclasses.replace(ctx, unanchored=models)
+    return dataclasses.replace(ctx, unanchored=models, space=ThisSide(ctx.space, tuple(speaker[:2])))
 
 
 def rejected_of(particle: Particle) -> set[str]:
@@ -79,7 +98,9 @@ def reject_in(particle: Particle, label: str, at: np.ndarray, ctx: Context) -> f
 def ground_goal(particle: Particle, label: str, kind: str, rejected: set[str], ctx: Context) -> float:
     """Ground the goal among the instances of `label` that are not `rejected`, or a new one (CRP,
     Eq. 5.11), and record it as (goal, rejected, OTHER_THAN) edges; returns the log likelihood."""
-    goal, log_lik = ground_entity(particle, Entity(ref="goal", label=label, kind=kind), around(ctx), frozenset(rejected))
+    speaker, _ = speaker_of(particle)
+    goal, log_lik = ground_entity(particle, Entity(ref="goal", label=label, kind=kind), around(ctx, speaker),
+                                  frozenset(rejected))
     particle.edges = [e for e in particle.edges
                       if not (e[0] in rejected and e[2] != OBSERVED_RELATION) and e[2] != OTHER_THAN]
     particle.edges.extend((goal, r, OTHER_THAN) for r in sorted(rejected) if r in particle.nodes)
@@ -89,11 +110,28 @@ def ground_goal(particle: Particle, label: str, kind: str, rejected: set[str], c
 Rejection = tuple[str, tuple[float, float]]    # (label, map-frame point of the place a correction named)
 
 
+def hidden_goals(particle: Particle, ctx: Context) -> list[str]:
+    """The hypothesized goals of corrections in this particle that a wall seen since now hides
+    from where they were placed."""
+    goals = dict.fromkeys(goal for goal, _, relation in particle.edges if relation == OTHER_THAN)
+    return [g for g in goals
+            if g in particle.nodes and particle.nodes[g].status == HYPOTHESIZED and particle.nodes[g].placement
+            and ctx.space.behind_walls(particle.nodes[g].placement.speaker, particle.mean(g))[0]]
+
+
+def place_again(particle: Particle, goal: str, ctx: Context) -> None:
+    """Sample a hidden goal's place anew around the same pose, on this side of the walls seen."""
+    node = particle.nodes[goal]
+    local = around(ctx, node.placement.speaker)
+    place(particle, node, node.placement, local.unanchored[node.kind], local)
+
+
 def keep_rejecting(particles: list[Particle], rejections: list[Rejection], ctx: Context) -> list[Particle]:
     """After an observation, in each particle: an observed instance nearest a rejected place and
     within `corrections.radius` of it that no correction rejects (yet, or any more: pruning a goal
-    hypothesis drops its edges) is rejected, and the goal grounded again. The particle's weight
-    is left as it is: the correction was weighed when it was folded."""
+    hypothesis drops its edges) is rejected, and the goal grounded again; a goal hypothesis a wall
+    now hides is placed again. The particle's weight is left as it is: the correction was weighed
+    when it was folded, and where it left the goal open was this side of the walls."""
     out = []
     for p in particles:
         q = p
@@ -103,5 +141,8 @@ def keep_rejecting(particles: list[Particle], rejections: list[Rejection], ctx: 
             if target is not None and q.nodes[target].key is not None and target not in rejected_of(q):
                 q = p.copy() if q is p else q
                 reject_in(q, label, point, ctx)
+        for goal in hidden_goals(q, ctx):
+            q = p.copy() if q is p else q
+            place_again(q, goal, ctx)
         out.append(q)
     return out

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from matplotlib.path import Path as Polygon
@@ -65,6 +66,17 @@ class ObservedSpace:
 
     def with_region(self, polygon: np.ndarray) -> "ObservedSpace":
         return ObservedSpace(self.footprints, self.regions + (np.asarray(polygon, dtype=float),))
+
+    @cached_property
+    def walls(self) -> np.ndarray:
+        """Every wall segment seen so far (m, 4), map frame, each once."""
+        seen = [fp.walls for fp in self.footprints if len(fp.walls)]
+        return np.unique(np.round(np.vstack(seen), 3), axis=0) if seen else np.zeros((0, 4))
+
+    def behind_walls(self, origin, points: np.ndarray) -> np.ndarray:
+        """For each point, whether a wall seen so far stands between `origin` and it."""
+        points = np.atleast_2d(np.asarray(points, dtype=float))
+        return _blocked(np.asarray(origin, dtype=float)[:2], points, self.walls)
 
     def contains(self, points: np.ndarray, include_regions: bool = False) -> np.ndarray:
         points = np.atleast_2d(np.asarray(points, dtype=float))
