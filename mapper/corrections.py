@@ -101,6 +101,8 @@ def ground_goal(particle: Particle, label: str, kind: str, rejected: set[str], c
     speaker, _ = speaker_of(particle)
     goal, log_lik = ground_entity(particle, Entity(ref="goal", label=label, kind=kind), around(ctx, speaker),
                                   frozenset(rejected))
+    if hidden(particle, goal, ctx):       # a hypothesis the command placed behind a wall seen since
+        place_again(particle, goal, ctx)
     particle.edges = [e for e in particle.edges
                       if not (e[0] in rejected and e[2] != OBSERVED_RELATION) and e[2] != OTHER_THAN]
     particle.edges.extend((goal, r, OTHER_THAN) for r in sorted(rejected) if r in particle.nodes)
@@ -110,13 +112,17 @@ def ground_goal(particle: Particle, label: str, kind: str, rejected: set[str], c
 Rejection = tuple[str, tuple[float, float]]    # (label, map-frame point of the place a correction named)
 
 
+def hidden(particle: Particle, node_id: str, ctx: Context) -> bool:
+    """Whether a hypothesized node lies behind a wall seen so far from where it was placed."""
+    node = particle.nodes[node_id]
+    return (node.status == HYPOTHESIZED and node.placement is not None
+            and bool(ctx.space.behind_walls(node.placement.speaker, particle.mean(node_id))[0]))
+
+
 def hidden_goals(particle: Particle, ctx: Context) -> list[str]:
-    """The hypothesized goals of corrections in this particle that a wall seen since now hides
-    from where they were placed."""
+    """The hypothesized goals of corrections in this particle that a wall seen hides."""
     goals = dict.fromkeys(goal for goal, _, relation in particle.edges if relation == OTHER_THAN)
-    return [g for g in goals
-            if g in particle.nodes and particle.nodes[g].status == HYPOTHESIZED and particle.nodes[g].placement
-            and ctx.space.behind_walls(particle.nodes[g].placement.speaker, particle.mean(g))[0]]
+    return [g for g in goals if g in particle.nodes and hidden(particle, g, ctx)]
 
 
 def place_again(particle: Particle, goal: str, ctx: Context) -> None:

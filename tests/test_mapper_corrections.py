@@ -170,3 +170,44 @@ def test_a_particle_whose_goal_was_pruned_rejects_again_and_holds_another_goal()
         goals = {e[0] for e in p.edges if e[2] == OTHER_THAN}
         assert len(goals) == 1 and p.nodes[goals.pop()].label == "hydrant"
         assert {e[1] for e in p.edges if e[2] == OTHER_THAN} == {observed_hydrant_at(p, 4.0, 2.0)}
+
+
+def correction_goals(mapper) -> list:
+    """Each particle's hypothesized goal left open by a correction, as a map-frame point."""
+    return [p.mean(g) for p in mapper.particles for g in {e[0] for e in p.edges if e[2] == OTHER_THAN}
+            if p.nodes[g].key is None]
+
+
+WALL_AT_X = 5.0      # a wall across the room beyond the hydrants, seen from the start
+
+
+def test_the_goal_a_correction_leaves_open_is_not_placed_behind_a_wall_seen():
+    mapper = Mapper({"particles": 30}, seed=6)
+    robot = ScriptedRobot(OBJECTS[:1], sensor_range=8.0)
+    obs = robot.move((0.0, 0.0, 0.0))
+    obs.places = PLACES
+    mapper.fold_observation(obs)
+    mapper.fold_annotations(COMMAND)
+    ahead = robot.move((1.5, 0.0, 0.0))                             # a new keyframe: its footprint counts
+    ahead.occluders = [(WALL_AT_X - 1.5, -20.0, WALL_AT_X - 1.5, 20.0)]
+    mapper.fold_observation(ahead)
+    mapper.fold_annotations(Annotations(command_id="c1", seq=1, reject=Reject("hydrant", "left")))
+    goals = correction_goals(mapper)
+    assert len(goals) == 30
+    assert all(x < WALL_AT_X for x, _ in goals)
+
+
+def test_a_goal_that_a_wall_seen_later_hides_is_placed_again_on_this_side():
+    mapper = Mapper({"particles": 40}, seed=7)
+    robot = ScriptedRobot(OBJECTS[:1], sensor_range=8.0)
+    obs = robot.move((0.0, 0.0, 0.0))
+    obs.places = PLACES
+    mapper.fold_observation(obs)
+    mapper.fold_annotations(COMMAND)
+    mapper.fold_annotations(Annotations(command_id="c1", seq=1, reject=Reject("hydrant", "left")))
+    assert any(y > 3.0 for _, y in correction_goals(mapper))       # some goals lie where the wall will be seen
+    later = robot.move((0.0, 0.0, math.pi / 2))                     # facing the wall 3 m to the left
+    later.occluders = [(3.0, 20.0, 3.0, -20.0)]                    # robot frame: y = 3 m in the map
+    mapper.fold_observation(later)
+    goals = correction_goals(mapper)
+    assert goals and all(y < 3.0 for _, y in goals)
