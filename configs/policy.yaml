@@ -42,3 +42,12 @@ questions:                # asking when the words do not decide what a clause's 
   near_m: 3.0             # m; a landmark this near an option describes it ("the one near the cone")
   answer_match: 0.5       # share of an answer's telling words an option must hold to be the one picked
   wait_s: 20.0            # s the policy peer waits for an answer before carrying on with its best guess
+across:                   # going back across clauses when a later one cannot be grounded from the earlier stop (policy/across.py)
+  reopen: true            # false: a stop that ends a clause is final (the thesis' policy)
+  min_decisions: 2        # decisions of the later clause before the earlier stop may be reopened
+  reach_m: 5.0            # m; the later clause's landmark counts as found from the stop within this distance
+  max_reach_mass: 0.2     # reopen when the particle mass of maps with it within reach is below this
+  min_share: 0.25         # ... and the earlier clause's landmark has another observed alternative with this much mass
+  ended_at_m: 2.0         # m; the earlier clause's alternatives this near where it stopped are the one it stopped at
+  same_object_m: 1.0      # m; observed nodes of different particles this close are one object
+  label_match: 0.7        # language.relatedness from which a node's label is the clause's landmark

@@ -103,6 +103,12 @@ class Policy:
         self.history.reset()
         self.looks.reset()
 
+    def reopen(self, command_id: Optional[str], sdc_index: int) -> None:
+        """Clause `sdc_index` is followed again (policy/across.py): it keeps its start, the clauses
+        after it start anew from its next stop."""
+        self._starts = {k: v for k, v in self._starts.items() if k[0] == command_id and k[1] <= sdc_index}
+        self._last = None
+
     def prepare(self, parse: Parse, distribution: Optional[MapDistribution] = None) -> None:
         """Compute the words' similarity to every label in sight ahead of the first decision: the
         parse's own entities and the labels on the map. The policy peer calls it when a parse

@@ -279,25 +279,30 @@ class Dialogue:
         grounded = self.grounded.get(sdc_index)
         if grounded is None:
             return distribution
-        matches = self.matcher(grounded.label)
-        radius = float(self.config["same_object_m"])
-        chosen = None if grounded.chosen.at is None else np.asarray(grounded.chosen.at)
-        away = [np.asarray(o.at) for o in grounded.ruled_out if o.at is not None]
+        return conditioned(distribution, grounded, self.matcher(grounded.label), float(self.config["same_object_m"]))
 
-        def near(node: MapNode, points) -> bool:
-            return any(float(np.hypot(*(np.asarray(node.mean) - a))) <= radius for a in points)
 
-        def kept(node: MapNode) -> bool:
-            if node.kind != "object" or not matches(node.label):
-                return True
-            if chosen is not None:
-                return node.status == "observed" and near(node, [chosen])
-            return node.status == "hypothesized" or not near(node, away)
+def conditioned(distribution: MapDistribution, grounded: Grounded, matches: Callable[[str], bool],
+                radius: float) -> MapDistribution:
+    """The distribution with the clause's landmark grounded as `grounded` says (`Dialogue.view`);
+    nodes within `radius` of an option's point are that option."""
+    chosen = None if grounded.chosen.at is None else np.asarray(grounded.chosen.at)
+    away = [np.asarray(o.at) for o in grounded.ruled_out if o.at is not None]
 
-        particles = [dataclasses.replace(p, nodes=[n for n in p.nodes if kept(n)]) for p in distribution.particles]
-        if chosen is None:
-            particles = beyond_frontier(particles, distribution, grounded.label, matches)
-        return dataclasses.replace(distribution, particles=particles)
+    def near(node: MapNode, points) -> bool:
+        return any(float(np.hypot(*(np.asarray(node.mean) - a))) <= radius for a in points)
+
+    def kept(node: MapNode) -> bool:
+        if node.kind != "object" or not matches(node.label):
+            return True
+        if chosen is not None:
+            return node.status == "observed" and near(node, [chosen])
+        return node.status == "hypothesized" or not near(node, away)
+
+    particles = [dataclasses.replace(p, nodes=[n for n in p.nodes if kept(n)]) for p in distribution.particles]
+    if chosen is None:
+        particles = beyond_frontier(particles, distribution, grounded.label, matches)
+    return dataclasses.replace(distribution, particles=particles)
 
 
 def beyond_frontier(particles: list, distribution: MapDistribution, label: str, matches: Callable[[str], bool]) -> list:

@@ -8,7 +8,7 @@ from pathlib import Path
 from bridge.config import config_path, load_yaml
 
 CONFIG_PATH = config_path("policy.yaml")
-SECTIONS = ("features", "learning", "episode", "peer", "confirmation", "questions")
+SECTIONS = ("features", "learning", "episode", "peer", "confirmation", "questions", "across")
 
 
 @lru_cache(maxsize=None)

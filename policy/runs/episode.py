@@ -26,6 +26,7 @@ from language.utterance import Running, read_utterance
 from mapper import Mapper
 
 from .. import utterances
+from ..across import Across
 from ..costmaps.clauses import ConstrainedClauses
 from ..decision import Decision, Policy
 from ..questions import Dialogue
@@ -52,7 +53,7 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
                 parse: Optional[Parse] = None, sdc_range: Optional[tuple[int, int]] = None,
                 observer: Optional[Observer] = None, clauses: Optional[ConstrainedClauses] = None,
                 dialogue: Optional[Dialogue] = None, oracle: Optional[Oracle] = None,
-                speaker: Optional[Speaker] = None) -> Run:
+                speaker: Optional[Speaker] = None, across: Optional[Across] = None) -> Run:
     """Follow `text` through `world` from its start pose; see the module docstring.
 
     `parse` skips the language step (training reuses one parse per direction); `sdc_range`
@@ -65,6 +66,9 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     at once in place of the wire's wait, or nobody does when it is None or returns None.
     `speaker` hears of every action before it runs and may say something that adds to the
     command (language/utterance.py): folded into the same distribution, then decided again.
+    `across` may reopen an earlier clause when a later one cannot be grounded from its stop
+    (policy/across.py; default: per configs/policy.yaml, except in a run an `observer` steers or
+    that follows an `sdc_range`, whose clauses are each the expert's).
     The run is unscored: `record.score_against` relates it to the goal its caller means.
     Steps keep their distribution at the first, each stop and the last decision.
     """
@@ -78,6 +82,10 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
     clauses.reset()
     if dialogue is not None:
         dialogue.reset(command_id)
+    if across is None and observer is None and sdc_range is None:
+        across = Across()
+    if across is not None:
+        across.reset(command_id)
     mapper = Mapper(mapper_config, seed=seed)
     mapper.config["language_prior"] = bool(language_prior)   # without it annotations only set command_id
     robot = SimRobot(world, seed=seed, noise=noise, known_map=known_map)
@@ -101,6 +109,13 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
         if distribution.places.visited is None:
             run.rejected.append("the mapper has no current place to decide from")
             break
+        if across is not None:
+            reopened = across.consider(parse, k, distribution)
+            if reopened is not None:
+                run.reopened.append(reopened)
+                policy.reopen(command_id, reopened.sdc_index)
+                k = reopened.sdc_index
+            distribution = across.view(distribution, k)
         if dialogue is not None:
             distribution = consult(dialogue, parse, k, distribution, oracle, run)
         if clauses.handles(parse.sdcs[k]):
@@ -132,6 +147,8 @@ def run_episode(world, text: str, policy: Policy, mapper_config=None, seed: int 
         keep = not steps or action.kind == "stop"
         steps.append(Step(action, distribution if keep else None, tuple(robot.pose)))
         if action.kind == "stop":
+            if across is not None and k + 1 < last:
+                across.stopped(k, distribution)
             k += 1
             if action.final_heading is None:
                 continue                        # a stop that turns in place still reports what it sees

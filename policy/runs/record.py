@@ -61,6 +61,7 @@ class Run:
     questions: list = field(default_factory=list)   # the policy's questions (langmap.question/1), in order
     answers: list = field(default_factory=list)     # the option each one's answer picked (label), None unanswered
     utterances: list[str] = field(default_factory=list)   # what was said after the command, in order
+    reopened: list = field(default_factory=list)    # earlier clauses gone back to (policy/across.py), in order
 
     @property
     def decisions(self) -> int:
