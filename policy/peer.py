@@ -5,7 +5,8 @@ thread runs the loop: on a parse, wait for a distribution carrying its command i
 put the action; after a move wait for the robot's `action_done` and a distribution that
 has folded that observation; a stop advances the SDC, a stop on the last one is "arrived".
 A new command preempts the current one; an addition or a correction to it keeps its history
-(policy/utterances.py). A silent mapper is asked through its queryable; if that fails too, a "waiting" status, not a crash.
+(policy/utterances.py). A later clause that cannot be grounded from the earlier stop may send the
+loop back to the earlier clause (policy/across.py, a `reopened` status). A silent mapper is asked through its queryable; if that fails too, a "waiting" status, not a crash.
 A command never hangs silently (docs/reliability.md): it ends `gave_up`, saying why, when the robot
 starts again mid-command (its observations restart at seq 0) or when a peer stays silent for
 `give_up_after` seconds.
@@ -26,6 +27,7 @@ from bridge.schema import MAX_INT, WireError
 from bridge.session import Peer, StopSignal
 
 from . import utterances
+from .across import Across
 from .costmaps.clauses import ConstrainedClauses
 from .decision import Policy
 from .questions import Dialogue
@@ -45,6 +47,7 @@ class PolicyPeer:
         self.max_steps = int(max_steps or settings("episode")["max_steps"])
         self.clauses = ConstrainedClauses()        # clauses with a mode or path constraints (thesis Ch. 8)
         self.dialogue = dialogue                   # None: the policy never asks (policy/questions.py)
+        self.across = Across()                     # an earlier clause reopened when a later one cannot be grounded
         self.events: queue.Queue = queue.Queue()
         self.parse: Optional[Parse] = None
         self.arrived: Optional[tuple[Parse, int]] = None   # the command last arrived in, and its SDC
@@ -130,6 +133,7 @@ class PolicyPeer:
             self.clauses.reset()
             if self.dialogue is not None:
                 self.dialogue.reset(message.command_id)
+            self.across.reset(message.command_id)
             try:
                 self.policy.prepare(message, self.latest)
             except ValueError as exc:
@@ -203,6 +207,14 @@ class PolicyPeer:
                               annotation_seq=d.annotation_seq, said="back")
                 self._wait("action_done")
                 return
+        reopened = self.across.consider(parse, self.sdc, d)
+        if reopened is not None:
+            self.peer.status("reopened", command_id=parse.command_id, sdc=reopened.sdc_index + 1, of=len(parse.sdcs),
+                             left=list(reopened.left), to=list(reopened.to), reach=reopened.reach,
+                             share=reopened.share)
+            self.policy.reopen(parse.command_id, reopened.sdc_index)
+            self.sdc = reopened.sdc_index
+        d = self.across.view(d, self.sdc)
         sdc = parse.sdcs[self.sdc]
         if self.dialogue is not None:
             question = self.dialogue.consider(parse, self.sdc, d)
@@ -229,6 +241,7 @@ class PolicyPeer:
         if action.kind != "stop":
             self._wait("action_done")
         elif self.sdc + 1 < len(parse.sdcs):
+            self.across.stopped(self.sdc, d)
             self.sdc += 1                               # contracts.md step 4: on to the next SDC at once
         else:
             self._finish("arrived")

@@ -2,16 +2,21 @@
 is reopened when the next clause's hydrant cannot be grounded from there (policy/across.py)."""
 
 import math
+import queue
 
 import pytest
 
+from bridge import keys
 from bridge.config import config_path
+from bridge.messages import Command, Status
+from bridge.session import Peer
 from bridge.sim import detector
 from bridge.sim.config import load_config as sim_config
 from bridge.sim.world import load_world
 from policy.across import Across
 from policy.decision import Policy
 from policy.runs.episode import run_episode
+from policy.runs.follow import COMPONENTS, local_peers, wait_alive, wait_for_reader
 from policy.runs.record import reached, score_against
 
 WRONG_CONE = (5.0, 3.0)        # the south cone: the hydrant is in the north room, out of its sight
@@ -80,3 +85,33 @@ def test_no_stop_is_reopened_before_the_next_clause_has_looked(world, policy):
     first_stop = next(i for i, s in enumerate(run.steps) if s.action.kind == "stop")
     looked = next(i for i, s in enumerate(run.steps[first_stop + 1:]) if s.action.sdc_index == 0)
     assert looked == int(Across().config["min_decisions"])
+
+
+ON_ITS_OWN = 1      # a seed whose policy stops at the south cone by itself, and without reopening never arrives
+
+
+def test_on_its_own_the_policy_reopens_a_wrong_stop_and_arrives(world, policy):
+    config = {"detector": detector.characterization(world, sim_config())}
+    run = score_against(run_episode(world, world.command, policy, config, seed=ON_ITS_OWN), world)
+    assert [r.sdc_index for r in run.reopened] == [0] and reached(run)
+
+
+def test_over_the_wire_the_policy_says_reopened_and_arrives(world):
+    config = {"detector": detector.characterization(world, sim_config())}
+    with local_peers(world, seed=ON_ITS_OWN, max_steps=40, mapper_config=config) as (endpoint, sim):
+        with Peer("user", connect=[endpoint]) as peer:
+            events = queue.Queue()
+            peer.subscribe(keys.status(peer.robot), lambda k, p: events.put(Status.from_json(p)))
+            wait_alive(peer, COMPONENTS, 20.0)
+            wait_for_reader(peer, keys.command(peer.robot), 20.0)
+            peer.put(keys.command(peer.robot), Command(text=world.command, id="across-1"))
+            seen = []
+            while not seen or seen[-1].event not in ("arrived", "gave_up"):
+                event = events.get(timeout=120.0)
+                if event.component == "policy":
+                    seen.append(event)
+    reopened = [s for s in seen if s.event == "reopened"]
+    assert len(reopened) == 1 and reopened[0].detail["sdc"] == 1 and reopened[0].detail["command_id"] == "across-1"
+    assert seen[-1].event == "arrived"
+    goal = world.goal
+    assert math.dist(sim.robot.pose[:2], (goal.x, goal.y)) <= 1.5
