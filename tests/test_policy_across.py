@@ -15,6 +15,7 @@ from bridge.sim.config import load_config as sim_config
 from bridge.sim.world import load_world
 from policy.across import Across
 from policy.decision import Policy
+from policy.experiments.across import CONDITIONS, across_rows, format_rows
 from policy.runs.episode import run_episode
 from policy.runs.follow import COMPONENTS, local_peers, wait_alive, wait_for_reader
 from policy.runs.record import reached, score_against
@@ -115,3 +116,13 @@ def test_over_the_wire_the_policy_says_reopened_and_arrives(world):
     assert seen[-1].event == "arrived"
     goal = world.goal
     assert math.dist(sim.robot.pose[:2], (goal.x, goal.y)) <= 1.5
+
+
+def test_the_bench_rows_put_each_seed_both_ways_and_count_the_reopened_ones():
+    rows = across_rows(2, seed=0)                  # seed 1 reopens (ON_ITS_OWN), seed 0 does not
+    assert [r["condition"] for r in rows] == list(CONDITIONS)
+    final, reopening = rows
+    assert final["all"]["runs"] == reopening["all"]["runs"] == 2
+    assert final["reopened"]["runs"] == reopening["reopened"]["runs"] == 1
+    assert final["reopened"]["success"] == 0.0 and reopening["reopened"]["success"] == 100.0
+    assert "reopening" in format_rows(rows)

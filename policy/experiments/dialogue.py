@@ -6,7 +6,8 @@ and with the policy asking and nobody answering (it carries on with its best gue
 hydrant" in 2H1C is ambiguous; "behind the cone" in 1H1C and 1H2C is not, and should not make it
 ask. The trials are Table 7.4's (policy/experiments/table7.py), scored by `record.reached`.
 A second table (policy/experiments/corrections.py) corrects a wrong first heading once mid-run,
-beside no correction and a restart with the corrected command.
+beside no correction and a restart with the corrected command; a third (policy/experiments/
+across.py) goes back across clauses on the two-cones world, beside the same runs with final stops.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from bridge.sim import detector
 from ..learning import rollouts
 from ..learning.progress import wanted
 from ..runs.record import SUCCESS_RADIUS_M, Run
-from . import corrections
+from . import across, corrections
 from .table7 import (ENVIRONMENTS, _pct, _pm, add_trial_arguments, crash_notes, hydrant_trials, refused, run_groups,
                      summarize)
 
@@ -39,6 +40,8 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--json", action="store_true", help="print the results as one JSON object")
     parser.add_argument("--no-corrections", dest="corrections", action="store_false",
                         help="skip the table of a wrong heading corrected once mid-run")
+    parser.add_argument("--no-across", dest="across", action="store_false",
+                        help="skip the table of going back across clauses (the two-cones world)")
     detector.add_arguments(parser)
 
 
@@ -97,7 +100,8 @@ def run(args) -> int:
     started = time.monotonic()
     rows = dialogue_rows(args)
     corrected = corrections.correction_rows(args.runs, args.seed, args.jobs) if args.corrections else None
-    result = {"rows": rows, "corrections": corrected, "runs": args.runs, "seed": args.seed,
+    went_back = across.across_rows(args.runs, args.seed) if args.across else None
+    result = {"rows": rows, "corrections": corrected, "across": went_back, "runs": args.runs, "seed": args.seed,
               "wall_time_s": round(time.monotonic() - started, 1)}
     if args.json:
         print(json.dumps(result))
@@ -107,5 +111,8 @@ def run(args) -> int:
             print()
             print(corrections.describe(corrected, args.runs))
             print(corrections.format_rows(corrected))
+        if went_back is not None:
+            print()
+            print(across.format_rows(went_back))
         print(f"wall time {result['wall_time_s']:.0f} s")
     return 0
