@@ -34,6 +34,7 @@ class Ended:
     sdc_index: int
     at: np.ndarray
     decisions: int = 0
+    seen_seq: Optional[int] = None      # the observation the last decision counted was made on
 
 
 @dataclass(frozen=True)
@@ -90,11 +91,12 @@ class Across:
 
     def consider(self, parse: Parse, sdc_index: int, distribution: MapDistribution) -> Optional[Reopened]:
         """Before a decision on clause `sdc_index`: the earlier clause reopened (its grounding kept
-        for `view`), or None to go on with this one. Counts the decision."""
+        for `view`), or None to go on with this one. Counts the decision, once per observation."""
         ended = self.ended.get(sdc_index - 1)
         if ended is None or not self.config["reopen"]:
             return None
-        ended.decisions += 1
+        if distribution.observation_seq != ended.seen_seq:     # deciding the same state again is no new look
+            ended.decisions, ended.seen_seq = ended.decisions + 1, distribution.observation_seq
         later, earlier = parse.sdcs[sdc_index], parse.sdcs[ended.sdc_index]
         c = self.config
         if later.landmark is None or earlier.landmark is None or ended.decisions <= int(c["min_decisions"]):

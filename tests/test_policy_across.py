@@ -8,7 +8,8 @@ import pytest
 
 from bridge import keys
 from bridge.config import config_path
-from bridge.messages import Command, Status
+from bridge.messages import (SDC, Annotations, Command, MapDistribution, MapNode, Parse, Particle, PlaceNode, Places,
+                             RobotEstimate, Status)
 from bridge.session import Peer
 from bridge.sim import detector
 from bridge.sim.config import load_config as sim_config
@@ -126,3 +127,55 @@ def test_the_bench_rows_put_each_seed_both_ways_and_count_the_reopened_ones():
     assert final["reopened"]["runs"] == reopening["reopened"]["runs"] == 1
     assert final["reopened"]["success"] == 0.0 and reopening["reopened"]["success"] == 100.0
     assert "reopening" in format_rows(rows)
+
+
+# a hand-built belief: two cones, the robot stopped at the one at (4, -2); a hydrant seen, or not
+TWO_CLAUSES = Parse(command_id="c1", text="go to the cone, then go to the hydrant",
+                    sdcs=[SDC(verb="go", relation="to", landmark="cone"), SDC(verb="go", relation="to", landmark="hydrant")],
+                    annotations=Annotations(command_id="c1"))
+COV = ((0.01, 0.0), (0.0, 0.01))
+
+
+def stopped_belief(seq: int, hydrant=None, mass_on_other: float = 0.5) -> MapDistribution:
+    cones = [MapNode("L1", "object", "cone", "observed", (4.0, -2.0), COV),
+             MapNode("L2", "object", "cone", "observed", (4.0, 2.0), COV)]
+    extra = [hydrant] if hydrant is not None else []
+    places = Places("p0", [PlaceNode("p0", 4.0, -2.0)], [])
+    return MapDistribution(seq=seq, observation_seq=seq, stamp=0.0, ess=2.0, robot=RobotEstimate(4.0, -2.0, 0.0),
+                           places=places, command_id="c1",
+                           particles=[Particle(1.0 - mass_on_other, cones[:1] + extra),
+                                      Particle(mass_on_other, cones + extra)])
+
+
+def looked(across: Across, hydrant=None, decisions: int = 3, mass_on_other: float = 0.5):
+    across.stopped(0, stopped_belief(0, hydrant, mass_on_other))
+    out = None
+    for seq in range(decisions):
+        out = across.consider(TWO_CLAUSES, 1, stopped_belief(seq, hydrant, mass_on_other))
+    return out
+
+
+def test_the_trigger_reopens_at_the_other_cone_once_the_clause_has_looked():
+    across = Across()
+    reopened = looked(across)
+    assert reopened is not None and reopened.sdc_index == 0 and reopened.to == (4.0, 2.0) and reopened.reach == 0.0
+    view = across.view(stopped_belief(3), 0)
+    assert {n.id for p in view.particles for n in p.nodes if n.label == "cone"} == {"L2"}   # the other cone alone
+    assert across.consider(TWO_CLAUSES, 1, stopped_belief(4)) is None       # at most once
+
+
+def test_the_trigger_waits_for_new_looks_not_repeated_decisions():
+    across = Across()
+    across.stopped(0, stopped_belief(0))
+    for _ in range(5):                                           # the same state decided again and again
+        assert across.consider(TWO_CLAUSES, 1, stopped_belief(0)) is None
+
+
+@pytest.mark.parametrize("hydrant, mass_on_other", [
+    (MapNode("L3", "object", "hydrant", "observed", (9.0, 9.0), COV), 0.5),      # seen, however far: go on to it
+    (MapNode("h0", "object", "hydrant", "hypothesized", (5.0, -4.0), COV), 0.5),  # still expected near the stop
+    (None, 0.1),                                                                   # the other cone holds little mass
+])
+def test_the_trigger_keeps_the_stop_when_the_clause_can_still_be_grounded_or_nothing_else_could_end_it(
+        hydrant, mass_on_other):
+    assert looked(Across(), hydrant, mass_on_other=mass_on_other) is None
