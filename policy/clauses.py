@@ -24,7 +24,7 @@ from bridge.messages import SDC, MapDistribution
 
 from .actions import Candidate, PlaceGraph
 from .belief import grouped_moments, moment_layout
-from .distance import DISTANCE_FEATURES, distance_features, path_counts
+from .distance import DISTANCE_FEATURES, EXTENT_FEATURES, counted, distance_features, exits, extent_features, path_counts
 from .features import KIND_CODE, Featurizer, SdcStart
 from .passing import ORDINAL_FEATURES, SIDE_FEATURES, SIDE_SIGN, along, ordinal_features, passed, side_features
 from .path_constraints import CONSTRAINT_FEATURES, ConstraintFeatures
@@ -36,7 +36,7 @@ BELIEF_FEATURES = ORDINAL_FEATURES + SIDE_FEATURES + CONSTRAINT_FEATURES      # 
 OVERLAP_COMBINED = ("closeness", "ends_near", "through", "stop*near_all_observed")
 WORD_FEATURES = ("sim_words:landmark", "sim_words:nav_landmark",
                  *(f"m1:{g}*sim_words:landmark" for g in OVERLAP_COMBINED))
-PATH_FEATURES = ("ordinal:deficit_explore", *DISTANCE_FEATURES, *HEADING_FEATURES, *WORD_FEATURES)
+PATH_FEATURES = ("ordinal:deficit_explore", *DISTANCE_FEATURES, *HEADING_FEATURES, *WORD_FEATURES, *EXTENT_FEATURES)
 
 
 def clause_layout(k: int) -> list[str]:
@@ -58,9 +58,11 @@ class ClauseFeaturizer:
         self._combined_columns: dict[int, list[int]] = {}        # K → the columns of F that OVERLAP_COMBINED names
 
     def __call__(self, candidates: Sequence[Candidate], distribution: MapDistribution, graph: PlaceGraph, sdc: SDC,
-                 start: SdcStart, k: int, F: np.ndarray, headings: Sequence[Optional[float]]) -> np.ndarray:
+                 start: SdcStart, k: int, F: np.ndarray, headings: Sequence[Optional[float]],
+                 following: Optional[SDC] = None) -> np.ndarray:
         """`F` is the belief-space block of the same actions (`moment_layout(feature_layout(...), k)`),
-        `headings` each action's turn in place (policy/turning.py)."""
+        `headings` each action's turn in place (policy/turning.py), `following` the command's next
+        clause (None for the last)."""
         robot = distribution.places.visited
         if start.place not in graph.index:
             start = SdcStart(robot, start.heading)
@@ -108,15 +110,19 @@ class ClauseFeaturizer:
         explore = np.array([KIND_CODE[c.kind] == KIND_CODE["explore"] for c in candidates])
         out[:, col] = belief[0, BELIEF_FEATURES.index("ordinal:deficit"), slot, end_of] * explore
         col += 1
-        if sdc.distance is not None:
+        ways = exits(tree, graph.matrix, graph.xy)
+        amount = counted(sdc, following)
+        if amount is not None:
             degree = np.asarray((graph.matrix > 0).sum(axis=1)).reshape(-1)
-            counts = path_counts(tree, degree, graph.frontier)
+            counts = path_counts(tree, degree, graph.frontier, ways)
             out[:, col:col + len(DISTANCE_FEATURES)] = distance_features(
-                sdc.distance, tree, at, counts, self.featurizer.near, doors)[end_of]
+                *amount, tree, at, counts, self.featurizer.near, doors)[end_of]
         col += len(DISTANCE_FEATURES)
         out[:, col:col + len(HEADING_FEATURES)] = heading_features(candidates, sdc, tree.net_turn[at][end_of], headings)
         col += len(HEADING_FEATURES)
-        out[:, col:] = self._word_columns(candidates, labels, slot, sdc, F, k)
+        out[:, col:col + len(WORD_FEATURES)] = self._word_columns(candidates, labels, slot, sdc, F, k)
+        col += len(WORD_FEATURES)
+        out[:, col:] = extent_features(tree, at, ways, graph.frontier, following)[end_of]
         return out
 
     def _word_columns(self, candidates, labels, slot, sdc: SDC, F: np.ndarray, k: int) -> np.ndarray:

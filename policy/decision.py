@@ -160,7 +160,8 @@ class Policy:
         F = np.hstack([F, self.history.features(candidates, graph, distribution.places.visited,
                                                 float(self.config["length_scale"])),
                        unconfirmed_stops(candidates, F, self._confirmed, sdc),
-                       self.clauses(candidates, distribution, graph, sdc, start, self.model.moments, F, headings)])
+                       self.clauses(candidates, distribution, graph, sdc, start, self.model.moments, F, headings,
+                                    sdcs[sdc_index + 1] if sdc_index + 1 < len(sdcs) else None)])
         t2 = time.perf_counter()
         blocks = self.model.active_blocks(sdc)
         costs = self.model.costs(F, blocks)
