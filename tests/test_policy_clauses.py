@@ -15,6 +15,7 @@ from bridge.messages import (SDC, Distance, MapNode, Particle, PathConstraint, P
 from policy.actions import PlaceGraph, enumerate_actions
 from policy.clauses import clause_layout
 from policy.decision import Policy
+from policy.distance import counted
 from policy.features import Featurizer, SdcStart, Similarity
 from policy.geometry import PathTree, wrap
 from policy.model import DEFAULT_MODEL, Model, ModelError
@@ -174,7 +175,8 @@ def branching_corridor():
     (Distance(3, "m"), "p3", (0.0, 0.0, 1.0, 0.0)),
     (Distance(3, "m"), "p5", (0.0, 2 / 3, math.exp(-2 / 1.5), 0.0)),
     (Distance(2, "intersection"), "p4", (0.0, 0.0, 1.0, 1.0)),
-    (Distance(2, "intersection"), "p3", (0.5, 0.0, math.exp(-2), 0.0)),
+    (Distance(2, "intersection"), "p3", (0.25, 0.0, math.exp(-1), 0.0)),   # past the first: 1.5 counted
+    (Distance(1, "intersection"), "p3", (0.0, 0.5, math.exp(-1), 0.0)),    # past the first, not at it
     (Distance(1, "segment"), "p2", (0.0, 0.0, 1.0, 1.0)),
     (Distance(1, "segment"), "p3", (0.0, 0.0, 1.0, 0.0)),      # one segment done, partway down the next
     (Distance(2, "block"), "p4", (0.0, 0.0, 1.0, 1.0)),
@@ -203,6 +205,71 @@ def test_a_weight_on_the_distance_match_makes_the_policy_go_the_commanded_length
         _, decision = evaluate(model, branching_corridor(), SDC(verb="go", distance=distance))
         chosen = decision.candidates[decision.chosen]
         assert chosen.target == target, distance
+
+
+@pytest.mark.parametrize("sdc, following, expected", [
+    (SDC(verb="turn left", ordinal=2, heading="left"), None, (2.0, "opening:left")),
+    (SDC(verb="turn right", landmark="hallway", ordinal=1, heading="right"), None, (1.0, "opening:right")),
+    (SDC(verb="go", landmark="corridor", ordinal=3, side="left"), None, (3.0, "opening:left")),
+    (SDC(verb="go", landmark="intersection", ordinal=2), SDC(verb="turn left", heading="left"), (2.0, "intersection")),
+    (SDC(verb="go", landmark="opening", ordinal=1), SDC(verb="turn right", heading="right"), (1.0, "opening:right")),
+    (SDC(verb="go", landmark="opening", ordinal=1), None, (1.0, "intersection")),
+    (SDC(verb="go", landmark="door", ordinal=2, side="left"), None, None),     # doors: counted on the map
+    (SDC(verb="turn left", heading="left"), None, None),
+    (SDC(verb="go", distance=Distance(5, "m"), ordinal=2, heading="left"), None, (5.0, "m")),
+])
+def test_an_ordinal_over_junctions_is_counted_like_a_distance(sdc, following, expected):
+    assert counted(sdc, following) == expected
+
+
+@pytest.mark.parametrize("target, expected", [
+    # short, long, match: p2 and p4 have a corridor on the left of a robot going +x
+    ("p1", (0.75, 0.0, math.exp(-3))), ("p2", (0.5, 0.0, math.exp(-2))), ("p3", (0.25, 0.0, math.exp(-1))),
+    ("p4", (0.0, 0.0, 1.0)), ("p5", (0.0, 0.25, math.exp(-1))),
+])
+def test_the_second_left_counts_the_openings_on_the_left(target, expected):
+    model = Model(EXACT.names)
+    _, decision = evaluate(model, branching_corridor(), SDC(verb="turn left", ordinal=2, heading="left"))
+    got = [column(decision, model, f"distance:{n}", target, landmark=None) for n in ("short", "long", "match")]
+    np.testing.assert_allclose(got, expected, atol=1e-12)
+
+
+def test_no_opening_on_the_right_is_counted_where_the_corridors_leave_on_the_left():
+    model = Model(EXACT.names)
+    _, decision = evaluate(model, branching_corridor(), SDC(verb="turn right", ordinal=1, heading="right"))
+    for target in ("p2", "p4", "p6"):
+        assert column(decision, model, "distance:short", target, landmark=None) == pytest.approx(0.5)
+
+
+def test_a_weight_on_the_count_match_stops_at_the_commanded_opening():
+    model = model_with(EXACT, distance__match=-2.0, m1__stop=1.0)
+    for sdcs, target in (([SDC(verb="turn left", ordinal=1, heading="left")], "p2"),
+                         ([SDC(verb="turn left", ordinal=2, heading="left")], "p4"),
+                         ([SDC(verb="go", landmark="opening", ordinal=2), SDC(verb="turn left", heading="left")], "p4")):
+        _, decision = evaluate(model, branching_corridor(), sdcs[0], sdcs=sdcs)
+        assert decision.candidates[decision.chosen].target == target, sdcs
+
+
+def test_extent_features_say_where_the_hall_ends_and_where_the_next_clause_can_turn():
+    model = Model(EXACT.names)
+    sdcs = [SDC(verb="go", relation="down", landmark="hall"), SDC(verb="turn left", heading="left")]
+    _, decision = evaluate(model, branching_corridor(), sdcs[0], sdcs=sdcs)
+    no_way_on = {t: column(decision, model, "extent:no_way_on", t, landmark=None) for t in ("p3", "p6", "q2")}
+    assert no_way_on == {"p3": 0.0, "p6": 1.0, "q2": 1.0}         # q2: the branch's dead end, reached going +y
+    turns = {t: column(decision, model, "extent:next_turn_opening", t, landmark=None) for t in ("p2", "p3", "p4")}
+    assert turns == {"p2": 1.0, "p3": 0.0, "p4": 1.0}
+    right = [SDC(verb="go", relation="down", landmark="hall"), SDC(verb="turn right", heading="right")]
+    _, decision = evaluate(model, branching_corridor(), right[0], sdcs=right)
+    assert not decision.features[:, model.layout.index("extent:next_turn_opening")].any()
+    _, last = evaluate(model, branching_corridor(), sdcs[1], index=1, sdcs=sdcs)    # no clause after the last
+    assert not last.features[:, model.layout.index("extent:next_turn_opening")].any()
+
+
+def test_a_weight_on_the_next_turn_stops_a_hall_clause_where_the_turn_is():
+    model = model_with(EXACT, extent__next_turn_opening=-2.0, m1__length=0.1)
+    sdcs = [SDC(verb="go", relation="down", landmark="hall"), SDC(verb="turn left", heading="left")]
+    _, decision = evaluate(model, branching_corridor(), sdcs[0], sdcs=sdcs)
+    assert decision.candidates[decision.chosen].target == "p2"
 
 
 # ------------------------------------------------------------------ constraints
