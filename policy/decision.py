@@ -29,7 +29,7 @@ from .features import Featurizer, SdcStart, Similarity
 from .history import VisitHistory
 from .model import DEFAULT_MODEL, Model
 from .settings import settings
-from .turning import final_headings, only_turns
+from .turning import final_headings, in_place
 from .words import word_overlap
 
 
@@ -166,7 +166,7 @@ class Policy:
         blocks = self.model.active_blocks(sdc)
         costs = self.model.costs(F, blocks)
         look = None
-        if only_turns(sdc):               # "turn left": the stop that turns in place (policy/turning.py)
+        if in_place(sdc, self.config["facing_verbs"]):   # "turn left", "face the easel": a stop (policy/turning.py)
             chosen = int(np.argmin(np.where([c.kind == "stop" for c in candidates], costs, np.inf)))
         else:
             chosen = int(np.argmin(costs))

@@ -5,13 +5,15 @@ or ahead of the robot's current heading, which is the heading of its last move i
 or the clause's start heading while it has not moved (a turned heading, after a turn in
 place). The stop then carries that heading on the wire (`Action.final_heading`, map frame), and
 the next clause's features start from it (`SdcStart.heading`, thesis Fig. 3.8). A clause whose
-verb faces a landmark ("face the easel") and names no heading ends facing the grounded
-landmark: the particle-weighted mean bearing of its instance nearest the robot.
+verb faces a landmark ("face the easel", "turn towards the lamp") and names no heading ends
+facing the grounded landmark: the particle-weighted mean bearing of its instance nearest the robot.
 
 The heading features let the learner weigh turning in place against moving: whether the
 action is a stop that turns, and how well a move's net turn from the clause's start agrees
 with the commanded turn. A clause that says nothing but the turn ("turn left": no landmark,
-count or distance to move by) is no choice to learn: its action is the turn in place (`only_turns`).
+count or distance to move by) is no choice to learn: its action is the turn in place (`only_turns`);
+so is one that faces its landmark, and a bare "turn" that says nothing at all (`in_place`): the
+landmark of "face the easel" is where to look, not where to go.
 """
 
 from __future__ import annotations
@@ -60,12 +62,25 @@ def only_turns(sdc: SDC) -> bool:
             and sdc.ordinal is None and sdc.distance is None)
 
 
+def faces_landmark(sdc: SDC, facing_verbs: Sequence[str]) -> bool:
+    """The clause turns to face its landmark: a facing verb, or "turn towards"."""
+    return sdc.landmark is not None and (sdc.verb in facing_verbs or (sdc.verb == "turn" and sdc.relation == "towards"))
+
+
+def in_place(sdc: SDC, facing_verbs: Sequence[str]) -> bool:
+    """The clause is decided by a stop: it only turns, faces its landmark, or is a bare "turn"."""
+    if sdc.ordinal is not None or sdc.distance is not None:
+        return False
+    bare = sdc.verb == "turn" and sdc.relation is None and sdc.landmark is None and sdc.nav_landmark is None
+    return only_turns(sdc) or faces_landmark(sdc, facing_verbs) or bare
+
+
 def final_headings(candidates: Sequence[Candidate], sdc: SDC, heading: float, distribution: MapDistribution,
                    facing_verbs: Sequence[str]) -> list[Optional[float]]:
     """Per action, the heading it ends facing if it turns in place (stops only), else None."""
     out: list[Optional[float]] = [None] * len(candidates)
     commanded = turned(heading, sdc)
-    faces = commanded is None and sdc.verb in facing_verbs
+    faces = commanded is None and faces_landmark(sdc, facing_verbs)
     bearings: dict[str, Optional[float]] = {}
     for i, c in enumerate(candidates):
         if c.kind != "stop":

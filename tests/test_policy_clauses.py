@@ -404,10 +404,34 @@ def test_a_clause_that_only_turns_turns_in_place_whatever_the_weights():
     _, decision = evaluate(moving, d, SDC(verb="turn left", heading="left"))
     action = decision.action("c1", 0)
     assert action.kind == "stop" and action.final_heading == pytest.approx(math.pi / 2)
-    for counted in (SDC(verb="turn left", heading="left", ordinal=1),              # "take the first left"
-                    SDC(verb="turn left", heading="left", distance=Distance(1.0, "block"))):
-        _, decision = evaluate(moving, d, counted)
+    for counting in (SDC(verb="turn left", heading="left", ordinal=1),              # "take the first left"
+                     SDC(verb="turn left", heading="left", distance=Distance(1.0, "block"))):
+        _, decision = evaluate(moving, d, counting)
         assert decision.action("c1", 0).kind != "stop"
+
+
+def test_facing_a_landmark_or_a_bare_turn_is_a_stop_whatever_the_weights():
+    moving = model_with(EXACT, **{"m1:forward": -1.0, "m1:stop": 10.0})
+    d = distribution(plus_places(), [Particle(1.0, [node("a", "easel", 0, 2)])], theta=0.0)
+    for sdc in (SDC(verb="face", landmark="easel"), SDC(verb="turn", relation="towards", landmark="easel"),
+                SDC(verb="turn")):
+        _, decision = evaluate(moving, d, sdc)
+        action = decision.action("c1", 0)
+        assert action.kind == "stop", sdc
+        if sdc.landmark is not None and action.landmark == "easel":
+            assert action.final_heading == pytest.approx(math.pi / 2)
+    for moves in (SDC(verb="go", relation="towards", landmark="easel"), SDC(verb="turn", relation="at", landmark="easel"),
+                  SDC(verb="face", landmark="easel", ordinal=2)):
+        _, decision = evaluate(moving, d, moves)
+        assert decision.action("c1", 0).kind != "stop", moves
+
+
+def test_turning_towards_a_landmark_faces_it():
+    model = stop_liking_model(EXACT)
+    d = distribution(plus_places(), [Particle(1.0, [node("a", "easel", 0, 2)])])
+    _, decision = evaluate(model, d, SDC(verb="turn", relation="towards", landmark="easel"))
+    headings = {c.landmark: h for c, h in zip(decision.candidates, decision.final_headings) if c.kind == "stop"}
+    assert headings["easel"] == pytest.approx(math.pi / 2)
 
 
 def test_facing_a_landmark_turns_the_stop_toward_it():
