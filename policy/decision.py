@@ -169,7 +169,8 @@ class Policy:
         if in_place(sdc, self.config["facing_verbs"]):   # "turn left", "face the easel": a stop (policy/turning.py)
             chosen = int(np.argmin(np.where([c.kind == "stop" for c in candidates], costs, np.inf)))
         else:
-            chosen = int(np.argmin(costs))
+            shuttle = self.history.bounces(candidates, distribution.places.visited)   # policy/history.py
+            chosen = int(np.argmin(np.where(shuttle, np.inf, costs)))
             review = self.looks.review(candidates[chosen], distribution, sdc_index)
             moves = [i for i, c in enumerate(candidates) if c.kind != "stop"]
             if review.refused and moves:                 # not arrived: the cheapest way on instead

@@ -10,6 +10,12 @@ came from; and how far a move turns back on the robot's last move (1 straight ba
 on), alone and times the move's length, since zig-zagging between far frontiers on opposite
 sides is the other way a memoryless policy wanders. They are the same in every particle, so they are appended once (not as K
 moments) after the belief-space features.
+
+Learned weights on these columns do not always end a shuttle: a model trained on few
+directions can weigh a revisit as a gain. So a move back to the place the robot has already
+left and come back from twice in a row (decision places ..., B, A, B, A, the robot at A) is
+not taken (`bounces`): the next cheapest action is. Passing a place again on the way elsewhere
+is still allowed (Table 7.5's robot reaches the kitchen so).
 """
 
 from __future__ import annotations
@@ -52,6 +58,14 @@ class VisitHistory:
         if place is not None and state != self._last_state:
             self.places.append(place)
             self._last_state = state
+
+    def bounces(self, candidates: Sequence[Candidate], robot: str) -> np.ndarray:
+        """Per action: True for a move to the place the last decisions shuttled between with
+        the robot's (..., it, robot, it, robot)."""
+        recent = self.places[-4:]
+        if len(recent) < 4 or recent[1] != robot or recent[3] != robot or recent[0] != recent[2] or recent[0] == robot:
+            return np.zeros(len(candidates), dtype=bool)
+        return np.array([c.target == recent[0] for c in candidates], dtype=bool)
 
     def features(self, candidates: Sequence[Candidate], graph: PlaceGraph, robot: str,
                  length_scale: float) -> np.ndarray:
