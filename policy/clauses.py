@@ -7,10 +7,11 @@ halls by their floors ("the blue-tiled hall"). Each becomes columns of every can
 computed from the belief and learned like the others (Eq. 6.9): what the action's path passes,
 counted and sided, in every particle (policy/passing.py) and what it enters or keeps beside
 (policy/path_constraints.py), as K moments (Eq. 6.3-6.5); the path's length and counts against
-the commanded distance (policy/distance.py), the turn in place (policy/turning.py) and the word
+the commanded distance or junction ordinal (policy/distance.py), where the hall ends and whether
+the next clause can turn there (extent), the turn in place (policy/turning.py) and the word
 overlap of the landmark and the label (policy/words.py), which are the same in every particle.
-A clause that says none of it has these columns at zero, so a model trained before them (their
-weights zero, policy/model.py) decides exactly as it did.
+A model trained before these columns has zero weight on them (policy/model.py) and decides
+exactly as it did.
 """
 
 from __future__ import annotations
@@ -24,7 +25,8 @@ from bridge.messages import SDC, MapDistribution
 
 from .actions import Candidate, PlaceGraph
 from .belief import grouped_moments, moment_layout
-from .distance import DISTANCE_FEATURES, EXTENT_FEATURES, counted, distance_features, exits, extent_features, path_counts
+from .distance import (DISTANCE_FEATURES, EXTENT_FEATURES, counted, distance_features, exits, extent_features,
+                       path_counts)
 from .features import KIND_CODE, Featurizer, SdcStart
 from .passing import ORDINAL_FEATURES, SIDE_FEATURES, SIDE_SIGN, along, ordinal_features, passed, side_features
 from .path_constraints import CONSTRAINT_FEATURES, ConstraintFeatures

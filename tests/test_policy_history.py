@@ -43,6 +43,19 @@ def test_history_counts_earlier_decision_places_once_per_state():
     assert not h.features(moves, PlaceGraph(line_belief("p5", 0).places), "p5", 10.0).any()
 
 
+def test_a_move_back_after_shuttling_twice_is_a_bounce():
+    h = VisitHistory()
+    moves = [Candidate("backtrack", "p1", ("p2", "p1"), None), Candidate("backtrack", "p1", ("p2", "p1"), "cone"),
+             Candidate("backtrack", "p3", ("p2", "p3"), None), Candidate("stop", None, (), None)]
+    for seq, place in enumerate(["p1", "p2", "p1"]):
+        h.observe(line_belief(place, seq))
+    assert not h.bounces(moves, "p1").any()
+    h.observe(line_belief("p2", 3))
+    assert h.bounces(moves, "p2").tolist() == [True, True, False, False]
+    h.observe(line_belief("p3", 4))                      # moved on: p1 is no longer a shuttle's other end
+    assert not h.bounces(moves, "p3").any()
+
+
 def short_step_model(similarity: Similarity, history_weight: float) -> Model:
     """Likes short moves, never stops: memoryless, it shuttles between two neighbouring places."""
     model = Model(similarity.names, moments=2)
@@ -72,7 +85,9 @@ def similarity():
 def test_the_history_feature_breaks_an_a_b_oscillation(similarity):
     memoryless = Policy(short_step_model(similarity, 0.0), similarity=similarity)
     shuttle = walk(memoryless, 8)
-    assert len(set(shuttle[-6:])) == 2, shuttle                  # ends shuttling A, B, A, B, ...
+    assert any(shuttle[i] == shuttle[i + 2] for i in range(len(shuttle) - 2)), shuttle    # it goes back and forth
+    # but never a third time between the same two places in a row (the guard, `bounces`)
+    assert all(len(set(shuttle[i:i + 5])) > 2 for i in range(len(shuttle) - 4)), shuttle
     remembering = Policy(short_step_model(similarity, 2.0), similarity=similarity)
     route = walk(remembering, 8)
     assert len(set(route)) >= 5, route                           # it moves on to places it has not been
