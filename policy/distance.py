@@ -52,7 +52,7 @@ def counted(sdc: SDC, following: Optional[SDC] = None) -> Optional[tuple[float, 
         return None
     word = sdc.landmark.split()[-1] if sdc.landmark else None
     side = sdc.heading if sdc.heading in SIDES else sdc.side
-    if side is not None and (word is None or word in HALL_WORDS) and word != "intersection":
+    if side is not None and (word is None or word in HALL_WORDS):
         return float(sdc.ordinal), f"opening:{side}"
     if word == "intersection":
         return float(sdc.ordinal), "intersection"

@@ -60,8 +60,8 @@ class VisitHistory:
             self._last_state = state
 
     def bounces(self, candidates: Sequence[Candidate], robot: str) -> np.ndarray:
-        """Per action: True for a move to the place the last decisions shuttled between with
-        the robot's (..., it, robot, it, robot)."""
+        """Per action: True for a move to the place the robot has gone to and come back from
+        twice in a row (decision places ..., it, robot, it, robot)."""
         recent = self.places[-4:]
         if len(recent) < 4 or recent[1] != robot or recent[3] != robot or recent[0] != recent[2] or recent[0] == robot:
             return np.zeros(len(candidates), dtype=bool)
