@@ -20,6 +20,8 @@ from .messages import Answer, Command, ErrorReport, MapDistribution, Parse, Ques
 from .schema import WireError
 from .session import Peer
 
+CURRENT_MAP_S = 10.0    # s a new watcher keeps asking the mapper for its current map
+
 
 def configure(parser, command: str) -> None:
     if command == "say":
@@ -136,13 +138,26 @@ def watch(args) -> int:
         return watch_events(args)
     with _client(args) as peer:
         inbox = peer.subscribe(keys.map_distribution(args.robot), None, inbox=queue.Queue())
-        # start with the current map, so a quiet mapper still shows where it stands
-        if peer.wait_for_peer(2.0):
-            for reply in peer.query(keys.map_query(args.robot), timeout=2.0):
-                if reply.ok:
-                    inbox.put((keys.map_query(args.robot), reply.payload))
+        current_map(peer, args.robot, inbox, min(args.timeout or CURRENT_MAP_S, CURRENT_MAP_S))
         return _print_lines(inbox, args, "map update",
                             lambda key, payload: summary_line(MapDistribution.from_json(payload), args.top))
+
+
+def current_map(peer: Peer, robot: str, inbox: queue.Queue, timeout: float) -> None:
+    """Start with the current map, so a mapper gone quiet still shows where it stands. A link is
+    up before the mapper's queryable is known across it (a query then has no reply at once), so
+    it asks again until the mapper answers, an update arrives, or `timeout` s pass."""
+    deadline = time.monotonic() + timeout
+    if not peer.wait_for_peer(timeout):
+        return
+    while inbox.empty() and time.monotonic() < deadline:
+        replies = [r for r in peer.query(keys.map_query(robot), timeout=max(0.1, deadline - time.monotonic()))
+                   if r.ok]
+        for reply in replies:
+            inbox.put((keys.map_query(robot), reply.payload))
+        if replies:
+            return
+        time.sleep(0.1)
 
 
 def watch_events(args) -> int:

@@ -29,7 +29,7 @@ from .features import Featurizer, SdcStart, Similarity
 from .history import VisitHistory
 from .model import DEFAULT_MODEL, Model
 from .settings import settings
-from .turning import final_headings, only_turns
+from .turning import final_headings, in_place
 from .words import word_overlap
 
 
@@ -166,15 +166,17 @@ class Policy:
         F = np.hstack([F, self.history.features(candidates, graph, distribution.places.visited,
                                                 float(self.config["length_scale"])),
                        unconfirmed_stops(candidates, F, self._confirmed, sdc),
-                       self.clauses(candidates, distribution, graph, sdc, start, self.model.moments, F, headings)])
+                       self.clauses(candidates, distribution, graph, sdc, start, self.model.moments, F, headings,
+                                    sdcs[sdc_index + 1] if sdc_index + 1 < len(sdcs) else None)])
         t2 = time.perf_counter()
         blocks = self.model.active_blocks(sdc)
         costs = self.model.costs(F, blocks)
         look = None
-        if only_turns(sdc):               # "turn left": the stop that turns in place (policy/turning.py)
+        if in_place(sdc, self.config["facing_verbs"]):   # "turn left", "face the easel": a stop (policy/turning.py)
             chosen = int(np.argmin(np.where([c.kind == "stop" for c in candidates], costs, np.inf)))
         else:
-            chosen = int(np.argmin(costs))
+            shuttle = self.history.bounces(candidates, distribution.places.visited)   # policy/history.py
+            chosen = int(np.argmin(np.where(shuttle, np.inf, costs)))
             review = self.looks.review(candidates[chosen], distribution, sdc_index)
             moves = [i for i, c in enumerate(candidates) if c.kind != "stop"]
             if review.refused and moves:                 # not arrived: the cheapest way on instead
