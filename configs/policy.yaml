@@ -16,6 +16,9 @@ learning:
   regularization: 1.0e-4  # lambda of Eq. 6.13
   passes: 3               # subgradient sweeps over the aggregated data per DAgger iteration
   max_actions_per_example: 48   # expert, stop, and the hardest/random rest kept per state
+  margin_radius: 0.0      # m: the hinge margin of an action grows with how far from the expert's it leaves
+                          # the robot, 1 from this far (0: the thesis' uniform margin, Eq. 6.12)
+  landmark_margin: 1.0    # the margin of an action grounding another landmark than the expert's
   seed: 0
   rollout_particles: 10   # map particles in DAgger's rollouts (the mapper's own default, 50, in eval and follow):
                           # the same mapper code at half the cost per rollout (0.41 vs 0.81 CPU s for 14 office-floor

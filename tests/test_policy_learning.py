@@ -141,3 +141,30 @@ def test_a_diverging_policy_yields_recovery_examples_that_lead_back():
     assert recoveries, "the left-turning policy never left the demonstration"
     for e in recoveries:
         assert e.expert_path[0] in ("l1", "l2") and "j" in e.expert_path and e.expert_path[-1] == "r2"
+
+
+def test_graded_margins_grow_with_where_an_action_leaves_the_robot():
+    from policy.actions import Candidate
+    from policy.learning.dagger import action_margins
+    candidates = [Candidate("stop", None, (), None), Candidate("stop", None, (), "box"),
+                  Candidate("explore", "a", ("s", "a"), "box"), Candidate("explore", "j", ("s", "a", "j"), "box"),
+                  Candidate("explore", "f2", ("s", "a", "j", "f1", "f2"), "box"),
+                  Candidate("explore", "j", ("s", "a", "j"), None)]
+    # the expert goes to j grounding the box; radius 2 m, another landmark costs at least 0.5
+    margins = action_margins(candidates, 3, "s", PLACES, radius=2.0, landmark=0.5)
+    assert margins.tolist() == pytest.approx([1.0, 1.0, 0.5, 0.0, 1.0, 0.5])
+    # a radius of 0 is the thesis' uniform margin (Eq. 6.12)
+    assert action_margins(candidates, 3, "s", PLACES, radius=0.0, landmark=1.0).tolist() == [1, 1, 1, 0, 1, 1]
+
+
+def test_a_graded_margin_is_met_sooner_near_the_expert():
+    from policy.learning.dagger import Example
+    model = Model(EXACT.names)
+    F = np.zeros((2, len(model.layout)))
+    F[0, 0], F[1, 1] = 1.0, 1.0
+    learner = Learner(model, gamma=0.7, regularization=0.0)
+    near = Example(F, expert=0, blocks=[0], margins=np.array([0.0, 0.25]))
+    assert learner.hinge(near) == pytest.approx(0.25)
+    model.weights[0, 1] = 0.25                          # the neighbour now costs its margin more
+    assert learner.hinge(near) == pytest.approx(0.0)
+    assert learner.hinge(Example(F, expert=0, blocks=[0])) == pytest.approx(0.75)

@@ -1,9 +1,12 @@
 """Imitation learning of the cost weights (thesis §4.1, §4.3, §6.2; Algorithm 2).
 
 Each visited state becomes an example: the feature moments of its actions and the index of
-the expert's action. The loss is the multi-class hinge with margin 1 (Eq. 6.11-6.13),
-minimized by subgradient steps W ← W − α_t (λW + F_a* − F_a') with the loss-augmented
-argmin a' (Eq. 6.14-6.16) and α_t = t^-γ (Eq. 4.9). DAgger (Algorithm 2) alternates running
+the expert's action. The loss is the multi-class hinge (Eq. 6.11-6.13), minimized by
+subgradient steps W ← W − α_t (λW + F_a* − F_a') with the loss-augmented argmin a'
+(Eq. 6.14-6.16) and α_t = t^-γ (Eq. 4.9). The margin l_xa is graded by where an action
+leaves the robot (`action_margins`): on a 1 m place lattice the expert's place and its
+neighbour have nearly equal features, and a margin of 1 between them is unattainable noise
+that swamps the actions that really differ. DAgger (Algorithm 2) alternates running
 the current policy on every training SDC, labelling each visited state with the expert's
 action, and training on the aggregate.
 """
@@ -11,10 +14,11 @@ action, and training on the aggregate.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable, Iterable, Sequence
+from typing import Callable, Iterable, Optional, Sequence
 
 import numpy as np
 
+from ..actions import Candidate
 from ..decision import Decision
 from ..model import Model
 
@@ -28,10 +32,30 @@ class Example:
     blocks: list[int]
     recovery: bool = False          # the robot was off the demonstration here (§4.3)
     expert_path: tuple[str, ...] = ()
+    margins: Optional[np.ndarray] = None   # l_xa per kept action (0 for the expert's); None: 1 for every other
+
+
+def action_margins(candidates: Sequence[Candidate], expert: int, robot: str, positions: dict,
+                   radius: float, landmark: float) -> np.ndarray:
+    """l_xa of Eq. 6.12 graded by consequence: the distance between where action a and the expert's
+    action leave the robot (a stop leaves it where it stands) over `radius`, at most 1; at least 1
+    when one of the two ends the SDC and the other does not, and at least `landmark` when they ground
+    a different landmark. A radius of 0 gives the thesis' uniform margin of 1."""
+    ends = np.array([positions[c.target or robot] for c in candidates], float).reshape(-1, 2)
+    stops = np.array([c.kind == "stop" for c in candidates])
+    if radius > 0:
+        margins = np.minimum(1.0, np.hypot(*(ends - ends[expert]).T) / radius)
+    else:
+        margins = np.ones(len(candidates))
+    margins[stops != stops[expert]] = 1.0
+    other = np.array([c.landmark != candidates[expert].landmark for c in candidates])
+    margins = np.maximum(margins, landmark * other)
+    margins[expert] = 0.0
+    return margins
 
 
 def make_example(decision: Decision, expert: int, rng: np.random.Generator, cap: int,
-                 recovery: bool = False) -> Example:
+                 recovery: bool = False, margins: Optional[np.ndarray] = None) -> Example:
     """Keep the expert's action, every stop, the cheapest actions and a random rest, up to `cap`.
 
     Storing every action of every state would not fit in memory over 15 DAgger iterations;
@@ -50,7 +74,7 @@ def make_example(decision: Decision, expert: int, rng: np.random.Generator, cap:
     else:
         keep += [i for i in range(n) if i not in keep]
     return Example(decision.features[keep].astype(np.float32), 0, list(decision.blocks), recovery,
-                   decision.candidates[expert].path)
+                   decision.candidates[expert].path, None if margins is None else margins[keep])
 
 
 class Learner:
@@ -63,17 +87,14 @@ class Learner:
         self.t = 0
 
     def hinge(self, ex: Example) -> float:
-        """max(0, 1 + c(a*) − min_{a≠a*} c(a)) (Eq. 6.11)."""
+        """c(a*) − min_a [c(a) − l_xa] (Eq. 6.12; with l_xa = 1 for every a ≠ a*, Eq. 6.11)."""
         costs = (ex.F * self.model.mask) @ self.model.effective(ex.blocks)
-        others = np.delete(costs, ex.expert)
-        return float(max(0.0, 1.0 + costs[ex.expert] - others.min())) if others.size else 0.0
+        return float(costs[ex.expert] - np.min(costs - _margins(ex)))
 
     def step(self, ex: Example) -> None:
         F = ex.F * self.model.mask
         costs = F @ self.model.effective(ex.blocks)
-        margin = np.ones(len(costs))
-        margin[ex.expert] = 0.0
-        worst = int(np.argmin(costs - margin))                       # a' of Eq. 6.15
+        worst = int(np.argmin(costs - _margins(ex)))                 # a' of Eq. 6.15
         self.t += 1
         alpha = self.t ** -self.gamma
         for b in ex.blocks:
@@ -86,6 +107,14 @@ class Learner:
 
     def mean_hinge(self, examples: Sequence[Example]) -> float:
         return float(np.mean([self.hinge(e) for e in examples])) if examples else 0.0
+
+
+def _margins(ex: Example) -> np.ndarray:
+    if ex.margins is not None:
+        return ex.margins
+    margin = np.ones(len(ex.F))
+    margin[ex.expert] = 0.0
+    return margin
 
 
 @dataclass

@@ -29,7 +29,7 @@ from ..runs.episode import run_episode, with_start
 from ..settings import settings
 from ..turning import turned
 from .corpus import Corpus, CorpusError, Direction, landmark_label, sdc_segments
-from .dagger import DaggerResult, Example, Outcome, dagger, make_example
+from .dagger import DaggerResult, Example, Outcome, action_margins, dagger, make_example
 from .expert import Expert
 from .rollouts import Workers
 
@@ -133,6 +133,8 @@ class RolloutSetup:
     mapper_config: Optional[dict]
     cap: int                       # actions kept per example (`dagger.make_example`)
     max_steps: int                 # decisions per SDC
+    margin_radius: float = 0.0     # m; `dagger.action_margins` (0: the thesis' uniform margin)
+    landmark_margin: float = 1.0   # the margin of an action that grounds another landmark
 
     def __getstate__(self):
         return {k: v for k, v in self.__dict__.items() if k != "_policy"}
@@ -158,6 +160,7 @@ class TracedStep:
     expert: int
     recovery: bool
     executed: int
+    margins: np.ndarray            # l_xa of every candidate (`dagger.action_margins`)
 
 
 @dataclass
@@ -190,9 +193,12 @@ def run_rollout(setup: RolloutSetup, item: RolloutItem) -> tuple[Outcome, Trace]
         known = {c.target for c in decision.candidates if c.target} | {robot_place}
         index = expert.choose(decision.candidates, robot_place, known)
         recovery = not expert.on_path(robot.place)
-        examples.append(make_example(decision, index, rng, setup.cap, recovery))
+        positions = {n.id: (n.x, n.y) for n in distribution.places.nodes}
+        margins = action_margins(decision.candidates, index, robot_place, positions, setup.margin_radius,
+                                 setup.landmark_margin)
+        examples.append(make_example(decision, index, rng, setup.cap, recovery, margins))
         executed = index if item.follow_expert else decision.chosen
-        steps.append(TracedStep(decision, index, recovery, executed))
+        steps.append(TracedStep(decision, index, recovery, executed, margins))
         return index if item.follow_expert else None
 
     run_episode(task.world, task.parse.text, policy, setup.mapper_config, seed=task.seed,
@@ -222,7 +228,7 @@ def replay(trace: Trace, task: SdcTask, model: Model, follow_expert: bool, rng: 
         if (step.expert if follow_expert else chosen) != step.executed:
             return None
         decision = dataclasses.replace(step.decision, blocks=blocks, costs=costs, chosen=chosen)
-        examples.append(make_example(decision, step.expert, rng, cap, step.recovery))
+        examples.append(make_example(decision, step.expert, rng, cap, step.recovery, step.margins))
         wrong += int(step.expert != chosen)
     return Outcome(examples, wrong, trace.reached)
 
@@ -288,7 +294,8 @@ def train(corpora: Sequence[Corpus], iterations: Optional[int] = None, supervise
     if mapper_config is None:
         mapper_config = {"particles": int(cfg["rollout_particles"])}
     setup = RolloutSetup(tasks, model, features_cfg, known_map, language_prior, mapper_config,
-                         int(cfg["max_actions_per_example"]), int(settings("episode")["training_max_steps"]))
+                         int(cfg["max_actions_per_example"]), int(settings("episode")["training_max_steps"]),
+                         float(cfg["margin_radius"]), float(cfg["landmark_margin"]))
     n = int(iterations or cfg["iterations"])
     with workers.open(setup) as backend:
         rollouts = Rollouts(setup, backend, int(cfg["seed"]))
