@@ -168,3 +168,14 @@ def test_a_graded_margin_is_met_sooner_near_the_expert():
     model.weights[0, 1] = 0.25                          # the neighbour now costs its margin more
     assert learner.hinge(near) == pytest.approx(0.0)
     assert learner.hinge(Example(F, expert=0, blocks=[0])) == pytest.approx(0.75)
+
+
+def test_the_expert_grounds_the_directions_word_when_the_map_has_no_node_of_the_label():
+    from policy.actions import Candidate
+    path = ("s", "a")
+    offered = [Candidate("explore", "a", path, g) for g in (None, "trash", "door")]
+    expert = Expert(["s", "a"], "trash can", phrase="trash")
+    assert offered[expert.choose(offered, "s", {"s", "a"})].landmark == "trash"        # the hypothesized node
+    observed = offered + [Candidate("explore", "a", path, "trash can")]
+    assert observed[expert.choose(observed, "s", {"s", "a"})].landmark == "trash can"  # the object itself
+    assert offered[Expert(["s", "a"], None, phrase="trash").choose(offered, "s", {"s", "a"})].landmark is None

@@ -6,6 +6,11 @@ come (the divergence point), and from any state the expert's action is the path 
 furthest demonstrated place beyond that point the robot knows of; at the segment's end it
 stops. So the expert's action is defined for states the demonstration never visited, which
 is what lets DAgger learn to recover from mistakes (§4.3).
+
+The expert grounds its landmark in the annotated object's label when the map offers it, else in
+the clause's own word ("trash" for a "trash can"): that is the label the mapper gives the node
+the direction hypothesizes, and an expert that ignored it would teach the policy that grounding
+no landmark beats grounding the one the direction names.
 """
 
 from __future__ import annotations
@@ -21,11 +26,12 @@ class Expert:
     """π* for one SDC: its demonstrated `segment` (place ids) and landmark label (or None)."""
 
     def __init__(self, segment: Sequence[str], landmark: Optional[str] = None,
-                 positions: Optional[dict[str, tuple[float, float]]] = None):
+                 positions: Optional[dict[str, tuple[float, float]]] = None, phrase: Optional[str] = None):
         if not segment:
             raise ValueError("an expert needs a non-empty demonstration segment")
         self.segment = list(segment)
         self.landmark = landmark
+        self.groundings = [g for g in dict.fromkeys([landmark, phrase if landmark else None]) if g]
         self.positions = positions or {}
         self.progress = 0
 
@@ -58,11 +64,15 @@ class Expert:
         return None
 
     def choose(self, candidates: Sequence[Candidate], robot: str, known: set[str]) -> int:
-        """Index of the expert's action among `candidates` (its landmark if offered, else none)."""
+        """Index of the expert's action among `candidates` (its landmark's label if offered, else the
+        clause's word for it if offered, else none)."""
         target = self.target(robot, known)
         kind_ok = (lambda c: c.kind == "stop") if target is None else (lambda c: c.target == target)
         matches = [i for i, c in enumerate(candidates) if kind_ok(c)]
         if not matches:
             raise ValueError(f"the expert's action (target {target!r}) is not among the candidates")
-        labelled = [i for i in matches if candidates[i].landmark == self.landmark]
-        return labelled[0] if labelled else next(i for i in matches if candidates[i].landmark is None)
+        for grounding in self.groundings:
+            labelled = [i for i in matches if candidates[i].landmark == grounding]
+            if labelled:
+                return labelled[0]
+        return next(i for i in matches if candidates[i].landmark is None)

@@ -183,7 +183,8 @@ def run_rollout(setup: RolloutSetup, item: RolloutItem) -> tuple[Outcome, Trace]
     policy.model.weights[...] = item.weights
     task = setup.tasks[item.index]
     rng = np.random.default_rng(item.seed)
-    expert = Expert(task.segment, task.landmark, positions=task.world.places.nodes)
+    expert = Expert(task.segment, task.landmark, positions=task.world.places.nodes,
+                    phrase=task.parse.sdcs[task.index].landmark)
     examples: list[Example] = []
     steps: list[TracedStep] = []
 
