@@ -160,7 +160,7 @@ class TracedStep:
     expert: int
     recovery: bool
     executed: int
-    margins: np.ndarray            # l_xa of every candidate (`dagger.action_margins`)
+    margins: Optional[np.ndarray] = None   # l_xa of every candidate (`dagger.action_margins`)
 
 
 @dataclass
