@@ -161,7 +161,8 @@ CHECKPOINTS = (1000, 5000, 10_000, 20_000)
 
 def bench_soak(args) -> int:
     """Back and forth along a corridor of `--places` objects (51 m for 200); latency (p50/p95 of the
-    500 updates before each checkpoint) and resident memory at 1k, 5k, 10k, 20k observations."""
+    500 updates before each checkpoint), resident memory and the particles' distinct Tracks
+    (factor graphs) at 1k, 5k, 10k, 20k observations."""
     if args.places < 1 or args.observations < 1 or args.particles < 1:
         print("langmap bench soak: --places, --observations and --particles must be positive", file=sys.stderr)
         return 2
@@ -188,16 +189,18 @@ def bench_soak(args) -> int:
         if i in checkpoints:
             p50, p95 = percentiles(latencies[-500:])
             rows.append({"observations": i, "p50_ms": p50, "p95_ms": p95, "rss_mb": rss_mb(),
-                         "poses": max(p.track.poses for p in mapper.particles)})
+                         "poses": max(p.track.poses for p in mapper.particles),
+                         "tracks": len({id(p.track) for p in mapper.particles})})
     if args.json:
         print(json.dumps({"particles": args.particles, "places": args.places, "keyframe_radius": args.keyframe_radius,
                           "rows": rows}))
         return 0
     print(f"soak: {args.particles} particles, {args.places} objects, keyframe radius {args.keyframe_radius:g} m; "
           f"latency of the 500 updates before each point")
-    print(f"{'observations':>12} {'p50':>9} {'p95':>9} {'RSS':>8} {'poses':>6}")
+    print(f"{'observations':>12} {'p50':>9} {'p95':>9} {'RSS':>8} {'poses':>6} {'tracks':>6}")
     for r in rows:
-        print(f"{r['observations']:>12} {r['p50_ms']:>7.1f}ms {r['p95_ms']:>7.1f}ms {r['rss_mb']:>6.0f}MB {r['poses']:>6}")
+        print(f"{r['observations']:>12} {r['p50_ms']:>7.1f}ms {r['p95_ms']:>7.1f}ms {r['rss_mb']:>6.0f}MB {r['poses']:>6} "
+              f"{r['tracks']:>6}")
     return 0
 
 

@@ -23,6 +23,7 @@ def test_a_longer_corridor_is_driven_and_reported(capsys):
     row = out["rows"][0]
     assert row["rss_mb"] > 0 and 0 < row["p50_ms"] <= row["p95_ms"]
     assert 1 < row["poses"] < 60       # keyframes: fewer poses than observations on the way back
+    assert 1 <= row["tracks"] <= 2     # particles share a Track until their associations differ
 
 
 def test_nonpositive_sizes_are_refused(capsys):
