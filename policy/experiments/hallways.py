@@ -227,9 +227,10 @@ def format_table(report: dict) -> str:
     lines = []
     t = report.get("training")
     if t:
-        lines.append(f"trained on hallway worlds {t['worlds']}: {t['directions'] - t['skipped_directions']} of "
-                     f"{t['directions']} directions ({t['sdcs']} SDCs; the rest parse into another number of "
-                     f"clauses than they have segments), {t['iterations']} DAgger iterations, {t['examples']} "
+        skipped = t["skipped_directions"]
+        why = f"; {skipped} skipped, their clauses not aligned to their segments" if skipped else ""
+        lines.append(f"trained on hallway worlds {t['worlds']}: {t['directions'] - skipped} of {t['directions']} "
+                     f"directions ({t['sdcs']} SDCs{why}), {t['iterations']} DAgger iterations, {t['examples']} "
                      f"examples, {t['seconds']:.0f} s")
     lines.append(f"{report['particles']} particles, at most {report['max_decisions']} decisions; success: arrived "
                  f"within 1.5 m of the gold end or one place from it; + heading: also facing within "
