@@ -4,27 +4,11 @@
 import math
 
 import pytest
-import yaml
 
 import language
-from policy.learning.corpus import CorpusError, load_corpus
+from policy.learning.corpus import CorpusError
 from policy.learning.training import sdc_tasks
-
-# an L of places: east along y = 0 to (3, 0), then north to (3, 3); a chair at the top
-WORLD = {
-    "name": "ell",
-    "robot": {"x": 0.0, "y": 0.0, "theta": 0.0},
-    "objects": [{"id": "chair1", "label": "chair", "x": 3.0, "y": 3.5}],
-    "places": {"nodes": {"a": [0, 0], "b": [1.5, 0], "c": [3, 0], "d": [3, 1.5], "e": [3, 3]},
-               "edges": [["a", "b"], ["b", "c"], ["c", "d"], ["d", "e"]]},
-}
-
-
-def corpus(tmp_path, **direction):
-    (tmp_path / "ell.yaml").write_text(yaml.safe_dump(WORLD), encoding="utf-8")
-    path = tmp_path / "ell.corpus.yaml"
-    path.write_text(yaml.safe_dump({"world": "ell.yaml", "directions": [direction]}), encoding="utf-8")
-    return load_corpus(path)
+from tests.ell_world import corpus
 
 
 def starts(loaded):

@@ -181,13 +181,19 @@ def correction_goals(mapper) -> list:
 WALL_AT_X = 5.0      # a wall across the room beyond the hydrants, seen from the start
 
 
-def test_the_goal_a_correction_leaves_open_is_not_placed_behind_a_wall_seen():
-    mapper = Mapper({"particles": 30}, seed=6)
+def commanded_beside_one_hydrant(particles: int, seed: int):
+    """A mapper that has seen one hydrant from the start and heard the command; and its robot."""
+    mapper = Mapper({"particles": particles}, seed=seed)
     robot = ScriptedRobot(OBJECTS[:1], sensor_range=8.0)
     obs = robot.move((0.0, 0.0, 0.0))
     obs.places = PLACES
     mapper.fold_observation(obs)
     mapper.fold_annotations(COMMAND)
+    return mapper, robot
+
+
+def test_the_goal_a_correction_leaves_open_is_not_placed_behind_a_wall_seen():
+    mapper, robot = commanded_beside_one_hydrant(30, seed=6)
     ahead = robot.move((1.5, 0.0, 0.0))                             # a new keyframe: its footprint counts
     ahead.occluders = [(WALL_AT_X - 1.5, -20.0, WALL_AT_X - 1.5, 20.0)]
     mapper.fold_observation(ahead)
@@ -198,12 +204,7 @@ def test_the_goal_a_correction_leaves_open_is_not_placed_behind_a_wall_seen():
 
 
 def test_a_goal_that_a_wall_seen_later_hides_is_placed_again_on_this_side():
-    mapper = Mapper({"particles": 40}, seed=7)
-    robot = ScriptedRobot(OBJECTS[:1], sensor_range=8.0)
-    obs = robot.move((0.0, 0.0, 0.0))
-    obs.places = PLACES
-    mapper.fold_observation(obs)
-    mapper.fold_annotations(COMMAND)
+    mapper, robot = commanded_beside_one_hydrant(40, seed=7)
     mapper.fold_annotations(Annotations(command_id="c1", seq=1, reject=Reject("hydrant", "left")))
     assert any(y > 3.0 for _, y in correction_goals(mapper))       # some goals lie where the wall will be seen
     later = robot.move((0.0, 0.0, math.pi / 2))                     # facing the wall 3 m to the left
