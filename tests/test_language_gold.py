@@ -77,6 +77,7 @@ def test_a_five_field_gold_ignores_the_new_fields_and_an_all_field_gold_does_not
 def test_every_shipped_gold_file_loads():
     files = sorted(GOLD_DIR.glob("*.yaml"))
     assert {f.name for f in files} >= {"corpus.yaml", "user.yaml", "heldout.yaml", "heldout_late.yaml",
-                                       "heldout_people.yaml", "sail.yaml", "heldout_sail.yaml"}
+                                       "heldout_people.yaml", "sail.yaml", "heldout_sail.yaml",
+                                       "heldout_routes.yaml"}
     for f in files:
         assert (load_utterances(f)[1] if f.name == UTTERANCES else load_gold(f)), f
