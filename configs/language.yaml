@@ -131,6 +131,29 @@ remark_floor_subjects: [floor, flooring, carpet, carpeting, ground]
 remark_has: [has, have]
 floor_materials: [concrete, cement, brick, wood, stone, marble, linoleum, tile, carpet, grass, flower, stones,
                   bricks, tiles, flowers]
+# "face down the hall" looks along it: what is faced is the hall (`face / towards / hall`).
+faced_relations: [down]
+# "walk away from the sofa" moves with the sofa avoided (a `not near` constraint, as "keep away
+# from" is); "face away from the sofa", and "turn so the sofa is behind you", face `away from` it.
+away_from: [away from]
+behind_you: [behind you, at your back, in back of you]
+# "go back the way you came": a turn around, then the rest of the clause as a move. Said right
+# after a turn around it is that same turn.
+way_back: [go back the way you came, head back the way you came, walk back the way you came,
+           go back the way you came from, head back the way you came from, walk back the way you came from,
+           retrace your steps]
+# "if you reach the stairs you've gone too far": the path stops short of the stairs (a `not past`
+# constraint on the clause it bounds, the one before it).
+too_far_openers: [if you reach, if you get to, if you hit, if you see, if you come to, if you pass, if you go past,
+                  if you get past, if you end up at, if you end up in, once you reach, once you see, once you pass]
+too_far_endings: [you have gone too far, then you have gone too far, you went too far, you are too far,
+                  you have gone past it, you have gone a bit too far, you have come too far, you have walked too far,
+                  you have overshot]
+# "the third door down", "the second door down on the left": the count runs down the hall said
+# before; the word adds nothing when it ends the landmark.
+counted_down: [down]
+# "it's the one with the red door": where the clause goes has it (`at`).
+one_with: [the one with, one with, the one that has, the one having]
 # "walk forward twice": a move said N times, with nothing to move to, goes N of these.
 repeat_unit: segment
 repeated_moves: [go, go straight]
@@ -180,6 +203,31 @@ rewrites:
   fwd: forward
   "can't": can not
   cannot: can not
+  # texting: "u" is the listener ("u turn" stays a U-turn), "ur" theirs
+  u: you
+  u turn: u turn
+  ur: your
+  # a clock position around the listener names a side ("on your 2 o'clock"); 12 and 6 name none
+  1 o'clock: right
+  2 o'clock: right
+  3 o'clock: right
+  4 o'clock: right
+  5 o'clock: right
+  one o'clock: right
+  two o'clock: right
+  three o'clock: right
+  four o'clock: right
+  five o'clock: right
+  7 o'clock: left
+  8 o'clock: left
+  9 o'clock: left
+  10 o'clock: left
+  11 o'clock: left
+  seven o'clock: left
+  eight o'clock: left
+  nine o'clock: left
+  ten o'clock: left
+  eleven o'clock: left
 
 # Verb phrase → normalized verb (thesis Table 3.2).
 verbs:
@@ -231,6 +279,9 @@ verbs:
   orient yourself towards: face
   orient yourself to: face
   orient yourself to face: face
+  be facing: face
+  be looking at: face
+  be looking down: face
   go straight: go straight
   go straight ahead: go straight
   go forward: go straight
@@ -355,6 +406,9 @@ implied_relations:
   orient yourself towards: towards
   orient yourself to: towards
   orient yourself to face: towards
+  be facing: towards
+  be looking at: towards
+  be looking down: towards
   pass: past
   passing: past
   cross: through
@@ -513,6 +567,10 @@ preconditions:
   once you reach: to
   once you get to: to
   once you see: to
+  once you hit: to
+  when you hit: to
+  once you come to: to
+  once you arrive at: to
   once at: to
   as soon as you see: to
   after you pass: past

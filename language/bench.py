@@ -10,8 +10,9 @@ set (ordinals, sides, distances, constraints, modes, headings) was written befor
 parser read those fields and is never tuned on; the SAIL sets (route instructions in the style
 of MacMahon's corpus: floors and pictures, counts of alleys, remarks that confirm the way) were
 both written before the parser read them, the development one tuned on, the held-out one never; the
-routes set (run-on, typed and outdoor route instructions: "hang a left", "on your 2 o'clock", "if
-you reach X you've gone too far") was written before the parser read it and is never tuned on.
+held-out routes set (run-on, typed and outdoor route instructions: "hang a left", "on your 2
+o'clock", "if you reach X you've gone too far") was written before the parser read it and is never
+tuned on; the routes development set, written after it, is.
 """
 
 from __future__ import annotations
@@ -33,7 +34,8 @@ from .sdc import parse
 SETS = (("corpus", "corpus.yaml", True), ("user", "user.yaml", True), ("held-out", "heldout.yaml", False),
         ("held-out-late", "heldout_late.yaml", False), ("people", "people.yaml", True),
         ("held-out-people", "heldout_people.yaml", False), ("sail", "sail.yaml", True),
-        ("held-out-sail", "heldout_sail.yaml", False), ("held-out-routes", "heldout_routes.yaml", False))
+        ("held-out-sail", "heldout_sail.yaml", False), ("routes", "routes.yaml", True),
+        ("held-out-routes", "heldout_routes.yaml", False))
 # column headings of the fields in the table
 SHORT = {"verb": "verb", "relation": "rel", "landmark": "lmk", "nav_relation": "nav_rel", "nav_landmark": "nav_lmk",
          "ordinal": "ord", "distance": "dist", "side": "side", "constraints": "constr", "mode": "mode",

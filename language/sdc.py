@@ -162,6 +162,7 @@ class _Reader:
         self.warnings = warnings
         self.last_landmark: Optional[str] = None
         self.last_followed: Optional[str] = None   # the last hall or floor gone along: what "it" ends
+        self.turned_around = False                 # the last clause read turned around
 
     # ------------------------------------------------------------ clauses into pieces
 
@@ -180,6 +181,8 @@ class _Reader:
     def _read_pieces(self, clause: Clause) -> list[Piece]:
         words, extras, subordinate = self.clean(clause.words)
         attach = WITH_CLAUSE if subordinate else BEFORE if clause.opener in ("but", "but then") else NEXT
+        if bound := self._too_far(words):
+            return [Piece([], Extras(constraints=[bound]), BEFORE, clause.sentence)]
         out: list[Piece] = []
         while words and (got := self._constraint(words)):
             out.append(Piece([], Extras(constraints=[got[0]]), attach, clause.sentence))
@@ -200,7 +203,20 @@ class _Reader:
         for sdc in sdcs:
             if sdc.landmark:
                 self.last_landmark = sdc.landmark
+        if sdcs:
+            self.turned_around = sdcs[-1].verb == "turn around"
         return out
+
+    def _too_far(self, words: Tokens) -> Optional[PathConstraint]:
+        """"if you reach the stairs you've gone too far": the path stops short of the stairs."""
+        vocab = self.vocab
+        opener, ending = vocab.too_far_openers.match(words, 0), vocab.too_far_endings.match_end(words)
+        if not opener or not ending:
+            return None
+        np, end = self._noun_phrase(words, opener[1])
+        if np.label is None or end != len(words) - ending[1]:
+            return None
+        return PathConstraint("past", np.label, None, True)
 
     def attach(self, pieces: list[Piece]) -> list[SDC]:
         """Join each constraint-only piece to a piece that moves (module docstring); with none
@@ -286,6 +302,8 @@ class _Reader:
                     return ["face", *tokens[k:m], *tokens[j:j + side[1]]], j + side[1]
                 if ahead := vocab.in_front.match(tokens, j):
                     return ["face", *tokens[k:m]], j + ahead[1]
+                if behind := vocab.behind_you.match(tokens, j):
+                    return ["face", "away", "from", *tokens[k:m]], j + behind[1]
                 return None
         return None
 
@@ -324,6 +342,12 @@ class _Reader:
         vocab = self.vocab
         while cut := (vocab.in_front.match_end(words) or vocab.at_hand.match_end(words)):
             words = words[:-cut[1]]
+        if relation == "at" and (one := vocab.one_with.match(words, 0)):   # "it's the one with the red door"
+            thing, i = self._phrase_quietly(words, one[1])
+            side = self._side_at(words, i)
+            if thing.label is None or i + (side[1] if side else 0) < len(words):
+                return None
+            return Verification("at", thing.label, side[0] if side else thing.side)
         np, i = self._phrase_quietly(words, 0)
         if np.label is None or np.turn or (np.ordinal is not None and relation == "at"
                                             and np.label.split()[0] not in vocab.count_nouns):
@@ -580,6 +604,8 @@ class _Reader:
         if (side := self._side_at(words, 0)) and side[1] < len(words):  # "on your left you will see X"
             extras.side, words = side[0], self._trim(words[side[1]:])
         words = self._described(words) or words
+        if back := vocab.way_back.match(words, 0):
+            return self._way_back(words[back[1]:], extras)
         out: list[SDC] = []
         verb = implied = None
         i = 0
@@ -594,6 +620,14 @@ class _Reader:
             self.warnings.append(f"compass direction {words[i]!r} is not known on the map; ignored")
             words = words[:i] + words[i + 1:]
         relation = None
+        if verb is not None and (away := vocab.away_from.match(words, i)):
+            if verb == "face":   # "face away from the sofa"
+                relation, i = "away from", i + away[1]
+            else:                # "walk away from the sofa": a move that avoids it
+                np, end = self._noun_phrase(words, i + away[1])
+                if np.label is not None:
+                    extras.constraints.append(PathConstraint("near", np.label, None, True))
+                    words, implied = words[:i] + words[end:], None
         pre = _precondition_at(words, i, vocab) or (opening if i == 0 else None)
         if pre and implied:  # "stop at the printer": "at" is the verb's own relation
             relation, i, pre = pre[0], i + pre[1], None
@@ -611,6 +645,8 @@ class _Reader:
         relation, i = self._end_of(relation, words, i)
         landmark, i = self._landmark_phrase(words, i, extras, relation in vocab.traversal_relations,
                                             ending=relation == "at the end of")
+        if verb == "face" and relation in vocab.faced_relations:   # "face down the hall": face the hall
+            relation = implied
         if landmark.turn:  # "take the second left"
             verb, relation, implied = landmark.turn, None, None
         if landmark.label is None and relation is not None:
@@ -647,6 +683,17 @@ class _Reader:
                 self.warnings.append(f"words {' '.join(words[i:])!r} were not understood; ignored")
             break
         return out
+
+    def _way_back(self, rest: Tokens, extras: Extras) -> list[SDC]:
+        """"go back the way you came [to the lobby]": a turn around, then the rest as a move; right
+        after a turn around, that same turn."""
+        moves = self._clause(["go", *rest], extras) if rest else []
+        if self.turned_around:
+            return moves or [SDC("go")]
+        turn = self._sdc("turn around", None, NounPhrase())
+        if not moves:
+            self._give(extras, turn)
+        return [turn, *moves]
 
     def _clause_quietly(self, words: Tokens, notes: list[str]) -> list[SDC]:
         """`_clause` with its warnings kept in `notes`, for a reading that may be discarded."""
@@ -734,6 +781,9 @@ class _Reader:
         np, i = self._noun_phrase(words, i, ending)
         if np.label is None:
             return np, i
+        if np.ordinal is not None and i < len(words) and words[i] in vocab.counted_down \
+                and (i + 1 == len(words) or self._side_at(words, i + 1)):   # "the third door down"
+            i += 1
         if side := self._side_at(words, i):
             np.side, i = side[0], i + side[1]
         start = i

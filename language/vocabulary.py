@@ -98,6 +98,14 @@ class Vocabulary:
     remark_floor_subjects: frozenset[str]
     remark_has: frozenset[str]
     floor_materials: frozenset[str]
+    faced_relations: frozenset[str]
+    away_from: PhraseTable
+    behind_you: PhraseTable
+    way_back: PhraseTable
+    too_far_openers: PhraseTable
+    too_far_endings: PhraseTable
+    counted_down: frozenset[str]
+    one_with: PhraseTable
     repeat_unit: str
     repeated_moves: frozenset[str]
     end_modifiers: frozenset[str]
@@ -195,6 +203,14 @@ def from_config(data: dict) -> Vocabulary:
         remark_floor_subjects=frozenset(data["remark_floor_subjects"]),
         remark_has=frozenset(data["remark_has"]),
         floor_materials=frozenset(data["floor_materials"]),
+        faced_relations=frozenset(data["faced_relations"]),
+        away_from=_table(data["away_from"]),
+        behind_you=_table(data["behind_you"]),
+        way_back=_table(data["way_back"]),
+        too_far_openers=_table(data["too_far_openers"]),
+        too_far_endings=_table(data["too_far_endings"]),
+        counted_down=frozenset(data["counted_down"]),
+        one_with=_table(data["one_with"]),
         repeat_unit=str(data["repeat_unit"]),
         repeated_moves=frozenset(data["repeated_moves"]),
         end_modifiers=frozenset(data["end_modifiers"]),

@@ -1,0 +1,56 @@
+# Development set of route instructions as people write them in buildings and outdoors (issue 14):
+# "face down X", "go away from X", "turn so X is behind you", "you should be facing X" with nothing
+# before it, clock positions, "u"/"ur", "if you reach X you've gone too far", "the third door
+# down", "it's the one with the X", "go back the way you came". Written after heldout_routes.yaml
+# was frozen, without reading its misses; the parser IS tuned on this set.
+# Format and conventions: heldout_routes.yaml (its header lists the readings of these phenomena).
+annotates: all
+directions:
+  - text: "Face down the concrete hall."
+    sdcs: ["face | towards | concrete hall"]
+  - text: "turn right and face down the long corridor"
+    sdcs: ["turn right | heading=right", "face | towards | long corridor"]
+  - text: "Go away from the lamp."
+    sdcs: ["go | constraint=not near, lamp"]
+  - text: "walk away from the sofa to the end of the hall"
+    sdcs: ["go | at the end of | hall | constraint=not near, sofa"]
+  - text: "Turn so that the easel is behind you."
+    sdcs: ["face | away from | easel"]
+  - text: "turn so the window is behind you, then go forward two blocks"
+    sdcs: ["face | away from | window", "go straight | distance=2 block"]
+  - text: "You should be facing the coat rack."
+    sdcs: ["face | towards | coat rack"]
+  - text: "You should be facing the hall with the blue tiles. Go down it to the chair."
+    sdcs: ["face | towards | hall | with | blue tile", "go | down | hall", "go | to | chair"]
+  - text: "Go to the end of the hall. You should be facing the lamp."
+    sdcs: ["go | at the end of | hall | verify=see, lamp"]
+  - text: "The elevator is at your 2 o'clock."
+    sdcs: ["go | to | elevator | side=right"]
+  - text: "go to the desk on your 9 o'clock"
+    sdcs: ["go | to | desk | side=left"]
+  - text: "u go past the kitchen and turn left"
+    sdcs: ["go | past | kitchen", "turn left | heading=left"]
+  - text: "the copier is on ur right"
+    sdcs: ["go | to | copier | side=right"]
+  - text: "Walk down the corridor. If you reach the exit you've gone too far."
+    sdcs: ["go | down | corridor | constraint=not past, exit"]
+  - text: "go straight, if u get to the cafe u have gone too far"
+    sdcs: ["go straight | constraint=not past, cafe"]
+  - text: "The lab is the second door down on the left."
+    sdcs: ["go | to | door | ordinal=2 | side=left"]
+  - text: "Go to the fifth door down."
+    sdcs: ["go | to | door | ordinal=5"]
+  - text: "Go to the house at the corner, it's the one with the white fence."
+    sdcs: ["go | to | house | near | corner | verify=at, white fence"]
+  - text: "go back the way you came"
+    sdcs: ["turn around | heading=back"]
+  - text: "Go back the way you came to the lobby."
+    sdcs: ["turn around | heading=back", "go | to | lobby"]
+  - text: "Make your way to the elevators and bear left."
+    sdcs: ["go | to | elevator", "turn left | heading=left"]
+  - text: "Once you hit the fountain, veer right towards the gate."
+    sdcs: ["go | to | fountain", "turn right | towards | gate"]
+  - text: "keep going till u reach the big oak tree"
+    sdcs: ["go | to | big oak tree"]
+  - text: "walk 40 m and head towards the parking lot"
+    sdcs: ["go | distance=40 m", "go | towards | parking lot"]
