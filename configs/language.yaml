@@ -228,6 +228,15 @@ rewrites:
   nine o'clock: left
   ten o'clock: left
   eleven o'clock: left
+  at your 12 o'clock: straight ahead
+  to your 12 o'clock: straight ahead
+  towards your 12 o'clock: straight ahead
+  your 12 o'clock: straight ahead
+  on your 12 o'clock: straight ahead
+  12 o'clock: straight ahead
+  at your twelve o'clock: straight ahead
+  on your twelve o'clock: straight ahead
+  twelve o'clock: straight ahead
 
 # Verb phrase → normalized verb (thesis Table 3.2).
 verbs:

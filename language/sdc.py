@@ -625,9 +625,11 @@ class _Reader:
                 relation, i = "away from", i + away[1]
             else:                # "walk away from the sofa": a move that avoids it
                 np, end = self._noun_phrase(words, i + away[1])
-                if np.label is not None:
+                if np.label is None:
+                    self.warnings.append(f"{' '.join(words[i:end])!r} names nothing to keep away from; ignored")
+                else:
                     extras.constraints.append(PathConstraint("near", np.label, None, True))
-                    words, implied = words[:i] + words[end:], None
+                words, implied = words[:i] + words[end:], None
         pre = _precondition_at(words, i, vocab) or (opening if i == 0 else None)
         if pre and implied:  # "stop at the printer": "at" is the verb's own relation
             relation, i, pre = pre[0], i + pre[1], None
@@ -687,7 +689,7 @@ class _Reader:
     def _way_back(self, rest: Tokens, extras: Extras) -> list[SDC]:
         """"go back the way you came [to the lobby]": a turn around, then the rest as a move; right
         after a turn around, that same turn."""
-        moves = self._clause(["go", *rest], extras) if rest else []
+        moves = self._clause(["go", *rest], extras) if rest or extras.distance else []
         if self.turned_around:
             return moves or [SDC("go")]
         turn = self._sdc("turn around", None, NounPhrase())

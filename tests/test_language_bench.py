@@ -39,9 +39,10 @@ def test_the_command_reports_every_set_including_held_out(capsys):
     assert main(["bench", "language", "--json"]) == 0
     sets = {s["name"]: s for s in json.loads(capsys.readouterr().out)["sets"]}
     assert set(sets) == {"corpus", "user", "held-out", "held-out-late", "people", "held-out-people", "sail",
-                         "held-out-sail", "held-out-routes"}
+                         "held-out-sail", "routes", "held-out-routes"}
     assert sets["held-out-sail"]["tuned"] is False and sets["sail"]["tuned"] is True
     assert sets["held-out-routes"]["tuned"] is False and sets["held-out-routes"]["directions"] >= 25
+    assert sets["routes"]["tuned"] is True
     assert sets["sail"]["fields"]["verifications"] is not None
     assert sets["held-out"]["tuned"] is False and sets["corpus"]["directions"] == 65
     assert sets["held-out-people"]["tuned"] is False and sets["held-out-people"]["directions"] >= 40

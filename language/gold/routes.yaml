@@ -42,8 +42,10 @@ directions:
     sdcs: ["go | to | door | ordinal=5"]
   - text: "Go to the house at the corner, it's the one with the white fence."
     sdcs: ["go | to | house | near | corner | verify=at, white fence"]
-  - text: "go back the way you came"
-    sdcs: ["turn around | heading=back"]
+  - text: "head back the way you came and turn left"
+    sdcs: ["turn around | heading=back", "turn left | heading=left"]
+  - text: "Turn around and go back the way you came to the elevator."
+    sdcs: ["turn around | heading=back", "go | to | elevator"]
   - text: "Go back the way you came to the lobby."
     sdcs: ["turn around | heading=back", "go | to | lobby"]
   - text: "Make your way to the elevators and bear left."

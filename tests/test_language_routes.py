@@ -1,0 +1,118 @@
+"""Route instructions as people write them in buildings and outdoors: facing down a hall, moving
+away from a thing, turning so a thing is behind you, clock positions, texting, "you've gone too
+far", counts "down" a hall, "the one with", going back the way you came."""
+
+import pytest
+
+from bridge.messages import SDC, Distance, PathConstraint, Verification
+from bridge.schema import WireError
+from language import parse, read
+from language.gold import GOLD_DIR, load_gold
+from language.sdc import read_sdcs
+
+ROUTES = load_gold(GOLD_DIR / "routes.yaml")  # the development set; heldout_routes.yaml is only benchmarked
+
+
+@pytest.mark.parametrize("gold", ROUTES, ids=[f"{g.group}-{i}" for i, g in enumerate(ROUTES)])
+def test_route_direction_parses_to_its_gold(gold):
+    assert gold.view(parse(gold.text)) == gold.view(gold.sdcs)
+
+
+@pytest.mark.parametrize("text", ["face down the hall", "Face along the hall.", "look down the hall"])
+def test_facing_down_a_hall_faces_the_hall(text):
+    assert parse(text) == [SDC("face", "towards", "hall")]
+
+
+def test_going_down_a_hall_still_goes_down_it():
+    assert parse("go down the hall") == [SDC("go", "down", "hall")]
+
+
+@pytest.mark.parametrize("text, sdcs", [
+    ("go away from the lamp", [SDC("go", constraints=[PathConstraint("near", "lamp", None, True)])]),
+    ("walk away from the sofa to the chair",
+     [SDC("go", "to", "chair", constraints=[PathConstraint("near", "sofa", None, True)])]),
+    ("Go away from the easel and turn left",
+     [SDC("go", constraints=[PathConstraint("near", "easel", None, True)]), SDC("turn left", heading="left")]),
+    ("face away from the window", [SDC("face", "away from", "window")]),
+])
+def test_away_from_a_thing_avoids_it_when_moving_and_faces_off_it_when_facing(text, sdcs):
+    assert parse(text) == sdcs
+
+
+def test_away_from_nothing_warns_and_is_no_landmark():
+    reading = read_sdcs("go away from")
+    assert reading.sdcs == [SDC("go")]
+    assert any("away from" in w for w in reading.warnings)
+
+
+@pytest.mark.parametrize("text", ["Turn so that the easel is behind you.", "turn so the easel is at your back"])
+def test_turning_so_a_thing_is_behind_you_faces_away_from_it(text):
+    assert parse(text) == [SDC("face", "away from", "easel")]
+
+
+def test_being_told_what_you_face_with_nothing_before_is_a_face_and_after_a_move_confirms_it():
+    assert parse("You should be facing the sofa.") == [SDC("face", "towards", "sofa")]
+    assert parse("Go to the end of the hall. You should be facing the sofa.") == [
+        SDC("go", "at the end of", "hall", verifications=[Verification("see", "sofa")])]
+
+
+@pytest.mark.parametrize("clock, side", [("1", "right"), ("3", "right"), ("five", "right"), ("7", "left"),
+                                         ("9", "left"), ("eleven", "left")])
+def test_a_clock_position_is_a_side(clock, side):
+    assert parse(f"the printer is on your {clock} o'clock") == [SDC("go", "to", "printer", side=side)]
+
+
+def test_twelve_o_clock_is_ahead_and_never_a_landmark():
+    assert parse("the desk is at your 12 o'clock") == [SDC("go", "to", "desk")]
+    assert all("clock" not in (s.landmark or "") + (s.nav_landmark or "") for s in parse("go to your 12 o'clock"))
+
+
+def test_texting_u_and_ur_are_you_and_your_and_a_u_turn_turns_around():
+    assert parse("u go past the kitchen") == [SDC("go", "past", "kitchen")]
+    assert parse("the copier is on ur left") == [SDC("go", "to", "copier", side="left")]
+    assert parse("make a u turn") == [SDC("turn around", heading="back")]
+
+
+@pytest.mark.parametrize("text", ["Walk down the corridor. If you reach the exit you've gone too far.",
+                                  "walk down the corridor, if u hit the exit u went too far"])
+def test_gone_too_far_keeps_the_clause_before_short_of_it(text):
+    assert parse(text) == [SDC("go", "down", "corridor", constraints=[PathConstraint("past", "exit", None, True)])]
+
+
+def test_an_if_clause_that_is_not_too_far_is_not_a_constraint():
+    assert all(not s.constraints for s in parse("go down the hall, if you reach the exit turn left"))
+
+
+@pytest.mark.parametrize("text, sdc", [
+    ("Go to the third door down.", SDC("go", "to", "door", ordinal=3)),
+    ("The lab is the second door down on the left.", SDC("go", "to", "door", ordinal=2, side="left")),
+    ("go to the second door down the hall", SDC("go", "to", "door", "down", "hall", ordinal=2)),
+])
+def test_a_count_down_the_hall_is_an_ordinal_and_down_a_named_hall_stays(text, sdc):
+    assert parse(text) == [sdc]
+
+
+def test_the_one_with_a_thing_confirms_where_the_clause_goes():
+    assert parse("Make your way to the cafe. It's the one with the green door.") == [
+        SDC("go", "to", "cafe", verifications=[Verification("at", "green door")])]
+    labels = [e.label for e in read("Go to the cafe. It's the one with the green door.", "c").annotations.entities]
+    assert labels == ["cafe"]
+
+
+@pytest.mark.parametrize("text, sdcs", [
+    ("go back the way you came", [SDC("turn around", heading="back")]),
+    ("Go back the way you came to the lobby.", [SDC("turn around", heading="back"), SDC("go", "to", "lobby")]),
+    ("Turn around and go back the way you came to the lobby.",
+     [SDC("turn around", heading="back"), SDC("go", "to", "lobby")]),
+    ("go back the way you came for 10 meters",
+     [SDC("turn around", heading="back"), SDC("go", distance=Distance(10.0, "m"))]),
+])
+def test_going_back_the_way_you_came_turns_around_once_then_moves(text, sdcs):
+    assert parse(text) == sdcs
+
+
+def test_nonsense_keeps_its_clear_error_and_nothing_to_follow():
+    with pytest.raises(WireError):
+        parse("   ")
+    reading = read_sdcs("u ur o'clock")
+    assert all(s.landmark is None for s in reading.sdcs)
