@@ -41,6 +41,11 @@ filler_prefixes:
   - try to
   - remember to
   - you are going to
+  - you will want to
+  - you would want to
+  - you may want to
+  - you might want to
+  - you are going to want to
   - you are gonna
   - you want to
   - you
@@ -146,12 +151,29 @@ way_back: [go back the way you came, head back the way you came, walk back the w
 # constraint on the clause it bounds, the one before it).
 too_far_openers: [if you reach, if you get to, if you hit, if you see, if you come to, if you pass, if you go past,
                   if you get past, if you end up at, if you end up in, once you reach, once you see, once you pass]
-too_far_endings: [you have gone too far, then you have gone too far, you went too far, you are too far,
-                  you have gone past it, you have gone a bit too far, you have come too far, you have walked too far,
-                  you have overshot]
+# The ending gives the relation: too far is past it; the wrong way is anywhere near it.
+too_far_endings:
+  you have gone too far: past
+  then you have gone too far: past
+  you went too far: past
+  you are too far: past
+  you have gone past it: past
+  you have gone a bit too far: past
+  you have come too far: past
+  you have walked too far: past
+  you have overshot: past
+  you went the wrong way: near
+  you have gone the wrong way: near
+  then you have gone the wrong way: near
+  you are going the wrong way: near
+
 # "the third door down", "the second door down on the left": the count runs down the hall said
 # before; the word adds nothing when it ends the landmark.
 counted_down: [down]
+# "the room you are looking for is at the end of the hall": the listener's wish names nothing.
+sought_phrases: [you are looking for, you want, you need, you are searching for, you are after, you seek]
+# "go straight for 5 minutes": a time says no distance (dropped with a warning).
+time_units: [second, seconds, sec, secs, minute, minutes, min, mins, hour, hours]
 # "it's the one with the red door": where the clause goes has it (`at`).
 one_with: [the one with, one with, the one that has, the one having]
 # "walk forward twice": a move said N times, with nothing to move to, goes N of these.
@@ -181,6 +203,14 @@ rewrites:
   "that's": that is
   "which's": which is
   "it's": it is
+  "it'll": it will
+  "they'll": they will
+  "that'll": that will
+  "there'll": there will
+  "you'd": you would
+  "they're": they are
+  # a real word, but in directions a typo
+  strait: straight
   "you'll": you will
   "i'd": i would
   "let's": let us
@@ -207,6 +237,10 @@ rewrites:
   u: you
   u turn: u turn
   ur: your
+  ur at: you are at
+  ur in: you are in
+  ur on: you are on
+  ur there: you are there
   # a clock position around the listener names a side ("on your 2 o'clock"); 12 and 6 name none
   1 o'clock: right
   2 o'clock: right
@@ -434,7 +468,7 @@ stop_verbs: [stop, halt, arrive]
 
 # Verbs that end a landmark phrase when a comma is missing ("go to the door turn left");
 # multi-word verb phrases ("go straight") always do.
-landmark_stop_verbs: [turn, go, walk, drive, proceed]
+landmark_stop_verbs: [turn, go, walk, drive, proceed, take, hang, bear, veer, continue]
 
 # When a clause names a landmark but no relation, this relation is meant.
 default_relation: to
@@ -473,6 +507,7 @@ relations:
   opposite from: across from
   at the end of: at the end of
   at the far end of: at the end of
+  at the very end of: at the end of
   down: down
   along: down
   after: after
@@ -503,6 +538,12 @@ relations:
   till you come to: to
   until you arrive at: to
   till you arrive at: to
+  til you see: to
+  til you reach: to
+  til you get to: to
+  til you hit: to
+  til you come to: to
+  til: to
   until: to
   till: to
   # what the robot will find there ("..., where you will find the lab"; "you will see the kitchen")
@@ -577,6 +618,11 @@ preconditions:
   once you get to: to
   once you see: to
   once you hit: to
+  once you are at: to
+  when you are at: to
+  once you are in: to
+  when you are in: to
+  once you are on: to
   when you hit: to
   once you come to: to
   once you arrive at: to
@@ -589,6 +635,7 @@ preconditions:
   after: past
   at the end of: at the end of
   at the far end of: at the end of
+  at the very end of: at the end of
 
 # Preconditions only at the start of a clause ("in the hall with the fish picture, turn left").
 opening_preconditions:
@@ -720,6 +767,7 @@ ordinals:
   eleventh: 11
   twelfth: 12
   next: 1
+  immediate: 1
   last: -1
   final: -1
   very last: -1

@@ -134,10 +134,11 @@ def split_clauses(tokens: Tokens, vocab: Vocabulary) -> list[Clause]:
             cut(clauses[-1].sentence + 1)
             i += 1
         elif token in text_mod.CLAUSE_PUNCTUATION:
-            if not _relative_after(tokens, i + 1, vocab):    # ", which is across from ..." stays with its landmark
+            if not _relative_after(tokens, i + 1, vocab) \
+                    and not _bound_goes_on(clauses[-1].words, tokens, i + 1, vocab):   # ", you've gone too far"
                 cut(clauses[-1].sentence)
             i += 1
-        elif sep := vocab.separators.match(tokens, i):
+        elif (sep := vocab.separators.match(tokens, i)) and not _bound_goes_on(clauses[-1].words, tokens, i, vocab):
             cut(clauses[-1].sentence, sep[0])
             i += sep[1]
         else:
@@ -146,6 +147,11 @@ def split_clauses(tokens: Tokens, vocab: Vocabulary) -> list[Clause]:
             clauses[-1].words.append(token)
             i += 1
     return [c for c in clauses if c.words]
+
+
+def _bound_goes_on(clause: Tokens, tokens: Tokens, i: int, vocab: Vocabulary) -> bool:
+    """"if you reach the stairs, (then) you've gone too far" is one clause: its ending starts at `i`."""
+    return bool(vocab.too_far_openers.match(clause, 0) and vocab.too_far_endings.match(tokens, i))
 
 
 def _relative_after(tokens: Tokens, i: int, vocab: Vocabulary) -> bool:
@@ -213,10 +219,11 @@ class _Reader:
         opener, ending = vocab.too_far_openers.match(words, 0), vocab.too_far_endings.match_end(words)
         if not opener or not ending:
             return None
-        np, end = self._noun_phrase(words, opener[1])
-        if np.label is None or end != len(words) - ending[1]:
+        named = words[:len(words) - ending[1]]
+        np, end = self._noun_phrase(named, opener[1])
+        if np.label is None or end != len(named):
             return None
-        return PathConstraint("past", np.label, None, True)
+        return PathConstraint(ending[0], np.label, None, True)
 
     def attach(self, pieces: list[Piece]) -> list[SDC]:
         """Join each constraint-only piece to a piece that moves (module docstring); with none
@@ -502,6 +509,12 @@ class _Reader:
         kept: Tokens = []
         i = 0
         while i < len(words):
+            if spent := amounts.duration_at(words, i, vocab):   # "for about 5 minutes"
+                while cut := vocab.distance_before.match_end(kept):
+                    kept = kept[:-cut[1]]
+                self.warnings.append(f"time {' '.join(words[i:i + spent])!r} says no distance; ignored")
+                i += spent
+                continue
             got = amounts.distance_at(words, i, vocab)
             before = [w for w in kept if w not in vocab.determiners]
             if got is None or (got[0].unit in vocab.landmark_units and before and before[-1] in vocab.counted_after):
@@ -713,19 +726,22 @@ class _Reader:
             return None
         if cop := vocab.copulas.match(words, 0):
             return ["stop", *self._predicate(words[cop[1]:])]
-        subject, j = self._noun_phrase(words, 0)
+        subject, said = self._noun_phrase(words, 0)
+        sought = vocab.sought_phrases.match(words, said)   # "the room you are looking for is ..."
+        j = said + (sought[1] if sought else 0)
         cop = vocab.copulas.match(words, j)
-        if subject.label is None or cop is None:
+        pronoun = said > 0 and " ".join(words[:said]) in vocab.anaphora   # "it is the last door": nothing before it
+        if (subject.label is None and not pronoun) or cop is None:
             return None
         predicate = self._predicate(words[j + cop[1]:])
         if len(predicate) >= 2 and predicate[0] in vocab.count_nouns \
                 and (count := amounts.number_at(predicate, 1, vocab)) and count[1] + 1 == len(predicate):
-            return ["stop", "at", f"{int(count[0])}{ordinal_suffix(int(count[0]))}", *words[:j]]   # "the chair is number 4"
+            return ["stop", "at", f"{int(count[0])}{ordinal_suffix(int(count[0]))}", *words[:said]]   # "the chair is number 4"
         if predicate and (predicate[0] in vocab.determiners or amounts.ordinal_at(predicate, 0, vocab)
                           or amounts.number_at(predicate, 0, vocab)):
-            self.last_landmark = subject.label  # "the kitchen is the one on the left"
+            self.last_landmark = subject.label or self.last_landmark  # "the kitchen is the one on the left"
             return ["stop", *predicate]
-        return ["stop", "at", *words[:j], *predicate]
+        return ["stop", "at", *words[:said], *predicate]
 
     def _predicate(self, words: Tokens) -> Tokens:
         """What follows a copula, without "right" in "right there" and without "there" itself."""
@@ -788,6 +804,10 @@ class _Reader:
             i += 1
         if side := self._side_at(words, i):
             np.side, i = side[0], i + side[1]
+        if ahead := vocab.in_front.match(words, i):   # "the restrooms straight ahead": where it is, seen
+            i += ahead[1]
+        if i + 1 < len(words) and words[i] in vocab.intensifiers and vocab.nav_relations.match(words, i + 1):
+            i += 1   # "the door right after the fountain"
         start = i
         if marker := vocab.relative_markers.match(words, i):
             i += marker[1]
@@ -887,6 +907,9 @@ class _Reader:
             return False
         if words[i] in vocab.listener_words:        # "the first door you see": what follows is about the listener
             return True
+        if vocab.in_front.match(words, i) or (words[i] in vocab.intensifiers and i + 1 < len(words)
+                                              and vocab.nav_relations.match(words, i + 1)):
+            return True   # "the restrooms straight ahead", "the door right after the fountain"
         verb = vocab.verbs.match(words, i)
         return bool(verb) and (verb[1] > 1 or words[i] in vocab.landmark_stop_verbs)
 

@@ -106,6 +106,8 @@ class Vocabulary:
     too_far_endings: PhraseTable
     counted_down: frozenset[str]
     one_with: PhraseTable
+    sought_phrases: PhraseTable
+    time_units: frozenset[str]
     repeat_unit: str
     repeated_moves: frozenset[str]
     end_modifiers: frozenset[str]
@@ -211,6 +213,8 @@ def from_config(data: dict) -> Vocabulary:
         too_far_endings=_table(data["too_far_endings"]),
         counted_down=frozenset(data["counted_down"]),
         one_with=_table(data["one_with"]),
+        sought_phrases=_table(data["sought_phrases"]),
+        time_units=frozenset(data["time_units"]),
         repeat_unit=str(data["repeat_unit"]),
         repeated_moves=frozenset(data["repeated_moves"]),
         end_modifiers=frozenset(data["end_modifiers"]),

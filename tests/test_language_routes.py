@@ -116,3 +116,34 @@ def test_nonsense_keeps_its_clear_error_and_nothing_to_follow():
         parse("   ")
     reading = read_sdcs("u ur o'clock")
     assert all(s.landmark is None for s in reading.sdcs)
+
+
+def test_a_time_is_no_distance_and_never_a_landmark():
+    reading = read_sdcs("go straight for about 5 minutes")
+    assert reading.sdcs == [SDC("go straight")]
+    assert any("5 minutes" in w for w in reading.warnings)
+    assert parse("walk 5 meters") == [SDC("go", distance=Distance(5.0, "m"))]
+
+
+@pytest.mark.parametrize("text, sdc", [
+    ("You'll see the restrooms straight ahead.", SDC("go", "to", "restroom")),
+    ("go to the door right after the fountain", SDC("go", "to", "door", "after", "fountain")),
+    ("It's the last door on the left.", SDC("go", "to", "door", ordinal=-1, side="left")),
+    ("The room you're looking for is at the very end of the hall.", SDC("go", "to", "room", "at the end of", "hall")),
+])
+def test_what_only_says_where_a_landmark_is_is_not_part_of_its_name(text, sdc):
+    assert parse(text) == [sdc]
+
+
+@pytest.mark.parametrize("text, constraint", [
+    ("go down the hall, if you reach the gym, you've gone too far", PathConstraint("past", "gym", None, True)),
+    ("go down the hall, if you reach the gym then you've gone too far", PathConstraint("past", "gym", None, True)),
+    ("go down the hall. If you see the pool you went the wrong way.", PathConstraint("near", "pool", None, True)),
+])
+def test_a_bound_said_across_a_comma_or_then_is_one_clause(text, constraint):
+    assert parse(text) == [SDC("go", "down", "hall", constraints=[constraint])]
+
+
+def test_a_verb_after_a_landmark_with_no_comma_starts_a_clause():
+    assert parse("after the bathrooms take your 1st right") == [
+        SDC("go", "past", "bathroom"), SDC("turn right", ordinal=1, heading="right")]

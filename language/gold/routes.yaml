@@ -56,3 +56,31 @@ directions:
     sdcs: ["go | to | big oak tree"]
   - text: "walk 40 m and head towards the parking lot"
     sdcs: ["go | distance=40 m", "go | towards | parking lot"]
+  - text: "Go straight past the reception desk, it'll be on your right."
+    sdcs: ["go straight | past | reception desk", "go | to | reception desk | side=right"]
+  - text: "Go through the double doors and take an immediate left."
+    sdcs: ["go | through | double door", "turn left | ordinal=1 | heading=left"]
+  - text: "It's the last door on the left."
+    sdcs: ["go | to | door | ordinal=last | side=left"]
+  - text: "You'll see the restrooms straight ahead."
+    sdcs: ["go | to | restroom"]
+  - text: "If you see the fountain, you went the wrong way."
+    sdcs: ["go | constraint=not near, fountain"]
+  - text: "Walk down the hall, if you reach the gym then you've gone too far."
+    sdcs: ["go | down | hall | constraint=not past, gym"]
+  - text: "You'll want to take the second right."
+    sdcs: ["turn right | ordinal=2 | heading=right"]
+  - text: "The room you're looking for is at the very end of the hall."
+    sdcs: ["go | to | room | at the end of | hall"]
+  - text: "turn rigth at the cafeteria and go strait"
+    sdcs: ["go | to | cafeteria", "turn right | heading=right", "go straight"]
+  - text: "after the bathrooms take your 1st right"
+    sdcs: ["go | past | bathroom", "turn right | ordinal=1 | heading=right"]
+  - text: "head down the hall, it's the door right after the water fountain"
+    sdcs: ["go | down | hall", "go | to | door | after | water fountain"]
+  - text: "walk til you get to the end of the hall"
+    sdcs: ["go | at the end of | hall"]
+  - text: "once ur at the top of the stairs turn right"
+    sdcs: ["go | to | stair top", "turn right | heading=right"]
+  - text: "go straight for about 5 min and you'll see the bank on your left"
+    sdcs: ["go straight", "go | to | bank | side=left"]
