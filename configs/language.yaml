@@ -4,7 +4,7 @@
 
 # Words dropped wherever they stand in a clause.
 filler_words: [please, kindly, just, simply, now, okay, ok, also, hey, um, uh, again, immediately, directly,
-               instead, there, here, actually, basically, really]
+               instead, there, here, actually, basically, really, diagonally]
 
 # Phrases dropped at the start of a clause (politeness, sequencing).
 filler_prefixes:
@@ -174,6 +174,14 @@ counted_down: [down]
 sought_phrases: [you are looking for, you want, you need, you are searching for, you are after, you seek]
 # "go straight for 5 minutes": a time says no distance (dropped with a warning).
 time_units: [second, seconds, sec, secs, minute, minutes, min, mins, hour, hours]
+# "make a right on Oak Ave": a turn on a street turns onto it (`to`), as "turn left onto" does;
+# "walk on Main Street" is walking (down) it, "walk on to the park" walking on.
+turned_onto: ["on", upon]
+# A clause that only says the way is done ("..., that's it"): nothing to read.
+closing_remarks: [that is it, this is it, there it is, that is the one, this is the one, you have arrived,
+                  you are there, you made it, you will be there]
+# "go past the tree and the bench": a landmark alone after "and" is passed as the one before it was.
+repeated_relations: [past, through, down]
 # "it's the one with the red door": where the clause goes has it (`at`).
 one_with: [the one with, one with, the one that has, the one having]
 # "walk forward twice": a move said N times, with nothing to move to, goes N of these.
@@ -209,6 +217,16 @@ rewrites:
   "there'll": there will
   "you'd": you would
   "they're": they are
+  # how sharp a turn is: the map's turns are only left and right
+  slightly left: left
+  slightly right: right
+  slight left: left
+  slight right: right
+  sharp left: left
+  sharp right: right
+  hard left: left
+  hard right: right
+  thats: that is
   # a real word, but in directions a typo
   strait: straight
   "you'll": you will
@@ -502,6 +520,8 @@ relations:
   besides: next to
   alongside: next to
   across from: across from
+  across the street from: across from
+  across the hall from: across from
   opposite: across from
   opposite to: across from
   opposite from: across from
@@ -579,6 +599,9 @@ path_relations:
   up: down
   out: out of
   out of: out of
+  # "walk on Main Street", "go across the lobby"
+  "on": down
+  across: through
 
 # "the end of X" after a relation that goes to it ("to", "until you reach") is the
 # relation "at the end of"; "the end" of nothing named is no landmark.
@@ -618,6 +641,12 @@ preconditions:
   once you get to: to
   once you see: to
   once you hit: to
+  when you come out of: out of
+  once you come out of: out of
+  when you get out of: out of
+  once you get out of: out of
+  when you exit: out of
+  once you exit: out of
   once you are at: to
   when you are at: to
   once you are in: to
@@ -1028,6 +1057,7 @@ constraint_relations:
   around: around
   round: around
   via: through
+  using: through
   by way of: through
   along: along
   alongside: along

@@ -134,7 +134,7 @@ def split_clauses(tokens: Tokens, vocab: Vocabulary) -> list[Clause]:
             cut(clauses[-1].sentence + 1)
             i += 1
         elif token in text_mod.CLAUSE_PUNCTUATION:
-            if not _relative_after(tokens, i + 1, vocab) \
+            if not (_relative_after(tokens, i + 1, vocab) and not vocab.closing_remarks.match(tokens, i + 1)) \
                     and not _bound_goes_on(clauses[-1].words, tokens, i + 1, vocab):   # ", you've gone too far"
                 cut(clauses[-1].sentence)
             i += 1
@@ -169,11 +169,15 @@ class _Reader:
         self.last_landmark: Optional[str] = None
         self.last_followed: Optional[str] = None   # the last hall or floor gone along: what "it" ends
         self.turned_around = False                 # the last clause read turned around
+        self.last_move: Optional[tuple[SDC, int]] = None   # the last clause's last SDC, and its sentence
 
     # ------------------------------------------------------------ clauses into pieces
 
     def pieces(self, clause: Clause) -> list[Piece]:
         """The pieces of one clause: a remark, or leading constraints, then the SDCs of the rest."""
+        closing = self.vocab.closing_remarks.match(clause.words, 0)
+        if closing and closing[1] == len(clause.words):   # "..., that's it"
+            return []
         remark = self._remark(clause.words)
         if remark is None:
             return self._read_pieces(clause)
@@ -189,6 +193,8 @@ class _Reader:
         attach = WITH_CLAUSE if subordinate else BEFORE if clause.opener in ("but", "but then") else NEXT
         if bound := self._too_far(words):
             return [Piece([], Extras(constraints=[bound]), BEFORE, clause.sentence)]
+        if clause.opener == "and" and (again := self._passed_again(words, clause.sentence)):
+            words = again   # "go past the tree and the bench"
         out: list[Piece] = []
         while words and (got := self._constraint(words)):
             out.append(Piece([], Extras(constraints=[got[0]]), attach, clause.sentence))
@@ -211,7 +217,21 @@ class _Reader:
                 self.last_landmark = sdc.landmark
         if sdcs:
             self.turned_around = sdcs[-1].verb == "turn around"
+            self.last_move = (sdcs[-1], clause.sentence)
         return out
+
+    def _passed_again(self, words: Tokens, sentence: int) -> Optional[Tokens]:
+        """A landmark alone after "and" in the sentence of a clause that passes one ("go past the
+        tree and the bench"): the words of passing it the same way; None otherwise."""
+        if self.last_move is None:
+            return None
+        sdc, said = self.last_move
+        if said != sentence or sdc.relation not in self.vocab.repeated_relations or self._starts_clause(words, 0):
+            return None
+        np, end = self._phrase_quietly(words, 0)
+        if np.label is None or np.turn or end != len(words):
+            return None
+        return [*sdc.verb.split(), *sdc.relation.split(), *words]
 
     def _too_far(self, words: Tokens) -> Optional[PathConstraint]:
         """"if you reach the stairs you've gone too far": the path stops short of the stairs."""
@@ -653,6 +673,8 @@ class _Reader:
                 out.append(self._sdc("go", pre_relation, landmark))
             if verb is None:  # "at the elevator turn left": the rest is the clause proper
                 return out + self._clause(words[i:], extras)
+        if relation is None and verb in vocab.turn_headings and i < len(words) and words[i] in vocab.turned_onto:
+            relation, i = "to", i + 1   # "make a right on Oak Ave"
         if relation is None:
             table = vocab.nav_relations if " ".join(words[:i]) in vocab.stop_verbs else vocab.path_relations
             if got := table.match(words, i):
@@ -787,6 +809,9 @@ class _Reader:
         got = vocab.verbs.match(words, 0)
         if got and got[1] > 1 and vocab.side_adjectives.match(words, got[1] - 1) and got[1] < len(words) \
                 and not self._ends_noun_phrase(words, got[1], False) and words[got[1]] not in vocab.determiners:
+            return vocab.verbs.match(words[:got[1] - 1], 0) or got
+        if got and got[1] > 1 and words[got[1] - 1] in vocab.turned_onto and got[1] < len(words) \
+                and not self._starts_clause(words, got[1]):   # "walk on Main Street": walk, on it
             return vocab.verbs.match(words[:got[1] - 1], 0) or got
         return got
 

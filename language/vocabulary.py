@@ -107,6 +107,9 @@ class Vocabulary:
     counted_down: frozenset[str]
     one_with: PhraseTable
     sought_phrases: PhraseTable
+    closing_remarks: PhraseTable
+    turned_onto: frozenset[str]
+    repeated_relations: frozenset[str]
     time_units: frozenset[str]
     repeat_unit: str
     repeated_moves: frozenset[str]
@@ -214,6 +217,9 @@ def from_config(data: dict) -> Vocabulary:
         counted_down=frozenset(data["counted_down"]),
         one_with=_table(data["one_with"]),
         sought_phrases=_table(data["sought_phrases"]),
+        closing_remarks=_table(data["closing_remarks"]),
+        turned_onto=frozenset(data["turned_onto"]),
+        repeated_relations=frozenset(data["repeated_relations"]),
         time_units=frozenset(data["time_units"]),
         repeat_unit=str(data["repeat_unit"]),
         repeated_moves=frozenset(data["repeated_moves"]),

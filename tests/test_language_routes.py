@@ -147,3 +147,36 @@ def test_a_bound_said_across_a_comma_or_then_is_one_clause(text, constraint):
 def test_a_verb_after_a_landmark_with_no_comma_starts_a_clause():
     assert parse("after the bathrooms take your 1st right") == [
         SDC("go", "past", "bathroom"), SDC("turn right", ordinal=1, heading="right")]
+
+
+def test_a_street_is_walked_on_and_turned_onto():
+    assert parse("walk on Main Street for two blocks, then make a right on Oak Ave") == [
+        SDC("go", "down", "main street", distance=Distance(2.0, "block")), SDC("turn right", "to", "oak ave")]
+
+
+@pytest.mark.parametrize("text", ["bear slightly left", "make a sharp left", "take a slight left", "hang a hard left"])
+def test_how_sharp_a_turn_is_leaves_the_turn(text):
+    assert parse(text) == [SDC("turn left", heading="left")]
+
+
+def test_a_landmark_alone_after_and_is_passed_as_the_one_before_but_a_verb_after_and_is_its_own_clause():
+    assert parse("go past the big tree and the bench") == [SDC("go", "past", "big tree"), SDC("go", "past", "bench")]
+    assert parse("go past the big tree and turn left") == [SDC("go", "past", "big tree"),
+                                                             SDC("turn left", heading="left")]
+    assert [s.landmark for s in parse("go to the big tree and the bench")] == ["big tree"]   # one goal, not two
+
+
+def test_coming_out_of_a_place_is_a_precondition_and_that_is_it_closes_quietly():
+    assert parse("When you come out of the elevator, go left") == [SDC("go", "out of", "elevator"),
+                                                                 SDC("turn left", heading="left")]
+    reading = read_sdcs("Keep walking till you see a red door on your left, thats it.")
+    assert reading.sdcs == [SDC("go", "to", "red door", side="left")]
+    assert not any("that is it" in w for w in reading.warnings)
+
+
+def test_across_a_place_goes_through_it_and_across_from_stays_a_relation():
+    assert parse("Go diagonally across the lobby to the elevators.") == [SDC("go", "through", "lobby"),
+                                                                       SDC("go", "to", "elevator")]
+    assert parse("the meeting room is across from the kitchen") == [SDC("go", "to", "meeting room", "across from",
+                                                                        "kitchen")]
+    assert parse("take the stairs using the elevator")[0].constraints == [PathConstraint("through", "elevator")]

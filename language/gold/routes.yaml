@@ -84,3 +84,19 @@ directions:
     sdcs: ["go | to | stair top", "turn right | heading=right"]
   - text: "go straight for about 5 min and you'll see the bank on your left"
     sdcs: ["go straight", "go | to | bank | side=left"]
+  - text: "Head north on Main Street for two blocks, then make a right on Oak Ave."
+    sdcs: ["go | down | main street | distance=2 block", "turn right | to | oak ave"]
+  - text: "Go up to the second floor using the stairs."
+    sdcs: ["go | to | floor | ordinal=2 | constraint=through, stair"]
+  - text: "walk straight and then bear slightly left at the fork"
+    sdcs: ["go straight", "go | to | fork", "turn left | heading=left"]
+  - text: "go past the big tree and the bench, it's right next to the fountain"
+    sdcs: ["go | past | big tree", "go | past | bench", "go | to | bench | next to | fountain"]
+  - text: "When you come out of the elevator, go left and follow the signs to radiology."
+    sdcs: ["go | out of | elevator", "turn left | heading=left", "go | down | sign", "go | to | radiology"]
+  - text: "Keep walking till you see a red door on your left, thats it."
+    sdcs: ["go | to | red door | side=left"]
+  - text: "Make a sharp left after the cafe."
+    sdcs: ["go | past | cafe", "turn left | heading=left"]
+  - text: "Go diagonally across the lobby to the elevators."
+    sdcs: ["go | through | lobby", "go | to | elevator"]
