@@ -91,7 +91,8 @@ facing_phrases: [you are facing, you face, you are looking down, you are looking
 other_way: [the other way, the opposite way, the other direction, the opposite direction, the way you came,
             back the way you came]
 in_front: [in front of you, right in front of you, directly in front of you, ahead of you, straight ahead,
-           directly ahead, ahead, before you]
+           directly ahead, ahead, before you, straight ahead of you, directly ahead of you, just ahead, up ahead,
+           right ahead]
 
 # Remarks that confirm the clause before them rather than move (docs/contracts.md,
 # `verifications`). An opening phrase gives the relation; the landmark and a side follow.
@@ -179,7 +180,11 @@ time_units: [second, seconds, sec, secs, minute, minutes, min, mins, hour, hours
 turned_onto: ["on", upon]
 # A clause that only says the way is done ("..., that's it"): nothing to read.
 closing_remarks: [that is it, this is it, there it is, that is the one, this is the one, you have arrived,
-                  you are there, you made it, you will be there]
+                  you are there, you made it, you will be there, you can not miss it, can not miss it,
+                  you will not miss it, you should not miss it]
+# "the lounge is left of the elevators as you come out": what the listener is doing then ends
+# the landmark before it (and, not understood, is a warning).
+listener_clauses: [as you, while you, when you, once you, after you, before you, if you]
 # "go past the tree and the bench": a landmark alone after "and" is passed as the one before it was.
 repeated_relations: [past, through, down]
 # "it's the one with the red door": where the clause goes has it (`at`).
@@ -227,6 +232,24 @@ rewrites:
   hard left: left
   hard right: right
   thats: that is
+  # "its the first door": the possessive said for "it's" before what it is
+  its the: it is the
+  its a: it is a
+  its on: it is on
+  its at: it is at
+  its in: it is in
+  its right: it is right
+  its just: it is just
+  its next: it is next
+  its across: it is across
+  its behind: it is behind
+  its past: it is past
+  its straight: it is straight
+  its located: it is located
+  u ey: u turn
+  uey: u turn
+  u ie: u turn
+  uie: u turn
   # a real word, but in directions a typo
   strait: straight
   "you'll": you will
@@ -323,6 +346,9 @@ verbs:
   make a 180: turn around
   do a 180: turn around
   make a u turn: turn around
+  hang a u turn: turn around
+  pull a u turn: turn around
+  take a u turn: turn around
   do a u turn: turn around
   turn: turn
   rotate: turn
@@ -344,6 +370,8 @@ verbs:
   be looking at: face
   be looking down: face
   go straight: go straight
+  straight: go straight
+  straight ahead: go straight
   go straight ahead: go straight
   go forward: go straight
   go ahead: go straight
@@ -404,6 +432,10 @@ verbs:
   pass: go
   cross: go
   follow: go
+  keep an eye out for: go
+  look out for: go
+  look for: go
+  watch for: go
   stop: go
   halt: go
   arrive: go
@@ -476,6 +508,10 @@ implied_relations:
   crossing: through
   entering: to
   follow: down
+  keep an eye out for: to
+  look out for: to
+  look for: to
+  watch for: to
   take: down
   exit: out of
   leave: out of
@@ -644,6 +680,9 @@ preconditions:
   when you come out of: out of
   once you come out of: out of
   when you get out of: out of
+  when you get off: out of
+  once you get off: out of
+  as you get off: out of
   once you get out of: out of
   when you exit: out of
   once you exit: out of
@@ -819,6 +858,8 @@ distance_units:
   foot: [m, 0.3048]
   feet: [m, 0.3048]
   ft: [m, 0.3048]
+  mile: [m, 1609.34]
+  miles: [m, 1609.34]
   yard: [m, 0.9144]
   yards: [m, 0.9144]
   yd: [m, 0.9144]

@@ -47,20 +47,19 @@ def distance_at(words: Sequence[str], i: int, vocab: Vocabulary) -> Optional[tup
     """(distance, tokens) of a count and its unit at `i` ("5 meters", "two more blocks", "a
     block"), else None.
     "a"/"an" counts one only before a unit that is never a landmark ("a block", not "a hall")."""
-    if i < len(words) and words[i] in ARTICLES:
-        value, n = 1.0, 1
-        unit = vocab.distance_units.get(words[i + 1]) if i + 1 < len(words) else None
-        if unit is None or unit[0] in vocab.landmark_units:
-            return None
-    else:
-        got = number_at(words, i, vocab)
-        if got is None or i + got[1] >= len(words):
-            return None
+    unit = None
+    got = number_at(words, i, vocab)   # "a few steps" is a count, before "a" is one
+    if got is not None and i + got[1] < len(words):
         value, n = got
         if words[i + n] in vocab.distance_between and i + n + 1 < len(words):  # "two more blocks"
             n += 1
         unit = vocab.distance_units.get(words[i + n])
-        if unit is None:
+    if unit is None:
+        if i >= len(words) or words[i] not in ARTICLES:
+            return None
+        value, n = 1.0, 1
+        unit = vocab.distance_units.get(words[i + 1]) if i + 1 < len(words) else None
+        if unit is None or unit[0] in vocab.landmark_units:
             return None
     name, factor = unit
     if value <= 0:

@@ -928,9 +928,9 @@ class _Reader:
                 or self._side_at(words, i) or vocab.copulas.match(words, i)
                 or vocab.constraint_relations.match(words, i)):
             return True
-        if not after_first:
-            return False
-        if words[i] in vocab.listener_words:        # "the first door you see": what follows is about the listener
+        if not after_first:   # "go straight 2 blocks turn left": a verb phrase names no landmark
+            return bool((verb := vocab.verbs.match(words, i)) and verb[1] > 1)
+        if words[i] in vocab.listener_words or vocab.listener_clauses.match(words, i):        # "the first door you see": what follows is about the listener
             return True
         if vocab.in_front.match(words, i) or (words[i] in vocab.intensifiers and i + 1 < len(words)
                                               and vocab.nav_relations.match(words, i + 1)):

@@ -109,6 +109,7 @@ class Vocabulary:
     sought_phrases: PhraseTable
     closing_remarks: PhraseTable
     turned_onto: frozenset[str]
+    listener_clauses: PhraseTable
     repeated_relations: frozenset[str]
     time_units: frozenset[str]
     repeat_unit: str
@@ -219,6 +220,7 @@ def from_config(data: dict) -> Vocabulary:
         sought_phrases=_table(data["sought_phrases"]),
         closing_remarks=_table(data["closing_remarks"]),
         turned_onto=frozenset(data["turned_onto"]),
+        listener_clauses=_table(data["listener_clauses"]),
         repeated_relations=frozenset(data["repeated_relations"]),
         time_units=frozenset(data["time_units"]),
         repeat_unit=str(data["repeat_unit"]),

@@ -180,3 +180,31 @@ def test_across_a_place_goes_through_it_and_across_from_stays_a_relation():
     assert parse("the meeting room is across from the kitchen") == [SDC("go", "to", "meeting room", "across from",
                                                                         "kitchen")]
     assert parse("take the stairs using the elevator")[0].constraints == [PathConstraint("through", "elevator")]
+
+
+@pytest.mark.parametrize("text, sdcs", [
+    ("go straight 2 blocks turn left", [SDC("go straight", distance=Distance(2.0, "block")),
+                                        SDC("turn left", heading="left")]),
+    ("Walk a few steps forward", [SDC("go straight", distance=Distance(2.25, "m"))]),
+    ("walk a block", [SDC("go", distance=Distance(1.0, "block"))]),
+    ("Follow this road for about a mile.", [SDC("go", "down", "road", distance=Distance(1609.34, "m"))]),
+    ("The lounge is to the left of the elevators as you come out.", [SDC("go", "to", "lounge", "left of",
+                                                                         "elevator")]),
+    ("Go out the back door and the shed is straight ahead of you.", [SDC("go", "out of", "back door"),
+                                                                     SDC("go", "to", "shed")]),
+])
+def test_what_is_not_a_thing_never_becomes_part_of_a_landmark(text, sdcs):
+    assert parse(text) == sdcs
+
+
+def test_its_said_for_it_is_and_a_u_ey_turns_around():
+    assert parse("hang a u-ey, and its the first door") == [SDC("turn around", heading="back"),
+                                                            SDC("go", "to", "door", ordinal=1)]
+    assert parse("go to its door") == [SDC("go", "to", "door")]
+
+
+def test_getting_off_and_looking_out_for():
+    assert parse("Go right when you get off the elevator.") == [SDC("go", "out of", "elevator"),
+                                                              SDC("turn right", heading="right")]
+    assert parse("keep an eye out for the blue door") == [SDC("go", "to", "blue door")]
+    assert read_sdcs("Go straight, you can't miss it.").warnings == []

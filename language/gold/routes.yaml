@@ -100,3 +100,23 @@ directions:
     sdcs: ["go | past | cafe", "turn left | heading=left"]
   - text: "Go diagonally across the lobby to the elevators."
     sdcs: ["go | through | lobby", "go | to | elevator"]
+  - text: "walk to the end of the hall, hang a u-ey, and its the first door"
+    sdcs: ["go | at the end of | hall", "turn around | heading=back", "go | to | door | ordinal=1"]
+  - text: "Go straight, you can't miss it."
+    sdcs: ["go straight"]
+  - text: "Go right when you get off the elevator."
+    sdcs: ["go | out of | elevator", "turn right | heading=right"]
+  - text: "Go out the back door and the shed is straight ahead of you."
+    sdcs: ["go | out of | back door", "go | to | shed"]
+  - text: "The lounge is to the left of the elevators as you come out."
+    sdcs: ["go | to | lounge | left of | elevator"]
+  - text: "Once you pass the cafeteria, keep an eye out for the blue door."
+    sdcs: ["go | past | cafeteria", "go | to | blue door"]
+  - text: "go straight 2 blocks turn left"
+    sdcs: ["go straight | distance=2 block", "turn left | heading=left"]
+  - text: "Follow this road for about a mile."
+    sdcs: ["go | down | road | distance=1609.34 m"]
+  - text: "Walk a few steps forward and look to your right."
+    sdcs: ["go straight | distance=2.25 m", "turn right | heading=right"]
+  - text: "Go left, then straight."
+    sdcs: ["turn left | heading=left", "go straight"]
