@@ -60,8 +60,8 @@ directions:
     sdcs: ["go straight | past | reception desk", "go | to | reception desk | side=right"]
   - text: "Go through the double doors and take an immediate left."
     sdcs: ["go | through | double door", "turn left | ordinal=1 | heading=left"]
-  - text: "It's the last door on the left."
-    sdcs: ["go | to | door | ordinal=last | side=left"]
+  - text: "Go through the lobby, it's the last door on the left."
+    sdcs: ["go | through | lobby", "go | to | door | ordinal=last | side=left"]
   - text: "You'll see the restrooms straight ahead."
     sdcs: ["go | to | restroom"]
   - text: "If you see the fountain, you went the wrong way."
