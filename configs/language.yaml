@@ -335,6 +335,8 @@ verbs:
   take the left: turn left
   make a left: turn left
   hang a left: turn left
+  hang a louie: turn left
+  hang a louey: turn left
   bear left: turn left
   veer left: turn left
   go left: turn left

@@ -120,3 +120,7 @@ directions:
     sdcs: ["go straight | distance=2.25 m", "turn right | heading=right"]
   - text: "Go left, then straight."
     sdcs: ["turn left | heading=left", "go straight"]
+  - text: "Proceed to the intersection and hang a louie."
+    sdcs: ["go | to | intersection", "turn left | heading=left"]
+  - text: "Cross the bridge and keep walking along the river."
+    sdcs: ["go | through | bridge", "go | down | river"]
