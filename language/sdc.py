@@ -134,8 +134,10 @@ def split_clauses(tokens: Tokens, vocab: Vocabulary) -> list[Clause]:
             cut(clauses[-1].sentence + 1)
             i += 1
         elif token in text_mod.CLAUSE_PUNCTUATION:
-            if not (_relative_after(tokens, i + 1, vocab) and not vocab.closing_remarks.match(tokens, i + 1)) \
-                    and not _bound_goes_on(clauses[-1].words, tokens, i + 1, vocab):   # ", you've gone too far"
+            # ", which is across from ..." stays with its landmark (", that's it" does not);
+            # "if you reach X, you've gone too far" is one clause
+            relative = _relative_after(tokens, i + 1, vocab) and not vocab.closing_remarks.match(tokens, i + 1)
+            if not relative and not _bound_goes_on(clauses[-1].words, tokens, i + 1, vocab):
                 cut(clauses[-1].sentence)
             i += 1
         elif (sep := vocab.separators.match(tokens, i)) and not _bound_goes_on(clauses[-1].words, tokens, i, vocab):
