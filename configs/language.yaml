@@ -4,7 +4,7 @@
 
 # Words dropped wherever they stand in a clause.
 filler_words: [please, kindly, just, simply, now, okay, ok, also, hey, um, uh, again, immediately, directly,
-               instead, there, here, actually, basically, really]
+               instead, there, here, actually, basically, really, diagonally]
 
 # Phrases dropped at the start of a clause (politeness, sequencing).
 filler_prefixes:
@@ -41,6 +41,11 @@ filler_prefixes:
   - try to
   - remember to
   - you are going to
+  - you will want to
+  - you would want to
+  - you may want to
+  - you might want to
+  - you are going to want to
   - you are gonna
   - you want to
   - you
@@ -86,7 +91,8 @@ facing_phrases: [you are facing, you face, you are looking down, you are looking
 other_way: [the other way, the opposite way, the other direction, the opposite direction, the way you came,
             back the way you came]
 in_front: [in front of you, right in front of you, directly in front of you, ahead of you, straight ahead,
-           directly ahead, ahead, before you]
+           directly ahead, ahead, before you, straight ahead of you, directly ahead of you, just ahead, up ahead,
+           right ahead]
 
 # Remarks that confirm the clause before them rather than move (docs/contracts.md,
 # `verifications`). An opening phrase gives the relation; the landmark and a side follow.
@@ -131,6 +137,58 @@ remark_floor_subjects: [floor, flooring, carpet, carpeting, ground]
 remark_has: [has, have]
 floor_materials: [concrete, cement, brick, wood, stone, marble, linoleum, tile, carpet, grass, flower, stones,
                   bricks, tiles, flowers]
+# "face down the hall" looks along it: what is faced is the hall (`face / towards / hall`).
+faced_relations: [down]
+# "walk away from the sofa" moves with the sofa avoided (a `not near` constraint, as "keep away
+# from" is); "face away from the sofa", and "turn so the sofa is behind you", face `away from` it.
+away_from: [away from]
+behind_you: [behind you, at your back, in back of you]
+# "go back the way you came": a turn around, then the rest of the clause as a move. Said right
+# after a turn around it is that same turn.
+way_back: [go back the way you came, head back the way you came, walk back the way you came,
+           go back the way you came from, head back the way you came from, walk back the way you came from,
+           retrace your steps]
+# "if you reach the stairs you've gone too far": the path stops short of the stairs (a `not past`
+# constraint on the clause it bounds, the one before it).
+too_far_openers: [if you reach, if you get to, if you hit, if you see, if you come to, if you pass, if you go past,
+                  if you get past, if you end up at, if you end up in, once you reach, once you see, once you pass]
+# The ending gives the relation: too far is past it; the wrong way is anywhere near it.
+too_far_endings:
+  you have gone too far: past
+  then you have gone too far: past
+  you went too far: past
+  you are too far: past
+  you have gone past it: past
+  you have gone a bit too far: past
+  you have come too far: past
+  you have walked too far: past
+  you have overshot: past
+  you went the wrong way: near
+  you have gone the wrong way: near
+  then you have gone the wrong way: near
+  you are going the wrong way: near
+
+# "the third door down", "the second door down on the left": the count runs down the hall said
+# before; the word adds nothing when it ends the landmark.
+counted_down: [down]
+# "the room you are looking for is at the end of the hall": the listener's wish names nothing.
+sought_phrases: [you are looking for, you want, you need, you are searching for, you are after, you seek]
+# "go straight for 5 minutes": a time says no distance (dropped with a warning).
+time_units: [second, seconds, sec, secs, minute, minutes, min, mins, hour, hours]
+# "make a right on Oak Ave": a turn on a street turns onto it (`to`), as "turn left onto" does;
+# "walk on Main Street" is walking (down) it, "walk on to the park" walking on.
+turned_onto: ["on", upon]
+# A clause that only says the way is done ("..., that's it"): nothing to read.
+closing_remarks: [that is it, this is it, there it is, that is the one, this is the one, you have arrived,
+                  you are there, you made it, you will be there, you can not miss it, can not miss it,
+                  you will not miss it, you should not miss it]
+# "the lounge is left of the elevators as you come out": what the listener is doing then ends
+# the landmark before it (and, not understood, is a warning).
+listener_clauses: [as you, while you, when you, once you, after you, before you, if you]
+# "go past the tree and the bench": a landmark alone after "and" is passed as the one before it was.
+repeated_relations: [past, through, down]
+# "it's the one with the red door": where the clause goes has it (`at`).
+one_with: [the one with, one with, the one that has, the one having]
 # "walk forward twice": a move said N times, with nothing to move to, goes N of these.
 repeat_unit: segment
 repeated_moves: [go, go straight]
@@ -158,6 +216,42 @@ rewrites:
   "that's": that is
   "which's": which is
   "it's": it is
+  "it'll": it will
+  "they'll": they will
+  "that'll": that will
+  "there'll": there will
+  "you'd": you would
+  "they're": they are
+  # how sharp a turn is: the map's turns are only left and right
+  slightly left: left
+  slightly right: right
+  slight left: left
+  slight right: right
+  sharp left: left
+  sharp right: right
+  hard left: left
+  hard right: right
+  thats: that is
+  # "its the first door": the possessive said for "it's" before what it is
+  its the: it is the
+  its a: it is a
+  its on: it is on
+  its at: it is at
+  its in: it is in
+  its right: it is right
+  its just: it is just
+  its next: it is next
+  its across: it is across
+  its behind: it is behind
+  its past: it is past
+  its straight: it is straight
+  its located: it is located
+  u ey: u turn
+  uey: u turn
+  u ie: u turn
+  uie: u turn
+  # a real word, but in directions a typo
+  strait: straight
   "you'll": you will
   "i'd": i would
   "let's": let us
@@ -180,6 +274,44 @@ rewrites:
   fwd: forward
   "can't": can not
   cannot: can not
+  # texting: "u" is the listener ("u turn" stays a U-turn), "ur" theirs
+  u: you
+  u turn: u turn
+  ur: your
+  ur at: you are at
+  ur in: you are in
+  ur on: you are on
+  ur there: you are there
+  # a clock position around the listener names a side ("on your 2 o'clock"); 12 and 6 name none
+  1 o'clock: right
+  2 o'clock: right
+  3 o'clock: right
+  4 o'clock: right
+  5 o'clock: right
+  one o'clock: right
+  two o'clock: right
+  three o'clock: right
+  four o'clock: right
+  five o'clock: right
+  7 o'clock: left
+  8 o'clock: left
+  9 o'clock: left
+  10 o'clock: left
+  11 o'clock: left
+  seven o'clock: left
+  eight o'clock: left
+  nine o'clock: left
+  ten o'clock: left
+  eleven o'clock: left
+  at your 12 o'clock: straight ahead
+  to your 12 o'clock: straight ahead
+  towards your 12 o'clock: straight ahead
+  your 12 o'clock: straight ahead
+  on your 12 o'clock: straight ahead
+  12 o'clock: straight ahead
+  at your twelve o'clock: straight ahead
+  on your twelve o'clock: straight ahead
+  twelve o'clock: straight ahead
 
 # Verb phrase → normalized verb (thesis Table 3.2).
 verbs:
@@ -203,6 +335,8 @@ verbs:
   take the left: turn left
   make a left: turn left
   hang a left: turn left
+  hang a louie: turn left
+  hang a louey: turn left
   bear left: turn left
   veer left: turn left
   go left: turn left
@@ -214,6 +348,9 @@ verbs:
   make a 180: turn around
   do a 180: turn around
   make a u turn: turn around
+  hang a u turn: turn around
+  pull a u turn: turn around
+  take a u turn: turn around
   do a u turn: turn around
   turn: turn
   rotate: turn
@@ -231,7 +368,12 @@ verbs:
   orient yourself towards: face
   orient yourself to: face
   orient yourself to face: face
+  be facing: face
+  be looking at: face
+  be looking down: face
   go straight: go straight
+  straight: go straight
+  straight ahead: go straight
   go straight ahead: go straight
   go forward: go straight
   go ahead: go straight
@@ -292,6 +434,10 @@ verbs:
   pass: go
   cross: go
   follow: go
+  keep an eye out for: go
+  look out for: go
+  look for: go
+  watch for: go
   stop: go
   halt: go
   arrive: go
@@ -355,12 +501,19 @@ implied_relations:
   orient yourself towards: towards
   orient yourself to: towards
   orient yourself to face: towards
+  be facing: towards
+  be looking at: towards
+  be looking down: towards
   pass: past
   passing: past
   cross: through
   crossing: through
   entering: to
   follow: down
+  keep an eye out for: to
+  look out for: to
+  look for: to
+  watch for: to
   take: down
   exit: out of
   leave: out of
@@ -371,7 +524,7 @@ stop_verbs: [stop, halt, arrive]
 
 # Verbs that end a landmark phrase when a comma is missing ("go to the door turn left");
 # multi-word verb phrases ("go straight") always do.
-landmark_stop_verbs: [turn, go, walk, drive, proceed]
+landmark_stop_verbs: [turn, go, walk, drive, proceed, take, hang, bear, veer, continue]
 
 # When a clause names a landmark but no relation, this relation is meant.
 default_relation: to
@@ -405,11 +558,14 @@ relations:
   besides: next to
   alongside: next to
   across from: across from
+  across the street from: across from
+  across the hall from: across from
   opposite: across from
   opposite to: across from
   opposite from: across from
   at the end of: at the end of
   at the far end of: at the end of
+  at the very end of: at the end of
   down: down
   along: down
   after: after
@@ -440,6 +596,12 @@ relations:
   till you come to: to
   until you arrive at: to
   till you arrive at: to
+  til you see: to
+  til you reach: to
+  til you get to: to
+  til you hit: to
+  til you come to: to
+  til: to
   until: to
   till: to
   # what the robot will find there ("..., where you will find the lab"; "you will see the kitchen")
@@ -475,6 +637,9 @@ path_relations:
   up: down
   out: out of
   out of: out of
+  # "walk on Main Street", "go across the lobby"
+  "on": down
+  across: through
 
 # "the end of X" after a relation that goes to it ("to", "until you reach") is the
 # relation "at the end of"; "the end" of nothing named is no landmark.
@@ -513,6 +678,24 @@ preconditions:
   once you reach: to
   once you get to: to
   once you see: to
+  once you hit: to
+  when you come out of: out of
+  once you come out of: out of
+  when you get out of: out of
+  when you get off: out of
+  once you get off: out of
+  as you get off: out of
+  once you get out of: out of
+  when you exit: out of
+  once you exit: out of
+  once you are at: to
+  when you are at: to
+  once you are in: to
+  when you are in: to
+  once you are on: to
+  when you hit: to
+  once you come to: to
+  once you arrive at: to
   once at: to
   as soon as you see: to
   after you pass: past
@@ -522,6 +705,7 @@ preconditions:
   after: past
   at the end of: at the end of
   at the far end of: at the end of
+  at the very end of: at the end of
 
 # Preconditions only at the start of a clause ("in the hall with the fish picture, turn left").
 opening_preconditions:
@@ -653,6 +837,7 @@ ordinals:
   eleventh: 11
   twelfth: 12
   next: 1
+  immediate: 1
   last: -1
   final: -1
   very last: -1
@@ -675,6 +860,8 @@ distance_units:
   foot: [m, 0.3048]
   feet: [m, 0.3048]
   ft: [m, 0.3048]
+  mile: [m, 1609.34]
+  miles: [m, 1609.34]
   yard: [m, 0.9144]
   yards: [m, 0.9144]
   yd: [m, 0.9144]
@@ -913,6 +1100,7 @@ constraint_relations:
   around: around
   round: around
   via: through
+  using: through
   by way of: through
   along: along
   alongside: along

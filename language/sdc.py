@@ -134,10 +134,13 @@ def split_clauses(tokens: Tokens, vocab: Vocabulary) -> list[Clause]:
             cut(clauses[-1].sentence + 1)
             i += 1
         elif token in text_mod.CLAUSE_PUNCTUATION:
-            if not _relative_after(tokens, i + 1, vocab):    # ", which is across from ..." stays with its landmark
+            # ", which is across from ..." stays with its landmark (", that's it" does not);
+            # "if you reach X, you've gone too far" is one clause
+            relative = _relative_after(tokens, i + 1, vocab) and not vocab.closing_remarks.match(tokens, i + 1)
+            if not relative and not _bound_goes_on(clauses[-1].words, tokens, i + 1, vocab):
                 cut(clauses[-1].sentence)
             i += 1
-        elif sep := vocab.separators.match(tokens, i):
+        elif (sep := vocab.separators.match(tokens, i)) and not _bound_goes_on(clauses[-1].words, tokens, i, vocab):
             cut(clauses[-1].sentence, sep[0])
             i += sep[1]
         else:
@@ -146,6 +149,11 @@ def split_clauses(tokens: Tokens, vocab: Vocabulary) -> list[Clause]:
             clauses[-1].words.append(token)
             i += 1
     return [c for c in clauses if c.words]
+
+
+def _bound_goes_on(clause: Tokens, tokens: Tokens, i: int, vocab: Vocabulary) -> bool:
+    """"if you reach the stairs, (then) you've gone too far" is one clause: its ending starts at `i`."""
+    return bool(vocab.too_far_openers.match(clause, 0) and vocab.too_far_endings.match(tokens, i))
 
 
 def _relative_after(tokens: Tokens, i: int, vocab: Vocabulary) -> bool:
@@ -162,11 +170,16 @@ class _Reader:
         self.warnings = warnings
         self.last_landmark: Optional[str] = None
         self.last_followed: Optional[str] = None   # the last hall or floor gone along: what "it" ends
+        self.turned_around = False                 # the last clause read turned around
+        self.last_move: Optional[tuple[SDC, int]] = None   # the last clause's last SDC, and its sentence
 
     # ------------------------------------------------------------ clauses into pieces
 
     def pieces(self, clause: Clause) -> list[Piece]:
         """The pieces of one clause: a remark, or leading constraints, then the SDCs of the rest."""
+        closing = self.vocab.closing_remarks.match(clause.words, 0)
+        if closing and closing[1] == len(clause.words):   # "..., that's it"
+            return []
         remark = self._remark(clause.words)
         if remark is None:
             return self._read_pieces(clause)
@@ -180,6 +193,10 @@ class _Reader:
     def _read_pieces(self, clause: Clause) -> list[Piece]:
         words, extras, subordinate = self.clean(clause.words)
         attach = WITH_CLAUSE if subordinate else BEFORE if clause.opener in ("but", "but then") else NEXT
+        if bound := self._too_far(words):
+            return [Piece([], Extras(constraints=[bound]), BEFORE, clause.sentence)]
+        if clause.opener == "and" and (again := self._passed_again(words, clause.sentence)):
+            words = again   # "go past the tree and the bench"
         out: list[Piece] = []
         while words and (got := self._constraint(words)):
             out.append(Piece([], Extras(constraints=[got[0]]), attach, clause.sentence))
@@ -200,7 +217,35 @@ class _Reader:
         for sdc in sdcs:
             if sdc.landmark:
                 self.last_landmark = sdc.landmark
+        if sdcs:
+            self.turned_around = sdcs[-1].verb == "turn around"
+            self.last_move = (sdcs[-1], clause.sentence)
         return out
+
+    def _passed_again(self, words: Tokens, sentence: int) -> Optional[Tokens]:
+        """A landmark alone after "and" in the sentence of a clause that passes one ("go past the
+        tree and the bench"): the words of passing it the same way; None otherwise."""
+        if self.last_move is None:
+            return None
+        sdc, said = self.last_move
+        if said != sentence or sdc.relation not in self.vocab.repeated_relations or self._starts_clause(words, 0):
+            return None
+        np, end = self._phrase_quietly(words, 0)
+        if np.label is None or np.turn or end != len(words):
+            return None
+        return [*sdc.verb.split(), *sdc.relation.split(), *words]
+
+    def _too_far(self, words: Tokens) -> Optional[PathConstraint]:
+        """"if you reach the stairs you've gone too far": the path stops short of the stairs."""
+        vocab = self.vocab
+        opener, ending = vocab.too_far_openers.match(words, 0), vocab.too_far_endings.match_end(words)
+        if not opener or not ending:
+            return None
+        named = words[:len(words) - ending[1]]
+        np, end = self._noun_phrase(named, opener[1])
+        if np.label is None or end != len(named):
+            return None
+        return PathConstraint(ending[0], np.label, None, True)
 
     def attach(self, pieces: list[Piece]) -> list[SDC]:
         """Join each constraint-only piece to a piece that moves (module docstring); with none
@@ -286,6 +331,8 @@ class _Reader:
                     return ["face", *tokens[k:m], *tokens[j:j + side[1]]], j + side[1]
                 if ahead := vocab.in_front.match(tokens, j):
                     return ["face", *tokens[k:m]], j + ahead[1]
+                if behind := vocab.behind_you.match(tokens, j):
+                    return ["face", "away", "from", *tokens[k:m]], j + behind[1]
                 return None
         return None
 
@@ -324,6 +371,12 @@ class _Reader:
         vocab = self.vocab
         while cut := (vocab.in_front.match_end(words) or vocab.at_hand.match_end(words)):
             words = words[:-cut[1]]
+        if relation == "at" and (one := vocab.one_with.match(words, 0)):   # "it's the one with the red door"
+            thing, i = self._phrase_quietly(words, one[1])
+            side = self._side_at(words, i)
+            if thing.label is None or i + (side[1] if side else 0) < len(words):
+                return None
+            return Verification("at", thing.label, side[0] if side else thing.side)
         np, i = self._phrase_quietly(words, 0)
         if np.label is None or np.turn or (np.ordinal is not None and relation == "at"
                                             and np.label.split()[0] not in vocab.count_nouns):
@@ -478,6 +531,12 @@ class _Reader:
         kept: Tokens = []
         i = 0
         while i < len(words):
+            if spent := amounts.duration_at(words, i, vocab):   # "for about 5 minutes"
+                while cut := vocab.distance_before.match_end(kept):
+                    kept = kept[:-cut[1]]
+                self.warnings.append(f"time {' '.join(words[i:i + spent])!r} says no distance; ignored")
+                i += spent
+                continue
             got = amounts.distance_at(words, i, vocab)
             before = [w for w in kept if w not in vocab.determiners]
             if got is None or (got[0].unit in vocab.landmark_units and before and before[-1] in vocab.counted_after):
@@ -580,6 +639,8 @@ class _Reader:
         if (side := self._side_at(words, 0)) and side[1] < len(words):  # "on your left you will see X"
             extras.side, words = side[0], self._trim(words[side[1]:])
         words = self._described(words) or words
+        if back := vocab.way_back.match(words, 0):
+            return self._way_back(words[back[1]:], extras)
         out: list[SDC] = []
         verb = implied = None
         i = 0
@@ -594,6 +655,16 @@ class _Reader:
             self.warnings.append(f"compass direction {words[i]!r} is not known on the map; ignored")
             words = words[:i] + words[i + 1:]
         relation = None
+        if verb is not None and (away := vocab.away_from.match(words, i)):
+            if verb == "face":   # "face away from the sofa"
+                relation, i = "away from", i + away[1]
+            else:                # "walk away from the sofa": a move that avoids it
+                np, end = self._noun_phrase(words, i + away[1])
+                if np.label is None:
+                    self.warnings.append(f"{' '.join(words[i:end])!r} names nothing to keep away from; ignored")
+                else:
+                    extras.constraints.append(PathConstraint("near", np.label, None, True))
+                words, implied = words[:i] + words[end:], None
         pre = _precondition_at(words, i, vocab) or (opening if i == 0 else None)
         if pre and implied:  # "stop at the printer": "at" is the verb's own relation
             relation, i, pre = pre[0], i + pre[1], None
@@ -604,6 +675,8 @@ class _Reader:
                 out.append(self._sdc("go", pre_relation, landmark))
             if verb is None:  # "at the elevator turn left": the rest is the clause proper
                 return out + self._clause(words[i:], extras)
+        if relation is None and verb in vocab.turn_headings and i < len(words) and words[i] in vocab.turned_onto:
+            relation, i = "to", i + 1   # "make a right on Oak Ave"
         if relation is None:
             table = vocab.nav_relations if " ".join(words[:i]) in vocab.stop_verbs else vocab.path_relations
             if got := table.match(words, i):
@@ -611,6 +684,8 @@ class _Reader:
         relation, i = self._end_of(relation, words, i)
         landmark, i = self._landmark_phrase(words, i, extras, relation in vocab.traversal_relations,
                                             ending=relation == "at the end of")
+        if verb == "face" and relation in vocab.faced_relations:   # "face down the hall": face the hall
+            relation = implied
         if landmark.turn:  # "take the second left"
             verb, relation, implied = landmark.turn, None, None
         if landmark.label is None and relation is not None:
@@ -648,6 +723,17 @@ class _Reader:
             break
         return out
 
+    def _way_back(self, rest: Tokens, extras: Extras) -> list[SDC]:
+        """"go back the way you came [to the lobby]": a turn around, then the rest as a move; right
+        after a turn around, that same turn."""
+        moves = self._clause(["go", *rest], extras) if rest or extras.distance else []
+        if self.turned_around:
+            return moves or [SDC("go")]
+        turn = self._sdc("turn around", None, NounPhrase())
+        if not moves:
+            self._give(extras, turn)
+        return [turn, *moves]
+
     def _clause_quietly(self, words: Tokens, notes: list[str]) -> list[SDC]:
         """`_clause` with its warnings kept in `notes`, for a reading that may be discarded."""
         kept, self.warnings = self.warnings, notes
@@ -664,19 +750,22 @@ class _Reader:
             return None
         if cop := vocab.copulas.match(words, 0):
             return ["stop", *self._predicate(words[cop[1]:])]
-        subject, j = self._noun_phrase(words, 0)
+        subject, said = self._noun_phrase(words, 0)
+        sought = vocab.sought_phrases.match(words, said)   # "the room you are looking for is ..."
+        j = said + (sought[1] if sought else 0)
         cop = vocab.copulas.match(words, j)
-        if subject.label is None or cop is None:
+        pronoun = said > 0 and " ".join(words[:said]) in vocab.anaphora   # "it is the last door": nothing before it
+        if (subject.label is None and not pronoun) or cop is None:
             return None
         predicate = self._predicate(words[j + cop[1]:])
         if len(predicate) >= 2 and predicate[0] in vocab.count_nouns \
                 and (count := amounts.number_at(predicate, 1, vocab)) and count[1] + 1 == len(predicate):
-            return ["stop", "at", f"{int(count[0])}{ordinal_suffix(int(count[0]))}", *words[:j]]   # "the chair is number 4"
+            return ["stop", "at", f"{int(count[0])}{ordinal_suffix(int(count[0]))}", *words[:said]]   # "the chair is number 4"
         if predicate and (predicate[0] in vocab.determiners or amounts.ordinal_at(predicate, 0, vocab)
                           or amounts.number_at(predicate, 0, vocab)):
-            self.last_landmark = subject.label  # "the kitchen is the one on the left"
+            self.last_landmark = subject.label or self.last_landmark  # "the kitchen is the one on the left"
             return ["stop", *predicate]
-        return ["stop", "at", *words[:j], *predicate]
+        return ["stop", "at", *words[:said], *predicate]
 
     def _predicate(self, words: Tokens) -> Tokens:
         """What follows a copula, without "right" in "right there" and without "there" itself."""
@@ -723,6 +812,9 @@ class _Reader:
         if got and got[1] > 1 and vocab.side_adjectives.match(words, got[1] - 1) and got[1] < len(words) \
                 and not self._ends_noun_phrase(words, got[1], False) and words[got[1]] not in vocab.determiners:
             return vocab.verbs.match(words[:got[1] - 1], 0) or got
+        if got and got[1] > 1 and words[got[1] - 1] in vocab.turned_onto and got[1] < len(words) \
+                and not self._starts_clause(words, got[1]):   # "walk on Main Street": walk, on it
+            return vocab.verbs.match(words[:got[1] - 1], 0) or got
         return got
 
     def _landmark_phrase(self, words: Tokens, i: int, extras: Extras, traversing: bool = False,
@@ -734,8 +826,15 @@ class _Reader:
         np, i = self._noun_phrase(words, i, ending)
         if np.label is None:
             return np, i
+        if np.ordinal is not None and i < len(words) and words[i] in vocab.counted_down \
+                and (i + 1 == len(words) or self._side_at(words, i + 1)):   # "the third door down"
+            i += 1
         if side := self._side_at(words, i):
             np.side, i = side[0], i + side[1]
+        if ahead := vocab.in_front.match(words, i):   # "the restrooms straight ahead": where it is, seen
+            i += ahead[1]
+        if i + 1 < len(words) and words[i] in vocab.intensifiers and vocab.nav_relations.match(words, i + 1):
+            i += 1   # "the door right after the fountain"
         start = i
         if marker := vocab.relative_markers.match(words, i):
             i += marker[1]
@@ -831,10 +930,13 @@ class _Reader:
                 or self._side_at(words, i) or vocab.copulas.match(words, i)
                 or vocab.constraint_relations.match(words, i)):
             return True
-        if not after_first:
-            return False
-        if words[i] in vocab.listener_words:        # "the first door you see": what follows is about the listener
+        if not after_first:   # "go straight 2 blocks turn left": a verb phrase names no landmark
+            return bool((verb := vocab.verbs.match(words, i)) and verb[1] > 1)
+        if words[i] in vocab.listener_words or vocab.listener_clauses.match(words, i):        # "the first door you see": what follows is about the listener
             return True
+        if vocab.in_front.match(words, i) or (words[i] in vocab.intensifiers and i + 1 < len(words)
+                                              and vocab.nav_relations.match(words, i + 1)):
+            return True   # "the restrooms straight ahead", "the door right after the fountain"
         verb = vocab.verbs.match(words, i)
         return bool(verb) and (verb[1] > 1 or words[i] in vocab.landmark_stop_verbs)
 
