@@ -70,7 +70,7 @@ def distance_at(words: Sequence[str], i: int, vocab: Vocabulary) -> Optional[tup
 
 def duration_at(words: Sequence[str], i: int, vocab: Vocabulary) -> int:
     """Tokens of a count of time at `i` ("5 minutes", "a minute"), else 0."""
-    got = (1.0, 1) if i < len(words) and words[i] in ARTICLES else number_at(words, i, vocab)
+    got = number_at(words, i, vocab) or ((1.0, 1) if i < len(words) and words[i] in ARTICLES else None)
     if got is None or i + got[1] >= len(words) or words[i + got[1]] not in vocab.time_units:
         return 0
     return got[1] + 1

@@ -208,3 +208,10 @@ def test_getting_off_and_looking_out_for():
                                                               SDC("turn right", heading="right")]
     assert parse("keep an eye out for the blue door") == [SDC("go", "to", "blue door")]
     assert read_sdcs("Go straight, you can't miss it.").warnings == []
+
+
+@pytest.mark.parametrize("amount", ["5 minutes", "a minute", "a few minutes"])
+def test_a_time_is_no_distance_and_no_landmark_however_it_is_counted(amount):
+    p = read(f"go straight for {amount}", "t")
+    assert p.sdcs == [SDC("go straight")]
+    assert any(f"time '{amount}'" in w for w in p.warnings)
