@@ -21,17 +21,14 @@ from typing import Callable, Optional
 import numpy as np
 
 from bridge.messages import MapDistribution, Parse, QuestionOption
-from language import relatedness
-
-from .questions import Alternative, Grounded, conditioned, grounding_belief
+from .questions import Alternative, Grounded, conditioned, grounding_belief, label_matcher
 from .settings import settings
 
 
 @dataclass
 class Ended:
-    """Where a stop ended clause `sdc_index`, and how many decisions the next clause has made since."""
+    """Where a stop ended a clause, and how many decisions the next clause has made since."""
 
-    sdc_index: int
     at: np.ndarray
     decisions: int = 0
     seen_seq: Optional[int] = None      # the observation the last decision counted was made on
@@ -81,23 +78,23 @@ class Across:
         self.reopened: dict[int, Grounded] = {}
 
     def matcher(self, label: str) -> Callable[[str], bool]:
-        least = float(self.config["label_match"])
-        return lambda other: relatedness(label, other) >= least
+        return label_matcher(label, float(self.config["label_match"]))
 
     def stopped(self, sdc_index: int, distribution: MapDistribution) -> None:
         """A stop ended clause `sdc_index` (not the last): keep where, unless it was reopened already."""
         if sdc_index not in self.reopened:
-            self.ended[sdc_index] = Ended(sdc_index, robot_at(distribution))
+            self.ended[sdc_index] = Ended(robot_at(distribution))
 
     def consider(self, parse: Parse, sdc_index: int, distribution: MapDistribution) -> Optional[Reopened]:
         """Before a decision on clause `sdc_index`: the earlier clause reopened (its grounding kept
         for `view`), or None to go on with this one. Counts the decision, once per observation."""
-        ended = self.ended.get(sdc_index - 1)
+        earlier_index = sdc_index - 1
+        ended = self.ended.get(earlier_index)
         if ended is None or not self.config["reopen"]:
             return None
         if distribution.observation_seq != ended.seen_seq:     # deciding the same state again is no new look
             ended.decisions, ended.seen_seq = ended.decisions + 1, distribution.observation_seq
-        later, earlier = parse.sdcs[sdc_index], parse.sdcs[ended.sdc_index]
+        later, earlier = parse.sdcs[sdc_index], parse.sdcs[earlier_index]
         c = self.config
         if later.landmark is None or earlier.landmark is None or ended.decisions <= int(c["min_decisions"]):
             return None
@@ -112,10 +109,10 @@ class Across:
         if not others:
             return None
         to = others[0]
-        self.reopened[ended.sdc_index] = Grounded(earlier.landmark, option(to, earlier.landmark),
+        self.reopened[earlier_index] = Grounded(earlier.landmark, option(to, earlier.landmark),
                                                   [option(a, earlier.landmark) for a in left])
-        del self.ended[ended.sdc_index]
-        return Reopened(ended.sdc_index, (float(ended.at[0]), float(ended.at[1])),
+        del self.ended[earlier_index]
+        return Reopened(earlier_index, (float(ended.at[0]), float(ended.at[1])),
                         (float(to.at[0]), float(to.at[1])), round(reach, 3), round(to.mass, 3))
 
     def view(self, distribution: MapDistribution, sdc_index: int) -> MapDistribution:

@@ -201,6 +201,11 @@ class Grounded:
     ruled_out: list[QuestionOption]
 
 
+def label_matcher(label: str, least: float) -> Callable[[str], bool]:
+    """Whether a node's label is `label`: their relatedness reaches `least`."""
+    return lambda other: relatedness(label, other) >= least
+
+
 class Dialogue:
     """The questions of the command being followed: at most one open, at most one per clause (so
     never the same question twice), each answer kept as what its clause grounds to."""
@@ -217,8 +222,7 @@ class Dialogue:
         self._labels: dict[str, str] = {}        # question_id → the landmark it asks about
 
     def matcher(self, label: str) -> Callable[[str], bool]:
-        least = float(self.config["label_match"])
-        return lambda other: relatedness(label, other) >= least
+        return label_matcher(label, float(self.config["label_match"]))
 
     def consider(self, parse: Parse, sdc_index: int, distribution: MapDistribution) -> Optional[Question]:
         """A question to ask before deciding on clause `sdc_index`, opened; None to decide now."""

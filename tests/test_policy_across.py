@@ -20,6 +20,7 @@ from policy.experiments.across import CONDITIONS, across_rows, format_rows
 from policy.runs.episode import run_episode
 from policy.runs.follow import COMPONENTS, local_peers, wait_alive, wait_for_reader
 from policy.runs.record import reached, score_against
+from policy.settings import settings
 
 WRONG_CONE = (5.0, 3.0)        # the south cone: the hydrant is in the north room, out of its sight
 
@@ -55,7 +56,7 @@ class WrongStop:
 
 def follow(world, policy, reopen: bool, seed: int = 0):
     config = {"detector": detector.characterization(world, sim_config())}
-    across = Across(dict(Across().config, reopen=reopen))
+    across = Across(dict(settings("across"), reopen=reopen))
     run = run_episode(world, world.command, policy, config, seed=seed, observer=WrongStop(world), across=across)
     return score_against(run, world)
 

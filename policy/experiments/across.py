@@ -20,6 +20,7 @@ from bridge.sim.world import load_world
 
 from ..across import Across
 from ..decision import Policy
+from ..settings import settings
 from ..runs.episode import run_episode
 from ..runs.record import reached, score_against
 
@@ -37,7 +38,7 @@ class Outcome:
 def follow(world, policy: Policy, seed: int, reopen: bool) -> Outcome:
     config = {"detector": detector.characterization(world, sim_config())}
     run = run_episode(world, world.command, policy, config, seed=seed,
-                      across=Across(dict(Across().config, reopen=reopen)))
+                      across=Across(dict(settings("across"), reopen=reopen)))
     score_against(run, world)
     return Outcome(bool(reached(run)), float(run.distance), len(run.reopened))
 

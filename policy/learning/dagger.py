@@ -54,6 +54,11 @@ def action_margins(candidates: Sequence[Candidate], expert: int, robot: str, pos
     return margins
 
 
+def graded(radius: float, landmark: float) -> bool:
+    """Whether `action_margins` differs from the thesis' uniform margin (every other action 1)."""
+    return radius > 0 or landmark > 1
+
+
 def make_example(decision: Decision, expert: int, rng: np.random.Generator, cap: int,
                  recovery: bool = False, margins: Optional[np.ndarray] = None) -> Example:
     """Keep the expert's action, every stop, the cheapest actions and a random rest, up to `cap`.

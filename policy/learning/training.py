@@ -29,7 +29,7 @@ from ..runs.episode import run_episode, with_start
 from ..settings import settings
 from ..turning import turned
 from .corpus import Corpus, CorpusError, Direction, landmark_label, sdc_segments
-from .dagger import DaggerResult, Example, Outcome, action_margins, dagger, make_example
+from .dagger import DaggerResult, Example, Outcome, action_margins, dagger, graded, make_example
 from .expert import Expert
 from .rollouts import Workers
 
@@ -305,9 +305,11 @@ def run_rollout(setup: RolloutSetup, item: RolloutItem) -> tuple[Outcome, Trace]
         known = {c.target for c in decision.candidates if c.target} | {robot_place}
         index = expert.choose(decision.candidates, robot_place, known)
         recovery = not expert.on_path(robot.place)
-        positions = {n.id: (n.x, n.y) for n in distribution.places.nodes}
-        margins = action_margins(decision.candidates, index, robot_place, positions, setup.margin_radius,
-                                 setup.landmark_margin)
+        margins = None                  # the uniform margin, without building it over every candidate
+        if graded(setup.margin_radius, setup.landmark_margin):
+            positions = {n.id: (n.x, n.y) for n in distribution.places.nodes}
+            margins = action_margins(decision.candidates, index, robot_place, positions, setup.margin_radius,
+                                     setup.landmark_margin)
         examples.append(make_example(decision, index, rng, setup.cap, recovery, margins))
         executed = index if item.follow_expert else decision.chosen
         steps.append(TracedStep(decision, index, recovery, executed, margins))
