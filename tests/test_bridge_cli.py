@@ -176,3 +176,20 @@ def test_event_lines_say_what_was_heard_and_how_a_command_ended():
     assert event_text(Status("policy", "question", 0.0, {"question_id": "q1"})) is None
     assert event_text(ErrorReport("language", "langmap/robot0/command", "text", "too long", 0.0)) == (
         "error from language on langmap/robot0/command (text): too long")
+
+
+def test_a_watcher_asks_again_for_the_current_map_until_a_late_mapper_answers(hub, make_peer):
+    # the mapper's queryable becomes known only after the watcher has linked, and no update is
+    # ever published: only asking again shows the watcher where the mapper stands
+    from bridge.client import current_map
+    watcher = make_peer("watch")
+    mapper = make_peer("mapper")
+    inbox: queue.Queue = queue.Queue()
+    late = threading.Timer(0.8, lambda: mapper.queryable(keys.map_query("robot0"), lambda key, params: '{"late": 1}'))
+    late.start()
+    try:
+        current_map(watcher, "robot0", inbox, timeout=8.0)
+    finally:
+        late.join()
+    key, payload = inbox.get_nowait()
+    assert key == keys.map_query("robot0") and payload == b'{"late": 1}'
