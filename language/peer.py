@@ -61,7 +61,6 @@ class LanguageService:
         self.peer = peer
         self._ids = itertools.count(1)
         self._closed = threading.Event()
-        self.open: Optional[Parse] = None    # the last command read, until the policy ends it
         self.running: Optional[Running] = None   # the open command, its utterances and the policy's last decision
         self.arrived: Optional[Running] = None   # the last command the policy said it arrived in: a correction reopens it
         self.said: list[Parse] = []              # the last command's additions and corrections, for a policy that restarts
@@ -101,7 +100,7 @@ class LanguageService:
                 and utterance.control != "stop":
             parse = self._addition(command, self.arrived)
             with self._lock:           # "not that one" said at the wrong one: its command goes on
-                self.open, self.running, self.arrived = self.arrived.parse, self.arrived, None
+                self.running, self.arrived = self.arrived, None
         else:
             parse = self._addition(command, running)
         reject = parse.annotations.reject
@@ -123,7 +122,7 @@ class LanguageService:
             raise WireError("text", "; ".join(parse.warnings))
         Parse.from_json(parse.to_json())   # what every receiver will check: refused here, named, if it fails
         with self._lock:
-            self.open, self.running, self.arrived, self.said = parse, Running(parse), None, []
+            self.running, self.arrived, self.said = Running(parse), None, []
             self._read[command_id] = None
             while len(self._read) > REMEMBERED:
                 del self._read[next(iter(self._read))]
@@ -155,14 +154,15 @@ class LanguageService:
     def on_status(self, key: str, payload: bytes) -> None:
         """Close the open command when the policy ends it; send it again to a policy that starts."""
         status = Status.from_json(payload)
-        parse = self.open
+        running = self.running
+        parse = running.parse if running is not None else None
         if self._closed.is_set() or status.component != "policy" or parse is None:
             return
         ours = status.detail.get("command_id") == parse.command_id
         if status.event in ENDED and ours:
             with self._lock:
                 self.arrived = self.running if status.event == "arrived" else None
-                self.open = self.running = None
+                self.running = None
         elif status.event == "decision" and ours:
             self._heading(status.detail)
         elif status.event == "ready":

@@ -7,8 +7,7 @@ object inside this step's footprint that was not detected is negative informatio
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from functools import cached_property
+from dataclasses import dataclass, field
 
 import numpy as np
 from matplotlib.path import Path as Polygon
@@ -54,24 +53,28 @@ class Footprint:
         return inside
 
 
+def _no_walls() -> np.ndarray:
+    return np.zeros((0, 4))
+
+
 @dataclass(frozen=True)
 class ObservedSpace:
-    """The union of footprints and traversed region extents so far (immutable: folds build a new one)."""
+    """The union of footprints and traversed region extents so far (immutable: folds build a new one).
+    `walls` are every wall segment seen so far (m, 4), each once, carried from fold to fold so a
+    fold adds only its own footprint's walls rather than stacking a whole run's again."""
 
     footprints: tuple[Footprint, ...] = ()
     regions: tuple[np.ndarray, ...] = ()
+    walls: np.ndarray = field(default_factory=_no_walls, compare=False)
 
     def with_footprint(self, footprint: Footprint) -> "ObservedSpace":
-        return ObservedSpace(self.footprints + (footprint,), self.regions)
+        walls = self.walls
+        if len(footprint.walls):
+            walls = np.unique(np.round(np.vstack([walls, footprint.walls]), 3), axis=0)
+        return ObservedSpace(self.footprints + (footprint,), self.regions, walls)
 
     def with_region(self, polygon: np.ndarray) -> "ObservedSpace":
-        return ObservedSpace(self.footprints, self.regions + (np.asarray(polygon, dtype=float),))
-
-    @cached_property
-    def walls(self) -> np.ndarray:
-        """Every wall segment seen so far (m, 4), map frame, each once."""
-        seen = [fp.walls for fp in self.footprints if len(fp.walls)]
-        return np.unique(np.round(np.vstack(seen), 3), axis=0) if seen else np.zeros((0, 4))
+        return ObservedSpace(self.footprints, self.regions + (np.asarray(polygon, dtype=float),), self.walls)
 
     def behind_walls(self, origin, points: np.ndarray) -> np.ndarray:
         """For each point, whether a wall seen so far stands between `origin` and it."""

@@ -91,7 +91,7 @@ def test_the_language_peer_refuses_bad_commands_and_still_parses(make_peer):
     fuzz(user, keys.command(), doc, decode_command, reports, "language")
     ended = Status(component="policy", event="arrived", stamp=1.0, detail={"command_id": "c1"})
     fuzz(user, keys.status(), ended.to_dict(), Status.from_json, reports, "language")
-    assert nothing_on(parses) and service.open is None
+    assert nothing_on(parses) and service.running is None
     user.put(keys.command(), Command(text="go to the hydrant behind the cone"))
     parse = parses.get(timeout=20)
     assert parse.command_id == "cmd-1"          # no refused command took an id

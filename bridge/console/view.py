@@ -90,12 +90,12 @@ def parse_view(parse: Parse) -> dict:
             "warnings": list(parse.warnings), "said": []}
 
 
-def question_view(question: Question, outcome: Optional[str] = None) -> dict:
-    """The policy's question with its options; `outcome` once it is closed ("no answer" or the option)."""
+def question_view(question: Question) -> dict:
+    """The policy's open question with its options; closing it sets `outcome` ("no answer" or the option)."""
     return {"type": "question", "command_id": question.command_id, "question_id": question.question_id,
             "text": question.text, "options": [{"label": o.label, "description": o.description}
                                                 for o in question.options],
-            "open": outcome is None, "outcome": outcome}
+            "open": True, "outcome": None}
 
 
 def error_view(report: ErrorReport) -> dict:
@@ -119,7 +119,6 @@ class ConsoleState:
         self.alive: list[str] = []
         self.last_status: dict[str, dict] = {}
         self.errors: deque[dict] = deque(maxlen=MAX_ERRORS)
-        self.question: Optional[Question] = None
         self.asked: Optional[dict] = None           # the last question's view, open or closed
 
     def on_map(self, dist: MapDistribution) -> dict:
@@ -163,17 +162,18 @@ class ConsoleState:
     def on_status(self, status: Status) -> list[dict]:
         """The peers message, and the question's when this status closes it."""
         self.last_status[status.component] = {"event": status.event, "stamp": status.stamp}
-        closed = self.question is not None and status.component == "policy" and (
+        asked = self.asked
+        closed = asked is not None and asked["open"] and status.component == "policy" and (
             status.event in ("answered", "unanswered", "arrived", "gave_up", "command")) and (
-            status.detail.get("question_id") in (None, self.question.question_id))
+            status.detail.get("question_id") in (None, asked["question_id"]))
         if not closed:
             return [self.peers()]
         outcome = status.detail.get("option") if status.event == "answered" else "no answer"
-        self.asked, self.question = question_view(self.question, outcome or "no answer"), None
+        self.asked = {**asked, "open": False, "outcome": outcome or "no answer"}
         return [self.peers(), self.asked]
 
     def on_question(self, question: Question) -> dict:
-        self.question, self.asked = question, question_view(question)
+        self.asked = question_view(question)
         return self.asked
 
     def on_alive(self, alive: set[str]) -> Optional[dict]:
