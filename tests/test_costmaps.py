@@ -13,7 +13,7 @@ from policy.costmaps import learning
 from policy.costmaps.expert import Demo
 from policy.costmaps.features import Grid, Scene, cell_features, feature_names, settings
 from policy.costmaps.model import BASE, CostModel, terms_of
-from policy.costmaps.plan import ClauseState, plan_action
+from policy.costmaps.plan import ClauseState, frontier_hypotheses, place_path, plan_action
 from policy.costmaps.planner import path_counts, shortest_path, trees
 
 NAMES = feature_names()
@@ -121,6 +121,55 @@ def test_the_expected_cost_planner_heads_for_the_heavier_particle(weight_east, h
     assert np.sign(target_x) == heading
     assert state.costmap.goal[0] == pytest.approx(5.0 * heading)
     assert not state.committed    # neither barrel has been seen
+
+
+def lattice_places(moved=None, visited=(0, 0)) -> Places:
+    """Places on a 1 m lattice x -6..6, y -4..4, 8-connected, every one but `visited` a frontier;
+    `moved` maps a lattice point to where odometry drift has put its place."""
+    moved = moved or {}
+    nodes, edges, ids = [], [], {}
+    for i in range(-6, 7):
+        for j in range(-4, 5):
+            ids[(i, j)] = f"p{i + 6}_{j + 4}"
+            x, y = moved.get((i, j), (float(i), float(j)))
+            nodes.append(PlaceNode(id=ids[(i, j)], x=x, y=y, frontier=(i, j) != visited))
+    for (i, j), pid in ids.items():
+        for di, dj in ((1, 0), (0, 1), (1, 1), (1, -1)):
+            if (i + di, j + dj) in ids:
+                edges.append((pid, ids[(i + di, j + dj)]))
+    return Places(visited=ids[visited], nodes=nodes, edges=edges)
+
+
+def on_distribution(places: Places) -> MapDistribution:
+    return MapDistribution(seq=1, observation_seq=0, stamp=0.0, ess=1.0, robot=RobotEstimate(0.0, 0.0, 0.0),
+                           places=places, particles=[Particle(1.0, [])])
+
+
+def test_a_plan_is_followed_over_the_place_graph_where_drift_put_a_far_place_on_it():
+    # the place of lattice point (0, 3) was mapped at (0.5, 0.05): the nearest place to the plan's
+    # first half metre, though three steps away on the graph
+    distribution = on_distribution(lattice_places(moved={(0, 3): (0.5, 0.05)}))
+    grid = Grid(-8.0, -6.0, 0.5, 33, 25)
+    cells = [int(grid.flat((x, 0.0))) for x in np.arange(0.0, 5.01, 0.5)]
+    scene = Scene(grid, np.zeros((25, 33), dtype=bool), np.zeros((25, 33), dtype=bool), np.full((25, 33), -1), {})
+    route = place_path(cells, scene, distribution, step_length=4.0)
+    xy = {n.id: (n.x, n.y) for n in distribution.places.nodes}
+    assert route[0] == distribution.places.visited and len(route) >= 4
+    assert xy[route[-1]] == (4.0, 0.0)                 # four metres along the plan
+    assert all(abs(xy[pid][1]) <= 1.0 for pid in route)   # and beside it all the way
+
+
+def test_the_robot_explores_at_the_edge_of_what_it_knows():
+    distribution = on_distribution(lattice_places())
+    grid = Grid(-8.0, -6.0, 0.5, 33, 25)
+    unknown = grid.centres()[..., 0] > 6.5                 # only east of the places is unseen
+    scene = Scene(grid, np.zeros_like(unknown), unknown, np.full(unknown.shape, -1), {})
+    hyps = frontier_hypotheses(distribution, scene, searched=[])
+    assert hyps and all(h.goal[0] >= 4.5 for h in hyps)
+    assert sum(h.weight for h in hyps) == pytest.approx(1.0)
+    # once the edge is searched, the rest of the frontier is all there is left
+    rest = frontier_hypotheses(distribution, scene, searched=[h.goal for h in hyps] + [(6.0, y) for y in range(-4, 5)])
+    assert rest and all(h.goal[0] < 6.0 for h in rest)
 
 
 def test_terms_of_a_clause():

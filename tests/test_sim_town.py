@@ -93,3 +93,20 @@ def test_cover_buildings_stand_apart_and_keep_every_meaning(towns):
             for b in barrels:
                 assert footprint_distance((b.x, b.y), cover.footprint) > footprint_distance((b.x, b.y), main.footprint)
     assert covers >= len(towns)
+
+
+def test_a_building_goal_is_reached_at_its_walls(towns):
+    from policy.experiments import ch8
+
+    w = towns[1]
+    b = w.object("building1")
+    task = next(t for t in w.raw["tasks"] if t["goal"] == {"object": "building1"})
+    wall_x = max(x for x, _ in ch8.outline(w, b))
+    assert wall_x == pytest.approx(max(x for x, _ in b.footprint) + town.FOOTPRINT_INSET)
+    # 1.4 m east of the wall's middle: 1.4 m from the building, 1.55 m from its inset footprint
+    ys = [y for x, y in ch8.outline(w, b) if x == pytest.approx(wall_x)]
+    here = (wall_x + 1.4, (min(ys) + max(ys)) / 2)
+    assert ch8.goal_distance(w, task, (b.x, b.y), here) == pytest.approx(1.4)
+    assert ch8.goal_distance(w, task, (b.x, b.y), (b.x, b.y)) == 0.0
+    car = w.object("car2")
+    assert ch8.outline(w, car) == car.footprint

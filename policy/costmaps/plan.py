@@ -33,6 +33,7 @@ from .model import BASE, CostModel, terms_of
 from .planner import trees
 
 GOAL_KEY_M = 0.5   # hypotheses whose goal and landmarks agree to this are one hypothesis
+SEARCH_EDGE_M = 2.0   # a frontier place this near unseen space is on the edge of what is known
 
 
 @dataclass
@@ -272,14 +273,22 @@ def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Poi
     return out
 
 
-def frontier_hypotheses(distribution: MapDistribution, searched) -> list[Hypothesis]:
-    """When no particle can say where the goal is: the nearest frontier places not yet searched,
-    equally likely (the robot explores until it sees what the clause names)."""
-    radius = settings("planner")["searched_radius"]
+def frontier_hypotheses(distribution: MapDistribution, scene: Scene, searched) -> list[Hypothesis]:
+    """When no particle can say where the goal is: the nearest frontier places on the edge of
+    what is known (with unseen cells within `search_edge` of them) not yet searched, equally
+    likely. Every seen place the robot has not stood on is a frontier place; only those on the
+    edge show anything new when reached, so the robot explores outwards until it sees what the
+    clause names instead of stepping to the unvisited places next to it."""
+    p = settings("planner")
     robot = (distribution.robot.x, distribution.robot.y)
-    points = sorted(((n.x, n.y) for n in distribution.places.nodes
-                     if n.frontier and all(math.dist((n.x, n.y), q) > radius for q in searched)),
-                    key=lambda q: math.dist(q, robot))[:int(settings("planner")["particles"])]
+    open_ = [(n.x, n.y) for n in distribution.places.nodes
+             if n.frontier and all(math.dist((n.x, n.y), q) > p["searched_radius"] for q in searched)]
+    if not open_:
+        return []
+    near_unknown = ndimage.distance_transform_edt(~scene.unknown) * scene.grid.cell <= SEARCH_EDGE_M
+    rc = scene.grid.index(open_)
+    edge = [q for q, (r, c) in zip(open_, rc) if near_unknown[r, c]] or open_
+    points = sorted(edge, key=lambda q: math.dist(q, robot))[:int(p["particles"])]
     return [Hypothesis(1.0 / len(points), q, False, {BASE: None}, {}) for q in points]
 
 
@@ -326,32 +335,32 @@ def choose(cost: np.ndarray, scene: Scene, robot: Point, hyps: list[Hypothesis],
     return best, (from_robot.path_to(best_cell) if best_cell >= 0 else [])
 
 
+DETOUR = 1.5   # a route over places may be this much longer than the plan it follows, plus a lattice step
+
+
 def place_path(cells: list[int], scene: Scene, distribution: MapDistribution, step_length: float) -> list[str]:
-    """The plan's first `step_length` metres as known places (the robot moves on places only): the
-    place nearest each cell while it is a neighbour of the last one, stopping where the plan
-    leaves the known place graph."""
+    """The plan's first `step_length` metres as known places (the robot moves on places only):
+    the farthest place the plan passes over before it leaves the known place graph, reached along
+    the place graph. Going over the graph, not from each cell's nearest place to the next, keeps
+    the robot moving where odometry drift has put neighbouring places out of step with the grid."""
     places = distribution.places
     graph = PlaceGraph(places)
-    neighbours: dict[str, set] = {}
-    for a, b in places.edges:
-        neighbours.setdefault(a, set()).add(b)
-        neighbours.setdefault(b, set()).add(a)
     tree = cKDTree(graph.xy)
-    route = [places.visited]
-    travelled = 0.0
     pts = scene.grid.point(cells)
     radius = settings("planner")["edge_radius"] * 2
+    dist, _ = graph.tree(places.visited)
+    spacing = float(np.median(graph.matrix.data)) if graph.matrix.nnz else 0.0
+    target, travelled = places.visited, 0.0
     for a, b in zip(pts[:-1], pts[1:]):
         d, i = tree.query(b)
-        pid = graph.ids[i]
-        if d > radius or (pid != route[-1] and pid not in neighbours.get(route[-1], ())):
+        if d > radius:
             break
         travelled += float(np.hypot(*(b - a)))
-        if pid != route[-1]:
-            route.append(pid)
+        if np.isfinite(dist[i]) and dist[i] <= DETOUR * travelled + spacing:
+            target = graph.ids[i]
         if travelled >= step_length:
             break
-    return route
+    return graph.path(places.visited, target) or [places.visited]
 
 
 def _join(graph: PlaceGraph, a: str, b: str) -> list[str]:
@@ -410,7 +419,7 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
     scene = estimate_scene(distribution, np.asarray(points, dtype=float))
     for _ in range(int(p["searches"])):
         hyps = hypotheses(sdc, distribution, scene, state.start, state.searched) or \
-            frontier_hypotheses(distribution, state.searched)
+            frontier_hypotheses(distribution, scene, state.searched)
         if not hyps:
             raise ValueError(f"no particle holds a {sdc.landmark!r} and no frontier is left to look at")
         cost = expected_cost(model, scene, state.start, hyps)

@@ -5,8 +5,8 @@ shape of Table 8.1 in both modes, three runs of `policy.runs.episode.run_episode
 mapper, simulator and the policy peer's decision code): ours (the command as the language
 package reads it, the town unknown, the learned cost maps), the same clause with its
 constraints and mode ignored (the same planner, only the `base` term), and ours with the known map. Each run is scored on the true world:
-success (stopped within `SUCCESS_RADIUS_M` of the goal, of a footprint's edge for a car or a
-building), the constraint (the fraction of the travelled path alongside the landmark that is on
+success (stopped within `SUCCESS_RADIUS_M` of the goal, of a building's walls or a car's
+footprint), the constraint (the fraction of the travelled path alongside the landmark that is on
 the commanded side; satisfied at `SIDE_SATISFIED`), the path's mean exposure to the open areas
 (policy/costmaps/expert.py), distance and replans. Covert runs are compared with the quick run of
 the same shape in the same town, and so are the demonstrator's own paths over the true costs of
@@ -55,14 +55,25 @@ def densify(poses) -> np.ndarray:
     return np.vstack(out)
 
 
+def outline(world, obj) -> list:
+    """What the robot can come up to of an object with a body: a building's walls (its footprint
+    lies `town.FOOTPRINT_INSET` inside them), a car's footprint."""
+    for wall in world.walls[1:]:
+        if MplPath(wall).contains_point((obj.x, obj.y)) and MplPath(wall).contains_path(MplPath(obj.footprint)):
+            return wall
+    return obj.footprint
+
+
 def goal_distance(world, task: dict, goal: tuple, end) -> float:
-    """Metres from where the run stopped to its goal (to a footprint's edge when it has one)."""
+    """Metres from where the run stopped to its goal: to the outline of an object with a body
+    (reaching a building is coming up to its walls), else to the goal point."""
     if "object" in task["goal"]:
         o = world.object(task["goal"]["object"])
         if o.footprint:
-            if MplPath(o.footprint).contains_point(end):
+            shape = outline(world, o)
+            if MplPath(shape).contains_point(end):
                 return 0.0
-            return float(geo.point_segment_distance(tuple(end), geo.polygon_edges(o.footprint)).min())
+            return float(geo.point_segment_distance(tuple(end), geo.polygon_edges(shape)).min())
     return float(np.hypot(end[0] - goal[0], end[1] - goal[1]))
 
 
