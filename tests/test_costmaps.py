@@ -13,7 +13,8 @@ from policy.costmaps import learning
 from policy.costmaps.expert import Demo
 from policy.costmaps.features import Grid, Scene, cell_features, feature_names, settings
 from policy.costmaps.model import BASE, CostModel, terms_of
-from policy.costmaps.plan import ClauseState, frontier_hypotheses, place_path, plan_action
+from policy.costmaps.goals import beyond_point
+from policy.costmaps.plan import STALLS, ClauseState, _stalled, frontier_hypotheses, place_path, plan_action
 from policy.costmaps.planner import path_counts, shortest_path, trees
 
 NAMES = feature_names()
@@ -164,12 +165,31 @@ def test_the_robot_explores_at_the_edge_of_what_it_knows():
     grid = Grid(-8.0, -6.0, 0.5, 33, 25)
     unknown = grid.centres()[..., 0] > 6.5                 # only east of the places is unseen
     scene = Scene(grid, np.zeros_like(unknown), unknown, np.full(unknown.shape, -1), {})
-    hyps = frontier_hypotheses(distribution, scene, searched=[])
+    hyps = frontier_hypotheses(distribution, scene, searched=[], start=(0.0, 0.0))
     assert hyps and all(h.goal[0] >= 4.5 for h in hyps)
     assert sum(h.weight for h in hyps) == pytest.approx(1.0)
     # once the edge is searched, the rest of the frontier is all there is left
-    rest = frontier_hypotheses(distribution, scene, searched=[h.goal for h in hyps] + [(6.0, y) for y in range(-4, 5)])
+    rest = frontier_hypotheses(distribution, scene, searched=[h.goal for h in hyps] + [(6.0, y) for y in range(-4, 5)],
+                               start=(0.0, 0.0))
     assert rest and all(h.goal[0] < 6.0 for h in rest)
+
+
+def test_a_building_seen_from_its_front_is_as_deep_as_buildings_are():
+    # the landmark's own cell is blocked, everything past it along the ray unseen
+    scene = hand_scene(blocked_cells=[(2, 2)], unknown_cells=[(2, c) for c in range(3, 7)])
+    gap = 1.0
+    assert beyond_point(scene, (0.0, 2.0), (2.0, 2.0), "behind", gap)[0] == pytest.approx(3.5)
+    assert beyond_point(scene, (0.0, 2.0), (2.0, 2.0), "behind", gap, unseen_extent=2.5)[0] == pytest.approx(5.5)
+    # seen free ground just past the wall: the building ends there, whatever buildings usually do
+    seen = hand_scene(blocked_cells=[(2, 2)], unknown_cells=[(2, c) for c in range(4, 7)])
+    assert beyond_point(seen, (0.0, 2.0), (2.0, 2.0), "behind", gap, unseen_extent=2.5)[0] == pytest.approx(3.5)
+
+
+def test_a_hypothesis_the_robot_comes_no_nearer_to_is_given_up():
+    state = ClauseState()
+    assert not any(_stalled(state, (5.0, 0.0), d) for d in (6.0, 4.0, 2.5))     # progress every time
+    assert [_stalled(state, (5.0, 0.0), 2.4) for _ in range(STALLS)] == [False] * (STALLS - 1) + [True]
+    assert not _stalled(state, (-5.0, 0.0), 2.4)                               # another hypothesis: its own count
 
 
 def test_terms_of_a_clause():

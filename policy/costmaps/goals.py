@@ -19,9 +19,13 @@ DIRECTIONS = {"behind": (1.0, 0.0), "in front of": (-1.0, 0.0), "left of": (0.0,
 MAX_MARCH_M = 30.0   # a building's edge lies within this of its centre
 
 
-def beyond_point(scene: Scene, start: Point, landmark: Point, relation: str, gap: float) -> Point:
+def beyond_point(scene: Scene, start: Point, landmark: Point, relation: str, gap: float,
+                 unseen_extent: float = 0.0) -> Point:
     """The point `gap` past the landmark's blocked cells in the `relation` direction, as seen from
-    `start` ("to the right of the building", "a barrel behind the building" not yet seen)."""
+    `start` ("to the right of the building", "a barrel behind the building" not yet seen). A body
+    the robot has not seen all of (the march from the landmark runs on into unseen cells) is
+    taken to reach at least `unseen_extent` from the landmark: a building seen from its front is
+    as deep as buildings are, not as deep as its front wall."""
     ray = np.subtract(landmark, start)
     ray = ray / max(float(np.hypot(*ray)), 1e-9)
     along, left = DIRECTIONS[relation]
@@ -29,11 +33,17 @@ def beyond_point(scene: Scene, start: Point, landmark: Point, relation: str, gap
     g = scene.grid
     steps = np.arange(0.0, MAX_MARCH_M, g.cell / 2)
     rc = g.index(np.asarray(landmark) + steps[:, None] * direction)
-    inside = np.flatnonzero(scene.blocked[rc[:, 0], rc[:, 1]])
+    blocked = scene.blocked[rc[:, 0], rc[:, 1]]
+    inside = np.flatnonzero(blocked)
     edge = 0.0
     if inside.size:      # only the run of blocked cells that starts at the landmark is its body
         breaks = np.flatnonzero(np.diff(inside) > 1)
         edge = steps[inside[breaks[0]] if breaks.size else inside[-1]]
+    if unseen_extent > 0:
+        hidden = blocked | scene.unknown[rc[:, 0], rc[:, 1]]
+        seen_free = np.flatnonzero(~hidden)
+        if not seen_free.size or steps[seen_free[0]] > unseen_extent:
+            edge = max(edge, unseen_extent)
     return tuple(np.asarray(landmark) + (edge + gap) * direction)
 
 
@@ -52,8 +62,9 @@ def goal_cells(scene: Scene, point: Point, radius: float, seen: bool = False) ->
     return np.flatnonzero(free & (d <= nearest + radius))
 
 
-def relation_goal(scene: Scene, start: Point, landmark: Point, relation: Optional[str], gap: float) -> Point:
+def relation_goal(scene: Scene, start: Point, landmark: Point, relation: Optional[str], gap: float,
+                  unseen_extent: float = 0.0) -> Point:
     """The goal point of "to the <relation> of <landmark>"; the landmark itself for any other relation."""
     if relation in ("left of", "right of"):
-        return beyond_point(scene, start, landmark, relation, gap)
+        return beyond_point(scene, start, landmark, relation, gap, unseen_extent)
     return tuple(map(float, landmark))

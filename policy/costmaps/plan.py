@@ -33,7 +33,10 @@ from .model import BASE, CostModel, terms_of
 from .planner import trees
 
 GOAL_KEY_M = 0.5   # hypotheses whose goal and landmarks agree to this are one hypothesis
+PROGRESS_M = 0.5      # coming this much nearer a hypothesis is progress ...
+STALLS = 3            # ... and this many decisions without any give it up as searched
 SEARCH_EDGE_M = 2.0   # a frontier place this near unseen space is on the edge of what is known
+OUTWARD = 0.5         # exploring, a metre farther from the clause's start is worth this much nearer
 
 
 @dataclass
@@ -58,6 +61,7 @@ class ClauseState:
     committed: bool = False
     last_goal: Optional[Point] = None
     searched: list[Point] = field(default_factory=list)  # hypotheses reached and found empty
+    approach: dict = field(default_factory=dict)   # hypothesis → (nearest the robot came, decisions since)
     costmap: Optional[CostMap] = None
     frames: list[CostMap] = field(default_factory=list)   # every decision's cost map (Fig. 8.7)
 
@@ -220,6 +224,13 @@ def estimate_scene(distribution: MapDistribution, points: np.ndarray) -> Scene:
     return Scene(grid, blocked.reshape(shape), (~free & ~blocked).reshape(shape), terrain.reshape(shape), {})
 
 
+def unseen_extent(label: Optional[str]) -> float:
+    """How far a landmark's body reaches where the robot has not seen it: half a building
+    (`body_radius`) for a class that hides what is behind it (`occluders`), else nothing."""
+    p = settings("planner")
+    return float(p["body_radius"]) if label and any(_same_label(label, c) for c in p["occluders"]) else 0.0
+
+
 def _predictions(particle: Particle, sdc: SDC, scene: Scene, start: Point, searched) -> list[Point]:
     """Where "the <figure> <relation> the <ground>" would be, from each of the particle's grounds,
     leaving out places already searched."""
@@ -227,11 +238,12 @@ def _predictions(particle: Particle, sdc: SDC, scene: Scene, start: Point, searc
         return []
     gap = settings("planner")["beside_gap"]
     radius = settings("planner")["searched_radius"]
+    extent = unseen_extent(sdc.nav_landmark)
     out = []
     for g in particle.nodes:
         if _same_label(g.label, sdc.nav_landmark):
-            point = (beyond_point(scene, start, g.mean, sdc.nav_relation, gap) if sdc.nav_relation in DIRECTIONS
-                     else tuple(g.mean))
+            point = (beyond_point(scene, start, g.mean, sdc.nav_relation, gap, extent)
+                     if sdc.nav_relation in DIRECTIONS else tuple(g.mean))
             if all(math.dist(point, q) > radius for q in searched):
                 out.append(point)
     return out
@@ -249,15 +261,18 @@ def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Poi
         if particle.weight <= 0 or not sdc.landmark:
             continue
         node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start, list(searched), gap)
-        if node is not None:
+        # a figure hypothesized "behind the building" is placed past the building's unseen depth
+        # by the planner's own prediction, not where the mapper sampled it (often inside the walls)
+        predicted = (_predictions(particle, sdc, scene, start, searched)
+                     if node is None or (node.status != "observed" and unseen_extent(sdc.nav_landmark) > 0) else [])
+        if predicted or node is None:   # thesis Fig. 8.5: where the figure would be from each ground
+            readings = [(particle.weight / len(predicted), point, False) for point in predicted]
+        else:
             readings = [(particle.weight, node.mean, node.status == "observed")]
-        else:   # nothing fits yet: predict where the figure would be from each ground (thesis Fig. 8.5)
-            readings = [(particle.weight / len(grounds), point, False) for grounds in
-                        [_predictions(particle, sdc, scene, start, searched)] for point in grounds]
         seen = {c: [tuple(n.mean) for n in particle.nodes if n.kind == "object" and _same_label(n.label, c)]
                 for c in classes}
         for weight, where, observed in readings:
-            goal = relation_goal(scene, start, where, sdc.relation, p["beside_gap"])
+            goal = relation_goal(scene, start, where, sdc.relation, p["beside_gap"], unseen_extent(sdc.landmark))
             landmarks = {t: (None if lm is None else _nearest_to_route(particle, lm, start, goal)) for t, lm in terms}
             key = (round(goal[0] / GOAL_KEY_M), round(goal[1] / GOAL_KEY_M),
                    *(None if v is None else (round(v[0] / GOAL_KEY_M), round(v[1] / GOAL_KEY_M))
@@ -273,12 +288,13 @@ def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Poi
     return out
 
 
-def frontier_hypotheses(distribution: MapDistribution, scene: Scene, searched) -> list[Hypothesis]:
-    """When no particle can say where the goal is: the nearest frontier places on the edge of
-    what is known (with unseen cells within `search_edge` of them) not yet searched, equally
-    likely. Every seen place the robot has not stood on is a frontier place; only those on the
-    edge show anything new when reached, so the robot explores outwards until it sees what the
-    clause names instead of stepping to the unvisited places next to it."""
+def frontier_hypotheses(distribution: MapDistribution, scene: Scene, searched, start: Point) -> list[Hypothesis]:
+    """When no particle can say where the goal is: frontier places on the edge of what is known
+    (with unseen cells within `SEARCH_EDGE_M` of them) not yet searched, equally likely; the
+    nearest first, a place farther from the clause's start counting as nearer by `OUTWARD` of
+    that. Every seen place the robot has not stood on is a frontier place; only those on the
+    edge show anything new when reached, and the robot explores outwards into the town until it
+    sees what the clause names, not back over the ground behind its start."""
     p = settings("planner")
     robot = (distribution.robot.x, distribution.robot.y)
     open_ = [(n.x, n.y) for n in distribution.places.nodes
@@ -288,7 +304,7 @@ def frontier_hypotheses(distribution: MapDistribution, scene: Scene, searched) -
     near_unknown = ndimage.distance_transform_edt(~scene.unknown) * scene.grid.cell <= SEARCH_EDGE_M
     rc = scene.grid.index(open_)
     edge = [q for q, (r, c) in zip(open_, rc) if near_unknown[r, c]] or open_
-    points = sorted(edge, key=lambda q: math.dist(q, robot))[:int(p["particles"])]
+    points = sorted(edge, key=lambda q: math.dist(q, robot) - OUTWARD * math.dist(q, start))[:int(p["particles"])]
     return [Hypothesis(1.0 / len(points), q, False, {BASE: None}, {}) for q in points]
 
 
@@ -401,6 +417,17 @@ def _at_goal(distribution: MapDistribution, scene: Scene, robot: Point, goal: Po
     return nearest.id == places.visited and math.dist(robot, cells_nearest(scene, cells, goal)) <= p["arrive_place"]
 
 
+def _stalled(state: ClauseState, goal: Point, distance: float) -> bool:
+    """Whether heading for a hypothesis has brought the robot no nearer (by `PROGRESS_M`) in
+    `STALLS` decisions: a hypothesis inside a wall, or by places odometry has put out of reach,
+    is searched as far as it can be, not chased until the run gives up."""
+    key = (round(goal[0] / GOAL_KEY_M), round(goal[1] / GOAL_KEY_M))
+    best, stalls = state.approach.get(key, (math.inf, 0))
+    best, stalls = (distance, 0) if distance < best - PROGRESS_M else (best, stalls + 1)
+    state.approach[key] = (best, stalls)
+    return stalls >= STALLS
+
+
 def cells_nearest(scene: Scene, cells: np.ndarray, goal: Point) -> Point:
     if not cells.size:
         return goal
@@ -419,7 +446,7 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
     scene = estimate_scene(distribution, np.asarray(points, dtype=float))
     for _ in range(int(p["searches"])):
         hyps = hypotheses(sdc, distribution, scene, state.start, state.searched) or \
-            frontier_hypotheses(distribution, scene, state.searched)
+            frontier_hypotheses(distribution, scene, state.searched, state.start)
         if not hyps:
             raise ValueError(f"no particle holds a {sdc.landmark!r} and no frontier is left to look at")
         cost = expected_cost(model, scene, state.start, hyps)
@@ -427,9 +454,10 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
         goal = hyps[k]
         near_goal = goal_cells(scene, goal.goal, p["goal_radius"], goal.observed)
         at_goal = _at_goal(distribution, scene, robot, goal.goal, near_goal)
-        if goal.observed or not (at_goal or len(cells) <= 1):
+        stalled = not goal.observed and _stalled(state, goal.goal, math.dist(robot, cells_nearest(scene, near_goal, goal.goal)))
+        if goal.observed or not (at_goal or stalled or len(cells) <= 1):
             break
-        state.searched.append(goal.goal)       # stood where it would be, and it is not there
+        state.searched.append(goal.goal)       # stood where it would be (or as near as it gets), and it is not there
     state.plans += 1
     if state.last_goal is not None and math.dist(state.last_goal, goal.goal) > scene.grid.cell:
         state.replans += 1
