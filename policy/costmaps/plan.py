@@ -406,15 +406,15 @@ def _nearest_frontier(cells: list[int], scene: Scene, distribution: MapDistribut
     return route if len(route) > 1 else None
 
 
-def _at_goal(distribution: MapDistribution, scene: Scene, robot: Point, goal: Point, cells: np.ndarray) -> bool:
-    """Beside the goal: within `arrive` of its cells, or on the known place nearest to it when
-    that is within `arrive_place` (the robot stands on places, which need not come closer)."""
+def _at_goal(scene: Scene, robot: Point, goal: Point, cells: np.ndarray) -> bool:
+    """Beside the goal: within `arrive` of its cells, or within `arrive_place` of the cell of them
+    nearest the goal (the robot stands on places, which need not come closer). The first place
+    that near ends the clause: one more step to a place a little nearer may cross the side of
+    a landmark the clause must keep to."""
     p = settings("planner")
     if cells.size and float(np.linalg.norm(scene.grid.point(cells) - robot, axis=1).min()) <= p["arrive"]:
         return True
-    places = distribution.places
-    nearest = min(places.nodes, key=lambda n: math.dist((n.x, n.y), goal))
-    return nearest.id == places.visited and math.dist(robot, cells_nearest(scene, cells, goal)) <= p["arrive_place"]
+    return math.dist(robot, cells_nearest(scene, cells, goal)) <= p["arrive_place"]
 
 
 def _stalled(state: ClauseState, goal: Point, distance: float) -> bool:
@@ -453,7 +453,7 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
         k, cells = choose(cost, scene, robot, hyps, state.last_goal)
         goal = hyps[k]
         near_goal = goal_cells(scene, goal.goal, p["goal_radius"], goal.observed)
-        at_goal = _at_goal(distribution, scene, robot, goal.goal, near_goal)
+        at_goal = _at_goal(scene, robot, goal.goal, near_goal)
         stalled = not goal.observed and _stalled(state, goal.goal, math.dist(robot, cells_nearest(scene, near_goal, goal.goal)))
         if goal.observed or not (at_goal or stalled or len(cells) <= 1):
             break

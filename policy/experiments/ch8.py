@@ -10,7 +10,8 @@ footprint), the constraint (the fraction of the travelled path alongside the lan
 the commanded side; satisfied at `SIDE_SATISFIED`), the path's mean exposure to the open areas
 (policy/costmaps/expert.py), distance and replans. Covert runs are compared with the quick run of
 the same shape in the same town, and so are the demonstrator's own paths over the true costs of
-the whole town: what a covert path could gain there at best. The thesis' robot: 35 of 46 runs successful (76%), Table 8.2.
+the whole town, and the least exposed path to each goal (exposure priced far above length): what
+a covert path could gain there at best. The thesis' robot: 35 of 46 runs successful (76%), Table 8.2.
 """
 
 from __future__ import annotations
@@ -33,8 +34,11 @@ import language
 
 from ..costmaps import expert
 from ..costmaps.clauses import ConstrainedClauses
+from ..costmaps.features import settings
+from ..costmaps.goals import goal_cells
 from ..costmaps.model import DEFAULT_MODEL, CostModel
 from ..costmaps.pictures import figure_8_6, figure_8_7
+from ..costmaps.planner import shortest_path
 from ..decision import Policy
 from ..runs.episode import run_episode
 from ..runs.record import SUCCESS_RADIUS_M, Run
@@ -43,6 +47,8 @@ SIDE_SATISFIED = 0.95        # a run obeys "left of X" when this much of its pat
 SAMPLE_M = 0.25              # the travelled path is scored at this spacing
 CONDITIONS = ("ours", "ignored", "known")
 DEMONSTRATED = "demonstrated"   # the demonstrator's path over the true costs: how much covertly can gain
+LEAST_EXPOSED = "least exposed"  # a path over the true costs with exposure weighted far above length
+LEAST_EXPOSED_WEIGHT = 10.0      # × the demonstrator's covert price of exposure (expert.EXPOSED)
 THESIS = {"runs": 46, "successful": 35, "distance": (21.0, 14.3)}   # thesis Table 8.2 (real robot)
 
 
@@ -118,6 +124,18 @@ def follow(world, task: dict, condition: str, model_path: str, policy: Policy, s
     return run, clauses
 
 
+def least_exposed_path(truth: expert.Truth, task: dict, start) -> list[int]:
+    """The path of a task's command over its true costs without a mode, plus exposure at
+    `LEAST_EXPOSED_WEIGHT` times the covert price: near the least exposure any path to the goal
+    can have in this town, whatever its length. How much covertly could gain here at best."""
+    goal = expert.goal_point(truth, task, start)
+    g = truth.scene.grid
+    cost = expert.true_cost(truth, dict(task, mode=None), start, goal) + \
+        LEAST_EXPOSED_WEIGHT * expert.EXPOSED * truth.exposure
+    return shortest_path(cost, truth.scene.blocked, g.cell, int(g.flat(start)),
+                         goal_cells(truth.scene, goal, settings("planner")["goal_radius"]))
+
+
 def town_runs(args) -> list[dict]:
     """Every task of one town under every condition, scored."""
     seed, model_path, max_steps = args
@@ -128,6 +146,9 @@ def town_runs(args) -> list[dict]:
     rows = [{"town": seed, "task": d.task["id"], "shape": d.task["shape"], "mode": d.task["mode"],
              "condition": DEMONSTRATED, "exposure": round(exposure(truth, truth.scene.grid.point(d.path)), 4)}
             for d in expert.demonstrations(world, truth)]
+    rows += [{"town": seed, "task": task["id"], "shape": task["shape"], "mode": task["mode"], "condition": LEAST_EXPOSED,
+              "exposure": round(exposure(truth, truth.scene.grid.point(least_exposed_path(truth, task, start))), 4)}
+             for task in world.raw["tasks"] if task["mode"] == "covertly"]
     for task in world.raw["tasks"]:
         goal = expert.goal_point(truth, task, start)
         for condition in CONDITIONS:
@@ -168,8 +189,11 @@ def summary(rows: list[dict]) -> dict:
             "constraint": (sum(s >= SIDE_SATISFIED for s in sides) / len(sides)) if sides else None,
             "covert_exposure_ratio": statistics.median(ratios) if ratios else None,
             "covert_at_most_half": (sum(x <= 0.5 for x in ratios) / len(ratios)) if ratios else None}
-    demonstrated = covert_ratios([r for r in rows if r["condition"] == DEMONSTRATED])
-    out[DEMONSTRATED] = {"covert_exposure_ratio": statistics.median(demonstrated) if demonstrated else None}
+    demonstrated = [r for r in rows if r["condition"] == DEMONSTRATED]
+    for name, covert in ((DEMONSTRATED, demonstrated), (LEAST_EXPOSED, [r for r in rows if r["condition"] == LEAST_EXPOSED])):
+        ratios = covert_ratios([r for r in demonstrated if r["mode"] == "quickly"] +
+                               [r for r in covert if r["mode"] == "covertly"])
+        out[name] = {"covert_exposure_ratio": statistics.median(ratios) if ratios else None}
     return out
 
 
@@ -238,9 +262,10 @@ def run(args) -> int:
         for name, r in s["rows"].items():
             print(f"  {name:<40} {r['runs']:>4} {_pct(r['success']):>8} {_pct(r['constraint']):>8} "
                   f"{r['distance']:>7.1f} {r['replans']:>7.1f}")
-    ratio = result[DEMONSTRATED]["covert_exposure_ratio"]
+    ratio, least = (result[k]["covert_exposure_ratio"] for k in (DEMONSTRATED, LEAST_EXPOSED))
     print(f"\ndemonstrator over the true costs of the whole town: covert/quick exposure (median) "
-          f"{'-' if ratio is None else f'{ratio:.2f}'}")
+          f"{'-' if ratio is None else f'{ratio:.2f}'}; with exposure priced {LEAST_EXPOSED_WEIGHT:g}x higher "
+          f"(the least exposed path to each goal) {'-' if least is None else f'{least:.2f}'}")
     print(f"thesis Table 8.2 (real robot): {THESIS['successful']}/{THESIS['runs']} successful "
           f"({100 * THESIS['successful'] / THESIS['runs']:.0f}%), {THESIS['distance'][0]} ± {THESIS['distance'][1]} m per run")
     print(f"wall time {wall:.0f} s")
