@@ -263,8 +263,9 @@ def hypotheses(sdc: SDC, distribution: MapDistribution, scene: Scene, start: Poi
         node = _ground_node(particle, sdc.landmark, sdc.nav_relation, sdc.nav_landmark, start, list(searched), gap)
         # a figure hypothesized "behind the building" is placed past the building's unseen depth
         # by the planner's own prediction, not where the mapper sampled it (often inside the walls)
+        past_unseen = sdc.nav_relation in DIRECTIONS and unseen_extent(sdc.nav_landmark) > 0
         predicted = (_predictions(particle, sdc, scene, start, searched)
-                     if node is None or (node.status != "observed" and unseen_extent(sdc.nav_landmark) > 0) else [])
+                     if node is None or (node.status != "observed" and past_unseen) else [])
         if predicted or node is None:   # thesis Fig. 8.5: where the figure would be from each ground
             readings = [(particle.weight / len(predicted), point, False) for point in predicted]
         else:
@@ -454,10 +455,11 @@ def plan_action(sdc: SDC, sdc_index: int, command_id: Optional[str], distributio
         goal = hyps[k]
         near_goal = goal_cells(scene, goal.goal, p["goal_radius"], goal.observed)
         at_goal = _at_goal(scene, robot, goal.goal, near_goal)
-        stalled = not goal.observed and _stalled(state, goal.goal, math.dist(robot, cells_nearest(scene, near_goal, goal.goal)))
+        stalled = not goal.observed and _stalled(state, goal.goal,
+                                                 math.dist(robot, cells_nearest(scene, near_goal, goal.goal)))
         if goal.observed or not (at_goal or stalled or len(cells) <= 1):
             break
-        state.searched.append(goal.goal)       # stood where it would be (or as near as it gets), and it is not there
+        state.searched.append(goal.goal)       # stood where it would be (or as near as it gets): not there
     state.plans += 1
     if state.last_goal is not None and math.dist(state.last_goal, goal.goal) > scene.grid.cell:
         state.replans += 1

@@ -65,7 +65,7 @@ def outline(world, obj) -> list:
     """What the robot can come up to of an object with a body: a building's walls (its footprint
     lies `town.FOOTPRINT_INSET` inside them), a car's footprint."""
     for wall in world.walls[1:]:
-        if MplPath(wall).contains_point((obj.x, obj.y)) and MplPath(wall).contains_path(MplPath(obj.footprint)):
+        if MplPath(wall).contains_path(MplPath(obj.footprint)):
             return wall
     return obj.footprint
 
@@ -146,7 +146,8 @@ def town_runs(args) -> list[dict]:
     rows = [{"town": seed, "task": d.task["id"], "shape": d.task["shape"], "mode": d.task["mode"],
              "condition": DEMONSTRATED, "exposure": round(exposure(truth, truth.scene.grid.point(d.path)), 4)}
             for d in expert.demonstrations(world, truth)]
-    rows += [{"town": seed, "task": task["id"], "shape": task["shape"], "mode": task["mode"], "condition": LEAST_EXPOSED,
+    rows += [{"town": seed, "task": task["id"], "shape": task["shape"], "mode": task["mode"],
+              "condition": LEAST_EXPOSED,
               "exposure": round(exposure(truth, truth.scene.grid.point(least_exposed_path(truth, task, start))), 4)}
              for task in world.raw["tasks"] if task["mode"] == "covertly"]
     for task in world.raw["tasks"]:
@@ -190,7 +191,8 @@ def summary(rows: list[dict]) -> dict:
             "covert_exposure_ratio": statistics.median(ratios) if ratios else None,
             "covert_at_most_half": (sum(x <= 0.5 for x in ratios) / len(ratios)) if ratios else None}
     demonstrated = [r for r in rows if r["condition"] == DEMONSTRATED]
-    for name, covert in ((DEMONSTRATED, demonstrated), (LEAST_EXPOSED, [r for r in rows if r["condition"] == LEAST_EXPOSED])):
+    least = [r for r in rows if r["condition"] == LEAST_EXPOSED]
+    for name, covert in ((DEMONSTRATED, demonstrated), (LEAST_EXPOSED, least)):
         ratios = covert_ratios([r for r in demonstrated if r["mode"] == "quickly"] +
                                [r for r in covert if r["mode"] == "covertly"])
         out[name] = {"covert_exposure_ratio": statistics.median(ratios) if ratios else None}
