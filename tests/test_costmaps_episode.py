@@ -10,7 +10,9 @@ import math
 import language
 from bridge.sim.worlds import town
 from policy.costmaps.clauses import ConstrainedClauses
+from policy.costmaps.model import DEFAULT_MODEL
 from policy.decision import Policy
+from policy.experiments import ch8
 from policy.runs.episode import run_episode
 from policy.runs.record import SUCCESS_RADIUS_M
 
@@ -44,3 +46,12 @@ def test_an_unconstrained_clause_goes_to_the_place_graph_policy_unless_every_cla
     assert run.decisions == 1 and by_policy.state(run.command_id, 0) is None
     run = run_episode(world, parse.text, Policy(), seed=0, max_steps=1, parse=parse, clauses=by_planner)
     assert [f.terms for f in by_planner.state(run.command_id, 0).frames] == [["base"]]
+
+
+def test_a_building_goal_ends_beside_its_walls():
+    world = town.generate(seed=1)            # its main building is L-shaped
+    task = next(t for t in world.raw["tasks"] if t["shape"] == "building-near-barrel" and t["mode"] == "quickly")
+    run, _ = ch8.follow(world, task, "ours", str(DEFAULT_MODEL), Policy(), seed=1, max_steps=30)
+    assert run.end_event == "arrived"
+    building = world.object("building1")
+    assert ch8.goal_distance(world, task, (building.x, building.y), run.end_pose[:2]) <= SUCCESS_RADIUS_M
