@@ -11,6 +11,7 @@ and changes nothing.
 from __future__ import annotations
 
 import copy
+import ctypes
 import math
 from typing import Any, Mapping, Optional
 
@@ -29,6 +30,27 @@ from .particles import Particle, Track, rotation, same_label
 from .places import PlaceMemory
 from .relations import RelationModel, RelationModels
 from .views import WireView
+
+
+def _libc_trim():
+    """glibc's `malloc_trim`, or None off glibc."""
+    try:
+        return ctypes.CDLL(None).malloc_trim
+    except (OSError, AttributeError):
+        return None
+
+
+_MALLOC_TRIM = _libc_trim()
+
+
+def release_freed_memory() -> None:
+    """Hand the heap pages a fold freed back to the OS (glibc; nothing elsewhere).
+
+    A fold copies ISAM2s and drops the last fold's Tracks: glibc keeps what they freed mapped, so
+    resident memory grows with the most Tracks ever held, about twice what is live
+    (`langmap bench soak --places 800`). A trim costs well under a millisecond a fold."""
+    if _MALLOC_TRIM is not None:
+        _MALLOC_TRIM(0)
 
 
 class Mapper:
@@ -179,7 +201,9 @@ class Mapper:
     def _updated(self) -> MapDistribution:
         self.seq += 1
         self.wire.changed()
-        return self.distribution()
+        dist = self.distribution()
+        release_freed_memory()   # the last state's Tracks are gone now
+        return dist
 
     # ---------------------------------------------------------------- views
 

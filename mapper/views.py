@@ -88,6 +88,8 @@ class WireView:
         particles = [WireParticle(weight=float(w), nodes=self.nodes(p), edges=list(p.edges))
                      for p, w in zip(mapper.particles, mapper.weights())]
         self._values_before, self._values_now = self._values_now, {}   # this update's views, for the next
+        for p in mapper.particles:   # each Track has its views now: free those of the Tracks it extended
+            p.track.parent_views = {}
         return MapDistribution(seq=mapper.seq, observation_seq=mapper.observation_seq, stamp=mapper.stamp,
                                ess=mapper.ess, robot=mapper.robot(), places=mapper.places.message(),
                                particles=particles, command_id=mapper.command_id,

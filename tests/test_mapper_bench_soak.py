@@ -38,3 +38,21 @@ def test_an_object_under_the_scripted_robot_is_not_reported_and_the_fold_takes_t
     obs = robot.move((0.0, 0.0, 0.0))
     assert [d.label for d in obs.detections] == ["hydrant"]
     Mapper({"particles": 2}, seed=0).fold_observation(obs)
+
+
+def test_the_heap_a_fold_freed_goes_back_to_the_os():
+    """glibc keeps freed small blocks mapped; the mapper trims after every update
+    (core.release_freed_memory), so resident memory follows what is live, not its high-water mark."""
+    import pytest
+
+    from mapper import core
+
+    if core._MALLOC_TRIM is None:
+        pytest.skip("not glibc: nothing to trim")
+    blocks = [bytearray(1000) for _ in range(100_000)]    # ~100 MB of blocks below glibc's mmap threshold
+    keep = blocks[-1]                                      # the last one pins the top of the heap
+    del blocks
+    before = bench.rss_mb()
+    core.release_freed_memory()
+    assert bench.rss_mb() < before - 50
+    assert len(keep) == 1000
