@@ -101,7 +101,6 @@ class Track:
         self._cov: dict[int, np.ndarray] = {}
         self._of_tag: dict[str, tuple] = {}
         self.views: dict = {}               # cache for read-only views of observed nodes (core.Mapper)
-        self.parent_views: dict = {}        # the views of the Track this one extends (views.WireView)
 
     @classmethod
     def start(cls, noise: dict) -> "Track":
@@ -151,7 +150,6 @@ class Track:
         isam.update(graph, values)
         new = Track(isam, poses, landmarks, objects, regions, current_region, self.relinearize)
         new.measured, new.updates, new.keyframed = measured, self.updates + 1, at is None
-        new.parent_views = self.views
         if at is not None:
             new.base, new.offset, new.offset_cov = at
         return new
@@ -169,7 +167,7 @@ class Track:
 
     def __getstate__(self) -> dict:
         """Pickle the factors and the estimate: an ISAM2 does not pickle."""
-        state = {k: v for k, v in self.__dict__.items() if k not in ("_isam", "_handed", "parent_views")}
+        state = {k: v for k, v in self.__dict__.items() if k not in ("_isam", "_handed")}
         state["isam"] = self._factors()
         return state
 
@@ -180,7 +178,7 @@ class Track:
         the rebuilt ISAM2 agrees with the original to round-off, which is why the daemon continues
         from the restored copy of each snapshot it writes (mapper/persist.py)."""
         graph = state.pop("isam")
-        self.__dict__.update({"_of_tag": {}, "parent_views": {}, **state})
+        self.__dict__.update({"_of_tag": {}, **state})
         self._isam, self._handed = _rebuilt(graph, self.estimate, self.relinearize), None
 
     def inherit_covariances(self, parent: "Track", measured: set) -> None:
@@ -217,11 +215,6 @@ class Track:
         if key not in self._cov:
             self._cov[key] = self.isam.marginalCovariance(key)
         return self._cov[key]
-
-    def cached_cov(self, key: int) -> Optional[np.ndarray]:
-        """The covariance of `key` if this Track holds it already (computed or inherited), without
-        computing it: a reader that must not change what is cached asks this."""
-        return self._cov.get(key)
 
     def objects_of(self, label_tag: str) -> tuple[list[int], np.ndarray, np.ndarray]:
         """The observed objects of a label: keys, (n, 2) means, (n, 2, 2) covariances, stacked

@@ -39,21 +39,6 @@ def _hypothesis_key(p: Particle, node: Node, sigma: float) -> tuple:
     raise ValueError(f"node {chain[2]!r}: its anchors form a cycle")
 
 
-def _carried(p: Particle, node: Node, cache_key: tuple) -> Optional[tuple]:
-    """An observed node's view from the Track this one extends, if its values are the same: the
-    same covariance (inherited, so the same array), the same extent array and the estimate bit for
-    bit (ISAM2 leaves most as they were). A node whose covariance this Track has not got is not
-    carried: its view computes it, as every reader of a marginal does."""
-    entry = p.track.parent_views.get(cache_key)
-    if entry is None:
-        return None
-    _, values, cov, extent = entry
-    track = p.track
-    if cov is None or track.cached_cov(node.key) is not cov or p.extent(node.id) is not extent:
-        return None
-    return entry if track.point(node.key).tobytes() == values[4] else None
-
-
 def _cov2(cov: np.ndarray) -> tuple:
     """The symmetric part, 0.5 (C + Cᵀ), as nested tuples (in Python floats: the same IEEE sums as numpy's)."""
     (a, b), (c, d) = cov.tolist()
@@ -88,8 +73,6 @@ class WireView:
         particles = [WireParticle(weight=float(w), nodes=self.nodes(p), edges=list(p.edges))
                      for p, w in zip(mapper.particles, mapper.weights())]
         self._values_before, self._values_now = self._values_now, {}   # this update's views, for the next
-        for p in mapper.particles:   # each Track has its views now: free those of the Tracks it extended
-            p.track.parent_views = {}
         return MapDistribution(seq=mapper.seq, observation_seq=mapper.observation_seq, stamp=mapper.stamp,
                                ess=mapper.ess, robot=mapper.robot(), places=mapper.places.message(),
                                particles=particles, command_id=mapper.command_id,
@@ -101,26 +84,19 @@ class WireView:
         depends on (`_hypothesis_key`), so a view is built once per distinct node."""
         out, views, seen, sigma = [], p.track.views, self._values_now, self.sigma
         for node in p.nodes.values():
-            if node.key is not None:
-                cache_key = (node.key, node.id, node.label)
-                entry = views.get(cache_key)
-                if entry is None:
-                    entry = views[cache_key] = _carried(p, node, cache_key) or self._view(p, node)
-            else:
-                cache_key = _hypothesis_key(p, node, sigma)
-                entry = views.get(cache_key)
-                if entry is None:
-                    entry = views[cache_key] = self._view(p, node)
-            view, values = entry[:2]
+            cache_key = (node.key, node.id, node.label) if node.key is not None else _hypothesis_key(p, node, sigma)
+            entry = views.get(cache_key)
+            if entry is None:
+                entry = views[cache_key] = self._view(p, node)
+            view, values = entry
             seen[values] = view
             out.append(view)
         return out
 
-    def _view(self, p: Particle, node: Node) -> tuple[MapNode, tuple, Optional[np.ndarray], Optional[np.ndarray]]:
-        """A node's view, the values it is made of and, for an observed node, the covariance and
-        extent arrays of its Track they came from (`_carried`). A view of the same values in this
-        update or the last (another Track: ISAM2 leaves most estimates bit for bit as they were) is
-        reused, so particles share it and its JSON text is not written again."""
+    def _view(self, p: Particle, node: Node) -> tuple[MapNode, tuple]:
+        """A node's view and the values it is made of. A view of the same values in this update or
+        the last (another Track: ISAM2 leaves most estimates bit for bit as they were) is reused,
+        so particles share it and its JSON text is not written again."""
         mean, cov = p.marginal(node.id, self.sigma)
         mean, cov, extent = np.asarray(mean, dtype=float), np.asarray(cov, dtype=float), p.extent(node.id)
         extent = None if extent is None else np.asarray(extent, dtype=float)
@@ -130,9 +106,7 @@ class WireView:
         if view is None:
             view = MapNode(node.id, node.kind, node.label, node.status, tuple(mean.tolist()), _cov2(cov),
                            None if extent is None else list(map(tuple, extent.tolist())))
-        if node.key is None:
-            return view, values, None, None
-        return view, values, p.track.cached_cov(node.key), p.extent(node.id)
+        return view, values
 
     def payload(self, mapper, form: str = "v1") -> str:
         """The distribution's JSON, `v1` (`MapDistribution.to_json`, the stream's; from node texts

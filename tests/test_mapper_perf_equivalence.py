@@ -124,35 +124,3 @@ def test_region_hulls_are_qhulls_hulls():
         turns = np.diff(at + at[:1]) % len(ours)
         assert np.all(turns > 0) and turns.sum() == len(ours)       # one lap, in Qhull's order
         assert area(ours) > 0 and abs(area(ours) - area(qhull)) <= 1e-9 * area(qhull)
-
-
-def test_views_carried_from_the_parent_track_change_nothing(monkeypatch):
-    """An observed node's view taken from the Track its Track extends (views._carried) is the view
-    a new build makes: the same distribution after every fold, and the same covariances cached in
-    every Track (a carried view computes no marginal, so it must only be carried when none is due)."""
-    from mapper import views
-
-    def run(carry: bool):
-        calls = []
-        real = views._carried
-
-        def counted(p, node, key):
-            entry = real(p, node, key) if carry else None
-            calls.append(entry is not None)
-            return entry
-
-        monkeypatch.setattr(views, "_carried", counted)
-        world = office_floor.generate(seed=0)
-        robot = SimRobot(world, seed=3, noise=True, known_map=True)
-        mapper = Mapper({"particles": 20}, seed=3)
-        out = []
-        for obs in [robot.initial_observation()] + list(robot.execute(
-                Action(command_id="pin", sdc_index=0, kind="explore", target=sorted(robot.known_places)[-1]))):
-            mapper.fold_observation(obs)
-            out.append((mapper.payload("compact"), [sorted(p.track._cov) for p in mapper.particles]))
-        return out, calls
-
-    carried, calls = run(True)
-    fresh, _ = run(False)
-    assert len(carried) > 5 and carried == fresh
-    assert sum(calls) > len(calls) / 2        # most observed nodes keep their view from the parent Track
