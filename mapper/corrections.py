@@ -59,6 +59,9 @@ class ThisSide:
     def contains(self, points: np.ndarray, include_regions: bool = False) -> np.ndarray:
         return self.space.contains(points, include_regions) | self.space.behind_walls(self.origin, points)
 
+    def unseen(self, points: np.ndarray, model, include_regions: bool = False) -> np.ndarray:
+        return self.space.unseen(points, model, include_regions) * ~self.space.behind_walls(self.origin, points)
+
 
 def around(ctx: Context, speaker: tuple) -> Context:
     """The grounding context with a new goal placed anywhere around the robot (mapper.yaml

@@ -326,7 +326,8 @@ def footprint_of(track: Track, obs) -> Optional[Footprint]:
 
 def observe(particles: list[Particle], space: ObservedSpace, obs, ctx: grounding.Context
             ) -> tuple[list[Particle], ObservedSpace]:
-    """One observation: propose, update metric, negative information, re-place dependents, reweight."""
+    """One observation: propose, update metric, negative information (and what it looked through
+    placed again, for a detector that misses), re-place dependents, reweight."""
     config = ctx.config
     proposals = propose(particles, obs, config, ctx.rng)
     updated = update_metric(proposals, obs, config)
@@ -349,6 +350,7 @@ def observe(particles: list[Particle], space: ObservedSpace, obs, ctx: grounding
             (q.track.objects.keys() - proposal.particle.track.objects.keys())   # seen now, or made from a detection now
         log_lik += negative_information(q, footprint, region_extent, obs.region.label if obs.region else None,
                                         matched, config, model, detected)
+        log_lik += grounding.rehypothesize(q, ctx)
         for node_id in observed_now:
             log_lik += grounding.replace_dependents(q, node_id, ctx)
         q.log_weight += log_lik

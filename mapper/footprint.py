@@ -2,6 +2,8 @@
 
 New hypothesized nodes must not be sampled in observed space (thesis §5.3), and a hypothesized
 object inside this step's footprint that was not detected is negative information (Eq. 5.13).
+With a detector that misses, observed space is soft: a spot looked at still hides an object
+with the probability that every look there missed it (`ObservedSpace.unseen`).
 """
 
 from __future__ import annotations
@@ -12,6 +14,8 @@ from functools import cached_property
 
 import numpy as np
 from matplotlib.path import Path as Polygon
+
+from bridge.detection import DetectorModel
 
 
 def _blocked(origin: np.ndarray, points: np.ndarray, walls: np.ndarray) -> np.ndarray:
@@ -53,6 +57,22 @@ class Footprint:
             inside[inside] = ~_blocked(origin, points[inside], self.walls)
         return inside
 
+    def local(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Map-frame points (n, 2) in the sensor's frame: (x ahead, y left)."""
+        d = np.atleast_2d(np.asarray(points, dtype=float)) - np.array([self.x, self.y])
+        c, s = math.cos(self.theta), math.sin(self.theta)
+        return c * d[:, 0] + s * d[:, 1], c * d[:, 1] - s * d[:, 0]
+
+    def missed(self, points: np.ndarray, model: DetectorModel) -> np.ndarray:
+        """p(an object at each point is not detected from here): 1 outside the footprint, the
+        detector's p_miss inside (1 nearer than its minimum range)."""
+        points = np.atleast_2d(np.asarray(points, dtype=float))
+        out = np.ones(len(points))
+        inside = self.contains(points)
+        if inside.any():
+            out[inside] = model.miss(*self.local(points[inside]), self.range, self.fov)
+        return out
+
 
 @dataclass(frozen=True)
 class ObservedSpace:
@@ -77,6 +97,21 @@ class ObservedSpace:
         """For each point, whether a wall seen so far stands between `origin` and it."""
         points = np.atleast_2d(np.asarray(points, dtype=float))
         return _blocked(np.asarray(origin, dtype=float)[:2], points, self.walls)
+
+    def unseen(self, points: np.ndarray, model: DetectorModel, include_regions: bool = False) -> np.ndarray:
+        """p(an object at each point went undetected by every look so far): Π p_miss over the
+        footprints containing it; 0 inside a traversed region (`include_regions`), which the
+        robot stood in. A detector that never misses gives 0 or 1, outside `contains` or not."""
+        if model.miss_rate == 0:
+            return (~self.contains(points, include_regions)).astype(float)
+        points = np.atleast_2d(np.asarray(points, dtype=float))
+        out = np.ones(len(points))
+        for fp in self.footprints:
+            out *= fp.missed(points, model)
+        if include_regions:
+            for poly in self.regions:
+                out[Polygon(poly).contains_points(points)] = 0.0
+        return out
 
     def contains(self, points: np.ndarray, include_regions: bool = False) -> np.ndarray:
         points = np.atleast_2d(np.asarray(points, dtype=float))

@@ -9,18 +9,24 @@ is multiplied by Σ prior·likelihood / Σ prior, the annotation's likelihood un
 (Eq. 5.13). A new node is placed by sampling the relation model relative to its ground and the
 robot's pose at utterance time; samples in observed space are rejected, and a new node with
 no sample in unobserved space (the whole map known) is no option while an existing node is.
+With a detector that misses, a sample where the robot has looked is accepted with the
+probability that it missed the object there (ObservedSpace.unseen), and a hypothesized object
+looked through is placed again rather than pruned (`rehypothesize`).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Optional
 
 import numpy as np
 
+from bridge.detection import DetectorModel
+
 from .footprint import ObservedSpace
-from .observe import draw_index
+from .observe import detector_of, draw_index
 from .particles import HYPOTHESIZED, Node, Particle, Placement
 from .relations import RelationModel, RelationModels, frame_rotation, normalize
 
@@ -41,6 +47,10 @@ class Context:
     @property
     def sigma(self) -> float:
         return self.config["noise"]["hypothesis_sigma"]
+
+    @cached_property
+    def detector(self) -> DetectorModel:
+        return detector_of(self.config)
 
 
 def speaker_of(particle: Particle) -> tuple[tuple[float, float, float], str]:
@@ -80,29 +90,43 @@ def _nearest_ok(particle: Particle, points: np.ndarray, label: str, ground_at: O
 
 def draw(particle: Particle, kind: str, placement: Placement, model: RelationModel, ctx: Context,
          nearest_label: Optional[str] = None, moving: Optional[str] = None) -> tuple[np.ndarray, np.ndarray]:
-    """Candidate offsets from `placement.other` for a new node and which lie in unobserved space."""
+    """Candidate offsets from `placement.other` for a new node and, per offset, the probability
+    that a node there is still unseen (0 or 1 for a detector that never misses)."""
     anchor_mean = particle.mean(placement.other)
     rot = frame_rotation(model, anchor_mean, placement.speaker, particle.extent(placement.other))
     offsets = model.sample(rot, ctx.rng, ctx.config["placement"]["max_tries"])
     if placement.inverse:
         offsets = -offsets
     points = anchor_mean + offsets
-    ok = ~ctx.space.contains(points, include_regions=kind == "region")
+    unseen = ctx.space.unseen(points, ctx.detector, include_regions=kind == "region")
     if model.nearest and nearest_label is not None:
         fixed = (None, anchor_mean) if placement.inverse else (anchor_mean, None)
-        ok &= _nearest_ok(particle, points, nearest_label, *fixed, {placement.other, moving}, ctx)
-    return offsets, ok
+        unseen = unseen * _nearest_ok(particle, points, nearest_label, *fixed, {placement.other, moving}, ctx)
+    return offsets, unseen
 
 
-def commit(node: Node, placement: Placement, offsets: np.ndarray, ok: np.ndarray, ctx: Context) -> float:
-    """Hang `node` from its anchor by the first sample in unobserved space; returns the log factor.
+def accepted(unseen: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Rejection sampling: each sample kept with its probability of being unseen. Uniforms are
+    drawn only for the probabilities strictly between 0 and 1, so a hard observed space (a
+    detector that never misses) draws nothing."""
+    out = unseen >= 1.0
+    soft = (unseen > 0.0) & ~out
+    if soft.any():
+        out[soft] = rng.random(int(soft.sum())) < unseen[soft]
+    return out
 
-    When every sample landed in observed space the proposal keeps the first and the particle pays
+
+def commit(node: Node, placement: Placement, offsets: np.ndarray, unseen: np.ndarray, ctx: Context) -> float:
+    """Hang `node` from its anchor by the first sample accepted (`accepted`); returns the log factor.
+
+    When no sample is accepted the proposal keeps the likeliest unseen one; when every sample
+    landed where the robot could not have missed it, the first, and the particle pays
     `reject_likelihood`: the relation can hardly hold where the robot has looked.
     """
-    chosen = int(np.argmax(ok)) if ok.any() else 0
+    kept = accepted(unseen, ctx.rng)
+    chosen = int(np.argmax(kept)) if kept.any() else int(np.argmax(unseen))
     node.anchor, node.offset, node.placement = placement.other, offsets[chosen], placement
-    return 0.0 if ok.any() else math.log(ctx.config["placement"]["reject_likelihood"])
+    return 0.0 if unseen.any() else math.log(ctx.config["placement"]["reject_likelihood"])
 
 
 def place(particle: Particle, node: Node, placement: Placement, model: RelationModel, ctx: Context,
@@ -222,6 +246,32 @@ def ground_annotations(particle: Particle, annotations, ctx: Context) -> float:
         if entity.ref not in assigned:
             assigned[entity.ref], lik = ground_entity(particle, entity, ctx)
             log_lik += lik
+    return log_lik
+
+
+def rehypothesize(particle: Particle, ctx: Context) -> float:
+    """§5.3 negative information for a detector that misses: a hypothesized object whose
+    existence the misses took below `prune_floor` is the named object not found yet, so it is
+    placed again by its relation, where it may still be unseen (`draw`: a spot looked at k times
+    keeps Π p_miss), and the particle's weight for it becomes that placement's likelihood, the
+    mean unseen probability, instead of the product of the misses it paid (its existence). With
+    nowhere unseen left, or its anchor gone, it is pruned. Returns the log weight change."""
+    floor = ctx.config["negative_information"]["prune_floor"]
+    log_lik = 0.0
+    for node in [n for n in particle.nodes.values() if n.status == HYPOTHESIZED and n.existence < floor]:
+        p = node.placement
+        anchored = p.other in particle.nodes or (p.other.startswith("X") and p.other[1:].isdigit())
+        model = ctx.unanchored[node.kind] if p.relation == "unanchored" else ctx.models.get(p.relation)
+        unseen = None
+        if anchored:
+            nearest_label = (particle.nodes[p.other].label if p.inverse else node.label) if model.nearest else None
+            offsets, unseen = draw(particle, node.kind, p, model, ctx, nearest_label, node.id)
+        if unseen is None or not unseen.any():
+            particle.remove(node.id, ctx.sigma)
+            continue
+        log_lik += math.log(float(unseen.mean())) - math.log(node.existence)
+        node.existence = 1.0
+        commit(node, p, offsets, unseen, ctx)
     return log_lik
 
 

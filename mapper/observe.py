@@ -276,9 +276,8 @@ def miss_factor(base: float, footprint: Footprint, mean: np.ndarray, model: Dete
     (`base`, the pose and line of sight are estimates) or the detector missed it."""
     if model.perfect:
         return base
-    c, s = math.cos(footprint.theta), math.sin(footprint.theta)
-    dx, dy = mean[0] - footprint.x, mean[1] - footprint.y
-    miss = float(model.miss(c * dx + s * dy, c * dy - s * dx, footprint.range, footprint.fov))
+    x, y = footprint.local(mean)
+    miss = float(model.miss(x[0], y[0], footprint.range, footprint.fov))
     return base + (1.0 - base) * miss
 
 
@@ -313,7 +312,8 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
     sight) and no detection was associated with it (`matched` node ids, `detected` keys of
     observed ones); a hypothesized region of another label is missed when its mean lies inside
     the region the robot observes itself to be in. With a detector that makes false detections,
-    an observed object missed so lowers the particle too: it may be a false one.
+    an observed object missed so lowers the particle too: it may be a false one. With one that
+    misses, a hypothesized object below the floor stays for `grounding.rehypothesize`.
     """
     neg = config["negative_information"]
     sigma = config["noise"]["hypothesis_sigma"]
@@ -343,10 +343,17 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
         if missed:
             node.existence *= factor
             log_lik += math.log(factor)
-            if node.existence < neg["prune_floor"]:
+            if node.existence < neg["prune_floor"] and not replaceable(node, model):
                 particle.remove(node.id, sigma)
                 inside = None
     return log_lik
+
+
+def replaceable(node: Node, model: DetectorModel) -> bool:
+    """Whether a hypothesized object looked through is placed again (grounding.rehypothesize)
+    rather than pruned: the detector misses, so the object the language names may be where the
+    robot has looked, or where it has not yet."""
+    return model.miss_rate > 0 and node.kind == "object" and node.placement is not None
 
 
 def _in_footprint(particle: Particle, nodes: list[Node], footprint: Optional[Footprint], offset: int = 0

@@ -1,7 +1,8 @@
 """The mapper under a detector that errs (mapper/observe.py, bridge/detection.py): its likelihoods
 on hand-computed cases, a missed look that does not kill a hypothesis, a false detection that
-makes no certain object and fades when looked at again, a mislabel as a soft association, and
-§5.3's overlap likelihood for new regions."""
+makes no certain object and fades when looked at again, a mislabel as a soft association,
+observed space that still hides what a look missed, a hypothesis looked through placed again,
+and §5.3's overlap likelihood for new regions."""
 
 import math
 
@@ -10,10 +11,11 @@ import pytest
 
 from bridge.detection import DetectorModel
 from mapper import Mapper
-from mapper.footprint import Footprint
+from mapper import grounding
+from mapper.footprint import Footprint, ObservedSpace
 from mapper.observe import (FALSE, NEW, OBSERVED, Expected, associate, expectations, miss_factor,
                             negative_information, overlap_likelihood, region_cases)
-from mapper.particles import Node
+from mapper.particles import HYPOTHESIZED, Node, Placement
 from mapper.scripted import ScriptedRobot
 
 FOV = math.radians(120)
@@ -160,6 +162,89 @@ def test_a_new_region_over_regions_already_traversed_is_unlikely():
         cases = region_cases(track, track.pose(), obs)
         assert cases[0][1] == ("new",)
         assert overlap_likelihood(track, track.pose(), obs, cases, mapper.config) == pytest.approx(expected)
+
+
+def test_observed_space_still_hides_what_every_look_there_could_have_missed():
+    """Π p_miss over the footprints holding a point; 1 where nothing looked; 0/1 for a perfect
+    detector, as `contains` says; 0 in a traversed region, for a region."""
+    model = DetectorModel.from_dict(MODEL)
+    ahead = Footprint(0.0, 0.0, 0.0, 3.0, FOV, np.zeros((0, 4)))
+    left = Footprint(1.5, -1.5, math.pi / 2, 3.0, math.radians(60), np.zeros((0, 4)))
+    space = ObservedSpace((ahead, left), (np.array([[1.0, -1.0], [2.0, -1.0], [2.0, 1.0], [1.0, 1.0]]),))
+    points = np.array([[1.5, 0.0], [0.1, 0.0], [-2.0, 0.0]])
+    # (1.5, 0): 1.5 m straight ahead of both looks, p_miss 0.2 · 1.25 / 1.8 each;
+    # (0.1, 0): under the first look's nose (missed for sure), outside the second; (-2, 0): behind both
+    p = 0.2 * 1.25 / 1.8
+    assert space.unseen(points, model) == pytest.approx([p * p, 1.0, 1.0])
+    assert space.unseen(points, model, include_regions=True) == pytest.approx([0.0, 1.0, 1.0])
+    perfect = space.unseen(points, DetectorModel())
+    assert perfect.tolist() == (~space.contains(points)).astype(float).tolist() == [0.0, 0.0, 1.0]
+
+
+def test_a_sample_is_accepted_with_its_probability_of_being_unseen():
+    rng = np.random.default_rng(3)
+    state = rng.bit_generator.state
+    hard = np.array([0.0, 1.0, 0.0, 1.0])
+    assert grounding.accepted(hard, rng).tolist() == [False, True, False, True]
+    assert rng.bit_generator.state == state                        # a hard observed space draws nothing
+    kept = grounding.accepted(np.full(4000, 0.3), rng)
+    assert abs(kept.mean() - 0.3) < 4 * math.sqrt(0.3 * 0.7 / 4000)
+
+
+def lost_hydrant(mapper, existence):
+    """A hypothesized hydrant hung from the start pose as an unanchored entity is, in particle 0,
+    with `existence` left after misses; returns the particle and the node."""
+    p = mapper.particles[0]
+    node = Node(p.hypothesis_id(), "object", "hydrant", anchor="X0", offset=np.array([2.0, 0.0]),
+                placement=Placement("unanchored", "X0", (0.0, 0.0, 0.0)), existence=existence)
+    p.nodes[node.id] = node
+    return p, node
+
+
+def test_a_hypothesis_looked_through_is_placed_again_where_it_may_be_unseen():
+    """Below the prune floor under a detector that misses, the hydrant is drawn again from its
+    placement; the particle's weight for it becomes the mean unseen probability of the draws
+    instead of its existence (the misses it paid). A perfect detector's is pruned."""
+    mapper = mapper_with(MODEL)
+    p, node = lost_hydrant(mapper, 0.004)
+    ctx = mapper._context()
+    ctx.space = ObservedSpace()                                    # nothing looked at: every draw unseen
+    assert grounding.rehypothesize(p, ctx) == pytest.approx(-math.log(0.004))
+    assert node.existence == 1.0 and node.status == HYPOTHESIZED and node.id in p.nodes
+
+    look = Footprint(0.0, 0.0, 0.0, 50.0, 2 * math.pi, np.zeros((0, 4)))  # everything seen once
+    node.existence = 0.004
+    ctx.space = ObservedSpace((look,))
+    ctx.rng = np.random.default_rng(11)
+    offsets, unseen = grounding.draw(p, "object", node.placement, ctx.unanchored["object"], ctx, None, node.id)
+    expected = (p.mean("X0") + offsets)
+    x, y = look.local(expected)
+    assert unseen == pytest.approx(DetectorModel.from_dict(MODEL).miss(x, y, 50.0, 2 * math.pi))
+    ctx.rng = np.random.default_rng(11)
+    assert grounding.rehypothesize(p, ctx) == pytest.approx(math.log(unseen.mean()) - math.log(0.004))
+    assert any(np.allclose(node.offset, o) for o in offsets)
+
+    for perfect in (mapper_with(None), mapper_with({**MODEL, "miss_rate": 0.0})):   # nothing missed: pruned
+        robot = ScriptedRobot([], sensor_range=3.0, fov=FOV)
+        perfect.fold_observation(robot.move((0.0, 0.0, 0.0)))
+        q, gone = lost_hydrant(perfect, 1.0)
+        for _ in range(3):
+            perfect.fold_observation(robot.move((0.0, 0.0, 0.0)))
+        assert gone.id not in perfect.particles[0].nodes
+
+
+def test_a_missing_detector_keeps_a_hydrant_to_find_after_looking_through_it():
+    """Looked at four times from 2 m, a hypothesized hydrant falls below the floor; with misses it
+    stays in the particle, placed again, and no longer where the robot looked."""
+    mapper = mapper_with(MODEL, particles=4)
+    robot = ScriptedRobot([], sensor_range=3.0, fov=FOV)
+    mapper.fold_observation(robot.move((0.0, 0.0, 0.0)))
+    p, node = lost_hydrant(mapper, 1.0)
+    for _ in range(6):
+        mapper.fold_observation(robot.move((0.0, 0.0, 0.0)))
+    p = mapper.particles[0]
+    assert node.id in p.nodes
+    assert not np.allclose(p.mean(node.id), [2.0, 0.0])
 
 
 def test_bad_detector_config_is_refused_naming_the_field():
