@@ -251,28 +251,50 @@ def ground_annotations(particle: Particle, annotations, ctx: Context) -> float:
 
 def rehypothesize(particle: Particle, ctx: Context) -> float:
     """§5.3 negative information for a detector that misses: a hypothesized object whose
-    existence the misses took below `prune_floor` is the named object not found yet, so it is
-    placed again by its relation, where it may still be unseen (`draw`: a spot looked at k times
-    keeps Π p_miss), and the particle's weight for it becomes that placement's likelihood, the
-    mean unseen probability, instead of the product of the misses it paid (its existence). With
-    nowhere unseen left, or its anchor gone, it is pruned. Returns the log weight change."""
+    existence the misses took below `prune_floor` is the named object not found where it was
+    placed. It is either one of the observed objects of its label (each with prior 1 times its
+    relation's likelihood, as in `ground_relation`): then it is pruned, as a perfect detector's
+    is; or one still unseen (prior α times the mean probability that a draw from its relation is
+    unseen, `draw`: a spot looked at k times keeps Π p_miss): then it is placed again there, and
+    the particle's weight for it becomes that mean instead of the product of the misses it paid
+    (its existence). With nowhere unseen left, or its anchor gone, it is pruned. Returns the log
+    weight change."""
     floor = ctx.config["negative_information"]["prune_floor"]
     log_lik = 0.0
     for node in [n for n in particle.nodes.values() if n.status == HYPOTHESIZED and n.existence < floor]:
         p = node.placement
         anchored = p.other in particle.nodes or (p.other.startswith("X") and p.other[1:].isdigit())
-        model = ctx.unanchored[node.kind] if p.relation == "unanchored" else ctx.models.get(p.relation)
+        unanchored = p.relation == "unanchored"
+        model = ctx.unanchored[node.kind] if unanchored else ctx.models.get(p.relation)
         unseen = None
         if anchored:
             nearest_label = (particle.nodes[p.other].label if p.inverse else node.label) if model.nearest else None
             offsets, unseen = draw(particle, node.kind, p, model, ctx, nearest_label, node.id)
-        if unseen is None or not unseen.any():
+        if unseen is None or not unseen.any() or _found(particle, node, model, unanchored, float(unseen.mean()), ctx):
             particle.remove(node.id, ctx.sigma)
             continue
         log_lik += math.log(float(unseen.mean())) - math.log(node.existence)
         node.existence = 1.0
         commit(node, p, offsets, unseen, ctx)
     return log_lik
+
+
+def _found(particle: Particle, node: Node, model: RelationModel, unanchored: bool, unseen: float,
+           ctx: Context) -> bool:
+    """Whether a looked-through hypothesis is drawn to be an observed object of its label (the
+    CRP of `ground_relation` over those and one still unseen; module docstring)."""
+    p = node.placement
+    observed = [n.id for n in particle.of_label(node.label, node.kind) if n.key is not None and n.id != p.other]
+    if not observed:
+        return False
+    if unanchored:
+        likelihoods = [1.0] * len(observed)
+    else:
+        pairs = [(p.other, o) if p.inverse else (o, p.other) for o in observed]
+        likelihoods = [relation_likelihood(particle, model, f, g, p.speaker, ctx) for f, g in pairs]
+    alpha = ctx.config["ground_alpha" if p.inverse else "alpha"]
+    weights = np.array([max(v, MIN_LIKELIHOOD) for v in likelihoods] + [alpha * unseen])
+    return draw_index(ctx.rng, weights) < len(observed)
 
 
 def replace_dependents(particle: Particle, observed_id: str, ctx: Context) -> float:

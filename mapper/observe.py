@@ -271,14 +271,41 @@ def region_cases(track: Track, pose: gtsam.Pose2, obs) -> tuple:
     return tuple(out)
 
 
-def miss_factor(base: float, footprint: Footprint, mean: np.ndarray, model: DetectorModel) -> float:
+HERMITE = np.array([-math.sqrt(3.0), 0.0, math.sqrt(3.0)])   # 3-point Gauss-Hermite nodes (unit normal) ...
+HERMITE_WEIGHTS = np.array([1 / 6, 2 / 3, 1 / 6])              # ... and weights
+
+
+def miss_factor(base: float, footprint: Footprint, mean: np.ndarray, model: DetectorModel,
+                cov: Optional[np.ndarray] = None) -> float:
     """p(no detection | an object at `mean` inside the footprint): the footprint test was wrong
-    (`base`, the pose and line of sight are estimates) or the detector missed it."""
+    (`base`, the pose and line of sight are estimates) or the detector missed it. With `cov`, the
+    object's place relative to the robot is uncertain: the detector's miss is its expectation
+    over that Gaussian (3×3 Gauss-Hermite points, each missed for sure outside the footprint or
+    nearer than the minimum range), so an object the estimate puts at the edge of the view or at
+    the robot's feet is not taken for missed."""
     if model.perfect:
         return base
-    x, y = footprint.local(mean)
-    miss = float(model.miss(x[0], y[0], footprint.range, footprint.fov))
+    if cov is None:
+        x, y = footprint.local(mean)
+        miss = float(model.miss(x[0], y[0], footprint.range, footprint.fov))
+    else:
+        root = np.linalg.cholesky(np.asarray(cov, dtype=float) + 1e-12 * np.eye(2))
+        grid = np.stack(np.meshgrid(HERMITE, HERMITE, indexing="ij"), axis=-1).reshape(-1, 2)
+        weights = np.outer(HERMITE_WEIGHTS, HERMITE_WEIGHTS).ravel()
+        miss = float(weights @ footprint.missed(np.asarray(mean, dtype=float) + grid @ root.T, model))
     return base + (1.0 - base) * miss
+
+
+def relative_cov(particle: Particle, key: int) -> np.ndarray:
+    """Map-frame covariance of an observed object's place relative to the robot, without their
+    correlation (an upper bound): the object's marginal, the robot's position and its heading's
+    error swept over the range between them."""
+    track = particle.track
+    pose, cov = track.pose(), track.pose_cov()
+    rot = rotation(pose.theta())
+    d = track.point(key) - np.array([pose.x(), pose.y()])
+    sweep = np.array([-d[1], d[0]])
+    return track.point_cov(key) + rot @ cov[:2, :2] @ rot.T + cov[2, 2] * np.outer(sweep, sweep)
 
 
 def overlap_likelihood(track: Track, pose: gtsam.Pose2, obs, cases: tuple, config: dict) -> float:
@@ -312,7 +339,8 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
     sight) and no detection was associated with it (`matched` node ids, `detected` keys of
     observed ones); a hypothesized region of another label is missed when its mean lies inside
     the region the robot observes itself to be in. With a detector that makes false detections,
-    an observed object missed so lowers the particle too: it may be a false one. With one that
+    an observed object missed so lowers the particle too (by the miss expected over where it may
+    be relative to the robot, `miss_factor`): it may be a false one. With one that
     misses, a hypothesized object below the floor stays for `grounding.rehypothesize`.
     """
     neg = config["negative_information"]
@@ -323,8 +351,10 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
         unseen = [n for n in particle.nodes.values() if n.key is not None and n.kind == "object"
                   and n.key not in detected and n.id not in matched]
         means = np.array([particle.track.point(n.key) for n in unseen]).reshape(-1, 2)
-        for mean in means[footprint.contains(means)] if len(means) else ():
-            log_lik += math.log(miss_factor(neg["miss_likelihood"], footprint, mean, model))
+        inside = footprint.contains(means) if len(means) else []
+        for node, mean in zip((n for n, hit in zip(unseen, inside) if hit), means[inside] if len(means) else ()):
+            cov = relative_cov(particle, node.key)
+            log_lik += math.log(miss_factor(neg["miss_likelihood"], footprint, mean, model, cov))
     extent = None if region_extent is None else Polygon(region_extent)
     todo = [n for n in particle.nodes.values() if n.key is None and n.id not in matched]
     inside = _in_footprint(particle, todo, footprint)

@@ -14,7 +14,7 @@ from mapper import Mapper
 from mapper import grounding
 from mapper.footprint import Footprint, ObservedSpace
 from mapper.observe import (FALSE, NEW, OBSERVED, Expected, associate, expectations, miss_factor,
-                            negative_information, overlap_likelihood, region_cases)
+                            negative_information, overlap_likelihood, region_cases, relative_cov)
 from mapper.particles import HYPOTHESIZED, Node, Placement
 from mapper.scripted import ScriptedRobot
 
@@ -67,6 +67,22 @@ def test_miss_factor_composes_the_footprint_test_and_the_detector():
     assert miss_factor(0.08, footprint, np.array([1.0, 1.5]), model) == pytest.approx(0.08 + 0.92 * p_miss)
     assert miss_factor(0.08, footprint, np.array([1.0, 0.2]), model) == 1.0     # under its nose: no miss
     assert miss_factor(0.08, footprint, np.array([1.0, 1.5]), DetectorModel()) == 0.08
+
+
+def test_the_miss_of_an_uncertain_place_is_expected_over_where_it_may_be():
+    """3-point Gauss-Hermite along each axis: an object 2.5 m ahead with sd 0.3 m along the view
+    has nodes at 2.5 ∓ 0.52 m (weight 1/6 each, the far one beyond the 3 m range: missed) and
+    2.5 m (2/3); no spread across it. At the robot's feet every node is under the minimum range."""
+    footprint = Footprint(0.0, 0.0, 0.0, 3.0, FOV, np.zeros((0, 4)))
+    model = DetectorModel.from_dict(MODEL)
+    cov = np.diag([0.3 ** 2, 0.0])
+    p = lambda r: 0.2 * (1 + (r / 3) ** 2) / 1.8                     # p_miss straight ahead at r
+    near = 2.5 - math.sqrt(3) * 0.3
+    expected = 1 / 6 * p(near) + 2 / 3 * p(2.5) + 1 / 6 * 1.0
+    assert miss_factor(0.08, footprint, np.array([2.5, 0.0]), model, cov) == pytest.approx(0.08 + 0.92 * expected)
+    assert miss_factor(0.08, footprint, np.array([2.0, 0.0]), model, np.zeros((2, 2))) == \
+        pytest.approx(miss_factor(0.08, footprint, np.array([2.0, 0.0]), model))
+    assert miss_factor(0.08, footprint, np.array([0.1, 0.0]), model, np.diag([0.05 ** 2, 0.05 ** 2])) == pytest.approx(1.0)
 
 
 def hydrant_hypothesis(mapper, at, every=1):
@@ -126,9 +142,11 @@ def test_an_observed_object_missed_lowers_its_particle_only_when_false_detection
     if not any(n.status == OBSERVED for n in p.nodes.values()):     # this particle took it for a false one
         pytest.skip("seeded particle made no object")
     footprint = Footprint(0.0, 0.0, 0.0, 3.0, FOV, np.zeros((0, 4)))
-    mean = p.marginal(next(iter(p.nodes)), 0.5)[0]
+    node = next(n for n in p.nodes.values() if n.status == OBSERVED)
+    mean, cov = p.marginal(node.id, 0.5)[0], relative_cov(p, node.key)
     log_lik = negative_information(p.copy(), footprint, None, None, set(), mapper.config)
-    assert log_lik == pytest.approx(math.log(miss_factor(0.08, footprint, mean, DetectorModel.from_dict(MODEL))))
+    assert log_lik == pytest.approx(math.log(miss_factor(0.08, footprint, mean, DetectorModel.from_dict(MODEL), cov)))
+    assert log_lik > math.log(miss_factor(0.08, footprint, mean, DetectorModel.from_dict(MODEL)))   # not sure where
     no_false = {**mapper.config, "detector": {**MODEL, "false_rate": 0.0}}
     assert negative_information(p.copy(), footprint, None, None, set(), no_false) == 0.0
 
