@@ -19,11 +19,13 @@ detector (every rate zero) leaves all of it as in §5.3 alone.
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass
 from typing import Optional
 
 import gtsam
 import numpy as np
+from gtsam.symbol_shorthand import X
 from matplotlib.path import Path as Polygon
 
 from bridge.detection import DetectorModel
@@ -289,23 +291,39 @@ def miss_factor(base: float, footprint: Footprint, mean: np.ndarray, model: Dete
         x, y = footprint.local(mean)
         miss = float(model.miss(x[0], y[0], footprint.range, footprint.fov))
     else:
-        root = np.linalg.cholesky(np.asarray(cov, dtype=float) + 1e-12 * np.eye(2))
+        values, vectors = np.linalg.eigh(0.5 * (cov + np.transpose(cov)))
+        root = vectors * np.sqrt(np.clip(values, 0.0, None))
         grid = np.stack(np.meshgrid(HERMITE, HERMITE, indexing="ij"), axis=-1).reshape(-1, 2)
         weights = np.outer(HERMITE_WEIGHTS, HERMITE_WEIGHTS).ravel()
         miss = float(weights @ footprint.missed(np.asarray(mean, dtype=float) + grid @ root.T, model))
     return base + (1.0 - base) * miss
 
 
+_RELATIVE: "weakref.WeakKeyDictionary[Track, dict]" = weakref.WeakKeyDictionary()
+
+
 def relative_cov(particle: Particle, key: int) -> np.ndarray:
-    """Map-frame covariance of an observed object's place relative to the robot, without their
-    correlation (an upper bound): the object's marginal, the robot's position and its heading's
-    error swept over the range between them."""
+    """Map-frame covariance of an observed object's place relative to the robot now, from the
+    joint marginal of the robot's keyframe and the object (an object placed from an uncertain
+    pose is uncertain with it, not relative to it), the keyframe carried to the robot by its
+    offset. Once per Track (never modified once built) and object."""
     track = particle.track
-    pose, cov = track.pose(), track.pose_cov()
-    rot = rotation(pose.theta())
-    d = track.point(key) - np.array([pose.x(), pose.y()])
-    sweep = np.array([-d[1], d[0]])
-    return track.point_cov(key) + rot @ cov[:2, :2] @ rot.T + cov[2, 2] * np.outer(sweep, sweep)
+    cache = _RELATIVE.setdefault(track, {})
+    if key not in cache:
+        base = X(track.base)
+        joint = track.isam.jointMarginalCovariance(gtsam.KeyVector([base, key]))
+        adj = track.offset.inverse().AdjointMap()
+        pose_pose = adj @ joint.at(base, base) @ adj.T + track.offset_cov
+        pose_point = adj @ joint.at(base, key)
+        pose = track.pose()
+        rot = rotation(pose.theta())
+        ahead = rot.T @ (track.point(key) - np.array([pose.x(), pose.y()]))   # the object in the robot's frame
+        d_pose = np.array([[-1.0, 0.0, ahead[1]], [0.0, -1.0, -ahead[0]]])   # ... by the pose's tangent
+        d_point = rot.T                                                       # ... by the object's place
+        cross = d_pose @ pose_point @ d_point.T
+        cov = d_pose @ pose_pose @ d_pose.T + cross + cross.T + d_point @ joint.at(key, key) @ d_point.T
+        cache[key] = rot @ cov @ rot.T
+    return cache[key]
 
 
 def overlap_likelihood(track: Track, pose: gtsam.Pose2, obs, cases: tuple, config: dict) -> float:

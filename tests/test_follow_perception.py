@@ -2,6 +2,7 @@
 runs it gave before the flags, whatever the mapper is told; the sweep's table and goal line."""
 
 import argparse
+import hashlib
 import json
 
 from bridge.cli import main
@@ -26,6 +27,29 @@ def test_zero_rates_give_the_runs_of_a_perfect_detector_with_the_model_on_or_off
 
     results = [seen(run_trial(t)) for t in (plain, zero, off)]
     assert results[0] == results[1] == results[2]
+
+
+# perfect-detector runs (rates zero, model on) digested at 9ddf74b, before observed space went soft
+# and looked-through hypotheses were placed again for a detector that misses
+PINNED_PERFECT = {("2H1C", 5.0, "nearest", 1): "3b8e26bd488e65541e7097a55d0f02841dca5050d9c6cb6b8ff5e3f69d91c16c",
+                  ("1H1C", 3.0, None, 0): "ca48eebdb384f67abbde4ddac8ec72ff209263d9a83febb4c3780782589c530b"}
+
+
+def digest(run) -> str:
+    """A run's actions, costs and poses, floats at 9 significant digits (round-off is no other run)."""
+    def num(values):
+        return [float(f"{x:.9g}") for x in values]
+
+    seen = [run.end_event, num(run.end_pose), float(f"{run.distance:.9g}"), bool(reached(run)),
+            [[s.action.kind, s.action.target, s.action.path, float(f"{s.action.cost:.9g}"), num(s.pose)]
+             for s in run.steps]]
+    return hashlib.sha256(json.dumps(seen).encode()).hexdigest()
+
+
+def test_zero_rates_give_the_runs_they_gave_before_the_mapper_expected_misses():
+    for (world, rng, relation, seed), pinned in PINNED_PERFECT.items():
+        trial, = hydrant_trials(world, rng, relation, 1, False, flags(seed=seed, miss_rate=0.0, false_rate=0.0))
+        assert digest(run_trial(trial)) == pinned, (world, relation)
 
 
 def test_faults_reach_the_trials():

@@ -85,6 +85,22 @@ def test_the_miss_of_an_uncertain_place_is_expected_over_where_it_may_be():
     assert miss_factor(0.08, footprint, np.array([0.1, 0.0]), model, np.diag([0.05 ** 2, 0.05 ** 2])) == pytest.approx(1.0)
 
 
+def test_an_object_seen_from_an_uncertain_pose_is_uncertain_with_it_not_relative_to_it():
+    """After 16.5 m of noisy odometry, a cone seen 2 m ahead (sd 0.1 m each way): its map-frame
+    marginal carries the pose's error, its place relative to the robot only the sensor's."""
+    mapper = mapper_with(None, particles=1)
+    robot = ScriptedRobot([], sensor_range=3.0, fov=FOV)
+    for i in range(11):
+        mapper.fold_observation(robot.move((1.5 * i, 0.0, 0.0)))
+    robot.objects = [("cone", 18.5, 0.0)]
+    mapper.fold_observation(robot.move((16.5, 0.0, 0.0)))                     # a new keyframe, the robot on it
+    p = mapper.particles[0]
+    (key,) = p.track.objects
+    relative = relative_cov(p, key)
+    assert relative == pytest.approx(0.01 * np.eye(2), abs=1e-3)
+    assert np.trace(p.track.point_cov(key)) > 5 * np.trace(relative)
+
+
 def hydrant_hypothesis(mapper, at, every=1):
     """A hypothesized hydrant at `at` in every `every`-th particle; returns its id."""
     for p in mapper.particles[::every]:
@@ -249,6 +265,24 @@ def test_a_hypothesis_looked_through_is_placed_again_where_it_may_be_unseen():
         for _ in range(3):
             perfect.fold_observation(robot.move((0.0, 0.0, 0.0)))
         assert gone.id not in perfect.particles[0].nodes
+
+
+def test_a_hypothesis_looked_through_may_be_the_hydrant_already_observed():
+    """With a hydrant observed, the lost one is it (pruned) with weight 1 against α · mean unseen
+    for one still unseen (placed again): 1/2 with α = 1 and nothing looked at, 1/4 with α = 3."""
+    mapper = mapper_with(None, particles=1)
+    mapper.fold_observation(ScriptedRobot([("hydrant", 2.0, 0.0)], sensor_range=3.0, fov=FOV).move((0.0, 0.0, 0.0)))
+    base, node = lost_hydrant(mapper, 0.004)
+    for alpha, share in ((1.0, 0.5), (3.0, 0.25)):
+        ctx = mapper._context()
+        ctx.space, ctx.config = ObservedSpace(), {**mapper.config, "alpha": alpha}
+        pruned = 0
+        for seed in range(400):
+            p = base.copy()
+            ctx.rng = np.random.default_rng(seed)
+            grounding.rehypothesize(p, ctx)
+            pruned += node.id not in p.nodes
+        assert abs(pruned / 400 - share) < 4 * math.sqrt(share * (1 - share) / 400)
 
 
 def test_a_missing_detector_keeps_a_hydrant_to_find_after_looking_through_it():
