@@ -35,12 +35,14 @@ confirmation:             # one more look before stopping at a landmark the map 
   least: 0.5              # ... below which, when the looks have not settled it, the robot has not arrived there
   max_looks: 3            # looks from one place per clause before it stops, or moves on if below `least`
   same_object_m: 1.0      # m; observed nodes of different particles this close are one object
+  look_within_m: 3.0      # m; an uncertain landmark this near a stop (or within near_radius) is looked at first
 questions:                # asking when the words do not decide what a clause's landmark is (policy/questions.py)
   ask: false              # the policy peer asks only when told to (`langmap policy --ask`): nobody may be there to answer
   price_m: 0.1            # m of travel a question is worth to the person asked: ask only when the answer saves more
   max_share: 0.95         # ask only when no alternative holds more of the particle mass than this
   min_share: 0.1          # an alternative with less mass is not offered
   same_object_m: 1.0      # m; observed nodes of different particles this close are one object
+  look_within_m: 3.0      # m; an uncertain landmark this near a stop (or within near_radius) is looked at first
   label_match: 0.7        # language.relatedness from which a node's label is the clause's landmark
   near_m: 3.0             # m; a landmark this near an option describes it ("the one near the cone")
   answer_match: 0.5       # share of an answer's telling words an option must hold to be the one picked
@@ -53,4 +55,5 @@ across:                   # going back across clauses when a later one cannot be
   min_share: 0.25         # ... and the earlier clause's landmark has another observed alternative with this much mass
   ended_at_m: 2.0         # m; the earlier clause's alternatives this near where it stopped are the one it stopped at
   same_object_m: 1.0      # m; observed nodes of different particles this close are one object
+  look_within_m: 3.0      # m; an uncertain landmark this near a stop (or within near_radius) is looked at first
   label_match: 0.7        # language.relatedness from which a node's label is the clause's landmark

@@ -16,8 +16,9 @@ only some particles (mapper/observe.py: the detection may be a false one). Stopp
 stakes the whole run on that share, while a look from where the robot stands decides it: seen
 again, it exists in every particle; not seen, each miss takes most of its mass away (§5.3
 negative information). `Looks` makes that look: when the chosen stop's landmark, the observed
-object of its label within reach of the robot, holds less than `existence` of the particle
-mass, the robot turns to it and looks again, at most `max_looks` times from one place per
+object of its label within reach of the robot (or within `look_within_m`, as far as a stop may
+take an object the camera saw for the landmark it is at), holds less than `existence` of the
+particle mass, the robot turns to it and looks again, at most `max_looks` times from one place per
 clause; then it stops as chosen, unless the object holds less than `least`: it has not arrived,
 and the policy's cheapest move is taken instead. With a perfect detector every observed object
 is in every particle, so no look is ever made and no stop refused.
@@ -103,9 +104,10 @@ class Looks:
 
     `config` is the `confirmation` section of configs/policy.yaml: `existence` (the particle mass
     from which a seen landmark counts as there), `least` (below it, when looking has not settled
-    it, the robot has not arrived), `max_looks` (per place and clause) and `same_object_m`;
-    `reach` (m) is how near the robot the landmark must be for a stop to be at it (the features'
-    `near_radius`).
+    it, the robot has not arrived), `max_looks` (per place and clause), `same_object_m` and
+    `look_within_m`; `reach` (m) is how near the robot the landmark must be for a stop to be at
+    it (the features' `near_radius`). An uncertain landmark within the larger of the two is
+    looked at.
     """
 
     def __init__(self, config: dict, reach: float):
@@ -114,10 +116,11 @@ class Looks:
         self.max_looks = int(config["max_looks"])
         self.same_object = float(config["same_object_m"])
         self.reach = float(reach)
+        self.within = float(config["look_within_m"])
         if not (0.0 <= self.least <= self.existence <= 1.0 and self.max_looks >= 0 and self.reach > 0
-                and self.same_object > 0):
-            raise ValueError(f"confirmation: need 0 <= least <= existence <= 1, max_looks >= 0, same_object_m > 0 "
-                             f"and reach > 0, got {config} and reach {reach}")
+                and self.same_object > 0 and self.within >= 0):
+            raise ValueError(f"confirmation: need 0 <= least <= existence <= 1, max_looks >= 0, same_object_m > 0, "
+                             f"look_within_m >= 0 and reach > 0, got {config} and reach {reach}")
         self.reset()
 
     def reset(self) -> None:
@@ -135,7 +138,7 @@ class Looks:
             return Review()
         robot = np.array([distribution.robot.x, distribution.robot.y])
         near = [s for s in sightings(distribution, candidate.landmark, self.same_object)
-                if math.dist(s.at, robot) <= self.reach]
+                if math.dist(s.at, robot) <= max(self.reach, self.within)]
         if not near or max(s.mass for s in near) >= self.existence:
             return Review()                         # nothing seen here to confirm, or it is confirmed
         target = max(near, key=lambda s: s.mass)

@@ -13,7 +13,7 @@ from policy.confirmation import Looks, sightings
 from policy.decision import Decision
 from policy.features import SdcStart
 
-CONFIG = {"existence": 0.98, "least": 0.5, "max_looks": 2, "same_object_m": 1.0}
+CONFIG = {"existence": 0.98, "least": 0.5, "max_looks": 2, "same_object_m": 1.0, "look_within_m": 0.0}
 COV = ((0.01, 0.0), (0.0, 0.01))
 STOP = Candidate("stop", None, (), "hydrant")
 
@@ -68,8 +68,15 @@ def test_a_confirmed_or_unseen_landmark_and_moves_are_left_alone():
     assert looks.review(STOP, belief(0), 0).heading is None            # only hypothesized
 
 
+def test_an_uncertain_landmark_beyond_reach_but_within_the_look_distance_is_looked_at():
+    """The hydrant 1 m off: beyond a 0.5 m reach, but a stop may take it for its landmark within 3 m."""
+    assert Looks({**CONFIG, "look_within_m": 3.0}, reach=0.5).review(STOP, belief(3), 0).heading == pytest.approx(0.0)
+    assert Looks({**CONFIG, "look_within_m": 0.9}, reach=0.5).review(STOP, belief(3), 0).heading is None
+
+
 def test_bad_confirmation_config_is_refused():
-    for bad in ({**CONFIG, "least": 0.99}, {**CONFIG, "max_looks": -1}, {**CONFIG, "same_object_m": 0.0}):
+    for bad in ({**CONFIG, "least": 0.99}, {**CONFIG, "max_looks": -1}, {**CONFIG, "same_object_m": 0.0},
+                {**CONFIG, "look_within_m": -1.0}):
         with pytest.raises(ValueError, match="confirmation"):
             Looks(bad, reach=1.5)
 
