@@ -11,7 +11,8 @@ robot's pose at utterance time; samples in observed space are rejected, and a ne
 no sample in unobserved space (the whole map known) is no option while an existing node is.
 With a detector that misses, a sample where the robot has looked is accepted with the
 probability that it missed the object there (ObservedSpace.unseen), and a hypothesized object
-looked through is placed again rather than pruned (`rehypothesize`).
+looked through is taken for an observed one or placed again, rather than only pruned
+(`rehypothesize`).
 """
 
 from __future__ import annotations

@@ -12,8 +12,11 @@ and by p(reported label | the node's label), a detection may also be a false one
 false rate / footprint area), a new object's label is drawn from the labels that could have been
 reported so, a miss costs the footprint test's own `miss_likelihood` or the detector's miss,
 whichever happened, and, when the detector makes false detections, an observed object the
-robot looks at and does not see lowers its particle too (so a false object fades). A perfect
-detector (every rate zero) leaves all of it as in §5.3 alone.
+robot looks at and does not see lowers its particle too (so a false object fades), by the miss
+expected over where the object may be relative to the robot (not at its feet, not beyond the
+view's edge). When the detector misses, a hypothesized object looked through is not pruned here
+but left to grounding.rehypothesize. A perfect detector (every rate zero) leaves all of it as in
+§5.3 alone.
 """
 
 from __future__ import annotations
@@ -273,8 +276,9 @@ def region_cases(track: Track, pose: gtsam.Pose2, obs) -> tuple:
     return tuple(out)
 
 
-HERMITE = np.array([-math.sqrt(3.0), 0.0, math.sqrt(3.0)])   # 3-point Gauss-Hermite nodes (unit normal) ...
-HERMITE_WEIGHTS = np.array([1 / 6, 2 / 3, 1 / 6])              # ... and weights
+_NODES, _WEIGHTS = np.array([-math.sqrt(3.0), 0.0, math.sqrt(3.0)]), np.array([1 / 6, 2 / 3, 1 / 6])
+HERMITE = np.stack(np.meshgrid(_NODES, _NODES, indexing="ij"), axis=-1).reshape(-1, 2)   # 3×3 Gauss-Hermite
+HERMITE_WEIGHTS = np.outer(_WEIGHTS, _WEIGHTS).ravel()                                  # points of N(0, I)
 
 
 def miss_factor(base: float, footprint: Footprint, mean: np.ndarray, model: DetectorModel,
@@ -293,9 +297,7 @@ def miss_factor(base: float, footprint: Footprint, mean: np.ndarray, model: Dete
     else:
         values, vectors = np.linalg.eigh(0.5 * (cov + np.transpose(cov)))
         root = vectors * np.sqrt(np.clip(values, 0.0, None))
-        grid = np.stack(np.meshgrid(HERMITE, HERMITE, indexing="ij"), axis=-1).reshape(-1, 2)
-        weights = np.outer(HERMITE_WEIGHTS, HERMITE_WEIGHTS).ravel()
-        miss = float(weights @ footprint.missed(np.asarray(mean, dtype=float) + grid @ root.T, model))
+        miss = float(HERMITE_WEIGHTS @ footprint.missed(np.asarray(mean, dtype=float) + HERMITE @ root.T, model))
     return base + (1.0 - base) * miss
 
 
