@@ -12,18 +12,23 @@ and by p(reported label | the node's label), a detection may also be a false one
 false rate / footprint area), a new object's label is drawn from the labels that could have been
 reported so, a miss costs the footprint test's own `miss_likelihood` or the detector's miss,
 whichever happened, and, when the detector makes false detections, an observed object the
-robot looks at and does not see lowers its particle too (so a false object fades). A perfect
-detector (every rate zero) leaves all of it as in §5.3 alone.
+robot looks at and does not see lowers its particle too (so a false object fades), by the miss
+expected over where the object may be relative to the robot (not at its feet, not beyond the
+view's edge). When the detector misses, a hypothesized object looked through is not pruned here
+but left to grounding.rehypothesize. A perfect detector (every rate zero) leaves all of it as in
+§5.3 alone.
 """
 
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass
 from typing import Optional
 
 import gtsam
 import numpy as np
+from gtsam.symbol_shorthand import X
 from matplotlib.path import Path as Polygon
 
 from bridge.detection import DetectorModel
@@ -271,15 +276,56 @@ def region_cases(track: Track, pose: gtsam.Pose2, obs) -> tuple:
     return tuple(out)
 
 
-def miss_factor(base: float, footprint: Footprint, mean: np.ndarray, model: DetectorModel) -> float:
+_NODES, _WEIGHTS = np.array([-math.sqrt(3.0), 0.0, math.sqrt(3.0)]), np.array([1 / 6, 2 / 3, 1 / 6])
+HERMITE = np.stack(np.meshgrid(_NODES, _NODES, indexing="ij"), axis=-1).reshape(-1, 2)   # 3×3 Gauss-Hermite
+HERMITE_WEIGHTS = np.outer(_WEIGHTS, _WEIGHTS).ravel()                                  # points of N(0, I)
+
+
+def miss_factor(base: float, footprint: Footprint, mean: np.ndarray, model: DetectorModel,
+                cov: Optional[np.ndarray] = None) -> float:
     """p(no detection | an object at `mean` inside the footprint): the footprint test was wrong
-    (`base`, the pose and line of sight are estimates) or the detector missed it."""
+    (`base`, the pose and line of sight are estimates) or the detector missed it. With `cov`, the
+    object's place relative to the robot is uncertain: the detector's miss is its expectation
+    over that Gaussian (3×3 Gauss-Hermite points, each missed for sure outside the footprint or
+    nearer than the minimum range), so an object the estimate puts at the edge of the view or at
+    the robot's feet is not taken for missed."""
     if model.perfect:
         return base
-    c, s = math.cos(footprint.theta), math.sin(footprint.theta)
-    dx, dy = mean[0] - footprint.x, mean[1] - footprint.y
-    miss = float(model.miss(c * dx + s * dy, c * dy - s * dx, footprint.range, footprint.fov))
+    if cov is None:
+        x, y = footprint.local(mean)
+        miss = float(model.miss(x[0], y[0], footprint.range, footprint.fov))
+    else:
+        values, vectors = np.linalg.eigh(0.5 * (cov + np.transpose(cov)))
+        root = vectors * np.sqrt(np.clip(values, 0.0, None))
+        miss = float(HERMITE_WEIGHTS @ footprint.missed(np.asarray(mean, dtype=float) + HERMITE @ root.T, model))
     return base + (1.0 - base) * miss
+
+
+_RELATIVE: "weakref.WeakKeyDictionary[Track, dict]" = weakref.WeakKeyDictionary()
+
+
+def relative_cov(particle: Particle, key: int) -> np.ndarray:
+    """Map-frame covariance of an observed object's place relative to the robot now, from the
+    joint marginal of the robot's keyframe and the object (an object placed from an uncertain
+    pose is uncertain with it, not relative to it), the keyframe carried to the robot by its
+    offset. Once per Track (never modified once built) and object."""
+    track = particle.track
+    cache = _RELATIVE.setdefault(track, {})
+    if key not in cache:
+        base = X(track.base)
+        joint = track.isam.jointMarginalCovariance(gtsam.KeyVector([base, key]))
+        adj = track.offset.inverse().AdjointMap()
+        pose_pose = adj @ joint.at(base, base) @ adj.T + track.offset_cov
+        pose_point = adj @ joint.at(base, key)
+        pose = track.pose()
+        rot = rotation(pose.theta())
+        ahead = rot.T @ (track.point(key) - np.array([pose.x(), pose.y()]))   # the object in the robot's frame
+        d_pose = np.array([[-1.0, 0.0, ahead[1]], [0.0, -1.0, -ahead[0]]])   # ... by the pose's tangent
+        d_point = rot.T                                                       # ... by the object's place
+        cross = d_pose @ pose_point @ d_point.T
+        cov = d_pose @ pose_pose @ d_pose.T + cross + cross.T + d_point @ joint.at(key, key) @ d_point.T
+        cache[key] = rot @ cov @ rot.T
+    return cache[key]
 
 
 def overlap_likelihood(track: Track, pose: gtsam.Pose2, obs, cases: tuple, config: dict) -> float:
@@ -313,7 +359,9 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
     sight) and no detection was associated with it (`matched` node ids, `detected` keys of
     observed ones); a hypothesized region of another label is missed when its mean lies inside
     the region the robot observes itself to be in. With a detector that makes false detections,
-    an observed object missed so lowers the particle too: it may be a false one.
+    an observed object missed so lowers the particle too (by the miss expected over where it may
+    be relative to the robot, `miss_factor`): it may be a false one. With one that
+    misses, a hypothesized object below the floor stays for `grounding.rehypothesize`.
     """
     neg = config["negative_information"]
     sigma = config["noise"]["hypothesis_sigma"]
@@ -323,8 +371,10 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
         unseen = [n for n in particle.nodes.values() if n.key is not None and n.kind == "object"
                   and n.key not in detected and n.id not in matched]
         means = np.array([particle.track.point(n.key) for n in unseen]).reshape(-1, 2)
-        for mean in means[footprint.contains(means)] if len(means) else ():
-            log_lik += math.log(miss_factor(neg["miss_likelihood"], footprint, mean, model))
+        inside = footprint.contains(means) if len(means) else []
+        for node, mean in zip((n for n, hit in zip(unseen, inside) if hit), means[inside] if len(means) else ()):
+            cov = relative_cov(particle, node.key)
+            log_lik += math.log(miss_factor(neg["miss_likelihood"], footprint, mean, model, cov))
     extent = None if region_extent is None else Polygon(region_extent)
     todo = [n for n in particle.nodes.values() if n.key is None and n.id not in matched]
     inside = _in_footprint(particle, todo, footprint)
@@ -343,10 +393,17 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
         if missed:
             node.existence *= factor
             log_lik += math.log(factor)
-            if node.existence < neg["prune_floor"]:
+            if node.existence < neg["prune_floor"] and not replaceable(node, model):
                 particle.remove(node.id, sigma)
                 inside = None
     return log_lik
+
+
+def replaceable(node: Node, model: DetectorModel) -> bool:
+    """Whether a hypothesized object looked through is placed again (grounding.rehypothesize)
+    rather than pruned: the detector misses, so the object the language names may be where the
+    robot has looked, or where it has not yet."""
+    return model.miss_rate > 0 and node.kind == "object" and node.placement is not None
 
 
 def _in_footprint(particle: Particle, nodes: list[Node], footprint: Optional[Footprint], offset: int = 0
