@@ -160,7 +160,7 @@ class Policy:
         sdc = sdcs[sdc_index]
         F = self.featurizer(candidates, distribution, graph, sdc, start, self.model.moments)
         if not self.looks.after_look(distribution):   # a look adds no decision place to the history
-            self.history.observe(distribution)
+            self.history.observe(distribution, sdc_index)
         headings = final_headings(candidates, sdc, self.heading_now(distribution, sdc_index), distribution,
                                   self.config["facing_verbs"])
         F = np.hstack([F, self.history.features(candidates, graph, distribution.places.visited,
@@ -176,6 +176,8 @@ class Policy:
             chosen = int(np.argmin(np.where([c.kind == "stop" for c in candidates], costs, np.inf)))
         else:
             shuttle = self.history.bounces(candidates, distribution.places.visited)   # policy/history.py
+            if len(sdcs) > 1:
+                shuttle |= self.history.worn(candidates, sdc_index)
             chosen = int(np.argmin(np.where(shuttle, np.inf, costs)))
             review = self.looks.review(candidates[chosen], distribution, sdc_index)
             moves = [i for i, c in enumerate(candidates) if c.kind != "stop"]

@@ -16,6 +16,13 @@ directions can weigh a revisit as a gain. So a move back to the place the robot 
 left and come back from twice in a row (decision places ..., B, A, B, A, the robot at A) is
 not taken (`bounces`): the next cheapest action is. Passing a place again on the way elsewhere
 is still allowed (Table 7.5's robot reaches the kitchen so).
+
+A clause of a route direction ("go down the hall", "turn left at the chair") is one leg of the
+way, yet a shuttle among three or more places escapes that guard and spends the direction's
+decisions on one leg. So in a command of more than one clause a move to a place where the robot
+has already decided `CLAUSE_REVISITS` times during the current clause is not taken either
+(`worn`); when every move is, the clause stops where it is and the next one carries on from
+there. A command of one clause ("go to the hydrant behind the cone") searches as before.
 """
 
 from __future__ import annotations
@@ -29,6 +36,7 @@ from bridge.messages import MapDistribution
 
 from .actions import Candidate, PlaceGraph
 
+CLAUSE_REVISITS = 2     # decisions at one place within a clause after which no move goes back there
 HISTORY_FEATURES = ("history:end_visits", "history:end_is_previous", "history:here_visits_if_stop",
                     "history:reversal", "history:reversed_distance")
 
@@ -47,9 +55,10 @@ class VisitHistory:
     def reset(self) -> None:
         self.command_id: Optional[str] = None
         self.places: list[str] = []
+        self.clauses: list[int] = []          # the clause each decision place was decided in
         self._last_state: Optional[tuple] = None
 
-    def observe(self, distribution: MapDistribution) -> None:
+    def observe(self, distribution: MapDistribution, clause: int = 0) -> None:
         place = distribution.places.visited
         if distribution.command_id != self.command_id:
             self.reset()
@@ -57,7 +66,15 @@ class VisitHistory:
         state = (distribution.observation_seq, place)
         if place is not None and state != self._last_state:
             self.places.append(place)
+            self.clauses.append(clause)
             self._last_state = state
+
+    def worn(self, candidates: Sequence[Candidate], clause: int) -> np.ndarray:
+        """Per action: True for a move to a place decided at `CLAUSE_REVISITS` times or more
+        during `clause` (the decision at the robot's place now included)."""
+        counts = Counter(p for p, k in zip(self.places, self.clauses) if k == clause)
+        return np.array([c.target is not None and counts.get(c.target, 0) >= CLAUSE_REVISITS for c in candidates],
+                        dtype=bool)
 
     def bounces(self, candidates: Sequence[Candidate], robot: str) -> np.ndarray:
         """Per action: True for a move to the place the robot has gone to and come back from

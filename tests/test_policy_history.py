@@ -123,3 +123,37 @@ def test_ablating_history_masks_exactly_its_columns(similarity):
     assert [n for n, m in zip(model.layout, model.mask) if m == 0] == list(HISTORY_FEATURES)
     stop_ablated = Model(similarity.names, ablate=["stop"])
     assert all(stop_ablated.mask[model.layout.index(n)] == 1 for n in HISTORY_FEATURES)
+
+
+def test_a_clause_does_not_go_back_to_a_place_it_decided_at_twice():
+    h = VisitHistory()
+    moves = [Candidate("backtrack", "p1", ("p2", "p1"), None), Candidate("backtrack", "p3", ("p2", "p3"), "cone"),
+             Candidate("stop", None, (), None)]
+    for seq, (place, clause) in enumerate([("p1", 0), ("p2", 0), ("p1", 0), ("p3", 1), ("p2", 1), ("p3", 1)]):
+        h.observe(line_belief(place, seq), clause)
+    assert h.worn(moves, 0).tolist() == [True, False, False]     # p1: twice in clause 0; p3 only in clause 1
+    assert h.worn(moves, 1).tolist() == [False, True, False]     # p3: twice in clause 1; a stop is never worn
+    assert not h.worn(moves, 2).any()                             # a clause begun here has no history yet
+
+
+def clause_walk(policy: Policy, sdcs: list[SDC], steps: int) -> list[str]:
+    """Decision places of clause 0 from p3 until it stops or `steps` decisions are made."""
+    policy.reset()
+    robot, visited = "p3", ["p3"]
+    for seq in range(steps):
+        action = policy.decide(sdcs, 0, line_belief(robot, seq))
+        if action.kind == "stop":
+            break
+        robot = action.target
+        visited.append(robot)
+    return visited
+
+
+def test_in_a_route_direction_a_shuttling_clause_moves_on_then_stops(similarity):
+    memoryless = Policy(short_step_model(similarity, 0.0), similarity=similarity)
+    alone = clause_walk(memoryless, [SDC(verb="go")], 12)
+    assert len(alone) == 13 and max(alone.count(p) for p in set(alone)) > 2, alone   # one clause: searches on
+    route = clause_walk(memoryless, [SDC(verb="go"), SDC(verb="turn left", heading="left")], 30)
+    assert max(route.count(p) for p in set(route)) <= 2, route       # no place decided at a third time
+    assert len(route) < 31, route                                    # and the clause ends with a stop
+    assert set(route) == set(LINE), route                            # after it has moved on through every place
