@@ -54,7 +54,8 @@ HALL = ["hall", "hallway", "corridor", "hall", "hallway"]
 END_OF_HALL = ["go to the end of the {hall}", "walk to the end of this {hall}", "follow the {hall} all the way to the end",
                "go straight until the {hall} ends", "keep going until you can't go any further",
                "continue down the {hall} until you reach the end", "go all the way down the {hall}",
-               "head down to the end of the {hall}", "walk forward until you hit the end of the {hall}"]
+               "head down to the end of the {hall}", "walk forward until you hit the end of the {hall}",
+               "walk down the {hall} to the end", "go straight to the end"]
 END_AT_T = ["go straight until you reach a T", "walk down the {hall} until it ends at a T intersection",
             "go forward until the {hall} ends in a T", "go to the end of the {hall} where it meets another {hall}"]
 WITHOUT_TURNING = [" without turning into the {floor} {hall}", ", ignoring the {floor} {hall} on your {side}",
@@ -66,6 +67,9 @@ NEXT_OPENING = ["take the next {side}", "turn {side} at the next opening", "make
                 "take the first {side}", "turn {side} at the first chance you get"]
 NTH_INTERSECTION = ["turn {side} at the {ord} intersection", "at the {ord} intersection, turn {side}",
                     "go straight to the {ord} intersection and turn {side}", "make a {side} at the {ord} intersection"]
+NEXT_INTERSECTION = ["turn {side} at the next intersection", "at the intersection, turn {side}",
+                     "go straight to the intersection and turn {side}", "walk down to the intersection and go {side}",
+                     "turn {side} at the intersection ahead"]
 PASS_INTERSECTIONS = ["pass {num} {crossings} and turn {side} at the next one",
                       "go straight through {num} {crossings}, then turn {side}",
                       "go past {num} {crossings} and take a {side}"]
@@ -73,6 +77,8 @@ COUNT_SEGMENTS = ["go forward {num} {unit}", "go straight {num} {unit}", "walk {
                   "move {num} {unit} ahead", "continue {num} more {unit}", "go {num} {unit} forward"]
 TO_NTH_INTERSECTION = ["go forward to the {ord} intersection", "walk to the {ord} intersection",
                        "go straight until the {ord} intersection", "continue to the {ord} intersection"]
+TO_NEXT_INTERSECTION = ["go straight to the intersection", "walk to the next intersection", "go to the intersection",
+                        "walk down the {hall} to the intersection", "head to the intersection ahead"]
 METRES = ["go forward about {m} meters", "walk {m} meters straight ahead", "move forward {m} m",
           "go straight for about {m} meters", "walk ahead roughly {feet} feet", "go about {feet} feet down the {hall}"]
 TURN = ["turn {side}", "make a {side}", "go {side}", "take a {side}", "hang a {side}", "turn to your {side}",
@@ -92,7 +98,8 @@ PICTURE_TURN = ["turn {side} at the {thing}", "at the {thing}, turn {side}", "wh
                 "take a {side} at the {thing}", "turn {side} where the {thing} is", "make a {side} at the {thing}"]
 GO_TO = ["go to the {thing}", "walk forward until you reach the {thing}", "continue to the {thing}",
          "stop at the {thing}", "go straight until you come to the {thing}", "head to the {thing}",
-         "walk to the {thing} {where}"]
+         "walk to the {thing} {where}", "walk down the {hall} to the {thing}", "go up the {hall} to the {thing}",
+         "keep going until you get to the {thing}"]
 GO_PAST = ["go past the {thing}", "walk past the {thing} {where}", "continue past the {thing}",
            "keep going past the {thing}"]
 NTH_DOOR = ["go to the {ord} door on your {side}", "stop at the {ord} door on the {side}",
@@ -263,7 +270,8 @@ class Composer:
             text = self.say(PASS_INTERSECTIONS, side=side, num=NUMBERS[n - 1],
                             crossings="intersection" + ("s" if n > 1 else ""))
         else:
-            text = self.say(NTH_INTERSECTION, side=side, ord=ORDINALS[n])
+            said = NEXT_INTERSECTION if n == 0 and self.rng.random() < 0.5 else NTH_INTERSECTION
+            text = self.say(said, side=side, ord=ORDINALS[n])
         return Clause(text, route, heading + SIDES[side])
 
     def count_segments(self, place, heading) -> Optional[Clause]:
@@ -274,7 +282,8 @@ class Composer:
             if not stops:
                 return None
             n = int(self.rng.integers(min(len(stops), 3)))
-            return Clause(self.say(TO_NTH_INTERSECTION, ord=ORDINALS[n]), run[: stops[n] + 1], heading)
+            said = TO_NEXT_INTERSECTION if n == 0 and self.rng.random() < 0.5 else TO_NTH_INTERSECTION
+            return Clause(self.say(said, ord=ORDINALS[n]), run[: stops[n] + 1], heading)
         stops = [k for k, p in enumerate(run) if k and self.routes.is_decision(p)]
         if not stops:
             return None
