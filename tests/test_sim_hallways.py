@@ -4,6 +4,7 @@ import math
 from pathlib import Path
 
 import networkx as nx
+import numpy as np
 import pytest
 
 from bridge.cli import main
@@ -154,6 +155,39 @@ def test_held_out_corpora_load_and_their_paths_follow_edges(path):
         assert math.dist(d.goal, corpus.world.places.nodes[d.path[-1]]) < 1e-9
         if d.segments is not None:
             assert len(sdc_segments(d, len(d.segments))) == len(d.segments)
+
+
+def test_the_development_set_is_on_a_training_world_and_its_paths_follow_edges():
+    from policy.experiments.hallways import DEVELOPMENT_DIR, HANDWRITTEN_SEEDS
+    (path,) = sorted(DEVELOPMENT_DIR.glob("*.dev.corpus.yaml"))
+    corpus = load_corpus(path)
+    assert len(corpus.directions) >= 20
+    assert corpus.world == hallways.generate(seed=1004)          # the generator's own world, a training seed
+    assert 1004 not in HANDWRITTEN_SEEDS
+    g = graph(corpus.world)
+    for d in corpus.directions:
+        assert all(g.has_edge(a, b) for a, b in zip(d.path, d.path[1:])), d.id
+        assert math.dist(d.goal, corpus.world.places.nodes[d.path[-1]]) < 1e-9
+
+
+def test_the_intersection_ahead_is_said_without_a_count_and_means_the_first(worlds):
+    """"Go to the intersection", "turn left at the next intersection": the first one the run meets."""
+    world, _ = worlds[7]
+    composer = hallway_directions.Composer(world, np.random.default_rng(0),
+                                           load_config()["generators"]["hallway-directions"])
+    uncounted = {t.format(side=side, hall=hall) for t in hallway_directions.NEXT_INTERSECTION
+                 + hallway_directions.TO_NEXT_INTERSECTION for side in ("left", "right") for hall in hallway_directions.HALL}
+    said = 0
+    for place in sorted(world.places.nodes):
+        for heading in (0.0, math.pi / 2, math.pi, -math.pi / 2):
+            for build in (composer.count_segments, composer.nth_intersection):
+                clause = build(place, heading)
+                if clause is None or clause.text not in uncounted:
+                    continue
+                said += 1
+                crossings = [p for p in clause.route[1:] if composer.routes.is_intersection(p)]
+                assert crossings == [clause.route[-1]], (clause.text, clause.route)
+    assert said >= 5
 
 
 def test_there_are_three_held_out_worlds_and_sixty_directions():

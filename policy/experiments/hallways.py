@@ -5,7 +5,9 @@ and their composed directions (`bridge/sim/worlds/hallway_directions.py`), then 
 direction is followed from its start (`policy.learning.evaluate.evaluate`) on two sets the
 training never saw: generated worlds of other seeds, and the hand-written held-out set of
 configs/worlds/hallways/ (seeds 901-903, frozen before any tuning). Training seeds may not meet
-either. A direction succeeds when the robot declares arrival within 1.5 m of the gold end
+either. `--dev` adds the development set of configs/worlds/hallways-dev/ (directions written by
+hand on a training world, s1004, to find what fails: tuned on, so no measure of generalisation).
+A direction succeeds when the robot declares arrival within 1.5 m of the gold end
 (`policy.runs.record.reached`) or at the gold path's last place or one next to it; "+ heading"
 also asks that it face within `--heading-tolerance` of the goal's heading when the direction
 names one. Rows: ours; ours with the map known (`--known-map` in `langmap eval`); a robot that
@@ -39,6 +41,7 @@ from ..runs.record import Run
 
 HANDWRITTEN_DIR = config_path("worlds", "hallways")
 HANDWRITTEN_SEEDS = range(901, 904)
+DEVELOPMENT_DIR = config_path("worlds", "hallways-dev")
 CONFIGS = ("ours", "known-map", "stop", "random")
 # known-map is asked for by name: the model trained on maps revealed as the robot drives makes
 # long moves on a revealed map (README, hallways), which takes the bench past 15 minutes here
@@ -52,10 +55,12 @@ def configure(parser, command: str) -> None:
     parser.add_argument("--train-worlds", type=int, default=6, help="training worlds (default %(default)s)")
     parser.add_argument("--train-directions", type=int, default=8, help="directions per training world (default %(default)s)")
     parser.add_argument("--test-seed", type=int, default=1100, help="first held-out generated world seed (default %(default)s)")
-    parser.add_argument("--test-worlds", type=int, default=3, help="held-out generated worlds (default %(default)s)")
+    parser.add_argument("--test-worlds", type=int, default=8, help="held-out generated worlds (default %(default)s)")
     parser.add_argument("--test-directions", type=int, default=4, help="directions per held-out world (default %(default)s)")
     parser.add_argument("--handwritten", type=int, default=15,
                         help="hand-written directions followed, evenly drawn from the 66 (default %(default)s; 0: none)")
+    parser.add_argument("--dev", action="store_true",
+                        help="also follow the development set (configs/worlds/hallways-dev; tuned on, not held out)")
     parser.add_argument("--iterations", type=int, default=4, help="DAgger iterations (default %(default)s)")
     parser.add_argument("--particles", type=int, default=10,
                         help="map particles in training and test episodes (default %(default)s)")
@@ -177,7 +182,9 @@ def bench(args, workers) -> dict:
     mapper = {"particles": args.particles}
     tests = {f"generated s{args.test_seed}-s{args.test_seed + args.test_worlds - 1}":
              generated(out / "test", args.test_seed, args.test_worlds, args.test_directions) if args.test_worlds else [],
-             f"hand-written ({args.handwritten} of 66)": handwritten(args.handwritten)}
+             f"hand-written ({args.handwritten} of 66)": handwritten(args.handwritten),
+             "development (tuned on)": [load_corpus(p) for p in sorted(DEVELOPMENT_DIR.glob("*.corpus.yaml"))]
+             if args.dev else []}
     tests = {k: v for k, v in tests.items() if v}
     tolerance = math.radians(args.heading_tolerance)
     report = {"test_sets": {}, "particles": args.particles, "max_decisions": args.max_decisions,
