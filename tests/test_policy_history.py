@@ -149,11 +149,25 @@ def clause_walk(policy: Policy, sdcs: list[SDC], steps: int) -> list[str]:
     return visited
 
 
+def clause_walk_last(policy: Policy, sdcs: list[SDC], steps: int) -> list[str]:
+    """clause_walk for the command's last clause (the earlier ones already decided elsewhere)."""
+    policy.reset()
+    robot, visited = "p3", ["p3"]
+    for seq in range(steps):
+        action = policy.decide(sdcs, len(sdcs) - 1, line_belief(robot, seq))
+        if action.kind == "stop":
+            break
+        robot = action.target
+        visited.append(robot)
+    return visited
+
+
 def test_in_a_route_direction_a_shuttling_clause_moves_on_then_stops(similarity):
     memoryless = Policy(short_step_model(similarity, 0.0), similarity=similarity)
     alone = clause_walk(memoryless, [SDC(verb="go")], 12)
     assert len(alone) == 13 and max(alone.count(p) for p in set(alone)) > 2, alone   # one clause: searches on
-    route = clause_walk(memoryless, [SDC(verb="go"), SDC(verb="turn left", heading="left")], 30)
-    assert max(route.count(p) for p in set(route)) <= 2, route       # no place decided at a third time
-    assert len(route) < 31, route                                    # and the clause ends with a stop
-    assert set(route) == set(LINE), route                            # after it has moved on through every place
+    route = [SDC(verb="turn left", heading="left"), SDC(verb="go")]
+    last = clause_walk_last(memoryless, route, 30)
+    assert max(last.count(p) for p in set(last)) <= 2, last          # no place decided at a third time
+    assert len(last) < 31, last                                      # and the clause ends with a stop
+    assert set(last) == set(LINE), last                              # after it has moved on through every place
