@@ -25,6 +25,7 @@ from bridge.messages import SDC, Action, MapDistribution, Parse
 from .actions import Candidate, PlaceGraph, enumerate_actions, landmark_labels
 from .clauses import ClauseFeaturizer
 from .confirmation import CONFIRMED_COLUMN, Looks, unconfirmed_stops
+from .distance import along_corridor, goes_along
 from .features import Featurizer, SdcStart, Similarity
 from .history import VisitHistory
 from .model import DEFAULT_MODEL, Model
@@ -178,6 +179,9 @@ class Policy:
             shuttle = self.history.bounces(candidates, distribution.places.visited)   # policy/history.py
             if len(sdcs) > 1:
                 shuttle |= self.history.worn(candidates, sdc_index)
+                following = sdcs[sdc_index + 1] if sdc_index + 1 < len(sdcs) else None
+                if goes_along(sdc, following):             # policy/distance.py
+                    shuttle |= self._off_corridor(candidates, graph, start)
             chosen = int(np.argmin(np.where(shuttle, np.inf, costs)))
             review = self.looks.review(candidates[chosen], distribution, sdc_index)
             moves = [i for i, c in enumerate(candidates) if c.kind != "stop"]
@@ -189,6 +193,18 @@ class Policy:
                             {"enumeration": t1 - t0, "features": t2 - t1, "cost": t3 - t2}, headings, look)
         self._last = ((distribution.command_id, sdc_index), decision)
         return decision
+
+    def _off_corridor(self, candidates: Sequence[Candidate], graph: PlaceGraph, start: SdcStart) -> np.ndarray:
+        """Per action: a move whose end the clause's start does not reach along the corridor
+        ahead; none when no move does (the clause began facing a dead end, or the robot left
+        the corridor), so the clause can still find its way."""
+        if start.place not in graph.index:
+            return np.zeros(len(candidates), dtype=bool)
+        degree = np.asarray((graph.matrix > 0).sum(axis=1)).reshape(-1)
+        ahead = along_corridor(self.featurizer.tree(graph, start), degree)
+        off = np.array([c.target is not None and not ahead[graph.index[c.target]] for c in candidates], dtype=bool)
+        moves = np.array([c.target is not None for c in candidates], dtype=bool)
+        return off if (moves & ~off).any() else np.zeros(len(candidates), dtype=bool)
 
     def decide(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution) -> Action:
         """The lowest-cost action for SDC `sdc_index`; the robot is at `distribution.places.visited`."""

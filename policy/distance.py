@@ -15,6 +15,11 @@ third place with a corridor leaving on the left (`opening:left`), "the second in
 as far as the second intersection, and "at the first opening", followed by "turn right", to
 the first opening on the right (`counted`). What a person counts there is the junctions the
 robot passes, not instances of a landmark on the map, so the count comes from the place graph.
+
+Such a clause, and one that goes down, past or through something or to the end of a hall, goes
+along the corridor ahead ("take the second left", "go down the brick hall", "go past the
+lamp"): `goes_along` says which clauses, `along_corridor` which ends their paths reach by going
+on ahead at every junction (a corner is followed round; nothing turns back).
 """
 
 from __future__ import annotations
@@ -61,6 +66,37 @@ def counted(sdc: SDC, following: Optional[SDC] = None) -> Optional[tuple[float, 
             return float(sdc.ordinal), f"opening:{following.heading}"
         return float(sdc.ordinal), "intersection"
     return None
+
+
+ALONG_RELATIONS = ("down", "past", "through", "at the end of")
+REVERSAL = 3 * np.pi / 4      # rad; a turn this sharp at a corner turns back
+
+
+def goes_along(sdc: SDC, following: Optional[SDC] = None) -> bool:
+    """The clause moves along the corridor ahead: it counts junctions or a distance, or goes down,
+    past or through something or to the end of it, and names no turn of its own (a counted turn,
+    "the second left", goes along to its junction)."""
+    if only_turns(sdc):
+        return False
+    if counted(sdc, following) is not None:
+        return True
+    return sdc.heading is None and (sdc.relation in ALONG_RELATIONS or sdc.verb == "go straight")
+
+
+def along_corridor(tree: PathTree, degree: np.ndarray) -> np.ndarray:
+    """Per place, whether its path from the root goes on ahead at every junction (within
+    `EXIT_TOLERANCE` of the heading it arrives with, the start heading at the root) and turns at
+    corners (two corridors) only by less than `REVERSAL`; the root itself is not."""
+    out = np.zeros(len(tree.xy), dtype=bool)
+    out[tree.root] = True
+    for c in tree.levels:
+        p = tree.parent[c]
+        step = tree.xy[c] - tree.xy[p]
+        turn = np.abs(wrap(np.arctan2(step[:, 1], step[:, 0]) - tree.final_heading[p]))
+        corner = (degree[p] == 2) & (p != tree.root)
+        out[c] = out[p] & np.where(corner, turn < REVERSAL, turn <= EXIT_TOLERANCE)
+    out[tree.root] = False
+    return out
 
 
 def exits(tree: PathTree, matrix, xy: np.ndarray) -> dict[str, np.ndarray]:
