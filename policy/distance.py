@@ -31,7 +31,7 @@ import numpy as np
 from bridge.messages import SDC
 
 from .geometry import PathTree, wrap
-from .turning import HEADING_OFFSET, only_turns
+from .turning import HEADING_OFFSET, named_heading, only_turns
 
 DISTANCE_FEATURES = ("distance:short", "distance:long", "distance:match", "distance:at_segment_end")
 EXTENT_FEATURES = ("extent:no_way_on", "extent:next_turn_opening")
@@ -56,7 +56,8 @@ def counted(sdc: SDC, following: Optional[SDC] = None) -> Optional[tuple[float, 
     if sdc.ordinal is None or sdc.ordinal < 1:
         return None
     word = sdc.landmark.split()[-1] if sdc.landmark else None
-    side = sdc.heading if sdc.heading in SIDES else sdc.side
+    turn = named_heading(sdc)
+    side = turn if turn in SIDES else sdc.side
     if side is not None and (word is None or word in HALL_WORDS):
         return float(sdc.ordinal), f"opening:{side}"
     if word == "intersection":
@@ -80,7 +81,7 @@ def goes_along(sdc: SDC, following: Optional[SDC] = None) -> bool:
         return False
     if counted(sdc, following) is not None:
         return True
-    return sdc.heading is None and (sdc.relation in ALONG_RELATIONS or sdc.verb == "go straight")
+    return named_heading(sdc) is None and (sdc.relation in ALONG_RELATIONS or sdc.verb == "go straight")
 
 
 def along_corridor(tree: PathTree, degree: np.ndarray) -> np.ndarray:

@@ -32,11 +32,21 @@ HEADING_OFFSET = {"ahead": 0.0, "left": math.pi / 2, "right": -math.pi / 2, "bac
 HEADING_FEATURES = ("heading:stop_turns", "heading:path_agreement")
 
 
+VERB_HEADINGS = {"turn left": "left", "turn right": "right", "turn around": "back"}
+
+
+def named_heading(sdc: SDC) -> Optional[str]:
+    """Where the clause says to face: its `heading`, else what its verb turns ("turn right onto
+    the grass carpet" turns right as "turn right" does, though the landmark is what it names)."""
+    return sdc.heading or VERB_HEADINGS.get(sdc.verb)
+
+
 def turned(heading: float, sdc: SDC) -> Optional[float]:
     """The heading the clause's stop ends facing, or None when the clause names no heading."""
-    if sdc.heading is None:
+    named = named_heading(sdc)
+    if named is None:
         return None
-    return float(wrap(heading + HEADING_OFFSET[sdc.heading]))
+    return float(wrap(heading + HEADING_OFFSET[named]))
 
 
 def facing(distribution: MapDistribution, label: str) -> Optional[float]:
@@ -101,8 +111,9 @@ def heading_features(candidates: Sequence[Candidate], sdc: SDC, net_turn: np.nda
     out = np.zeros((len(candidates), len(HEADING_FEATURES)))
     turns = np.array([h is not None for h in headings])
     out[:, 0] = turns
-    if sdc.heading is not None:
+    named = named_heading(sdc)
+    if named is not None:
         moves = np.array([c.kind != "stop" for c in candidates])
-        agreement = np.cos(wrap(np.asarray(net_turn, float) - HEADING_OFFSET[sdc.heading]))
+        agreement = np.cos(wrap(np.asarray(net_turn, float) - HEADING_OFFSET[named]))
         out[:, 1] = np.where(moves, agreement, 1.0)
     return out
