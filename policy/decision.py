@@ -144,11 +144,18 @@ class Policy:
         decision = self._last[1]
         return decision.final_heading() if decision.candidates[decision.chosen].kind == "stop" else None
 
-    def heading_now(self, distribution: MapDistribution, sdc_index: int) -> float:
+    def heading_now(self, distribution: MapDistribution, sdc_index: int, graph: PlaceGraph) -> float:
         """The robot's heading for a turn in place: its clause's start heading until it moves in the
-        clause (a new observation), then the heading of its last move."""
+        clause (a new observation), then the heading its clause's path from the start arrives with
+        (a robot that went one place too far and came back still turns from the way the route goes),
+        or of its last move when the map has no such path."""
         start, seq = self._starts[(distribution.command_id, sdc_index)]
-        return start.heading if distribution.observation_seq == seq else float(distribution.robot.theta)
+        if distribution.observation_seq == seq:
+            return start.heading
+        robot = distribution.places.visited
+        if start.place in graph.index and robot in graph.index:
+            return float(self.featurizer.tree(graph, start).final_heading[graph.index[robot]])
+        return float(distribution.robot.theta)
 
     def evaluate(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution) -> Decision:
         if not 0 <= sdc_index < len(sdcs):
@@ -162,7 +169,8 @@ class Policy:
         F = self.featurizer(candidates, distribution, graph, sdc, start, self.model.moments)
         if not self.looks.after_look(distribution):   # a look adds no decision place to the history
             self.history.observe(distribution, sdc_index)
-        headings = final_headings(candidates, sdc, self.heading_now(distribution, sdc_index), distribution,
+        headings = final_headings(candidates, sdc, self.heading_now(distribution, sdc_index, graph),
+                                  distribution,
                                   self.config["facing_verbs"])
         F = np.hstack([F, self.history.features(candidates, graph, distribution.places.visited,
                                                 float(self.config["length_scale"])),

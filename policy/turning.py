@@ -1,9 +1,10 @@
 """Where the robot faces when a clause ends: turning in place (docs/contracts.md `heading`, `final_heading`).
 
 "Turn left", "turn around", "face the easel": a clause's stop may end facing left, right, back
-or ahead of the robot's current heading, which is the heading of its last move in this clause,
-or the clause's start heading while it has not moved (a turned heading, after a turn in
-place). The stop then carries that heading on the wire (`Action.final_heading`, map frame), and
+or ahead of the robot's current heading, which is the heading its path from the clause's start
+arrives with once it has moved in this clause (not its last move: a robot that went a place
+too far and came back turns from the way the route goes), or the clause's start heading while
+it has not moved (a turned heading, after a turn in place). The stop then carries that heading on the wire (`Action.final_heading`, map frame), and
 the next clause's features start from it (`SdcStart.heading`, thesis Fig. 3.8). A clause whose
 verb faces a landmark ("face the easel", "turn towards the lamp") and names no heading ends
 facing the grounded landmark: the particle-weighted mean bearing of its instance nearest the robot.
