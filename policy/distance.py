@@ -44,18 +44,22 @@ SIDES = ("left", "right")
 JUNCTION_WORDS = ("intersection", "opening", "junction", "crossing", "corner", "turn")
 JUNCTION_UNITS = ("intersection", *(f"opening:{side}" for side in SIDES))
 HALL_WORDS = ("hall", "hallway", "corridor", "passage", "turn", "opening")
+CROSSING_WORDS = ("intersection", "junction", "crossing")
 
 
 def counted(sdc: SDC, following: Optional[SDC] = None) -> Optional[tuple[float, str]]:
     """(amount, unit) of what the clause counts: its distance, or an ordinal over junctions.
     "Take the second left" (a turn with an ordinal, no landmark or a hall) counts openings on
     its side; "the second intersection" intersections; "the first opening" openings on the
-    side the next clause turns to when it only turns, else intersections. None: nothing counted."""
+    side the next clause turns to when it only turns, else intersections; "go to the
+    intersection", with no count, the first one ahead. None: nothing counted."""
     if sdc.distance is not None:
         return float(sdc.distance.value), sdc.distance.unit
+    word = sdc.landmark.split()[-1] if sdc.landmark else None
+    if sdc.ordinal is None and sdc.relation == "to" and word in CROSSING_WORDS and sdc.nav_landmark is None:
+        return 1.0, "intersection"
     if sdc.ordinal is None or sdc.ordinal < 1:
         return None
-    word = sdc.landmark.split()[-1] if sdc.landmark else None
     turn = named_heading(sdc)
     side = turn if turn in SIDES else sdc.side
     if side is not None and (word is None or word in HALL_WORDS):

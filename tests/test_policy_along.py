@@ -5,7 +5,7 @@ import pytest
 
 from bridge.messages import SDC, Distance, MapDistribution, Particle, PlaceNode, Places, RobotEstimate
 from policy import Policy
-from policy.distance import along_corridor, goes_along
+from policy.distance import along_corridor, counted, goes_along
 from policy.features import Similarity
 from policy.geometry import PathTree
 from policy.model import Model
@@ -68,3 +68,12 @@ def test_down_the_hall_in_a_route_direction_does_not_turn_into_a_side_hall(lefty
     lefty.reset()
     to = [SDC(verb="go", relation="to", landmark="lamp"), SDC(verb="turn left", heading="left")]
     assert lefty.decide(to, 0, belief("a", 0)).target == "d"               # "to" names no way to go
+
+
+def test_the_intersection_with_no_count_is_the_first_one_ahead():
+    to = SDC(verb="go straight", relation="to", landmark="intersection")
+    assert counted(to) == (1.0, "intersection") and goes_along(to)
+    assert counted(SDC(verb="go", relation="to", landmark="intersection", nav_relation="with",
+                       nav_landmark="mountain picture")) is None           # which one, the picture says
+    assert counted(SDC(verb="go", relation="through", landmark="intersection")) is None
+    assert counted(SDC(verb="go", relation="to", landmark="corner")) is None
