@@ -185,9 +185,10 @@ class Policy:
             chosen = int(np.argmin(np.where([c.kind == "stop" for c in candidates], costs, np.inf)))
         else:
             shuttle = self.history.bounces(candidates, distribution.places.visited)   # policy/history.py
-            if len(sdcs) > 1:
+            following = sdcs[sdc_index + 1] if sdc_index + 1 < len(sdcs) else None
+            if following is not None:
                 shuttle |= self.history.worn(candidates, sdc_index)
-                following = sdcs[sdc_index + 1] if sdc_index + 1 < len(sdcs) else None
+            if len(sdcs) > 1:
                 if goes_along(sdc, following):             # policy/distance.py
                     shuttle |= self._off_corridor(candidates, graph, start)
             chosen = int(np.argmin(np.where(shuttle, np.inf, costs)))

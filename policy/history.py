@@ -19,10 +19,11 @@ is still allowed (Table 7.5's robot reaches the kitchen so).
 
 A clause of a route direction ("go down the hall", "turn left at the chair") is one leg of the
 way, yet a shuttle among three or more places escapes that guard and spends the direction's
-decisions on one leg. So in a command of more than one clause a move to a place where the robot
-has already decided `CLAUSE_REVISITS` times during the current clause is not taken either
+decisions on one leg. So in a clause before the last of a command a move to a place where the
+robot has already decided `CLAUSE_REVISITS` times during that clause is not taken either
 (`worn`); when every move is, the clause stops where it is and the next one carries on from
-there. A command of one clause ("go to the hydrant behind the cone") searches as before.
+there. The last clause, and a command of one clause ("go to the hydrant behind the cone"),
+search as before: there is no next clause to carry on.
 """
 
 from __future__ import annotations

@@ -149,25 +149,19 @@ def clause_walk(policy: Policy, sdcs: list[SDC], steps: int) -> list[str]:
     return visited
 
 
-def clause_walk_last(policy: Policy, sdcs: list[SDC], steps: int) -> list[str]:
-    """clause_walk for the command's last clause (the earlier ones already decided elsewhere)."""
-    policy.reset()
-    robot, visited = "p3", ["p3"]
-    for seq in range(steps):
-        action = policy.decide(sdcs, len(sdcs) - 1, line_belief(robot, seq))
-        if action.kind == "stop":
-            break
-        robot = action.target
-        visited.append(robot)
-    return visited
-
-
 def test_in_a_route_direction_a_shuttling_clause_moves_on_then_stops(similarity):
     memoryless = Policy(short_step_model(similarity, 0.0), similarity=similarity)
     alone = clause_walk(memoryless, [SDC(verb="go")], 12)
     assert len(alone) == 13 and max(alone.count(p) for p in set(alone)) > 2, alone   # one clause: searches on
-    route = [SDC(verb="turn left", heading="left"), SDC(verb="go")]
-    last = clause_walk_last(memoryless, route, 30)
-    assert max(last.count(p) for p in set(last)) <= 2, last          # no place decided at a third time
-    assert len(last) < 31, last                                      # and the clause ends with a stop
-    assert set(last) == set(LINE), last                              # after it has moved on through every place
+    route = [SDC(verb="go"), SDC(verb="turn left", heading="left")]
+    leg = clause_walk(memoryless, route, 30)
+    assert max(leg.count(p) for p in set(leg)) <= 2, leg             # no place decided at a third time
+    assert len(leg) < 31, leg                                        # and the clause ends with a stop
+    assert set(leg) == set(LINE), leg                                # after it has moved on through every place
+    memoryless.reset()
+    last = [SDC(verb="turn left", heading="left"), SDC(verb="go")]
+    robot, visited = "p3", ["p3"]
+    for seq in range(12):                                            # the last clause has no next one to hand on to
+        robot = memoryless.decide(last, 1, line_belief(robot, seq)).target
+        visited.append(robot)
+    assert max(visited.count(p) for p in set(visited)) > 2, visited
