@@ -25,6 +25,7 @@ from bridge.messages import SDC, Action, MapDistribution, Parse
 from .actions import Candidate, PlaceGraph, enumerate_actions, landmark_labels
 from .clauses import ClauseFeaturizer
 from .confirmation import CONFIRMED_COLUMN, Looks, unconfirmed_stops
+from .distance import along_corridor, goes_along
 from .features import Featurizer, SdcStart, Similarity
 from .history import VisitHistory
 from .model import DEFAULT_MODEL, Model
@@ -143,11 +144,18 @@ class Policy:
         decision = self._last[1]
         return decision.final_heading() if decision.candidates[decision.chosen].kind == "stop" else None
 
-    def heading_now(self, distribution: MapDistribution, sdc_index: int) -> float:
+    def heading_now(self, distribution: MapDistribution, sdc_index: int, graph: PlaceGraph) -> float:
         """The robot's heading for a turn in place: its clause's start heading until it moves in the
-        clause (a new observation), then the heading of its last move."""
+        clause (a new observation), then the heading its clause's path from the start arrives with
+        (a robot that went one place too far and came back still turns from the way the route goes),
+        or of its last move when the map has no such path."""
         start, seq = self._starts[(distribution.command_id, sdc_index)]
-        return start.heading if distribution.observation_seq == seq else float(distribution.robot.theta)
+        if distribution.observation_seq == seq:
+            return start.heading
+        robot = distribution.places.visited
+        if start.place in graph.index and robot in graph.index:
+            return float(self.featurizer.tree(graph, start).final_heading[graph.index[robot]])
+        return float(distribution.robot.theta)
 
     def evaluate(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution) -> Decision:
         if not 0 <= sdc_index < len(sdcs):
@@ -160,8 +168,9 @@ class Policy:
         sdc = sdcs[sdc_index]
         F = self.featurizer(candidates, distribution, graph, sdc, start, self.model.moments)
         if not self.looks.after_look(distribution):   # a look adds no decision place to the history
-            self.history.observe(distribution)
-        headings = final_headings(candidates, sdc, self.heading_now(distribution, sdc_index), distribution,
+            self.history.observe(distribution, sdc_index)
+        headings = final_headings(candidates, sdc, self.heading_now(distribution, sdc_index, graph),
+                                  distribution,
                                   self.config["facing_verbs"])
         F = np.hstack([F, self.history.features(candidates, graph, distribution.places.visited,
                                                 float(self.config["length_scale"])),
@@ -176,6 +185,12 @@ class Policy:
             chosen = int(np.argmin(np.where([c.kind == "stop" for c in candidates], costs, np.inf)))
         else:
             shuttle = self.history.bounces(candidates, distribution.places.visited)   # policy/history.py
+            following = sdcs[sdc_index + 1] if sdc_index + 1 < len(sdcs) else None
+            if following is not None:
+                shuttle |= self.history.worn(candidates, sdc_index)
+            if len(sdcs) > 1:
+                if goes_along(sdc, following):             # policy/distance.py
+                    shuttle |= self._off_corridor(candidates, graph, start)
             chosen = int(np.argmin(np.where(shuttle, np.inf, costs)))
             review = self.looks.review(candidates[chosen], distribution, sdc_index)
             moves = [i for i, c in enumerate(candidates) if c.kind != "stop"]
@@ -187,6 +202,18 @@ class Policy:
                             {"enumeration": t1 - t0, "features": t2 - t1, "cost": t3 - t2}, headings, look)
         self._last = ((distribution.command_id, sdc_index), decision)
         return decision
+
+    def _off_corridor(self, candidates: Sequence[Candidate], graph: PlaceGraph, start: SdcStart) -> np.ndarray:
+        """Per action: a move whose end the clause's start does not reach along the corridor
+        ahead; none when no move does (the clause began facing a dead end, or the robot left
+        the corridor), so the clause can still find its way."""
+        if start.place not in graph.index:
+            return np.zeros(len(candidates), dtype=bool)
+        degree = np.asarray((graph.matrix > 0).sum(axis=1)).reshape(-1)
+        ahead = along_corridor(self.featurizer.tree(graph, start), degree)
+        off = np.array([c.target is not None and not ahead[graph.index[c.target]] for c in candidates], dtype=bool)
+        moves = np.array([c.target is not None for c in candidates], dtype=bool)
+        return off if (moves & ~off).any() else np.zeros(len(candidates), dtype=bool)
 
     def decide(self, sdcs: Sequence[SDC], sdc_index: int, distribution: MapDistribution) -> Action:
         """The lowest-cost action for SDC `sdc_index`; the robot is at `distribution.places.visited`."""

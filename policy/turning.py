@@ -1,9 +1,10 @@
 """Where the robot faces when a clause ends: turning in place (docs/contracts.md `heading`, `final_heading`).
 
 "Turn left", "turn around", "face the easel": a clause's stop may end facing left, right, back
-or ahead of the robot's current heading, which is the heading of its last move in this clause,
-or the clause's start heading while it has not moved (a turned heading, after a turn in
-place). The stop then carries that heading on the wire (`Action.final_heading`, map frame), and
+or ahead of the robot's current heading, which is the heading its path from the clause's start
+arrives with once it has moved in this clause (not its last move: a robot that went a place
+too far and came back turns from the way the route goes), or the clause's start heading while
+it has not moved (a turned heading, after a turn in place). The stop then carries that heading on the wire (`Action.final_heading`, map frame), and
 the next clause's features start from it (`SdcStart.heading`, thesis Fig. 3.8). A clause whose
 verb faces a landmark ("face the easel", "turn towards the lamp") and names no heading ends
 facing the grounded landmark: the particle-weighted mean bearing of its instance nearest the robot.
@@ -32,11 +33,21 @@ HEADING_OFFSET = {"ahead": 0.0, "left": math.pi / 2, "right": -math.pi / 2, "bac
 HEADING_FEATURES = ("heading:stop_turns", "heading:path_agreement")
 
 
+VERB_HEADINGS = {"turn left": "left", "turn right": "right", "turn around": "back"}
+
+
+def named_heading(sdc: SDC) -> Optional[str]:
+    """Where the clause says to face: its `heading`, else what its verb turns ("turn right onto
+    the grass carpet" turns right as "turn right" does, though the landmark is what it names)."""
+    return sdc.heading or VERB_HEADINGS.get(sdc.verb)
+
+
 def turned(heading: float, sdc: SDC) -> Optional[float]:
     """The heading the clause's stop ends facing, or None when the clause names no heading."""
-    if sdc.heading is None:
+    named = named_heading(sdc)
+    if named is None:
         return None
-    return float(wrap(heading + HEADING_OFFSET[sdc.heading]))
+    return float(wrap(heading + HEADING_OFFSET[named]))
 
 
 def facing(distribution: MapDistribution, label: str) -> Optional[float]:
@@ -101,8 +112,9 @@ def heading_features(candidates: Sequence[Candidate], sdc: SDC, net_turn: np.nda
     out = np.zeros((len(candidates), len(HEADING_FEATURES)))
     turns = np.array([h is not None for h in headings])
     out[:, 0] = turns
-    if sdc.heading is not None:
+    named = named_heading(sdc)
+    if named is not None:
         moves = np.array([c.kind != "stop" for c in candidates])
-        agreement = np.cos(wrap(np.asarray(net_turn, float) - HEADING_OFFSET[sdc.heading]))
+        agreement = np.cos(wrap(np.asarray(net_turn, float) - HEADING_OFFSET[named]))
         out[:, 1] = np.where(moves, agreement, 1.0)
     return out

@@ -123,3 +123,45 @@ def test_ablating_history_masks_exactly_its_columns(similarity):
     assert [n for n, m in zip(model.layout, model.mask) if m == 0] == list(HISTORY_FEATURES)
     stop_ablated = Model(similarity.names, ablate=["stop"])
     assert all(stop_ablated.mask[model.layout.index(n)] == 1 for n in HISTORY_FEATURES)
+
+
+def test_a_clause_does_not_go_back_to_a_place_it_decided_at_twice():
+    h = VisitHistory()
+    moves = [Candidate("backtrack", "p1", ("p2", "p1"), None), Candidate("backtrack", "p3", ("p2", "p3"), "cone"),
+             Candidate("stop", None, (), None)]
+    for seq, (place, clause) in enumerate([("p1", 0), ("p2", 0), ("p1", 0), ("p3", 1), ("p2", 1), ("p3", 1)]):
+        h.observe(line_belief(place, seq), clause)
+    assert h.worn(moves, 0).tolist() == [True, False, False]     # p1: twice in clause 0; p3 only in clause 1
+    assert h.worn(moves, 1).tolist() == [False, True, False]     # p3: twice in clause 1; a stop is never worn
+    assert not h.worn(moves, 2).any()                             # a clause begun here has no history yet
+
+
+def clause_walk(policy: Policy, sdcs: list[SDC], steps: int) -> list[str]:
+    """Decision places of clause 0 from p3 until it stops or `steps` decisions are made."""
+    policy.reset()
+    robot, visited = "p3", ["p3"]
+    for seq in range(steps):
+        action = policy.decide(sdcs, 0, line_belief(robot, seq))
+        if action.kind == "stop":
+            break
+        robot = action.target
+        visited.append(robot)
+    return visited
+
+
+def test_in_a_route_direction_a_shuttling_clause_moves_on_then_stops(similarity):
+    memoryless = Policy(short_step_model(similarity, 0.0), similarity=similarity)
+    alone = clause_walk(memoryless, [SDC(verb="go")], 12)
+    assert len(alone) == 13 and max(alone.count(p) for p in set(alone)) > 2, alone   # one clause: searches on
+    route = [SDC(verb="go"), SDC(verb="turn left", heading="left")]
+    leg = clause_walk(memoryless, route, 30)
+    assert max(leg.count(p) for p in set(leg)) <= 2, leg             # no place decided at a third time
+    assert len(leg) < 31, leg                                        # and the clause ends with a stop
+    assert set(leg) == set(LINE), leg                                # after it has moved on through every place
+    memoryless.reset()
+    last = [SDC(verb="turn left", heading="left"), SDC(verb="go")]
+    robot, visited = "p3", ["p3"]
+    for seq in range(12):                                            # the last clause has no next one to hand on to
+        robot = memoryless.decide(last, 1, line_belief(robot, seq)).target
+        visited.append(robot)
+    assert max(visited.count(p) for p in set(visited)) > 2, visited
