@@ -198,6 +198,7 @@ generators:
     terrain: [grass, asphalt, concrete]
     terrain_tiles: [4, 3]        # x by y tiles beyond the start area, each one terrain
     max_tries: 200
+    plaza_edge: 8.0              # the plaza (open area under watch) lies this far off the route's axis, away from the car
     cover_buildings: 6           # smaller buildings on the open ground: somewhere to go covertly
     cover_size: [[3.0, 6.0], [3.0, 6.0]]   # their x and y extent ranges
     cover_street: 3.0            # m each keeps from every other footprint and street object

@@ -110,3 +110,45 @@ def test_a_building_goal_is_reached_at_its_walls(towns):
     assert ch8.goal_distance(w, task, (b.x, b.y), (b.x, b.y)) == 0.0
     car = w.object("car2")
     assert ch8.outline(w, car) == car.footprint
+
+
+def path_metres(points) -> float:
+    return float(np.hypot(*np.diff(points, axis=0).T).sum())
+
+
+def test_the_plaza_lies_open_on_the_far_side_from_the_car(towns):
+    for w in towns:
+        plaza = next(r for r in w.regions if r.id == town.PLAZA_ID)
+        corners = np.array(plaza.polygon)
+        assert plaza.label == "concrete"
+        assert np.sign(corners[:, 1].mean()) == -np.sign(w.object("car1").y)
+        assert w.region_at(w.object("pump1").x, w.object("pump1").y).id == town.PLAZA_ID
+        for b in (o for o in w.objects if o.label == "building"):
+            assert not any(w.region_at(x, y).id == town.PLAZA_ID for x, y in b.footprint)
+
+
+def test_a_covert_path_out_of_the_plazas_sight_exists_and_is_not_much_longer():
+    from policy.costmaps import expert
+    from policy.experiments import ch8
+    w = town.generate(seed=0)
+    t = expert.truth(w)
+    start = tuple(w.robot[:2])
+    demos = {d.task["id"]: d for d in expert.demonstrations(w, t)}
+    by_mode = {(task["shape"], task["mode"]): task for task in w.raw["tasks"]}
+    quick, covert = by_mode["left-building-barrel-behind", "quickly"], by_mode["left-building-barrel-behind", "covertly"]
+    quick_path = t.scene.grid.point(demos[quick["id"]].path)
+    quick_exposure = ch8.exposure(t, quick_path)
+    assert quick_exposure > 0.05                    # the quick path is in the plaza's view
+    least = t.scene.grid.point(ch8.least_exposed_path(t, covert, start))
+    assert ch8.exposure(t, least) <= 0.5 * quick_exposure
+    shown = t.scene.grid.point(demos[covert["id"]].path)
+    assert ch8.exposure(t, shown) <= 0.5 * quick_exposure
+    assert path_metres(shown) <= 1.3 * path_metres(quick_path)
+
+
+def test_exposure_needs_an_open_area_to_be_out_of_sight_of():
+    from policy.costmaps import expert
+    raw = town.generate(seed=0).raw
+    data = dict(raw, regions=[r for r in raw["regions"] if r["id"] != town.PLAZA_ID])
+    with pytest.raises(ValueError, match="plaza"):
+        expert.truth(load_world(data))

@@ -2,8 +2,8 @@
 
 The thesis learns its cost functions from paths people demonstrated (§8.1, Eq. 8.4). Here the
 demonstrator is a planner over costs written by hand from what each term means, computed on
-the whole true world: "quickly" is short, "covertly" keeps near walls and out of sight of the
-open areas, "left of X" never passes X on its right as seen along the route from start to goal.
+the whole true world: "quickly" is short, "covertly" keeps out of sight of the town's open area
+under watch (its plaza, bridge/sim/worlds/town.py) and near walls, "left of X" never passes X on its right as seen along the route from start to goal.
 These costs exist only to make demonstrations and to score runs; the learner sees the paths and
 its own features (policy/costmaps/features.py), never these numbers.
 """
@@ -20,8 +20,9 @@ from scipy import ndimage
 from bridge.messages import SDC, PathConstraint
 from bridge.sim import geometry as geo
 from bridge.sim.world import World
+from bridge.sim.worlds.town import PLAZA_ID
 
-from .features import Grid, Point, Scene, cell_features, settings
+from .features import Grid, Point, Scene, cell_features, settings, visibility
 from .goals import goal_cells, relation_goal
 from .model import BASE, constraint_term
 from .planner import shortest_path
@@ -31,14 +32,13 @@ GRASS = 0.4             # base: paved ground is preferred
 NEAR_OBSTACLE = 3.0     # base: within CLEARANCE_M of anything blocked
 CLEARANCE_M = 0.75
 QUICKLY = 1.5           # quickly: length outweighs terrain
-EXPOSED = 6.0           # covertly: per unit of exposure to the open areas ...
+EXPOSED = 30.0          # covertly: per unit of exposure to the plaza (above length: a detour out of its sight pays) ...
 AWAY_FROM_WALLS = 2.0   # ... and per unit of distance from walls (saturating at WALL_SCALE_M)
 WALL_SCALE_M = 5.0
 WRONG_SIDE = 6.0        # left of / right of: on the other side, alongside the landmark
 SIDE_MARGIN_M = 2.0     # "alongside": within the landmark's extent along the route, plus this
 POINT_EXTENT_M = 0.5    # the extent of a landmark without a footprint
-OPEN_SPACING_M = 3.0    # observers of the open areas: a lattice this fine ...
-OPEN_RADIUS_M = 6.0     # ... over cells this far from any building ...
+OPEN_SPACING_M = 3.0    # observers of the open area: a lattice this fine over its free cells ...
 SIGHT_RANGE_M = 15.0    # ... each seeing this far
 
 
@@ -48,7 +48,7 @@ class Truth:
 
     world: World
     scene: Scene
-    exposure: np.ndarray        # (ny, nx) fraction of open-area observers that see the cell
+    exposure: np.ndarray        # (ny, nx) observers of the plaza that see the cell, over the most any cell has
     wall_distance: np.ndarray   # (ny, nx) metres to the nearest building wall
 
 
@@ -85,21 +85,6 @@ def terrain_of(world: World, grid: Grid, terrains) -> np.ndarray:
     return out.reshape(grid.ny, grid.nx)
 
 
-def visibility(opaque: np.ndarray, grid: Grid, observers: np.ndarray, sight: float) -> np.ndarray:
-    """Fraction of `observers` within `sight` metres with a clear line to each cell (ray marching)."""
-    centres = grid.centres().reshape(-1, 2)
-    seen = np.zeros(len(centres))
-    samples = np.linspace(0.0, 1.0, int(np.ceil(sight / (grid.cell / 2))) + 1)[1:-1]
-    for o in observers:
-        d = np.linalg.norm(centres - o, axis=1)
-        near = np.flatnonzero(d <= sight)
-        pts = o + samples[None, :, None] * (centres[near][:, None, :] - o)
-        rc = grid.index(pts)
-        clear = ~opaque[rc[..., 0], rc[..., 1]].any(axis=1)
-        seen[near[clear]] += 1
-    return (seen / max(len(observers), 1)).reshape(grid.ny, grid.nx)
-
-
 def truth(world: World) -> Truth:
     g, f = settings("grid"), settings("features")
     xmin, ymin, xmax, ymax = world.bounds()
@@ -112,11 +97,14 @@ def truth(world: World) -> Truth:
         landmarks.setdefault(o.label, []).append((o.x, o.y))
     scene = Scene(grid, blocked, np.zeros_like(blocked), terrain_of(world, grid, f["terrains"]), landmarks)
     wall_distance = ndimage.distance_transform_edt(~building_walls) * grid.cell
-    open_space = ~blocked & (wall_distance >= OPEN_RADIUS_M)
+    plazas = [r for r in world.regions if r.id == PLAZA_ID]
+    if not plazas:
+        raise ValueError(f"world {world.name} has no region {PLAZA_ID!r}: no open area to keep out of sight of")
     centres = grid.centres()
+    on_plaza = MplPath(plazas[0].polygon).contains_points(centres.reshape(-1, 2)).reshape(blocked.shape)
     lattice = (np.arange(grid.ny)[:, None] % int(OPEN_SPACING_M / grid.cell) == 0) & \
               (np.arange(grid.nx)[None, :] % int(OPEN_SPACING_M / grid.cell) == 0)
-    observers = centres[open_space & lattice]
+    observers = centres[on_plaza & ~blocked & lattice]
     exposure = visibility(building_walls, grid, observers, SIGHT_RANGE_M)
     return Truth(world, scene, exposure / max(float(exposure.max()), 1e-9), wall_distance)
 

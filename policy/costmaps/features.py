@@ -21,6 +21,15 @@ from bridge.config import config_path, load_yaml
 
 Point = tuple[float, float]
 
+# open_view: how many watchers on open ground (cells `far_from_obstacles` clear of anything
+# blocked, on a lattice this coarse) within sight range have a clear line to a cell, saturating at
+# VIEW_FULL (about 200 m² of open ground in view): a person on an open square spots someone at
+# street scale. Unlike `exposure` (openness within a few metres) it tells ground in view of a
+# plaza from a street behind buildings, which covert travel needs.
+VIEW_SPACING_M = 6.0
+OPEN_VIEW_M = 15.0
+VIEW_FULL = 6.0
+
 
 @lru_cache(maxsize=None)
 def _settings() -> dict:
@@ -35,7 +44,7 @@ def settings(section: str) -> dict:
 def feature_names(params: Optional[dict] = None) -> tuple[str, ...]:
     """The layout of φ: what a model file records so that its weights mean the same on load."""
     p = params or settings("features")
-    return ("one", "exposure", "open_far", "obstacle_near",
+    return ("one", "exposure", "open_far", "obstacle_near", "open_view",
             *(f"near:{c}" for c in p["landmark_classes"]), "landmark_near", "left_side", "right_side",
             *(f"terrain:{t}" for t in p["terrains"]), "unknown")
 
@@ -119,6 +128,35 @@ def side_features(centres: np.ndarray, start: Point, goal: Point, landmark: Poin
     return left, band - left
 
 
+def visibility(opaque: np.ndarray, grid: Grid, observers: np.ndarray, sight: float) -> np.ndarray:
+    """(ny, nx) how many of `observers` within `sight` metres have a clear line to each cell (ray marching)."""
+    centres = grid.centres().reshape(-1, 2)
+    seen = np.zeros(len(centres))
+    samples = np.linspace(0.0, 1.0, int(np.ceil(sight / (grid.cell / 2))) + 1)[1:-1]
+    for o in observers:
+        near = np.flatnonzero(np.linalg.norm(centres - o, axis=1) <= sight)
+        rc = grid.index(o + samples[None, :, None] * (centres[near][:, None, :] - o))
+        seen[near[~opaque[rc[..., 0], rc[..., 1]].any(axis=1)]] += 1
+    return seen.reshape(grid.ny, grid.nx)
+
+
+_VIEWS: dict = {}
+
+
+def open_view(scene: Scene, d_obs: np.ndarray, p: dict) -> np.ndarray:
+    """The open_view column (see VIEW_SPACING_M); it depends only on the blocked cells, so the
+    last scene's is kept: every hypothesis and term of one plan shares it."""
+    g = scene.grid
+    key = (g, p["far_from_obstacles"], scene.blocked.tobytes())
+    if key not in _VIEWS:
+        step = max(1, int(round(VIEW_SPACING_M / g.cell)))
+        lattice = (np.arange(g.ny)[:, None] % step == 0) & (np.arange(g.nx)[None, :] % step == 0)
+        watchers = g.centres()[lattice & ~scene.blocked & (d_obs >= p["far_from_obstacles"])]
+        _VIEWS.clear()
+        _VIEWS[key] = np.minimum(visibility(scene.blocked, g, watchers, OPEN_VIEW_M) / VIEW_FULL, 1.0)
+    return _VIEWS[key]
+
+
 def cell_features(scene: Scene, start: Point, goal: Point, landmark: Optional[Point] = None,
                   params: Optional[dict] = None) -> np.ndarray:
     """φ for every cell: (ny, nx, F) in the order of `feature_names`."""
@@ -131,7 +169,7 @@ def cell_features(scene: Scene, start: Point, goal: Point, landmark: Optional[Po
     width = max(1, int(round(p["open_radius"] / g.cell)))
     exposure = ndimage.uniform_filter(free, size=width, mode="constant", cval=1.0)
     columns = [np.ones(shape), exposure, np.minimum(d_obs, p["far_from_obstacles"]) / p["far_from_obstacles"],
-               np.maximum(0.0, 1.0 - d_obs / p["obstacle_near"])]
+               np.maximum(0.0, 1.0 - d_obs / p["obstacle_near"]), open_view(scene, d_obs, p)]
     for label in p["landmark_classes"]:
         d = _nearest_distance(centres, scene.landmarks.get(label, []))
         columns.append(np.zeros(shape) if d is None else np.exp(-d / p["near_scale"]))

@@ -11,11 +11,16 @@ Table 8.1 has exactly one meaning in it:
   hydrant to its left as seen from the start;
 - a car beside the route with a traffic barrel behind it and a second building behind that;
 - a second car far off with a fire hydrant next to it, and two gas pumps;
-- cover: smaller buildings on the open ground, streets apart, so that a path out of sight of the
-  open areas exists and differs from the quick one ("navigate covertly"); each keeps clear of
-  every meaning above (no street object lies behind or beside one, none is nearer a route than
-  the main building, none is behind a car);
-- terrain tiles (grass, asphalt, concrete) covering the ground, a fence around it all.
+- a plaza: the open concrete square along the town's edge on the far side from the car (the gas
+  pumps and the far car stand on it), the open area under watch that "navigate covertly" keeps
+  out of sight of (policy/costmaps/expert.py places its observers there). Every route runs
+  between the plaza and the car's side of the town, so a quick path is in the plaza's view
+  and a covert one can bend away from it, into the lee of the buildings on the car's side;
+- cover: smaller buildings off the plaza, streets apart, so that a path out of sight of the
+  plaza exists and differs from the quick one; each keeps clear of every meaning above (no
+  street object lies behind or beside one, none is nearer a route than the main building, none
+  is behind a car);
+- terrain tiles (grass, asphalt, concrete) covering the rest of the ground, a fence around it all.
 
 Buildings are walls (closed polylines: they block sight and motion) plus a `building` object
 whose footprint sits just inside them; cars are objects with footprints (they block motion,
@@ -36,6 +41,7 @@ from ..world import World, load_world
 
 FOOTPRINT_INSET = 0.15   # m: a building's footprint lies this far inside its walls
 PUMP_SPACING = 3.0       # m between the two gas pumps
+PLAZA_ID = "plaza"       # the region the open area under watch is
 SIDE_BUILDING_GAP = 9.0  # m from the car to the building behind it: its barrel is not near that building
 COVER_MEANING_M = 6.0    # m of misfit a street object keeps from fitting "behind"/"beside" a cover building
 
@@ -63,7 +69,7 @@ def generate(seed: int = 0, sensor_range: Optional[float] = None, params: Option
         "sensor": {"range": sensor_range, "fov_deg": float(p["fov_deg"])},
         "walls": [fence + [fence[0]]] + [poly + [poly[0]] for poly in layout["buildings"]],
         "objects": layout["objects"],
-        "regions": _terrain(rng, p),
+        "regions": _terrain(rng, p, layout["plaza"]),
         "places": {"grid": float(p["spacing"])},
         "tasks": layout["tasks"],
     }
@@ -204,11 +210,12 @@ def _attempt(rng, p) -> Optional[dict]:
         obj("hydrant1", "fire hydrant", hydrant1), obj("hydrant2", "fire hydrant", hydrant2),
         obj("pump1", "gas pump", pump1), obj("pump2", "gas pump", pump2),
     ]
-    cover = _cover(rng, p, boxes, points, start, (car1, car2), main)
+    plaza = _plaza(p, -side)
+    cover = _cover(rng, p, boxes, points, start, (car1, car2), main, plaza)
     objects += [obj(f"building{3 + i}", "building", _inner_point(poly, box), _inset(poly, FOOTPRINT_INSET))
                 for i, (poly, box) in enumerate(cover)]
     return {"buildings": [main_poly, side_poly] + [poly for poly, _ in cover], "objects": objects,
-            "tasks": _tasks(beside_b2)}
+            "plaza": plaza, "tasks": _tasks(beside_b2)}
 
 
 def _seen_from(start, ground, figure) -> tuple[float, float]:
@@ -245,8 +252,17 @@ def _segment_distance(pt, a, b) -> float:
     return float(np.hypot(*(ap - t * ab)))
 
 
-def _cover(rng, p, boxes: list, points: dict, start, cars, main: Box) -> list[tuple[list[list[float]], Box]]:
-    """Up to `cover_buildings` rectangles on the open ground, a street from everything else."""
+def _plaza(p, sign: float) -> Box:
+    """The plaza: from `plaza_edge` metres off the route's axis (y = 0) to the fence on the
+    `sign` side of it, past the start area to the far fence."""
+    length, width = p["size"]
+    near, far = sign * p["plaza_edge"], sign * width / 2
+    return (p["start_area"], min(near, far), length, max(near, far))
+
+
+def _cover(rng, p, boxes: list, points: dict, start, cars, main: Box,
+           plaza: Box) -> list[tuple[list[list[float]], Box]]:
+    """Up to `cover_buildings` rectangles off the plaza, a street from everything else."""
     length, width = p["size"]
     street = p["cover_street"]
     routes = [points["barrel1"], points["hydrant1"]]
@@ -258,7 +274,7 @@ def _cover(rng, p, boxes: list, points: dict, start, cars, main: Box) -> list[tu
         cx = float(rng.uniform(p["start_area"] + 3 + lx / 2, length - 3 - lx / 2))
         cy = float(rng.uniform(-width / 2 + 3 + ly / 2, width / 2 - 3 - ly / 2))
         box = (cx - lx / 2, cy - ly / 2, cx + lx / 2, cy + ly / 2)
-        if not all(_boxes_apart(box, b, street) for b in placed):
+        if not all(_boxes_apart(box, b, street) for b in placed) or not _boxes_apart(box, plaza, 0.0):
             continue
         if min(_box_distance(q, box) for q in points.values()) < street or \
                 _box_distance(start, box) < p["start_area"]:
@@ -279,12 +295,15 @@ def _inner_point(poly, box: Box) -> tuple[float, float]:
     return next(c for c in candidates if point_in_polygon(c[0], c[1], [tuple(q) for q in poly]))
 
 
-def _terrain(rng, p) -> list[dict]:
-    """Concrete apron at the start, then tiles of grass, asphalt or concrete covering the rest."""
+def _terrain(rng, p, plaza: Box) -> list[dict]:
+    """Concrete apron at the start and the concrete plaza, then tiles of grass, asphalt or concrete
+    covering the rest (regions are listed innermost first: the plaza wins over the tiles under it)."""
     length, width = p["size"]
     apron = p["start_area"]
+    x0, y0, x1, y1 = (_r(v) for v in plaza)
     regions = [{"id": "apron", "label": "concrete", "polygon": [[0.0, -width / 2], [apron, -width / 2],
-                                                                 [apron, width / 2], [0.0, width / 2]]}]
+                                                                 [apron, width / 2], [0.0, width / 2]]},
+               {"id": PLAZA_ID, "label": "concrete", "polygon": [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]}]
     nx, ny = p["terrain_tiles"]
     xs = np.linspace(apron, length, nx + 1)
     ys = np.linspace(-width / 2, width / 2, ny + 1)
