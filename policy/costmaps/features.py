@@ -143,17 +143,22 @@ def visibility(opaque: np.ndarray, grid: Grid, observers: np.ndarray, sight: flo
 _VIEWS: dict = {}
 
 
-def open_view(scene: Scene, d_obs: np.ndarray, p: dict) -> np.ndarray:
-    """The open_view column (see VIEW_SPACING_M); it depends only on the blocked cells, so the
-    last scene's is kept: every hypothesis and term of one plan shares it."""
+def open_view(scene: Scene, p: dict) -> np.ndarray:
+    """The open_view column (see VIEW_SPACING_M) over what the robot knows: watchers stand only on
+    ground known to be open, and ground not known to be free hides as a wall does (the place
+    graph leaves a building's inside unknown, not blocked, until the robot comes by it). It
+    depends only on the blocked and unknown cells, so the last scene's is kept: every hypothesis
+    and term of one plan shares it."""
     g = scene.grid
-    key = (g, p["far_from_obstacles"], scene.blocked.tobytes())
+    opaque = scene.blocked | scene.unknown
+    key = (g, p["far_from_obstacles"], opaque.tobytes())
     if key not in _VIEWS:
+        d_open = ndimage.distance_transform_edt(~opaque) * g.cell if opaque.any() else np.full(opaque.shape, 1e3)
         step = max(1, int(round(VIEW_SPACING_M / g.cell)))
         lattice = (np.arange(g.ny)[:, None] % step == 0) & (np.arange(g.nx)[None, :] % step == 0)
-        watchers = g.centres()[lattice & ~scene.blocked & (d_obs >= p["far_from_obstacles"])]
+        watchers = g.centres()[lattice & ~opaque & (d_open >= p["far_from_obstacles"])]
         _VIEWS.clear()
-        _VIEWS[key] = np.minimum(visibility(scene.blocked, g, watchers, OPEN_VIEW_M) / VIEW_FULL, 1.0)
+        _VIEWS[key] = np.minimum(visibility(opaque, g, watchers, OPEN_VIEW_M) / VIEW_FULL, 1.0)
     return _VIEWS[key]
 
 
@@ -169,7 +174,7 @@ def cell_features(scene: Scene, start: Point, goal: Point, landmark: Optional[Po
     width = max(1, int(round(p["open_radius"] / g.cell)))
     exposure = ndimage.uniform_filter(free, size=width, mode="constant", cval=1.0)
     columns = [np.ones(shape), exposure, np.minimum(d_obs, p["far_from_obstacles"]) / p["far_from_obstacles"],
-               np.maximum(0.0, 1.0 - d_obs / p["obstacle_near"]), open_view(scene, d_obs, p)]
+               np.maximum(0.0, 1.0 - d_obs / p["obstacle_near"]), open_view(scene, p)]
     for label in p["landmark_classes"]:
         d = _nearest_distance(centres, scene.landmarks.get(label, []))
         columns.append(np.zeros(shape) if d is None else np.exp(-d / p["near_scale"]))
