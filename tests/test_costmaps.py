@@ -238,3 +238,19 @@ def test_costmap_message_refuses_bad_costs(bad):
     with pytest.raises(WireError) as err:
         CostMap.from_json(m.to_json())
     assert err.value.field == "cost"
+
+
+def test_open_view_is_seen_from_known_open_ground_and_hidden_behind_walls_and_the_unknown():
+    grid = Grid(0.0, 0.0, 1.0, 40, 21)           # cells centred at x 0..39, y 0..20
+    blocked = np.zeros((21, 40), dtype=bool)
+    blocked[:, 34] = True                         # a wall across the field at x = 34
+    unknown = np.zeros_like(blocked)
+    scene = Scene(grid, blocked, unknown, np.full(blocked.shape, -1), {})
+    view = cell_features(scene, (0.0, 10.0), (30.0, 10.0))[..., COL["open_view"]]
+    assert view[10, 10] > 0.5                      # out on the open ground
+    assert view[10, 36] == 0.0                     # in the wall's lee (too narrow to hold a watcher)
+    assert 0.0 <= view.min() and view.max() <= 1.0
+    unknown[:, :12] = True                          # the left half of the field has not been seen
+    seen_less = cell_features(Scene(grid, blocked, unknown, scene.terrain, {}), (0.0, 10.0),
+                              (30.0, 10.0))[..., COL["open_view"]]
+    assert view[10, 5] > 0.5 and seen_less[10, 5] == 0.0   # no one is known to watch from there
