@@ -7,7 +7,7 @@ package reads it, the town unknown, the learned cost maps), the same clause with
 constraints and mode ignored (the same planner, only the `base` term), and ours with the known map. Each run is scored on the true world:
 success (stopped within `SUCCESS_RADIUS_M` of the goal, of a building's walls or a car's
 footprint), the constraint (the fraction of the travelled path alongside the landmark that is on
-the commanded side; satisfied at `SIDE_SATISFIED`), the path's mean exposure to the open areas
+the commanded side; satisfied at `SIDE_SATISFIED`), the path's mean exposure to the plaza
 (policy/costmaps/expert.py), distance and replans. Covert runs are compared with the quick run of
 the same shape in the same town, and so are the demonstrator's own paths over the true costs of
 the whole town, and the least exposed path to each goal (exposure priced far above length): what
