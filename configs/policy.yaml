@@ -15,7 +15,8 @@ learning:
                           # our ~10^4-example aggregates: training hinge 0.81 vs 0.93, held-out expert match 60% vs 52%)
   regularization: 1.0e-4  # lambda of Eq. 6.13
   passes: 3               # subgradient sweeps over the aggregated data per DAgger iteration
-  max_actions_per_example: 48   # expert, stop, and the hardest/random rest kept per state
+  max_actions_per_state: 1024   # actions of a visited state its own iteration trains on (office floors: ~680)
+  max_actions_per_example: 48   # kept after it: expert, stops, the cheapest under the trained weights, a random rest
   margin_radius: 0.0      # m: the hinge margin of an action grows with how far from the expert's it leaves
                           # the robot, 1 from this far (0: the thesis' uniform margin, Eq. 6.12)
   landmark_margin: 1.0    # the margin of an action grounding another landmark than the expert's

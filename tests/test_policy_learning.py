@@ -179,3 +179,62 @@ def test_the_expert_grounds_the_directions_word_when_the_map_has_no_node_of_the_
     observed = offered + [Candidate("explore", "a", path, "trash can")]
     assert observed[expert.choose(observed, "s", {"s", "a"})].landmark == "trash can"  # the object itself
     assert offered[Expert(["s", "a"], None, phrase="trash").choose(offered, "s", {"s", "a"})].landmark is None
+
+
+def _wide_decision(n=120, stops=(5, 70), costs=None):
+    """A decision of `n` candidates whose first feature is the candidate's index (to tell rows apart)."""
+    from policy.actions import Candidate
+    from policy.decision import Decision
+    model = Model(EXACT.names)
+    F = np.zeros((n, len(model.layout)))
+    F[:, 0] = np.arange(n)
+    candidates = [Candidate("stop" if i in stops else "explore", None if i in stops else f"p{i}", (), None)
+                  for i in range(n)]
+    costs = np.zeros(n) if costs is None else costs
+    return model, Decision(candidates, F, [0], costs, int(np.argmin(costs)), None)
+
+
+def test_an_example_cut_under_equal_costs_is_drawn_at_random_not_the_first_candidates():
+    model, decision = _wide_decision()
+    ex = make_example(decision, 40, np.random.default_rng(0), 20)
+    rows = ex.F[:, 0].astype(int).tolist()
+    assert rows[:3] == [40, 5, 70] and ex.fixed == 3 and len(rows) == 20      # expert, then every stop
+    assert sum(r < 17 for r in rows[3:]) < 6          # the first candidates were kept only by chance (about 2)
+    # with costs that differ, half the room goes to the cheapest
+    costs = np.arange(120, 0, -1.0)                    # the last candidates are the cheapest
+    _, decision = _wide_decision(costs=costs)
+    rows = make_example(decision, 40, np.random.default_rng(0), 20).F[:, 0].astype(int).tolist()
+    assert rows[3:11] == list(range(119, 111, -1))     # half the room of 17: the 8 cheapest
+    # under the cap every action is kept
+    assert len(make_example(decision, 40, np.random.default_rng(0), 500).F) == 120
+
+
+def test_shrink_keeps_the_fixed_rows_and_the_actions_the_trained_weights_find_competitive():
+    from policy.learning.dagger import shrink
+    model, decision = _wide_decision()
+    margins = np.linspace(0.0, 1.0, 120)
+    ex = make_example(decision, 40, np.random.default_rng(0), 500, margins=margins)
+    model.weights[0, 0] = -1.0                        # the higher a row's index, the cheaper
+    cut = shrink(ex, model, 23, np.random.default_rng(1))
+    rows = cut.F[:, 0].astype(int).tolist()
+    assert rows[:3] == [40, 5, 70] and len(rows) == 23 and cut.fixed == 3
+    assert rows[3:13] == list(range(119, 109, -1))     # half the room: the cheapest by cost − margin
+    assert cut.margins.tolist() == pytest.approx(margins[rows].tolist())
+    assert shrink(cut, model, 50, np.random.default_rng(1)) is cut
+
+
+def test_dagger_cuts_each_iterations_states_after_training_on_them_whole():
+    from policy.learning.dagger import Example
+    model, decision = _wide_decision()
+    seen = []
+
+    def collect(model, iteration, follow_expert):
+        ex = make_example(decision, 40, np.random.default_rng(iteration), 500)
+        seen.append(len(ex.F))
+        yield Outcome([ex], 1, False)
+
+    result = dagger(collect, model, iterations=2, passes=1, cap=16)
+    assert seen == [120, 120]
+    assert [len(e.F) for e in result.examples] == [16, 16]
+    # without a cap the aggregate keeps every action
+    assert [len(e.F) for e in dagger(collect, model, iterations=2, passes=1).examples] == [120, 120]

@@ -13,7 +13,7 @@ action, and training on the aggregate.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable, Iterable, Optional, Sequence
 
 import numpy as np
@@ -33,6 +33,7 @@ class Example:
     recovery: bool = False          # the robot was off the demonstration here (§4.3)
     expert_path: tuple[str, ...] = ()
     margins: Optional[np.ndarray] = None   # l_xa per kept action (0 for the expert's); None: 1 for every other
+    fixed: int = 1                  # rows always kept when the example is cut (`shrink`): the expert's and the stops
 
 
 def action_margins(candidates: Sequence[Candidate], expert: int, robot: str, positions: dict,
@@ -61,25 +62,50 @@ def graded(radius: float, landmark: float) -> bool:
 
 def make_example(decision: Decision, expert: int, rng: np.random.Generator, cap: int,
                  recovery: bool = False, margins: Optional[np.ndarray] = None) -> Example:
-    """Keep the expert's action, every stop, the cheapest actions and a random rest, up to `cap`.
+    """The state's expert action first, then every stop, then the other actions: all of them up to
+    `cap`, beyond it the cheapest under the weights that chose (none while they cost every action the
+    same: an argsort of equal costs is the candidates' order, not their competition) and a random rest.
 
-    Storing every action of every state would not fit in memory over 15 DAgger iterations;
-    the hinge's argmin only needs the competitive ones, and the random rest keeps the others honest.
+    The iteration that visits a state trains on its actions before `shrink` cuts it; a known map
+    (about 23,000 candidates a decision) is what `cap` bounds.
     """
     n = len(decision.candidates)
     stops = [i for i, c in enumerate(decision.candidates) if c.kind == "stop"]
     keep = list(dict.fromkeys([expert, *stops]))
+    fixed = len(keep)
+    kept = set(keep)
+    rest = [i for i in range(n) if i not in kept]
     if n > cap:
-        order = [int(i) for i in np.argsort(decision.costs, kind="stable") if int(i) not in keep]
-        cheap = order[:max(0, (cap - len(keep)) // 2)]
-        rest = [i for i in order if i not in cheap]
-        extra = max(0, cap - len(keep) - len(cheap))
-        randoms = [int(i) for i in rng.choice(rest, size=min(extra, len(rest)), replace=False)] if rest else []
-        keep += cheap + randoms
+        keep += _cheapest_and_random(rest, np.asarray(decision.costs, float), cap - fixed, rng)
     else:
-        keep += [i for i in range(n) if i not in keep]
+        keep += rest
     return Example(decision.features[keep].astype(np.float32), 0, list(decision.blocks), recovery,
-                   decision.candidates[expert].path, None if margins is None else margins[keep])
+                   decision.candidates[expert].path, None if margins is None else margins[keep], fixed)
+
+
+def shrink(example: Example, model: Model, cap: int, rng: np.random.Generator) -> Example:
+    """`example` cut to `cap` actions for the iterations after the one that trained on it: the expert's,
+    every stop, the most competitive under the weights just trained (lowest cost minus margin: the
+    hinge's a') and a random rest. Keeping every action of every state would not fit in memory over
+    15 DAgger iterations; cutting by the zero weights of the first iteration kept the candidates
+    that happen to come first, which left the learner fitting 28% of the full action sets."""
+    if len(example.F) <= cap:
+        return example
+    costs = (example.F * model.mask) @ model.effective(example.blocks) - _margins(example)
+    keep = list(range(example.fixed))
+    keep += _cheapest_and_random(list(range(example.fixed, len(example.F))), costs, cap - example.fixed, rng)
+    return replace(example, F=example.F[keep], margins=None if example.margins is None else example.margins[keep])
+
+
+def _cheapest_and_random(rest: list[int], costs: np.ndarray, room: int, rng: np.random.Generator) -> list[int]:
+    """Up to `room` of `rest`: half the cheapest by `costs` (none when they are all equal), then at random."""
+    room = max(0, room)
+    order = sorted(rest, key=lambda i: costs[i])
+    cheap = order[:room // 2] if len(rest) and np.ptp(costs[rest]) > 0 else []
+    chosen = set(cheap)
+    others = [i for i in rest if i not in chosen]
+    drawn = rng.choice(others, size=min(room - len(cheap), len(others)), replace=False) if others else []
+    return cheap + [int(i) for i in drawn]
 
 
 class Learner:
@@ -156,13 +182,15 @@ Collect = Callable[[Model, int, bool], Iterable[Outcome]]
 
 
 def dagger(collect: Collect, model: Model, iterations: int, gamma: float = 0.7, regularization: float = 1e-4,
-           passes: int = 2, seed: int = 0, supervised: bool = False, progress=None) -> DaggerResult:
+           passes: int = 2, seed: int = 0, supervised: bool = False, progress=None,
+           cap: Optional[int] = None) -> DaggerResult:
     """Algorithm 2: run the current policy on every training SDC (`collect`), label each visited
     state with the expert's action, aggregate, train on the aggregate.
 
     The first iteration follows the expert (π_1 = π*); later ones follow the current policy.
     `supervised` follows the expert in every iteration (the thesis' supervised baseline, Table 4.1).
-    `progress` (a `progress.Progress`) hears of every rollout.
+    `progress` (a `progress.Progress`) hears of every rollout. After its passes an iteration cuts its
+    states to `cap` actions (`shrink`; None keeps them whole).
     """
     rng = np.random.default_rng(seed)
     learner = Learner(model, gamma, regularization)
@@ -182,4 +210,6 @@ def dagger(collect: Collect, model: Model, iterations: int, gamma: float = 0.7, 
             learner.epoch(result.examples, rng)
         result.reports.append(IterationReport(it, len(result.examples), before, learner.mean_hinge(result.examples),
                                               disagreements / max(len(fresh), 1), sum(e.recovery for e in fresh)))
+        if cap is not None:
+            result.examples[len(result.examples) - len(fresh):] = [shrink(e, model, cap, rng) for e in fresh]
     return result

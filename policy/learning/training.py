@@ -242,7 +242,7 @@ class RolloutSetup:
     known_map: bool
     language_prior: bool
     mapper_config: Optional[dict]
-    cap: int                       # actions kept per example (`dagger.make_example`)
+    cap: int                       # actions a visited state keeps for its own iteration (`dagger.make_example`)
     max_steps: int                 # decisions per SDC
     margin_radius: float = 0.0     # m; `dagger.action_margins` (0: the thesis' uniform margin)
     landmark_margin: float = 1.0   # the margin of an action that grounds another landmark
@@ -408,7 +408,7 @@ def train(corpora: Sequence[Corpus], iterations: Optional[int] = None, supervise
     if mapper_config is None:
         mapper_config = {"particles": int(cfg["rollout_particles"])}
     setup = RolloutSetup(tasks, model, features_cfg, known_map, language_prior, mapper_config,
-                         int(cfg["max_actions_per_example"]), int(settings("episode")["training_max_steps"]),
+                         int(cfg["max_actions_per_state"]), int(settings("episode")["training_max_steps"]),
                          float(cfg["margin_radius"]), float(cfg["landmark_margin"]))
     n = int(iterations or cfg["iterations"])
     with workers.open(setup) as backend:
@@ -416,6 +416,6 @@ def train(corpora: Sequence[Corpus], iterations: Optional[int] = None, supervise
         if progress:
             progress.add(n * len(tasks))
         result = dagger(rollouts, model, n, cfg["gamma"], cfg["regularization"], int(cfg["passes"]),
-                        int(cfg["seed"]), supervised, progress)
+                        int(cfg["seed"]), supervised, progress, int(cfg["max_actions_per_example"]))
     result.rollouts, result.replayed = rollouts.ran + rollouts.replayed, rollouts.replayed
     return result
