@@ -238,3 +238,18 @@ def test_dagger_cuts_each_iterations_states_after_training_on_them_whole():
     assert [len(e.F) for e in result.examples] == [16, 16]
     # without a cap the aggregate keeps every action
     assert [len(e.F) for e in dagger(collect, model, iterations=2, passes=1).examples] == [120, 120]
+
+
+def test_fit_counts_the_states_whose_cheapest_action_is_the_experts_alone():
+    from policy.learning.dagger import Example
+    model = Model(EXACT.names)
+    F = np.zeros((3, len(model.layout)))
+    F[1, 0] = 1.0
+    learner = Learner(model)
+    tied = Example(F, expert=0, blocks=[0])            # zero weights: every action costs the same
+    assert learner.fit([tied]) == 0.0
+    model.weights[0, 0] = 1.0                          # action 1 now costs more; 0 and 2 still tie
+    assert learner.fit([tied]) == 0.0
+    F2 = F.copy()
+    F2[2, 0] = 2.0
+    assert learner.fit([tied, Example(F2, expert=0, blocks=[0])]) == 0.5

@@ -136,6 +136,16 @@ class Learner:
         for i in rng.permutation(len(examples)):
             self.step(examples[i])
 
+    def fit(self, examples: Sequence[Example]) -> float:
+        """The share of `examples` whose cheapest kept action is the expert's (ties count against it)."""
+        if not examples:
+            return 0.0
+        hits = 0
+        for ex in examples:
+            costs = (ex.F * self.model.mask) @ self.model.effective(ex.blocks)
+            hits += int(np.argmin(costs) == ex.expert and np.sum(costs == costs[ex.expert]) == 1)
+        return hits / len(examples)
+
     def mean_hinge(self, examples: Sequence[Example]) -> float:
         return float(np.mean([self.hinge(e) for e in examples])) if examples else 0.0
 
@@ -156,6 +166,7 @@ class IterationReport:
     hinge_after: float
     disagreement: float             # share of this iteration's states where π ≠ π*
     recoveries: int
+    fit: float = 0.0                # share of them whose kept actions the trained weights rank the expert's first
 
 
 @dataclass
@@ -209,7 +220,8 @@ def dagger(collect: Collect, model: Model, iterations: int, gamma: float = 0.7, 
         for _ in range(passes):
             learner.epoch(result.examples, rng)
         result.reports.append(IterationReport(it, len(result.examples), before, learner.mean_hinge(result.examples),
-                                              disagreements / max(len(fresh), 1), sum(e.recovery for e in fresh)))
+                                              disagreements / max(len(fresh), 1), sum(e.recovery for e in fresh),
+                                              learner.fit(fresh)))
         if cap is not None:
             result.examples[len(result.examples) - len(fresh):] = [shrink(e, model, cap, rng) for e in fresh]
     return result

@@ -70,6 +70,7 @@ def run(args) -> int:
     last = result.reports[-1]
     print(f"wrote {args.out}: {len(corpora)} corpora, {result.model.provenance['tasks']} SDCs, "
           f"{last.examples} examples, hinge {result.reports[0].hinge_before:.3f} → {last.hinge_after:.3f}, "
-          f"last disagreement {last.disagreement:.0%}, {result.replayed} of {result.rollouts} rollouts replayed, "
+          f"last disagreement {last.disagreement:.0%}, the expert's action cheapest in {last.fit:.0%} of the last "
+          f"iteration's states, {result.replayed} of {result.rollouts} rollouts replayed, "
           f"{time.monotonic() - started:.0f} s")
     return 0
