@@ -87,8 +87,8 @@ def shrink(example: Example, model: Model, cap: int, rng: np.random.Generator) -
     """`example` cut to `cap` actions for the iterations after the one that trained on it: the expert's,
     every stop, the most competitive under the weights just trained (lowest cost minus margin: the
     hinge's a') and a random rest. Keeping every action of every state would not fit in memory over
-    15 DAgger iterations; cutting by the zero weights of the first iteration kept the candidates
-    that happen to come first, which left the learner fitting 28% of the full action sets."""
+    15 DAgger iterations, and cutting before training would cut the first iteration's states by
+    zero weights, which rank no action above another."""
     if len(example.F) <= cap:
         return example
     costs = (example.F * model.mask) @ model.effective(example.blocks) - _margins(example)
