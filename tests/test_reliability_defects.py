@@ -161,8 +161,8 @@ def test_an_observation_on_a_wildcard_key_is_not_folded(make_peer):
             report = next_report(reports, "mapper")
             assert report.key == key and report.field == "key"
         user.put(keys.observations(), json.dumps(observation(seq=1)))
-        wait_until(lambda: service.mapper.observation_seq == 1, timeout=10)
-        assert service.folded["observations"] == 1
+        wait_until(lambda: service.folded["observations"] >= 1, timeout=10)   # counted after the fold sets the seq
+        assert service.folded["observations"] == 1 and service.mapper.observation_seq == 1
     finally:
         service.close()
 
