@@ -11,6 +11,7 @@ features:
   near_scale: 3.0        # near_<class> = exp(-d / near_scale)
   open_radius: 6.0       # exposure: the free fraction of the square this wide around a cell
   far_from_obstacles: 6.0  # open_far = min(d_obstacle, this) / this
+  view_clearance: 8.0    # open_view's watchers stand this clear of anything blocked: squares, not streets or the apron's edge
   obstacle_near: 1.5     # obstacle_near = max(0, 1 - d_obstacle / this)
   side_band: 6.0         # a landmark's sides count this far along the route from it ...
   side_falloff: 3.0      # ... fading over this much more
@@ -39,7 +40,7 @@ planner:
 
 learning:                # Maximum Margin Planning (Eq. 8.4, with loss augmentation)
   epochs: 12
-  rate: 0.05             # alpha_t = rate / sqrt(t)
+  rate: 0.5              # alpha_t = rate / sqrt(t) (at 0.05 the covert term stayed far below the demonstrator's price)
   regularization: 0.001  # lambda
   margin: 1.0            # loss per metre of path farther than `loss_radius` from the demonstration
   loss_radius: 1.0

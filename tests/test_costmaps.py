@@ -87,8 +87,33 @@ def test_an_mmp_step_lowers_the_loss_on_a_toy_demonstration():
     after = learning.loss_and_step(weights, item, p, 0.05)
     assert after < before
     assert weights[BASE][COL["terrain:grass"]] > 0.0     # the step priced the grass the demonstrator avoided
-    _, history = learning.learn([toy_demo()], params={**p, "epochs": 20})
-    assert history.train[-1] < history.train[0]
+
+
+def covert_toy():
+    """A wall along a square under watch: the quick way runs beside it in view, the demonstrator
+    (open_view priced as the town demonstrator prices exposure) goes round into its lee."""
+    grid = Grid(0.0, 0.0, 1.0, 40, 30)            # cells centred at x 0..39, y 0..29
+    blocked = np.zeros((30, 40), dtype=bool)
+    blocked[6, 4:37] = True                       # the wall; the square is north of it, a lane south
+    scene = Scene(grid, blocked, np.zeros_like(blocked), np.full(blocked.shape, -1), {})
+    start, goal = (1.0, 8.0), (39.0, 8.0)
+    phi = cell_features(scene, start, goal)
+    source, goals = int(grid.flat(start)), np.array([int(grid.flat(goal))])
+    path = shortest_path(1.0 + 30.0 * phi[..., COL["open_view"]], blocked, grid.cell, source, goals)
+    return Demo("toy", {"id": "covert"}, scene, source, goals, path, {BASE: phi, "mode:covertly": phi})
+
+
+def test_mmp_learns_to_follow_a_covert_demonstration_out_of_view():
+    demo = covert_toy()
+    view = demo.phi[BASE][..., COL["open_view"]].ravel()
+    quick = shortest_path(np.ones(view.reshape(demo.scene.blocked.shape).shape), demo.scene.blocked, 1.0,
+                          demo.start, demo.goals)
+    assert view[demo.path].mean() < 0.5 * view[quick].mean()      # the toy has a covert way at all
+    model, history = learning.learn([demo], params=settings("learning"))
+    cost = learning.combined_cost(model.weights, demo.phi, settings("planner")["min_cost"])
+    learned = shortest_path(cost, demo.scene.blocked, 1.0, demo.start, demo.goals)
+    assert view[learned].mean() <= 0.25 * view[quick].mean()      # the learned path keeps to the lee
+    assert history.train[-1] < 0.1 * history.train[0]
 
 
 def two_particle_distribution(weight_east: float) -> MapDistribution:

@@ -26,9 +26,9 @@ Point = tuple[float, float]
 # VIEW_FULL (about 200 m² of open ground in view): a person on an open square spots someone at
 # street scale. Unlike `exposure` (openness within a few metres) it tells ground in view of a
 # plaza from a street behind buildings, which covert travel needs.
-VIEW_SPACING_M = 6.0
+VIEW_SPACING_M = 3.0
 OPEN_VIEW_M = 15.0
-VIEW_FULL = 6.0
+VIEW_FULL = 24.0
 
 
 @lru_cache(maxsize=None)
@@ -151,12 +151,12 @@ def open_view(scene: Scene, p: dict) -> np.ndarray:
     and term of one plan shares it."""
     g = scene.grid
     opaque = scene.blocked | scene.unknown
-    key = (g, p["far_from_obstacles"], opaque.tobytes())
+    key = (g, p["view_clearance"], opaque.tobytes())
     if key not in _VIEWS:
         d_open = ndimage.distance_transform_edt(~opaque) * g.cell if opaque.any() else np.full(opaque.shape, 1e3)
         step = max(1, int(round(VIEW_SPACING_M / g.cell)))
         lattice = (np.arange(g.ny)[:, None] % step == 0) & (np.arange(g.nx)[None, :] % step == 0)
-        watchers = g.centres()[lattice & ~opaque & (d_open >= p["far_from_obstacles"])]
+        watchers = g.centres()[lattice & ~opaque & (d_open >= p["view_clearance"])]
         _VIEWS.clear()
         _VIEWS[key] = np.minimum(visibility(opaque, g, watchers, OPEN_VIEW_M) / VIEW_FULL, 1.0)
     return _VIEWS[key]
