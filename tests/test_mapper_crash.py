@@ -95,7 +95,7 @@ def test_kill_9_and_restart_serves_the_last_published_distribution(endpoint, tmp
                        timeout=20)
     finally:
         proc.send_signal(signal.SIGINT)
-        out, err = proc.communicate(timeout=20)
+        out, err = proc.communicate(timeout=60)   # a clean stop fsyncs a snapshot: slow on a busy disk
     assert again == last
     assert summary["journal_cut_bytes"] == len(torn) and "torn record" in summary["journal_cut_reason"]
     assert "torn record" in err and "cut a bad tail" in out
