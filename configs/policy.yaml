@@ -43,7 +43,6 @@ questions:                # asking when the words do not decide what a clause's 
   max_share: 0.95         # ask only when no alternative holds more of the particle mass than this
   min_share: 0.1          # an alternative with less mass is not offered
   same_object_m: 1.0      # m; observed nodes of different particles this close are one object
-  look_within_m: 3.0      # m; an uncertain landmark this near a stop (or within near_radius) is looked at first
   label_match: 0.7        # language.relatedness from which a node's label is the clause's landmark
   near_m: 3.0             # m; a landmark this near an option describes it ("the one near the cone")
   answer_match: 0.5       # share of an answer's telling words an option must hold to be the one picked
@@ -56,5 +55,4 @@ across:                   # going back across clauses when a later one cannot be
   min_share: 0.25         # ... and the earlier clause's landmark has another observed alternative with this much mass
   ended_at_m: 2.0         # m; the earlier clause's alternatives this near where it stopped are the one it stopped at
   same_object_m: 1.0      # m; observed nodes of different particles this close are one object
-  look_within_m: 3.0      # m; an uncertain landmark this near a stop (or within near_radius) is looked at first
   label_match: 0.7        # language.relatedness from which a node's label is the clause's landmark

@@ -56,9 +56,6 @@ class ThisSide:
     space: ObservedSpace
     origin: tuple[float, float]
 
-    def contains(self, points: np.ndarray, include_regions: bool = False) -> np.ndarray:
-        return self.space.contains(points, include_regions) | self.space.behind_walls(self.origin, points)
-
     def unseen(self, points: np.ndarray, model, include_regions: bool = False) -> np.ndarray:
         return self.space.unseen(points, model, include_regions) * ~self.space.behind_walls(self.origin, points)
 

@@ -342,7 +342,7 @@ def observe(particles: list[Particle], space: ObservedSpace, obs, ctx: grounding
             space = space.with_region(polygon)
             region_extent = polygon if region is obs.region else region_extent
     ctx.space = space
-    model = detector_of(config)
+    model = ctx.detector
     out = []
     for (q, observed_now, log_lik), proposal in zip(updated, proposals):
         matched = set(observed_now)

@@ -372,9 +372,10 @@ def negative_information(particle: Particle, footprint: Optional[Footprint], reg
                   and n.key not in detected and n.id not in matched]
         means = np.array([particle.track.point(n.key) for n in unseen]).reshape(-1, 2)
         inside = footprint.contains(means) if len(means) else []
-        for node, mean in zip((n for n, hit in zip(unseen, inside) if hit), means[inside] if len(means) else ()):
-            cov = relative_cov(particle, node.key)
-            log_lik += math.log(miss_factor(neg["miss_likelihood"], footprint, mean, model, cov))
+        for node, mean, hit in zip(unseen, means, inside):
+            if hit:
+                log_lik += math.log(miss_factor(neg["miss_likelihood"], footprint, mean, model,
+                                                relative_cov(particle, node.key)))
     extent = None if region_extent is None else Polygon(region_extent)
     todo = [n for n in particle.nodes.values() if n.key is None and n.id not in matched]
     inside = _in_footprint(particle, todo, footprint)

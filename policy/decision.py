@@ -166,6 +166,7 @@ class Policy:
         t1 = time.perf_counter()
         start = self.sdc_start(distribution, sdc_index)
         sdc = sdcs[sdc_index]
+        following = sdcs[sdc_index + 1] if sdc_index + 1 < len(sdcs) else None
         F = self.featurizer(candidates, distribution, graph, sdc, start, self.model.moments)
         if not self.looks.after_look(distribution):   # a look adds no decision place to the history
             self.history.observe(distribution, sdc_index)
@@ -176,7 +177,7 @@ class Policy:
                                                 float(self.config["length_scale"])),
                        unconfirmed_stops(candidates, F, self._confirmed, sdc),
                        self.clauses(candidates, distribution, graph, sdc, start, self.model.moments, F, headings,
-                                    sdcs[sdc_index + 1] if sdc_index + 1 < len(sdcs) else None)])
+                                    following)])
         t2 = time.perf_counter()
         blocks = self.model.active_blocks(sdc)
         costs = self.model.costs(F, blocks)
@@ -185,12 +186,10 @@ class Policy:
             chosen = int(np.argmin(np.where([c.kind == "stop" for c in candidates], costs, np.inf)))
         else:
             shuttle = self.history.bounces(candidates, distribution.places.visited)   # policy/history.py
-            following = sdcs[sdc_index + 1] if sdc_index + 1 < len(sdcs) else None
             if following is not None:
                 shuttle |= self.history.worn(candidates, sdc_index)
-            if len(sdcs) > 1:
-                if goes_along(sdc, following):             # policy/distance.py
-                    shuttle |= self._off_corridor(candidates, graph, start)
+            if len(sdcs) > 1 and goes_along(sdc, following):   # policy/distance.py
+                shuttle |= self._off_corridor(candidates, graph, start)
             chosen = int(np.argmin(np.where(shuttle, np.inf, costs)))
             review = self.looks.review(candidates[chosen], distribution, sdc_index)
             moves = [i for i, c in enumerate(candidates) if c.kind != "stop"]

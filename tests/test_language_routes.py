@@ -115,7 +115,7 @@ def test_nonsense_keeps_its_clear_error_and_nothing_to_follow():
     with pytest.raises(WireError):
         parse("   ")
     reading = read_sdcs("u ur o'clock")
-    assert all(s.landmark is None for s in reading.sdcs)
+    assert reading.sdcs == [] and any("nothing to follow" in w for w in reading.warnings)
 
 
 def test_a_time_is_no_distance_and_never_a_landmark():

@@ -91,10 +91,15 @@ def shrink(example: Example, model: Model, cap: int, rng: np.random.Generator) -
     zero weights, which rank no action above another."""
     if len(example.F) <= cap:
         return example
-    costs = (example.F * model.mask) @ model.effective(example.blocks) - _margins(example)
+    costs = _costs(model, example) - _margins(example)
     keep = list(range(example.fixed))
     keep += _cheapest_and_random(list(range(example.fixed, len(example.F))), costs, cap - example.fixed, rng)
     return replace(example, F=example.F[keep], margins=None if example.margins is None else example.margins[keep])
+
+
+def _costs(model: Model, ex: Example) -> np.ndarray:
+    """The cost of each kept action of `ex` under `model`'s current weights."""
+    return (ex.F * model.mask) @ model.effective(ex.blocks)
 
 
 def _cheapest_and_random(rest: list[int], costs: np.ndarray, room: int, rng: np.random.Generator) -> list[int]:
@@ -119,7 +124,7 @@ class Learner:
 
     def hinge(self, ex: Example) -> float:
         """c(a*) − min_a [c(a) − l_xa] (Eq. 6.12; with l_xa = 1 for every a ≠ a*, Eq. 6.11)."""
-        costs = (ex.F * self.model.mask) @ self.model.effective(ex.blocks)
+        costs = _costs(self.model, ex)
         return float(costs[ex.expert] - np.min(costs - _margins(ex)))
 
     def step(self, ex: Example) -> None:
@@ -142,7 +147,7 @@ class Learner:
             return 0.0
         hits = 0
         for ex in examples:
-            costs = (ex.F * self.model.mask) @ self.model.effective(ex.blocks)
+            costs = _costs(self.model, ex)
             hits += int(np.argmin(costs) == ex.expert and np.sum(costs == costs[ex.expert]) == 1)
         return hits / len(examples)
 
